@@ -1,0 +1,74 @@
+# liverheo: one non-recursive build. The library holds everything; programs are thin mains.
+ACLOCAL_AMFLAGS = -I m4
+AM_CPPFLAGS = -I$(top_srcdir)/src -I$(top_builddir) -DDATADIR_DEFAULT='"$(pkgdatadir)/paper"' $(GSL_CFLAGS) $(NLOPT_CFLAGS) $(HDF5_CFLAGS)
+AM_CFLAGS = -std=c11 -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Wshadow -Wno-unused-parameter $(SANITIZER_FLAGS)
+AM_LDFLAGS = $(SANITIZER_FLAGS)
+LDADD = src/libliverheo.a $(NLOPT_LIBS) $(HDF5_LIBS) $(GSL_LIBS) -lm
+
+noinst_LIBRARIES = src/libliverheo.a
+src_libliverheo_a_SOURCES = \
+	src/base/error.c src/base/error.h \
+	src/stats/describe.c src/stats/describe.h \
+	src/stats/ttest.c src/stats/ttest.h \
+	src/stats/anova.c src/stats/anova.h \
+	src/stats/fraction.c src/stats/fraction.h \
+	src/stats/pool.c src/stats/pool.h \
+	src/stats/adjust.c src/stats/adjust.h \
+	src/stats/bootstrap.c src/stats/bootstrap.h \
+	src/stats/roundoff.c src/stats/roundoff.h \
+	src/io/table.c src/io/table.h \
+	src/io/columns.c src/io/columns.h \
+	src/io/format.c src/io/format.h \
+	src/io/atomic.c src/io/atomic.h \
+	src/report/paperstats.c src/report/paperstats.h \
+	src/cli/common.c src/cli/common.h
+
+bin_PROGRAMS = src/rheo-stats src/rheo-report
+src_rheo_stats_SOURCES = src/cli/rheo-stats.c
+src_rheo_report_SOURCES = src/cli/rheo-report.c
+
+dist_man_MANS = src/cli/rheo-stats.1 src/cli/rheo-report.1
+
+# --- tests: C unit tests and shell program tests, all printing TAP --------------------------
+LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/tap-driver.sh
+TEST_EXTENSIONS = .sh
+SH_LOG_DRIVER = $(LOG_DRIVER)
+AM_TESTS_ENVIRONMENT = top_srcdir='$(top_srcdir)' top_builddir='$(top_builddir)'; export top_srcdir top_builddir;
+if USE_VALGRIND
+LOG_COMPILER = $(VALGRIND) --quiet --error-exitcode=99 --leak-check=full
+endif
+
+unit_tests = tests/test-describe tests/test-ttest tests/test-anova tests/test-fraction \
+	tests/test-pool tests/test-adjust tests/test-bootstrap tests/test-table tests/test-roundoff
+check_PROGRAMS = $(unit_tests) tests/bench-bootstrap
+program_tests = tests/rheo-stats.sh tests/rheo-stats-errors.sh tests/paper-stats.sh
+TESTS = $(unit_tests) $(program_tests)
+noinst_HEADERS = tests/tap.h
+EXTRA_DIST = autogen.sh $(program_tests) tests/lib.sh tests/data README.md .ci data reports/README.md
+
+tests_test_describe_SOURCES = tests/test-describe.c
+tests_test_ttest_SOURCES = tests/test-ttest.c
+tests_test_anova_SOURCES = tests/test-anova.c
+tests_test_fraction_SOURCES = tests/test-fraction.c
+tests_test_pool_SOURCES = tests/test-pool.c
+tests_test_adjust_SOURCES = tests/test-adjust.c
+tests_test_bootstrap_SOURCES = tests/test-bootstrap.c
+tests_test_table_SOURCES = tests/test-table.c
+tests_test_roundoff_SOURCES = tests/test-roundoff.c
+tests_bench_bootstrap_SOURCES = tests/bench-bootstrap.c
+
+# --- the paper's statistics, recomputed from data/paper -------------------------------------
+reproduce: src/rheo-report
+	$(MKDIR_P) reports
+	src/rheo-report paper-stats --data $(top_srcdir)/data/paper --out reports
+	@echo "wrote reports/paper-statistics.tsv and reports/paper-statistics.tex"
+
+bench: tests/bench-bootstrap
+	tests/bench-bootstrap
+
+.PHONY: reproduce bench
+CLEANFILES = reports/paper-statistics.tsv reports/paper-statistics.tex
+
+paperdatadir = $(pkgdatadir)/paper
+dist_paperdata_DATA = data/paper/groups.tsv data/paper/pooled.tsv data/paper/tests.tsv \
+	data/paper/fractions.tsv data/paper/fits.tsv data/paper/geometry.tsv data/paper/README.md

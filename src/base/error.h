@@ -1,0 +1,28 @@
+/* Error reporting for the library: a status code plus a one-line message the caller may print. */
+#ifndef LR_ERROR_H
+#define LR_ERROR_H
+
+#include <stddef.h>
+
+/* Status codes returned by library functions: 0 is success, every failure is positive. */
+enum lr_status {
+  LR_OK = 0,
+  LR_EINVAL = 1, /* bad input: a value, a column, an option */
+  LR_ENOMEM = 2, /* allocation failed */
+  LR_EIO = 3,    /* a file could not be read or written */
+  LR_ENUM = 4    /* a numerical failure: no convergence, a blow-up */
+};
+
+#define LR_ERRLEN 512
+
+/* A message buffer filled by a failing function; msg is "" when nothing failed. */
+typedef struct {
+  char msg[LR_ERRLEN];
+} lr_error;
+
+/* Formats a message into err (when err is not NULL) and returns status, so that callers can
+   write `return lr_error_set(err, LR_EINVAL, "...", ...)`. */
+int lr_error_set(lr_error *err, int status, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+#endif

@@ -1,0 +1,88 @@
+/* Helpers shared by the programs. */
+#include "cli/common.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+int lr_cli_exit_code(int status)
+{
+  switch (status) {
+  case LR_OK: return LR_EXIT_OK;
+  case LR_EIO: return LR_EXIT_IO;
+  default: return LR_EXIT_DATA;
+  }
+}
+
+int lr_cli_fail(const char *prog, int code, const char *fmt, ...)
+{
+  va_list ap;
+  fprintf(stderr, "%s: ", prog);
+  va_start(ap, fmt);
+  vfprintf(stderr, fmt, ap);
+  va_end(ap);
+  fputc('\n', stderr);
+  return code;
+}
+
+int lr_cli_double(const char *opt, const char *s, double *out, lr_error *err)
+{
+  char *end;
+  errno = 0;
+  double v = strtod(s, &end);
+  if (s[0] == '\0' || *end != '\0' || !isfinite(v) || errno == ERANGE)
+    return lr_error_set(err, LR_EINVAL, "option %s: '%s' is not a finite number", opt, s);
+  *out = v;
+  return LR_OK;
+}
+
+int lr_cli_ulong(const char *opt, const char *s, unsigned long *out, lr_error *err)
+{
+  char *end;
+  errno = 0;
+  unsigned long v = strtoul(s, &end, 10);
+  if (s[0] == '\0' || s[0] == '-' || *end != '\0' || errno == ERANGE)
+    return lr_error_set(err, LR_EINVAL, "option %s: '%s' is not a non-negative integer", opt, s);
+  *out = v;
+  return LR_OK;
+}
+
+int lr_cli_summary(const char *s, lr_summary *out, lr_error *err)
+{
+  char *end;
+  double v[3];
+  const char *p = s;
+  for (int i = 0; i < 3; i++) {
+    errno = 0;
+    v[i] = strtod(p, &end);
+    if (end == p || !isfinite(v[i]) || (i < 2 ? *end != ',' : *end != '\0'))
+      return lr_error_set(err, LR_EINVAL, "summary '%s' is not MEAN,SD,N", s);
+    p = end + 1;
+  }
+  if (v[1] < 0 || v[2] < 1 || v[2] != floor(v[2]))
+    return lr_error_set(err, LR_EINVAL, "summary '%s': SD must be >= 0 and N an integer >= 1", s);
+  out->mean = v[0];
+  out->sd = v[1];
+  out->n = v[2];
+  return LR_OK;
+}
+
+int lr_cli_split_names(const char *s, char **buf, const char **names, int max)
+{
+  *buf = strdup(s);
+  if (!*buf)
+    return -1;
+  int n = 0;
+  for (char *tok = *buf, *next; tok; tok = next) {
+    next = strchr(tok, ',');
+    if (next)
+      *next++ = '\0';
+    if (tok[0] == '\0' || n == max)
+      return -1;
+    names[n++] = tok;
+  }
+  return n;
+}

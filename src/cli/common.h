@@ -1,0 +1,35 @@
+/* Helpers shared by the programs: exit codes, option value parsing, one-line errors. */
+#ifndef LR_CLI_COMMON_H
+#define LR_CLI_COMMON_H
+
+#include "base/error.h"
+#include "stats/ttest.h"
+
+/* Exit codes of every program (documented in each --help). */
+enum {
+  LR_EXIT_OK = 0,
+  LR_EXIT_DATA = 1,  /* bad input data or a failed computation */
+  LR_EXIT_USAGE = 2, /* unknown option, missing or malformed argument */
+  LR_EXIT_IO = 3     /* a file could not be read or written */
+};
+
+/* Prints "PROGRAM: message" on stderr and returns the exit code for status. */
+int lr_cli_fail(const char *prog, int status, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+/* Maps a library status to an exit code. */
+int lr_cli_exit_code(int status);
+
+/* Parses a finite number / a non-negative integer from an option value; fills err naming the
+   option on failure. */
+int lr_cli_double(const char *opt, const char *s, double *out, lr_error *err);
+int lr_cli_ulong(const char *opt, const char *s, unsigned long *out, lr_error *err);
+
+/* Parses "MEAN,SD,N" (N an integer >= 1, SD >= 0). */
+int lr_cli_summary(const char *s, lr_summary *out, lr_error *err);
+
+/* Splits "A,B" into at most max names (pointers into a copy owned by *buf); returns the count or
+   -1 when there are more than max or an empty name. */
+int lr_cli_split_names(const char *s, char **buf, const char **names, int max);
+
+#endif

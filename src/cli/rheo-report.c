@@ -1,0 +1,95 @@
+/* rheo-report: generated tables and figures. `paper-stats` recomputes the paper's reported
+   statistics from data/paper and writes paper-statistics.tsv and .tex. */
+#include "config.h"
+
+#include "cli/common.h"
+#include "io/atomic.h"
+#include "report/paperstats.h"
+
+#include <getopt.h>
+#include <stdio.h>
+#include <string.h>
+#include <sys/stat.h>
+
+static const char *prog = "rheo-report";
+
+static void usage(FILE *fp)
+{
+  fprintf(fp,
+    "Usage: rheo-report paper-stats [--data DIR] [--out DIR]\n"
+    "Recomputes every statistic the paper reports from the summaries it prints (DIR/groups.tsv,\n"
+    "pooled.tsv, tests.tsv, fractions.tsv, fits.tsv) and writes OUT/paper-statistics.tsv and\n"
+    "OUT/paper-statistics.tex: reported value, recomputed value, test used and a verdict\n"
+    "(reproduced / within rounding / not reproducible from the summaries / ...).\n"
+    "\n"
+    "  --data DIR   the paper's numbers (default: " DATADIR_DEFAULT ")\n"
+    "  --out DIR    where to write (default: reports)\n"
+    "  --help, --version\n"
+    "\n"
+    "Exit status: 0 success, 1 bad input data, 2 usage error, 3 file not readable or writable.\n");
+}
+
+static int write_both(const lr_paper_stats *s, const char *outdir, lr_error *err)
+{
+  char tsv[4000], texp[4000];
+  snprintf(tsv, sizeof tsv, "%s/paper-statistics.tsv", outdir);
+  snprintf(texp, sizeof texp, "%s/paper-statistics.tex", outdir);
+  lr_atomic a, b;
+  if (lr_atomic_open(&a, tsv, err))
+    return LR_EIO;
+  if (lr_atomic_open(&b, texp, err)) {
+    lr_atomic_abort(&a);
+    return LR_EIO;
+  }
+  lr_paperstats_write_tsv(s, a.fp);
+  lr_paperstats_write_tex(s, b.fp);
+  if (lr_atomic_commit(&a, err)) {
+    lr_atomic_abort(&b);
+    return LR_EIO;
+  }
+  return lr_atomic_commit(&b, err);
+}
+
+int main(int argc, char **argv)
+{
+  static const struct option longopts[] = {{"data", required_argument, 0, 'd'},
+                                           {"out", required_argument, 0, 'o'},
+                                           {"help", no_argument, 0, 'h'},
+                                           {"version", no_argument, 0, 'V'},
+                                           {0, 0, 0, 0}};
+  const char *data = DATADIR_DEFAULT, *out = "reports";
+  if (argc >= 2 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0))
+    return usage(stdout), LR_EXIT_OK;
+  if (argc >= 2 && strcmp(argv[1], "--version") == 0)
+    return puts(PACKAGE_STRING), LR_EXIT_OK;
+  if (argc < 2)
+    return usage(stderr), LR_EXIT_USAGE;
+  if (strcmp(argv[1], "paper-stats") != 0)
+    return lr_cli_fail(prog, LR_EXIT_USAGE, "unknown command '%s' (try --help)", argv[1]);
+  optind = 2;
+  opterr = 0;
+  int c;
+  while ((c = getopt_long(argc, argv, ":ho:", longopts, NULL)) != -1) {
+    switch (c) {
+    case 'd': data = optarg; break;
+    case 'o': out = optarg; break;
+    case 'h': usage(stdout); return LR_EXIT_OK;
+    case 'V': puts(PACKAGE_STRING); return LR_EXIT_OK;
+    case ':': return lr_cli_fail(prog, LR_EXIT_USAGE, "option %s needs a value", argv[optind - 1]);
+    default: return lr_cli_fail(prog, LR_EXIT_USAGE, "unknown option '%s'", argv[optind - 1]);
+    }
+  }
+  if (optind != argc)
+    return lr_cli_fail(prog, LR_EXIT_USAGE, "unexpected argument '%s'", argv[optind]);
+  lr_error err = {""};
+  lr_paper_stats s;
+  int st = lr_paperstats_compute(data, &s, &err);
+  if (st)
+    return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
+  mkdir(out, 0755);
+  st = write_both(&s, out, &err);
+  lr_paperstats_free(&s);
+  if (st)
+    return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
+  return LR_EXIT_OK;
+}

@@ -1,0 +1,48 @@
+/* Output files that appear whole or not at all. */
+#include "io/atomic.h"
+
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+int lr_atomic_open(lr_atomic *a, const char *path, lr_error *err)
+{
+  a->fp = NULL;
+  if (snprintf(a->path, sizeof a->path, "%s", path) >= (int)sizeof a->path ||
+      snprintf(a->tmp, sizeof a->tmp, "%s.tmp.XXXXXX", path) >= (int)sizeof a->tmp)
+    return lr_error_set(err, LR_EIO, "%s: path too long", path);
+  int fd = mkstemp(a->tmp);
+  if (fd < 0)
+    return lr_error_set(err, LR_EIO, "%s: cannot create: %s", path, strerror(errno));
+  fchmod(fd, 0644);
+  a->fp = fdopen(fd, "w");
+  if (!a->fp) {
+    close(fd);
+    unlink(a->tmp);
+    return lr_error_set(err, LR_EIO, "%s: cannot open: %s", path, strerror(errno));
+  }
+  return LR_OK;
+}
+
+int lr_atomic_commit(lr_atomic *a, lr_error *err)
+{
+  int bad = ferror(a->fp) | (fflush(a->fp) != 0);
+  bad |= fclose(a->fp) != 0;
+  a->fp = NULL;
+  if (bad || rename(a->tmp, a->path) != 0) {
+    int e = errno;
+    unlink(a->tmp);
+    return lr_error_set(err, LR_EIO, "%s: cannot write: %s", a->path, strerror(e));
+  }
+  return LR_OK;
+}
+
+void lr_atomic_abort(lr_atomic *a)
+{
+  if (a->fp)
+    fclose(a->fp);
+  a->fp = NULL;
+  unlink(a->tmp);
+}

@@ -20,14 +20,19 @@ src_libliverheo_a_SOURCES = \
 	src/io/columns.c src/io/columns.h \
 	src/io/format.c src/io/format.h \
 	src/io/atomic.c src/io/atomic.h \
+	src/fit/ringlaw.c src/fit/ringlaw.h \
+	src/fit/nls.c src/fit/nls.h \
+	src/fit/ringfit.c src/fit/ringfit.h \
+	src/fit/synth.c src/fit/synth.h \
 	src/report/paperstats.c src/report/paperstats.h \
 	src/cli/common.c src/cli/common.h
 
-bin_PROGRAMS = src/rheo-stats src/rheo-report
+bin_PROGRAMS = src/rheo-stats src/rheo-report src/rheo-fit
 src_rheo_stats_SOURCES = src/cli/rheo-stats.c
 src_rheo_report_SOURCES = src/cli/rheo-report.c
+src_rheo_fit_SOURCES = src/cli/rheo-fit.c
 
-dist_man_MANS = src/cli/rheo-stats.1 src/cli/rheo-report.1
+dist_man_MANS = src/cli/rheo-stats.1 src/cli/rheo-report.1 src/cli/rheo-fit.1
 
 # --- tests: C unit tests and shell program tests, all printing TAP --------------------------
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/tap-driver.sh
@@ -39,9 +44,10 @@ LOG_COMPILER = $(VALGRIND) --quiet --error-exitcode=99 --leak-check=full
 endif
 
 unit_tests = tests/test-describe tests/test-ttest tests/test-anova tests/test-fraction \
-	tests/test-pool tests/test-adjust tests/test-bootstrap tests/test-table tests/test-roundoff
+	tests/test-pool tests/test-adjust tests/test-bootstrap tests/test-table tests/test-roundoff \
+	tests/test-ringlaw tests/test-ringfit
 check_PROGRAMS = $(unit_tests) tests/bench-bootstrap
-program_tests = tests/rheo-stats.sh tests/rheo-stats-errors.sh tests/paper-stats.sh
+program_tests = tests/rheo-stats.sh tests/rheo-stats-errors.sh tests/paper-stats.sh tests/rheo-fit.sh
 TESTS = $(unit_tests) $(program_tests)
 noinst_HEADERS = tests/tap.h
 EXTRA_DIST = autogen.sh $(program_tests) tests/lib.sh tests/data README.md .ci data reports/README.md
@@ -55,6 +61,8 @@ tests_test_adjust_SOURCES = tests/test-adjust.c
 tests_test_bootstrap_SOURCES = tests/test-bootstrap.c
 tests_test_table_SOURCES = tests/test-table.c
 tests_test_roundoff_SOURCES = tests/test-roundoff.c
+tests_test_ringlaw_SOURCES = tests/test-ringlaw.c
+tests_test_ringfit_SOURCES = tests/test-ringfit.c
 tests_bench_bootstrap_SOURCES = tests/bench-bootstrap.c
 
 # --- the paper's statistics, recomputed from data/paper -------------------------------------

@@ -35,7 +35,7 @@ static int tap_close(double got, double want, double rel, const char *name)
 
 #define TAP_OK(expr) tap_ok((expr), #expr)
 
-static void tap_skip(const char *name, const char *why)
+__attribute__((unused)) static void tap_skip(const char *name, const char *why)
 {
   printf("ok %d - %s # SKIP %s\n", ++tap_count, name, why);
 }

@@ -1,0 +1,388 @@
+/* rheo-fit: fits of the ring laws V1 (single rings) and V2 (double rings) with confidence
+   intervals and bands, and synthetic single-ring data sets. */
+#include "config.h"
+
+#include "cli/common.h"
+#include "fit/ringfit.h"
+#include "fit/ringlaw.h"
+#include "fit/synth.h"
+#include "io/atomic.h"
+#include "io/format.h"
+#include "io/table.h"
+
+#include <getopt.h>
+#include <math.h>
+#include <nlopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const char *prog = "rheo-fit";
+
+static void usage(FILE *fp)
+{
+  fprintf(fp,
+    "Usage:\n"
+    "  rheo-fit v1 FILE (--r COL | --r-in COL --r-out COL) --v COL [--sigma COL]\n"
+    "              [--level 0.80] [--ci wald|profile|bootstrap] [--reps N --seed S]\n"
+    "              [--band BAND.tsv] [--diagnostics FILE]\n"
+    "  rheo-fit v2 FILE (--r COL | --r-in COL --r-out COL) --v COL --by MODE_COL\n"
+    "              (--va X --mua Y | --joint SINGLE_RING_FILE) [same options]\n"
+    "  rheo-fit synth --va X --mua Y --radii R1,R2,... --per-radius K --noise SD --seed S\n"
+    "\n"
+    "v1 fits V1(r) = v_a mu_a r / sqrt(mu_a^2 r^2 + v_a^2) (r in um, v in um/h) to a CSV/TSV\n"
+    "table; r is the rms radius sqrt((R_in^2 + R_out^2)/2) when --r-in/--r-out are given.\n"
+    "v2 fits V2 = v_a mu_a B r / sqrt(mu_a^2 B^2 r^2 + v_a^2) with one B per mode (B_ODR,\n"
+    "B_SDR, ...), v_a and mu_a fixed or fitted jointly with a single-ring table (same columns).\n"
+    "\n"
+    "Fitting: bounded least squares by NLopt's BOBYQA from several starts. Without --sigma the\n"
+    "standard errors come from the Jacobian scaled by rss/(n - p) and intervals use Student's t;\n"
+    "with --sigma the points are weighted by 1/sigma^2 and sigma is taken as known.\n"
+    "  --level X       confidence level of intervals and bands (default 0.80, the paper's)\n"
+    "  --ci METHOD     wald, profile (likelihood; default) or bootstrap (case resampling)\n"
+    "  --reps N        bootstrap resamples (default 2000)   --seed S   bootstrap seed (1)\n"
+    "  --band FILE     the fitted curve with its confidence band (low high) and prediction\n"
+    "                  band (pred_low pred_high): columns [mode] r fit low high pred_low pred_high\n"
+    "  --diagnostics FILE   rss, dof, convergence (default: one line on stderr)\n"
+    "A parameter the radii cannot pin down is reported as not identifiable, with an unbounded\n"
+    "interval. Output: TSV param estimate se ci_low ci_high level method.\n"
+    "synth writes TSV r v: K points per radius from V1 plus Gaussian noise of sd SD.\n"
+    "\n"
+    "Exit status: 0 success, 1 bad input data or a failed fit, 2 usage error, 3 file error.\n");
+}
+
+typedef struct {
+  const char *rcol, *rin, *rout, *vcol, *sigma, *by, *joint, *band, *diag, *radii, *out;
+  double level, va, mua, noise;
+  int have_va, have_mua, have_noise;
+  lr_ci_method ci;
+  unsigned long reps, seed, per_radius;
+} opts;
+
+/* Columns of one table: radius (or rms of r_in, r_out), velocity, optional sigma, optional mode. */
+typedef struct {
+  lr_table *t;
+  size_t n;
+  double *r, *v, *s;
+  int *mode;
+  char **modes;
+  int nmodes;
+} points;
+
+static void points_free(points *p)
+{
+  lr_table_free(p->t);
+  free(p->r), free(p->v), free(p->s), free(p->mode);
+  for (int i = 0; i < p->nmodes; i++)
+    free(p->modes[i]);
+  free(p->modes);
+  memset(p, 0, sizeof *p);
+}
+
+static int read_points(const char *file, const opts *o, int with_mode, points *p, lr_error *err)
+{
+  memset(p, 0, sizeof *p);
+  if (!o->vcol || (!o->rcol && !(o->rin && o->rout)))
+    return lr_error_set(err, LR_EINVAL, "give --v COL and --r COL (or --r-in COL --r-out COL)");
+  if (!(p->t = lr_table_read(file, err)))
+    return LR_EIO;
+  size_t n = lr_table_nrows(p->t), cr = 0, ci = 0, co = 0, cv, cs = 0, cm = 0;
+  if ((o->rcol ? lr_table_column(p->t, o->rcol, &cr, err)
+               : lr_table_column(p->t, o->rin, &ci, err) || lr_table_column(p->t, o->rout, &co, err)) ||
+      lr_table_column(p->t, o->vcol, &cv, err) || (o->sigma && lr_table_column(p->t, o->sigma, &cs, err)) ||
+      (with_mode && lr_table_column(p->t, o->by, &cm, err)))
+    return LR_EINVAL;
+  p->n = n;
+  p->r = malloc((n + 1) * sizeof *p->r);
+  p->v = malloc((n + 1) * sizeof *p->v);
+  p->s = o->sigma ? malloc((n + 1) * sizeof *p->s) : NULL;
+  p->mode = malloc((n + 1) * sizeof *p->mode);
+  p->modes = calloc(n + 1, sizeof *p->modes);
+  if (!p->r || !p->v || (o->sigma && !p->s) || !p->mode || !p->modes)
+    return lr_error_set(err, LR_ENOMEM, "out of memory");
+  for (size_t i = 0; i < n; i++) {
+    const char *rname = o->rcol ? o->rcol : o->rout;
+    if (o->rcol) {
+      if (lr_table_number(p->t, i, cr, &p->r[i], err))
+        return LR_EINVAL;
+    } else {
+      double a, b;
+      if (lr_table_number(p->t, i, ci, &a, err) || lr_table_number(p->t, i, co, &b, err))
+        return LR_EINVAL;
+      if (!(a >= 0 && b > a))
+        return lr_error_set(err, LR_EINVAL, "%s:%zu: column '%s': need 0 <= R_in < R_out (got %g, %g)",
+                            file, lr_table_line(p->t, i), o->rin, a, b);
+      p->r[i] = lr_ringlaw_rms_radius(a, b);
+    }
+    if (!(p->r[i] > 0))
+      return lr_error_set(err, LR_EINVAL, "%s:%zu: column '%s': radius %g is not > 0", file,
+                          lr_table_line(p->t, i), rname, p->r[i]);
+    if (lr_table_number(p->t, i, cv, &p->v[i], err))
+      return LR_EINVAL;
+    if (o->sigma) {
+      if (lr_table_number(p->t, i, cs, &p->s[i], err))
+        return LR_EINVAL;
+      if (!(p->s[i] > 0))
+        return lr_error_set(err, LR_EINVAL, "%s:%zu: column '%s': sigma %g is not > 0", file,
+                            lr_table_line(p->t, i), o->sigma, p->s[i]);
+    }
+    if (with_mode) {
+      const char *m = lr_table_cell(p->t, i, cm);
+      int k = 0;
+      while (k < p->nmodes && strcmp(p->modes[k], m) != 0)
+        k++;
+      if (k == p->nmodes) {
+        if (m[0] == '\0')
+          return lr_error_set(err, LR_EINVAL, "%s:%zu: column '%s': empty mode", file,
+                              lr_table_line(p->t, i), o->by);
+        if (!(p->modes[p->nmodes++] = strdup(m)))
+          return lr_error_set(err, LR_ENOMEM, "out of memory");
+      }
+      p->mode[i] = k;
+    }
+  }
+  return LR_OK;
+}
+
+/* The parameter table: name, numbers, then the interval method. */
+static void print_table(const lr_ringfit *f, const opts *o)
+{
+  puts("param\testimate\tse\tci_low\tci_high\tlevel\tmethod");
+  for (size_t j = 0; j < f->np; j++) {
+    const lr_ringfit_param *p = &f->p[j];
+    double v[] = {p->estimate, p->se, p->ci_low, p->ci_high, o->level};
+    fputs(p->name, stdout);
+    for (int k = 0; k < 5; k++) {
+      putchar('\t');
+      lr_fprint_num(stdout, v[k]);
+    }
+    printf("\t%s\n", lr_ci_method_name(o->ci));
+  }
+}
+
+static int write_band(const lr_ringfit *f, const points *p, const opts *o, int v2, lr_error *err)
+{
+  lr_atomic a;
+  if (lr_atomic_open(&a, o->band, err))
+    return LR_EIO;
+  double rmax = 0;
+  for (size_t i = 0; i < p->n; i++)
+    rmax = p->r[i] > rmax ? p->r[i] : rmax;
+  fputs(v2 ? "mode\tr\tfit\tlow\thigh\tpred_low\tpred_high\n" : "r\tfit\tlow\thigh\tpred_low\tpred_high\n",
+        a.fp);
+  int ng = v2 ? p->nmodes : 1;
+  for (int g = 0; g < ng; g++)
+    for (int k = 0; k <= 100; k++) {
+      double r = 1.2 * rmax * k / 100, y[5];
+      lr_ringfit_band(f, r, v2 ? g : 0, o->level, &y[0], &y[1], &y[2], &y[3], &y[4]);
+      if (v2)
+        fprintf(a.fp, "%s\t", p->modes[g]);
+      lr_fprint_num(a.fp, r);
+      for (int c = 0; c < 5; c++) {
+        fputc('\t', a.fp);
+        lr_fprint_num(a.fp, y[c]);
+      }
+      fputc('\n', a.fp);
+    }
+  return lr_atomic_commit(&a, err);
+}
+
+static int report(const lr_ringfit *f, const points *p, const opts *o, int v2, lr_error *err)
+{
+  if (o->band && write_band(f, p, o, v2, err))
+    return LR_EIO;
+  FILE *dfp = stderr;
+  lr_atomic a;
+  if (o->diag) {
+    if (lr_atomic_open(&a, o->diag, err))
+      return LR_EIO;
+    dfp = a.fp;
+    fputs("rss\tdof\tscale\tn\tconvergence\tevaluations\tboot_failed\n", dfp);
+    fprintf(dfp, "%.12g\t%g\t%.12g\t%zu\t%s\t%d\t%zu\n", f->fit.rss, f->fit.dof, f->fit.scale,
+            f->fit.n, nlopt_result_to_string((nlopt_result)f->fit.nlopt_status), f->fit.evaluations,
+            f->boot_failed);
+    if (lr_atomic_commit(&a, err))
+      return LR_EIO;
+  } else {
+    fprintf(dfp, "%s: rss %.6g, dof %g, n %zu, converged (%s) after %d evaluations\n", prog,
+            f->fit.rss, f->fit.dof, f->fit.n,
+            nlopt_result_to_string((nlopt_result)f->fit.nlopt_status), f->fit.evaluations);
+  }
+  if (f->warning[0])
+    fprintf(stderr, "%s: %s\n", prog, f->warning);
+  for (size_t j = 0; j < f->np; j++)
+    if (f->p[j].at_bound)
+      fprintf(stderr, "%s: %s = %g sits on its search bound\n", prog, f->p[j].name, f->p[j].estimate);
+  if (o->ci == LR_CI_BOOTSTRAP && f->boot_failed)
+    fprintf(stderr, "%s: %zu bootstrap resamples could not be fitted and were skipped\n", prog,
+            f->boot_failed);
+  print_table(f, o);
+  return LR_OK;
+}
+
+static lr_ringfit_options fit_options(const opts *o)
+{
+  return (lr_ringfit_options){o->level, o->ci, o->reps, o->seed};
+}
+
+static int cmd_v1(int npos, char **pos, const opts *o, lr_error *err)
+{
+  if (npos != 1)
+    return lr_error_set(err, LR_EINVAL, "v1 needs one FILE");
+  points p;
+  lr_ringfit f;
+  lr_ringfit_options fo = fit_options(o);
+  int st = read_points(pos[0], o, 0, &p, err);
+  if (!st)
+    st = lr_ringfit_v1(p.r, p.v, p.s, p.n, &fo, &f, err);
+  if (!st)
+    st = report(&f, &p, o, 0, err);
+  points_free(&p);
+  return st;
+}
+
+static int cmd_v2(int npos, char **pos, const opts *o, lr_error *err)
+{
+  if (npos != 1)
+    return lr_error_set(err, LR_EINVAL, "v2 needs one FILE");
+  if (!o->by)
+    return lr_error_set(err, LR_EINVAL, "v2 needs --by MODE_COL");
+  if (!o->joint == !(o->have_va && o->have_mua) || (o->joint && (o->have_va || o->have_mua)))
+    return lr_error_set(err, LR_EINVAL, "v2 needs either --va X --mua Y or --joint SINGLE_RING_FILE");
+  points p, s = {0};
+  lr_ringfit f;
+  lr_ringfit_options fo = fit_options(o);
+  int st = read_points(pos[0], o, 1, &p, err);
+  if (!st && o->joint)
+    st = read_points(o->joint, o, 0, &s, err);
+  if (!st)
+    st = lr_ringfit_v2(p.r, p.v, p.s, p.mode, p.n, (const char *const *)p.modes, p.nmodes, o->va,
+                       o->mua, o->joint ? s.r : NULL, s.v, s.s, s.n, &fo, &f, err);
+  if (!st)
+    st = report(&f, &p, o, 1, err);
+  points_free(&p);
+  points_free(&s);
+  return st;
+}
+
+static int cmd_synth(int npos, const opts *o, lr_error *err)
+{
+  if (npos != 0)
+    return lr_error_set(err, LR_EINVAL, "synth takes no FILE");
+  if (!o->have_va || !o->have_mua || !o->radii || !o->have_noise)
+    return lr_error_set(err, LR_EINVAL, "synth needs --va, --mua, --radii, --noise (and --per-radius, --seed)");
+  double radii[256];
+  size_t nr = 0;
+  char *buf = strdup(o->radii);
+  if (!buf)
+    return lr_error_set(err, LR_ENOMEM, "out of memory");
+  int st = LR_OK;
+  for (char *tok = strtok(buf, ","); tok && !st; tok = strtok(NULL, ",")) {
+    if (nr == 256)
+      st = lr_error_set(err, LR_EINVAL, "option --radii: at most 256 radii");
+    else
+      st = lr_cli_double("--radii", tok, &radii[nr++], err);
+  }
+  free(buf);
+  if (st)
+    return st;
+  if (nr == 0 || o->per_radius == 0)
+    return lr_error_set(err, LR_EINVAL, "synth needs at least one radius and --per-radius >= 1");
+  size_t n = nr * o->per_radius;
+  double *r = malloc(2 * n * sizeof *r);
+  if (!r)
+    return lr_error_set(err, LR_ENOMEM, "out of memory");
+  st = lr_synth_v1(o->va, o->mua, radii, nr, o->per_radius, o->noise, o->seed, r, r + n, err);
+  if (!st) {
+    puts("r\tv");
+    for (size_t i = 0; i < n; i++) {
+      lr_fprint_num(stdout, r[i]);
+      putchar('\t');
+      lr_fprint_num(stdout, r[n + i]);
+      putchar('\n');
+    }
+  }
+  free(r);
+  return st;
+}
+
+int main(int argc, char **argv)
+{
+  enum { O_R = 256, O_RIN, O_ROUT, O_V, O_SIGMA, O_BY, O_LEVEL, O_CI, O_REPS, O_SEED, O_BAND,
+         O_DIAG, O_VA, O_MUA, O_JOINT, O_RADII, O_PER, O_NOISE, O_HELP, O_VERSION };
+  static const struct option longopts[] = {
+      {"r", required_argument, 0, O_R},         {"r-in", required_argument, 0, O_RIN},
+      {"r-out", required_argument, 0, O_ROUT},  {"v", required_argument, 0, O_V},
+      {"sigma", required_argument, 0, O_SIGMA}, {"by", required_argument, 0, O_BY},
+      {"level", required_argument, 0, O_LEVEL}, {"ci", required_argument, 0, O_CI},
+      {"reps", required_argument, 0, O_REPS},   {"seed", required_argument, 0, O_SEED},
+      {"band", required_argument, 0, O_BAND},   {"diagnostics", required_argument, 0, O_DIAG},
+      {"va", required_argument, 0, O_VA},       {"mua", required_argument, 0, O_MUA},
+      {"joint", required_argument, 0, O_JOINT}, {"radii", required_argument, 0, O_RADII},
+      {"per-radius", required_argument, 0, O_PER}, {"noise", required_argument, 0, O_NOISE},
+      {"help", no_argument, 0, O_HELP},         {"version", no_argument, 0, O_VERSION},
+      {0, 0, 0, 0}};
+  opts o = {.level = 0.80, .ci = LR_CI_PROFILE, .reps = 2000, .seed = 1, .per_radius = 1};
+  lr_error err = {""};
+  if (argc < 2)
+    return usage(stderr), LR_EXIT_USAGE;
+  if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h"))
+    return usage(stdout), LR_EXIT_OK;
+  if (!strcmp(argv[1], "--version"))
+    return puts(PACKAGE_STRING), LR_EXIT_OK;
+  const char *cmd = argv[1];
+  optind = 2;
+  opterr = 0;
+  int c, st = LR_OK;
+  while ((c = getopt_long(argc, argv, ":h", longopts, NULL)) != -1 && !st) {
+    switch (c) {
+    case O_R: o.rcol = optarg; break;
+    case O_RIN: o.rin = optarg; break;
+    case O_ROUT: o.rout = optarg; break;
+    case O_V: o.vcol = optarg; break;
+    case O_SIGMA: o.sigma = optarg; break;
+    case O_BY: o.by = optarg; break;
+    case O_BAND: o.band = optarg; break;
+    case O_DIAG: o.diag = optarg; break;
+    case O_JOINT: o.joint = optarg; break;
+    case O_RADII: o.radii = optarg; break;
+    case O_LEVEL:
+      st = lr_cli_double("--level", optarg, &o.level, &err);
+      if (!st && !(o.level > 0 && o.level < 1))
+        st = lr_error_set(&err, LR_EINVAL, "option --level: %g is not in (0, 1)", o.level);
+      break;
+    case O_VA: st = lr_cli_double("--va", optarg, &o.va, &err), o.have_va = 1; break;
+    case O_MUA: st = lr_cli_double("--mua", optarg, &o.mua, &err), o.have_mua = 1; break;
+    case O_NOISE: st = lr_cli_double("--noise", optarg, &o.noise, &err), o.have_noise = 1; break;
+    case O_REPS: st = lr_cli_ulong("--reps", optarg, &o.reps, &err); break;
+    case O_SEED: st = lr_cli_ulong("--seed", optarg, &o.seed, &err); break;
+    case O_PER: st = lr_cli_ulong("--per-radius", optarg, &o.per_radius, &err); break;
+    case O_CI:
+      if (!strcmp(optarg, "wald")) o.ci = LR_CI_WALD;
+      else if (!strcmp(optarg, "profile")) o.ci = LR_CI_PROFILE;
+      else if (!strcmp(optarg, "bootstrap")) o.ci = LR_CI_BOOTSTRAP;
+      else st = lr_error_set(&err, LR_EINVAL, "option --ci: unknown method '%s'", optarg);
+      break;
+    case 'h':
+    case O_HELP: usage(stdout); return LR_EXIT_OK;
+    case O_VERSION: puts(PACKAGE_STRING); return LR_EXIT_OK;
+    case ':': return lr_cli_fail(prog, LR_EXIT_USAGE, "option %s needs a value", argv[optind - 1]);
+    default: return lr_cli_fail(prog, LR_EXIT_USAGE, "unknown option '%s'", argv[optind - 1]);
+    }
+  }
+  if (st)
+    return lr_cli_fail(prog, LR_EXIT_USAGE, "%s", err.msg);
+  int npos = argc - optind;
+  char **pos = argv + optind;
+  if (!strcmp(cmd, "v1"))
+    st = cmd_v1(npos, pos, &o, &err);
+  else if (!strcmp(cmd, "v2"))
+    st = cmd_v2(npos, pos, &o, &err);
+  else if (!strcmp(cmd, "synth"))
+    st = cmd_synth(npos, &o, &err);
+  else
+    return lr_cli_fail(prog, LR_EXIT_USAGE, "unknown command '%s' (try --help)", cmd);
+  if (st)
+    return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
+  return fflush(stdout) == 0 ? LR_EXIT_OK : lr_cli_fail(prog, LR_EXIT_IO, "cannot write the output");
+}

@@ -1,9 +1,9 @@
 # liverheo: one non-recursive build. The library holds everything; programs are thin mains.
 ACLOCAL_AMFLAGS = -I m4
-AM_CPPFLAGS = -I$(top_srcdir)/src -I$(top_builddir) -DDATADIR_DEFAULT='"$(pkgdatadir)/paper"' $(GSL_CFLAGS) $(NLOPT_CFLAGS) $(HDF5_CFLAGS)
-AM_CFLAGS = -std=c11 -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Wshadow -Wno-unused-parameter $(SANITIZER_FLAGS)
+AM_CPPFLAGS = -I$(top_srcdir)/src -I$(top_builddir) -DDATADIR_DEFAULT='"$(pkgdatadir)/paper"' $(GSL_CFLAGS) $(NLOPT_CFLAGS) $(HDF5_CFLAGS) $(QHULL_CFLAGS) $(INIH_CFLAGS)
+AM_CFLAGS = -std=c11 -D_DEFAULT_SOURCE -Wall -Wextra -Wshadow -Wno-unused-parameter $(SANITIZER_FLAGS)
 AM_LDFLAGS = $(SANITIZER_FLAGS)
-LDADD = src/libliverheo.a $(NLOPT_LIBS) $(HDF5_LIBS) $(GSL_LIBS) -lm
+LDADD = src/libliverheo.a $(NLOPT_LIBS) $(HDF5_LIBS) $(QHULL_LIBS) $(INIH_LIBS) $(GSL_LIBS) -lm
 
 noinst_LIBRARIES = src/libliverheo.a
 src_libliverheo_a_SOURCES = \
@@ -20,6 +20,16 @@ src_libliverheo_a_SOURCES = \
 	src/io/columns.c src/io/columns.h \
 	src/io/format.c src/io/format.h \
 	src/io/atomic.c src/io/atomic.h \
+	src/io/paramfile.c src/io/paramfile.h \
+	src/io/runfile.c src/io/runfile.h \
+	src/mesh/mesh.c src/mesh/mesh.h \
+	src/mesh/topo.c src/mesh/topo.h \
+	src/mesh/pattern.c src/mesh/pattern.h \
+	src/model/params.c src/model/params.h \
+	src/model/forces.c src/model/forces.h \
+	src/model/contact.c src/model/contact.h \
+	src/model/dissipation.c src/model/dissipation.h \
+	src/model/sim.c src/model/sim.h \
 	src/fit/ringlaw.c src/fit/ringlaw.h \
 	src/fit/nls.c src/fit/nls.h \
 	src/fit/ringfit.c src/fit/ringfit.h \
@@ -27,12 +37,13 @@ src_libliverheo_a_SOURCES = \
 	src/report/paperstats.c src/report/paperstats.h \
 	src/cli/common.c src/cli/common.h
 
-bin_PROGRAMS = src/rheo-stats src/rheo-report src/rheo-fit
+bin_PROGRAMS = src/rheo-stats src/rheo-report src/rheo-fit src/rheo-sim
 src_rheo_stats_SOURCES = src/cli/rheo-stats.c
 src_rheo_report_SOURCES = src/cli/rheo-report.c
 src_rheo_fit_SOURCES = src/cli/rheo-fit.c
+src_rheo_sim_SOURCES = src/cli/rheo-sim.c
 
-dist_man_MANS = src/cli/rheo-stats.1 src/cli/rheo-report.1 src/cli/rheo-fit.1
+dist_man_MANS = src/cli/rheo-stats.1 src/cli/rheo-report.1 src/cli/rheo-fit.1 src/cli/rheo-sim.1
 
 # --- tests: C unit tests and shell program tests, all printing TAP --------------------------
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/tap-driver.sh

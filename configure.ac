@@ -20,6 +20,8 @@ PKG_PROG_PKG_CONFIG
 LR_REQUIRE_PKG([GSL], [gsl], [libgsl-dev])
 LR_REQUIRE_PKG([NLOPT], [nlopt], [libnlopt-dev])
 LR_REQUIRE_HDF5
+LR_REQUIRE_PKG([QHULL], [qhull_r], [libqhull-dev])
+LR_REQUIRE_PKG([INIH], [inih], [libinih-dev])
 
 LR_ENABLE_SANITIZERS
 LR_ENABLE_VALGRIND

@@ -1,0 +1,167 @@
+/* rheo-sim: the reference simulator, an active dry/wet vertex model on rings, to HDF5. */
+#include "config.h"
+
+#include "cli/common.h"
+#include "io/paramfile.h"
+#include "io/runfile.h"
+#include "model/sim.h"
+
+#include <getopt.h>
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+static const char *prog = "rheo-sim";
+
+static void usage(FILE *fp)
+{
+  fprintf(fp,
+    "Usage: rheo-sim [CONFIG.ini] [--set key=value]... [--seed N] [--quiet] -o RUN.h5\n"
+    "Simulates an active vertex model of a confined epithelium (dry: substrate friction; wet:\n"
+    "plus junctional viscosity eta) on a single ring, concentric rings, a double ring or a disk\n"
+    "and writes frames every t_out_h and every topological change to RUN.h5 (HDF5; schema in\n"
+    "the liverheo sources, src/io/runfile-schema.md).\n"
+    "\n"
+    "  CONFIG.ini       parameters (default: the built-in values of data/params/default.ini)\n"
+    "  --set key=value  override one parameter (repeatable; applied after CONFIG.ini)\n"
+    "  --seed N         random seed (default 1): same parameters and seed, same bits\n"
+    "  -o, --output F   the run file to write (required)\n"
+    "  --quiet          no progress line\n"
+    "  --list-keys      print every parameter key with its default and meaning\n"
+    "  --help, --version\n"
+    "\n"
+    "Exit status: 0 success, 1 bad parameters or a blow-up (the message names the step and\n"
+    "cell), 2 usage error, 3 file error. A run that stops early leaves RUN.h5 readable, with\n"
+    "its root attribute complete = 0.\n");
+}
+
+static void list_keys(void)
+{
+  lr_params p;
+  lr_params_default(&p);
+  for (int k = 0; k < lr_param_nkeys; k++) {
+    char buf[64];
+    lr_paramfile_format(&p, &lr_param_keys[k], buf, sizeof buf);
+    printf("%s\t%s\t%s\n", lr_param_keys[k].name, buf, lr_param_keys[k].doc);
+  }
+}
+
+static double now(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+int main(int argc, char **argv)
+{
+  enum { O_SET = 256, O_SEED, O_QUIET, O_LIST, O_KILL, O_HELP, O_VERSION };
+  static const struct option longopts[] = {
+      {"set", required_argument, 0, O_SET},        {"seed", required_argument, 0, O_SEED},
+      {"quiet", no_argument, 0, O_QUIET},          {"output", required_argument, 0, 'o'},
+      {"list-keys", no_argument, 0, O_LIST},       {"kill-at-frame", required_argument, 0, O_KILL},
+      {"help", no_argument, 0, O_HELP},            {"version", no_argument, 0, O_VERSION},
+      {0, 0, 0, 0}};
+  const char *out = NULL, *sets[256];
+  int nsets = 0, quiet = 0, c;
+  unsigned long seed = 1, kill_at = 0;
+  lr_error err = {""};
+  opterr = 0;
+  while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
+    switch (c) {
+    case O_SET:
+      if (nsets == 256)
+        return lr_cli_fail(prog, LR_EXIT_USAGE, "too many --set options");
+      sets[nsets++] = optarg;
+      break;
+    case O_SEED:
+      if (lr_cli_ulong("--seed", optarg, &seed, &err))
+        return lr_cli_fail(prog, LR_EXIT_USAGE, "%s", err.msg);
+      break;
+    case O_KILL: /* testing: die by SIGKILL after writing this many frames */
+      if (lr_cli_ulong("--kill-at-frame", optarg, &kill_at, &err))
+        return lr_cli_fail(prog, LR_EXIT_USAGE, "%s", err.msg);
+      break;
+    case O_QUIET: quiet = 1; break;
+    case 'o': out = optarg; break;
+    case O_LIST: list_keys(); return LR_EXIT_OK;
+    case 'h':
+    case O_HELP: usage(stdout); return LR_EXIT_OK;
+    case O_VERSION: puts(PACKAGE_STRING); return LR_EXIT_OK;
+    case ':': return lr_cli_fail(prog, LR_EXIT_USAGE, "option %s needs a value", argv[optind - 1]);
+    default: return lr_cli_fail(prog, LR_EXIT_USAGE, "unknown option '%s'", argv[optind - 1]);
+    }
+  }
+  if (argc - optind > 1)
+    return lr_cli_fail(prog, LR_EXIT_USAGE, "unexpected argument '%s'", argv[optind + 1]);
+  if (!out)
+    return lr_cli_fail(prog, LR_EXIT_USAGE, "give the output file with -o RUN.h5");
+  lr_params p;
+  lr_params_default(&p);
+  int rst = optind < argc ? lr_paramfile_read(argv[optind], &p, &err) : LR_OK;
+  if (rst)
+    return lr_cli_fail(prog, lr_cli_exit_code(rst), "%s", err.msg);
+  for (int k = 0; k < nsets; k++)
+    if (lr_paramfile_set(sets[k], &p, &err))
+      return lr_cli_fail(prog, LR_EXIT_DATA, "%s", err.msg);
+  if (lr_params_check(&p, &err))
+    return lr_cli_fail(prog, LR_EXIT_DATA, "%s%s", nsets ? "after --set: " : "", err.msg);
+
+  double t0 = now();
+  lr_sim *s = lr_sim_alloc(&p, seed, &err);
+  if (!s)
+    return lr_cli_fail(prog, LR_EXIT_DATA, "initial tissue: %s", err.msg);
+  lr_runfile *f = lr_runfile_create(out, s, PACKAGE_VERSION, &err);
+  if (!f) {
+    lr_sim_free(s);
+    return lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg);
+  }
+  long nsteps = lrint(p.t_end_h / p.dt_h), every = lrint(p.t_out_h / p.dt_h);
+  int progress = !quiet && isatty(STDERR_FILENO), st = LR_OK;
+  unsigned long frames = 0;
+  if (every < 1)
+    every = 1;
+  if (lr_sim_velocities(s, &err) || lr_runfile_frame(f, s, &err))
+    st = LR_ENUM;
+  for (long k = 1; k <= nsteps && !st; k++) {
+    if ((st = lr_sim_step(s, &err)))
+      break;
+    if (k % every == 0 || k == nsteps) {
+      if ((st = lr_mesh_check(s->mesh, &err))) {
+        char msg[LR_ERRLEN];
+        snprintf(msg, sizeof msg, "%s", err.msg);
+        lr_error_set(&err, LR_ENUM, "step %ld (t = %.4f h): broken mesh: %s", k, s->t, msg);
+        break;
+      }
+      if ((st = lr_sim_velocities(s, &err)) || (st = lr_runfile_frame(f, s, &err)))
+        break;
+      if (++frames == kill_at && kill_at)
+        raise(SIGKILL);
+      if (progress) {
+        double el = now() - t0, frac = (double)k / nsteps;
+        fprintf(stderr, "\r%s: t = %.1f / %.1f h (%3.0f%%), ETA %.0f s   ", prog, s->t, p.t_end_h,
+                100 * frac, el / frac * (1 - frac));
+      }
+    }
+  }
+  if (progress)
+    fputc('\n', stderr);
+  int cst = lr_runfile_close(f, st == LR_OK, st ? NULL : &err);
+  if (!quiet && !st)
+    fprintf(stderr, "%s: %d cells, %ld steps in %.2f s; T1s bulk %ld, detach %ld, join %ld "
+                    "(%ld refused, %ld forced by folds); %ld capped and %ld held moves; %.1f CG "
+                    "iterations a step\n",
+            prog, s->mesh->nc, nsteps, now() - t0, s->n_t1[0], s->n_t1[1], s->n_t1[2],
+            s->refused_t1, s->forced_t1, s->capped_moves, s->held_moves,
+            (double)s->cg_iterations / (nsteps + 1));
+  lr_sim_free(s);
+  if (st)
+    return lr_cli_fail(prog, st == LR_EIO ? LR_EXIT_IO : LR_EXIT_DATA, "%s", err.msg);
+  if (cst)
+    return lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg);
+  return LR_EXIT_OK;
+}

@@ -1,0 +1,124 @@
+/* Parameter files: INI parsing through inih, with range checks from the key table. */
+#include "io/paramfile.h"
+
+#include <errno.h>
+#include <ini.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Parses value for key into *p; fills why with the reason on failure. */
+static int set_value(const lr_param_key *k, const char *value, lr_params *p, char *why, size_t len)
+{
+  char *base = (char *)p + k->offset, *end;
+  if (k->type == LR_KEY_GEOMETRY) {
+    for (int g = 0; g <= LR_GEOM_DISK; g++)
+      if (strcmp(value, lr_geometry_name((lr_geometry)g)) == 0) {
+        *(lr_geometry *)base = (lr_geometry)g;
+        return 0;
+      }
+    snprintf(why, len, "'%s' is not one of single, concentric, double, disk", value);
+    return -1;
+  }
+  errno = 0;
+  double v = strtod(value, &end);
+  if (value[0] == '\0' || *end != '\0' || !isfinite(v) || errno == ERANGE) {
+    snprintf(why, len, "'%s' is not a number", value);
+    return -1;
+  }
+  if (k->type == LR_KEY_INT && v != floor(v)) {
+    snprintf(why, len, "'%s' is not an integer", value);
+    return -1;
+  }
+  if (v < k->min || v > k->max || (k->min_open && v == k->min)) {
+    snprintf(why, len, "%s is outside the allowed range %s%g, %g]", value, k->min_open ? "(" : "[",
+             k->min, k->max);
+    return -1;
+  }
+  if (k->type == LR_KEY_INT)
+    *(int *)base = (int)v;
+  else
+    *(double *)base = v;
+  return 0;
+}
+
+typedef struct {
+  lr_params *p;
+  char first[LR_ERRLEN]; /* the first error, without its line */
+} parse_ctx;
+
+static int handler(void *user, const char *section, const char *name, const char *value)
+{
+  parse_ctx *c = user;
+  (void)section;
+  const lr_param_key *k = lr_param_find(name);
+  char why[256];
+  if (!k) {
+    if (!c->first[0])
+      snprintf(c->first, sizeof c->first, "key '%s': unknown key", name);
+    return 0;
+  }
+  if (set_value(k, value, c->p, why, sizeof why)) {
+    if (!c->first[0])
+      snprintf(c->first, sizeof c->first, "key '%s': %s", name, why);
+    return 0;
+  }
+  return 1;
+}
+
+int lr_paramfile_read(const char *path, lr_params *p, lr_error *err)
+{
+  FILE *fp = fopen(path, "r");
+  if (!fp)
+    return lr_error_set(err, LR_EIO, "%s: %s", path, strerror(errno));
+  lr_params trial = *p;
+  parse_ctx c = {&trial, ""};
+  int line = ini_parse_file(fp, handler, &c);
+  fclose(fp);
+  if (line != 0)
+    return lr_error_set(err, LR_EINVAL, "%s:%d: %s", path, line,
+                        c.first[0] ? c.first : "not a key = value line");
+  if (lr_params_check(&trial, err)) {
+    char msg[LR_ERRLEN];
+    snprintf(msg, sizeof msg, "%s", err->msg);
+    return lr_error_set(err, LR_EINVAL, "%s: %s", path, msg);
+  }
+  *p = trial;
+  return LR_OK;
+}
+
+int lr_paramfile_set(const char *assignment, lr_params *p, lr_error *err)
+{
+  const char *eq = strchr(assignment, '=');
+  if (!eq || eq == assignment)
+    return lr_error_set(err, LR_EINVAL, "--set '%s': not key=value", assignment);
+  char key[128];
+  size_t n = (size_t)(eq - assignment);
+  if (n >= sizeof key)
+    n = sizeof key - 1;
+  memcpy(key, assignment, n);
+  key[n] = '\0';
+  while (n > 0 && key[n - 1] == ' ')
+    key[--n] = '\0';
+  const char *value = eq + 1;
+  while (*value == ' ')
+    value++;
+  const lr_param_key *k = lr_param_find(key);
+  if (!k)
+    return lr_error_set(err, LR_EINVAL, "--set %s: unknown key", key);
+  char why[256];
+  if (set_value(k, value, p, why, sizeof why))
+    return lr_error_set(err, LR_EINVAL, "--set %s: %s", key, why);
+  return LR_OK;
+}
+
+void lr_paramfile_format(const lr_params *p, const lr_param_key *k, char *buf, size_t len)
+{
+  const char *base = (const char *)p + k->offset;
+  if (k->type == LR_KEY_GEOMETRY)
+    snprintf(buf, len, "%s", lr_geometry_name(*(const lr_geometry *)base));
+  else if (k->type == LR_KEY_INT)
+    snprintf(buf, len, "%d", *(const int *)base);
+  else
+    snprintf(buf, len, "%.17g", *(const double *)base);
+}

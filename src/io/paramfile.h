@@ -1,0 +1,21 @@
+/* Parameter files: INI (inih) plus key=value overrides, checked against the model's key table;
+   errors name the file, line and key. */
+#ifndef LR_PARAMFILE_H
+#define LR_PARAMFILE_H
+
+#include "base/error.h"
+#include "model/params.h"
+
+#include <stdio.h>
+
+/* Reads path (sections are optional and only group keys) over the current values of *p.
+   Unknown keys, malformed or out-of-range values are errors "FILE:LINE: key 'K': ...". */
+int lr_paramfile_read(const char *path, lr_params *p, lr_error *err);
+
+/* Applies one "key=value" override; errors are "--set KEY: ...". */
+int lr_paramfile_set(const char *assignment, lr_params *p, lr_error *err);
+
+/* The value of a key as text (for attributes and echoing). */
+void lr_paramfile_format(const lr_params *p, const lr_param_key *k, char *buf, size_t len);
+
+#endif

@@ -1,0 +1,271 @@
+/* Run files: HDF5 output of the simulator, chunked and compressed, flushed frame by frame. */
+#include "io/runfile.h"
+
+#include "io/paramfile.h"
+
+#include <hdf5.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define SCHEMA_VERSION 1
+
+struct lr_runfile {
+  hid_t file;
+  char path[4096];
+  int nv, nc, nr;
+  long frames, events, index_total;
+  int *ibuf;
+  double *dbuf;
+};
+
+/* An extendible dataset of rank r whose first dimension grows; dims[1..] fixed. */
+static hid_t create_ext(hid_t loc, const char *name, hid_t type, int rank, const hsize_t *dims)
+{
+  hsize_t cur[3] = {0, 0, 0}, max[3], chunk[3];
+  for (int k = 0; k < rank; k++) {
+    cur[k] = k ? dims[k] : 0;
+    max[k] = k ? dims[k] : H5S_UNLIMITED;
+    chunk[k] = k ? dims[k] : 1;
+  }
+  if (rank == 1)
+    chunk[0] = 4096;
+  else if (dims[1] * (rank > 2 ? dims[2] : 1) < 512)
+    chunk[0] = 64; /* small rows: several frames a chunk */
+  hid_t space = H5Screate_simple(rank, cur, max), plist = H5Pcreate(H5P_DATASET_CREATE);
+  H5Pset_chunk(plist, rank, chunk);
+  H5Pset_shuffle(plist);
+  H5Pset_deflate(plist, 4);
+  hid_t d = H5Dcreate2(loc, name, type, space, H5P_DEFAULT, plist, H5P_DEFAULT);
+  H5Pclose(plist);
+  H5Sclose(space);
+  return d;
+}
+
+/* Appends k rows to an extendible dataset. */
+static int append(hid_t loc, const char *name, hid_t memtype, hsize_t k, const void *data)
+{
+  hid_t d = H5Dopen2(loc, name, H5P_DEFAULT);
+  if (d < 0)
+    return -1;
+  hid_t space = H5Dget_space(d);
+  hsize_t dims[3] = {0, 0, 0}, start[3] = {0, 0, 0};
+  int rank = H5Sget_simple_extent_dims(space, dims, NULL);
+  H5Sclose(space);
+  start[0] = dims[0];
+  dims[0] += k;
+  int st = H5Dset_extent(d, dims);
+  space = H5Dget_space(d);
+  hsize_t count[3] = {k, dims[1], dims[2]};
+  st |= H5Sselect_hyperslab(space, H5S_SELECT_SET, start, NULL, count, NULL);
+  hid_t mem = H5Screate_simple(rank, count, NULL);
+  st |= H5Dwrite(d, memtype, mem, space, H5P_DEFAULT, data);
+  H5Sclose(mem);
+  H5Sclose(space);
+  H5Dclose(d);
+  return st < 0 ? -1 : 0;
+}
+
+static void attr_string(hid_t loc, const char *name, const char *value)
+{
+  hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, strlen(value) + 1);
+  hid_t space = H5Screate(H5S_SCALAR), a = H5Acreate2(loc, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(a, type, value);
+  H5Aclose(a), H5Sclose(space), H5Tclose(type);
+}
+
+static void attr_num(hid_t loc, const char *name, hid_t type, const void *value)
+{
+  hid_t space = H5Screate(H5S_SCALAR), a = H5Acreate2(loc, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(a, type, value);
+  H5Aclose(a), H5Sclose(space);
+}
+
+static int write_fixed(hid_t loc, const char *name, hid_t type, int rank, const hsize_t *dims,
+                       const void *data)
+{
+  hid_t space = H5Screate_simple(rank, dims, NULL);
+  hid_t d = H5Dcreate2(loc, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  int st = d < 0 ? -1 : H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+  if (d >= 0)
+    H5Dclose(d);
+  H5Sclose(space);
+  return st < 0 ? -1 : 0;
+}
+
+lr_runfile *lr_runfile_create(const char *path, const lr_sim *s, const char *version, lr_error *err)
+{
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  lr_runfile *f = calloc(1, sizeof *f);
+  if (!f) {
+    lr_error_set(err, LR_ENOMEM, "out of memory");
+    return NULL;
+  }
+  const lr_mesh *m = s->mesh;
+  f->nv = m->nv, f->nc = m->nc, f->nr = s->pattern.nrings;
+  snprintf(f->path, sizeof f->path, "%s", path);
+  size_t big = (size_t)(m->nc * LR_MESH_MAXV + 2 * m->nv + 4 * m->nc + 16);
+  f->ibuf = malloc(big * sizeof *f->ibuf);
+  f->dbuf = malloc(big * sizeof *f->dbuf);
+  f->file = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (f->file < 0 || !f->ibuf || !f->dbuf) {
+    lr_error_set(err, LR_EIO, "%s: cannot create the HDF5 file", path);
+    if (f->file >= 0)
+      H5Fclose(f->file);
+    free(f->ibuf), free(f->dbuf), free(f);
+    return NULL;
+  }
+  hid_t root = f->file;
+  int zero = 0, schema = SCHEMA_VERSION;
+  unsigned long long seed = s->seed;
+  attr_string(root, "program", "rheo-sim");
+  attr_string(root, "version", version);
+  attr_string(root, "geometry", lr_geometry_name(s->p.geometry));
+  attr_num(root, "seed", H5T_NATIVE_ULLONG, &seed);
+  attr_num(root, "complete", H5T_NATIVE_INT, &zero);
+  attr_num(root, "schema_version", H5T_NATIVE_INT, &schema);
+  attr_num(root, "n_cells", H5T_NATIVE_INT, &m->nc);
+  attr_num(root, "n_vertices", H5T_NATIVE_INT, &m->nv);
+  attr_num(root, "n_rings", H5T_NATIVE_INT, &f->nr);
+  hid_t g = H5Gcreate2(root, "parameters", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  for (int k = 0; k < lr_param_nkeys; k++) {
+    const lr_param_key *key = &lr_param_keys[k];
+    const char *base = (const char *)&s->p + key->offset;
+    if (key->type == LR_KEY_REAL)
+      attr_num(g, key->name, H5T_NATIVE_DOUBLE, base);
+    else if (key->type == LR_KEY_INT)
+      attr_num(g, key->name, H5T_NATIVE_INT, base);
+    else
+      attr_string(g, key->name, lr_geometry_name(*(const lr_geometry *)base));
+  }
+  H5Gclose(g);
+  int st = 0;
+  g = H5Gcreate2(root, "rings", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  double rc[2 * LR_MAXRINGS], rin[LR_MAXRINGS], rout[LR_MAXRINGS];
+  for (int k = 0; k < f->nr; k++) {
+    rc[2 * k] = s->pattern.ring[k].cx, rc[2 * k + 1] = s->pattern.ring[k].cy;
+    rin[k] = s->pattern.ring[k].r_in, rout[k] = s->pattern.ring[k].r_out;
+  }
+  hsize_t d2[2] = {(hsize_t)f->nr, 2}, d1 = (hsize_t)f->nr;
+  st |= write_fixed(g, "center", H5T_NATIVE_DOUBLE, 2, d2, rc);
+  st |= write_fixed(g, "r_in", H5T_NATIVE_DOUBLE, 1, &d1, rin);
+  st |= write_fixed(g, "r_out", H5T_NATIVE_DOUBLE, 1, &d1, rout);
+  H5Gclose(g);
+  g = H5Gcreate2(root, "cells", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  hsize_t dc = (hsize_t)m->nc;
+  st |= write_fixed(g, "ring", H5T_NATIVE_INT, 1, &dc, m->ring);
+  st |= write_fixed(g, "a0", H5T_NATIVE_DOUBLE, 1, &dc, s->a0);
+  H5Gclose(g);
+  g = H5Gcreate2(root, "frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  hsize_t dims[3] = {0, 0, 0};
+  hid_t d;
+  d = create_ext(g, "time", H5T_NATIVE_DOUBLE, 1, dims), st |= d < 0, H5Dclose(d);
+  dims[1] = (hsize_t)m->nv, dims[2] = 2;
+  d = create_ext(g, "vertex_position", H5T_NATIVE_DOUBLE, 3, dims), st |= d < 0, H5Dclose(d);
+  dims[1] = (hsize_t)m->nc;
+  d = create_ext(g, "cell_center", H5T_NATIVE_DOUBLE, 3, dims), st |= d < 0, H5Dclose(d);
+  d = create_ext(g, "cell_velocity", H5T_NATIVE_DOUBLE, 3, dims), st |= d < 0, H5Dclose(d);
+  d = create_ext(g, "polarity", H5T_NATIVE_DOUBLE, 2, dims), st |= d < 0, H5Dclose(d);
+  dims[1] = (hsize_t)m->nc + 1;
+  d = create_ext(g, "cell_vertex_ptr", H5T_NATIVE_INT, 2, dims), st |= d < 0, H5Dclose(d);
+  d = create_ext(g, "cell_vertex_start", H5T_NATIVE_LLONG, 1, dims), st |= d < 0, H5Dclose(d);
+  d = create_ext(g, "cell_vertex_index", H5T_NATIVE_INT, 1, dims), st |= d < 0, H5Dclose(d);
+  dims[1] = (hsize_t)f->nr;
+  d = create_ext(g, "ring_omega", H5T_NATIVE_DOUBLE, 2, dims), st |= d < 0, H5Dclose(d);
+  H5Gclose(g);
+  g = H5Gcreate2(root, "events", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  d = create_ext(g, "time", H5T_NATIVE_DOUBLE, 1, dims), st |= d < 0, H5Dclose(d);
+  d = create_ext(g, "kind", H5T_NATIVE_INT, 1, dims), st |= d < 0, H5Dclose(d);
+  dims[1] = 4;
+  d = create_ext(g, "cells", H5T_NATIVE_INT, 2, dims), st |= d < 0, H5Dclose(d);
+  dims[1] = 4, dims[2] = 2;
+  d = create_ext(g, "centers", H5T_NATIVE_DOUBLE, 3, dims), st |= d < 0, H5Dclose(d);
+  H5Gclose(g);
+  if (st || H5Fflush(f->file, H5F_SCOPE_GLOBAL) < 0) {
+    lr_error_set(err, LR_EIO, "%s: cannot write the HDF5 layout", path);
+    lr_runfile_close(f, 0, NULL);
+    return NULL;
+  }
+  return f;
+}
+
+int lr_runfile_frame(lr_runfile *f, lr_sim *s, lr_error *err)
+{
+  const lr_mesh *m = s->mesh;
+  hid_t g = H5Gopen2(f->file, "frames", H5P_DEFAULT);
+  int st = 0;
+  double t = s->t;
+  st |= append(g, "time", H5T_NATIVE_DOUBLE, 1, &t);
+  st |= append(g, "vertex_position", H5T_NATIVE_DOUBLE, 1, m->x);
+  for (int c = 0; c < m->nc; c++)
+    lr_mesh_center(m, c, &f->dbuf[2 * c], &f->dbuf[2 * c + 1]);
+  st |= append(g, "cell_center", H5T_NATIVE_DOUBLE, 1, f->dbuf);
+  st |= append(g, "cell_velocity", H5T_NATIVE_DOUBLE, 1, s->cvel);
+  st |= append(g, "polarity", H5T_NATIVE_DOUBLE, 1, s->theta);
+  /* compressed rows: ptr[c] .. ptr[c+1] index this frame's block of cell_vertex_index */
+  int *ptr = f->ibuf, *idx = f->ibuf + m->nc + 1;
+  ptr[0] = 0;
+  for (int c = 0; c < m->nc; c++) {
+    memcpy(idx + ptr[c], m->cv + (size_t)c * LR_MESH_MAXV, (size_t)m->cn[c] * sizeof *idx);
+    ptr[c + 1] = ptr[c] + m->cn[c];
+  }
+  long long start = f->index_total;
+  st |= append(g, "cell_vertex_ptr", H5T_NATIVE_INT, 1, ptr);
+  st |= append(g, "cell_vertex_start", H5T_NATIVE_LLONG, 1, &start);
+  st |= append(g, "cell_vertex_index", H5T_NATIVE_INT, (hsize_t)ptr[m->nc], idx);
+  f->index_total += ptr[m->nc];
+  double om[LR_MAXRINGS];
+  for (int k = 0; k < f->nr; k++)
+    om[k] = lr_sim_ring_omega(s, k);
+  st |= append(g, "ring_omega", H5T_NATIVE_DOUBLE, 1, om);
+  H5Gclose(g);
+  if (s->nevents > 0) {
+    g = H5Gopen2(f->file, "events", H5P_DEFAULT);
+    hsize_t ne = (hsize_t)s->nevents;
+    double *tt = malloc(ne * 9 * sizeof *tt);
+    int *kk = malloc(ne * 5 * sizeof *kk);
+    if (!tt || !kk) {
+      free(tt), free(kk);
+      H5Gclose(g);
+      return lr_error_set(err, LR_ENOMEM, "out of memory");
+    }
+    for (hsize_t i = 0; i < ne; i++) {
+      const lr_event *e = &s->events[i];
+      tt[i] = e->t;
+      memcpy(tt + ne + 8 * i, e->center, 8 * sizeof *tt);
+      kk[i] = e->kind;
+      int cells[4] = {e->lost_a, e->lost_b, e->gained_a, e->gained_b};
+      memcpy(kk + ne + 4 * i, cells, sizeof cells);
+    }
+    st |= append(g, "time", H5T_NATIVE_DOUBLE, ne, tt);
+    st |= append(g, "kind", H5T_NATIVE_INT, ne, kk);
+    st |= append(g, "cells", H5T_NATIVE_INT, ne, kk + ne);
+    st |= append(g, "centers", H5T_NATIVE_DOUBLE, ne, tt + ne);
+    free(tt), free(kk);
+    H5Gclose(g);
+    f->events += s->nevents;
+    lr_sim_clear_events(s);
+  }
+  f->frames++;
+  if (st || H5Fflush(f->file, H5F_SCOPE_GLOBAL) < 0)
+    return lr_error_set(err, LR_EIO, "%s: cannot write frame %ld", f->path, f->frames);
+  return LR_OK;
+}
+
+int lr_runfile_close(lr_runfile *f, int complete, lr_error *err)
+{
+  int st = LR_OK;
+  if (complete) {
+    int one = 1;
+    hid_t a = H5Aopen(f->file, "complete", H5P_DEFAULT);
+    if (a < 0 || H5Awrite(a, H5T_NATIVE_INT, &one) < 0)
+      st = lr_error_set(err, LR_EIO, "%s: cannot mark the run complete", f->path);
+    if (a >= 0)
+      H5Aclose(a);
+  }
+  if (H5Fclose(f->file) < 0 && !st)
+    st = lr_error_set(err, LR_EIO, "%s: cannot close the HDF5 file", f->path);
+  free(f->ibuf), free(f->dbuf), free(f);
+  return st;
+}

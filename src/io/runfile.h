@@ -1,0 +1,21 @@
+/* Run files: the simulator's HDF5 output (schema in src/io/runfile-schema.md). Frames are
+   appended and flushed one by one, so a run killed part-way leaves a readable file whose root
+   attribute `complete` is 0. */
+#ifndef LR_RUNFILE_H
+#define LR_RUNFILE_H
+
+#include "base/error.h"
+#include "model/sim.h"
+
+typedef struct lr_runfile lr_runfile;
+
+/* Creates path (truncating it) and writes the parameters, seed, version, rings and cells. */
+lr_runfile *lr_runfile_create(const char *path, const lr_sim *s, const char *version, lr_error *err);
+
+/* Appends the current frame and the events logged since the last call (then clears them). */
+int lr_runfile_frame(lr_runfile *f, lr_sim *s, lr_error *err);
+
+/* Marks the file complete (when complete != 0) and closes it; f is freed either way. */
+int lr_runfile_close(lr_runfile *f, int complete, lr_error *err);
+
+#endif

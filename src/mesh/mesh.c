@@ -1,0 +1,472 @@
+/* Vertex mesh: Voronoi construction (qhull), derived edges and neighbours, invariants. */
+#include "mesh/mesh.h"
+
+#include <libqhull_r/qhull_ra.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+lr_mesh *lr_mesh_alloc(int nv, int nc)
+{
+  lr_mesh *m = calloc(1, sizeof *m);
+  if (!m)
+    return NULL;
+  m->nv = nv;
+  m->nc = nc;
+  m->x = calloc((size_t)(2 * nv + 1), sizeof *m->x);
+  m->cv = calloc((size_t)nc * LR_MESH_MAXV + 1, sizeof *m->cv);
+  m->cn = calloc((size_t)nc + 1, sizeof *m->cn);
+  m->vf = calloc((size_t)(3 * nv + 1), sizeof *m->vf);
+  m->ring = calloc((size_t)nc + 1, sizeof *m->ring);
+  m->nb_ptr = calloc((size_t)nc + 1, sizeof *m->nb_ptr);
+  if (!m->x || !m->cv || !m->cn || !m->vf || !m->ring || !m->nb_ptr) {
+    lr_mesh_free(m);
+    return NULL;
+  }
+  return m;
+}
+
+void lr_mesh_free(lr_mesh *m)
+{
+  if (!m)
+    return;
+  free(m->x), free(m->cv), free(m->cn), free(m->vf), free(m->ring);
+  free(m->e), free(m->nb_ptr), free(m->nb);
+  free(m);
+}
+
+int lr_mesh_index(const lr_mesh *m, int c, int v)
+{
+  const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
+  for (int k = 0; k < m->cn[c]; k++)
+    if (l[k] == v)
+      return k;
+  return -1;
+}
+
+double lr_mesh_area(const lr_mesh *m, int c)
+{
+  /* shoelace: A = 1/2 sum (x_k y_{k+1} - x_{k+1} y_k) */
+  const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
+  int n = m->cn[c];
+  double a = 0;
+  for (int k = 0; k < n; k++) {
+    const double *p = m->x + 2 * l[k], *q = m->x + 2 * l[(k + 1) % n];
+    a += p[0] * q[1] - q[0] * p[1];
+  }
+  return 0.5 * a;
+}
+
+double lr_mesh_perimeter(const lr_mesh *m, int c)
+{
+  const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
+  int n = m->cn[c];
+  double s = 0;
+  for (int k = 0; k < n; k++) {
+    const double *p = m->x + 2 * l[k], *q = m->x + 2 * l[(k + 1) % n];
+    s += hypot(q[0] - p[0], q[1] - p[1]);
+  }
+  return s;
+}
+
+void lr_mesh_center(const lr_mesh *m, int c, double *cx, double *cy)
+{
+  const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
+  int n = m->cn[c];
+  double sx = 0, sy = 0;
+  for (int k = 0; k < n; k++)
+    sx += m->x[2 * l[k]], sy += m->x[2 * l[k] + 1];
+  *cx = sx / n;
+  *cy = sy / n;
+}
+
+/* 1 when segments pq and rs cross at a point interior to both (or touch collinearly). */
+static int segments_cross(const double *p, const double *q, const double *r, const double *s)
+{
+  double d1 = (s[0] - r[0]) * (p[1] - r[1]) - (s[1] - r[1]) * (p[0] - r[0]);
+  double d2 = (s[0] - r[0]) * (q[1] - r[1]) - (s[1] - r[1]) * (q[0] - r[0]);
+  double d3 = (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]);
+  double d4 = (q[0] - p[0]) * (s[1] - p[1]) - (q[1] - p[1]) * (s[0] - p[0]);
+  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0 && d2 != 0 && d3 != 0 &&
+         d4 != 0;
+}
+
+int lr_mesh_cell_valid(const lr_mesh *m, int c)
+{
+  int n = m->cn[c];
+  if (n < 3 || !(lr_mesh_area(m, c) > 0))
+    return 0;
+  const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
+  for (int i = 0; i < n; i++)
+    for (int j = i + 2; j < n; j++) {
+      if (i == 0 && j == n - 1)
+        continue; /* adjacent through the wrap-around */
+      if (segments_cross(m->x + 2 * l[i], m->x + 2 * l[(i + 1) % n], m->x + 2 * l[j],
+                         m->x + 2 * l[(j + 1) % n]))
+        return 0;
+    }
+  return 1;
+}
+
+/* The face on the right of the edge a -> b of cell `left`: the face whose list has b -> a. */
+static int right_face(const lr_mesh *m, int left, int a, int b)
+{
+  for (int k = 0; k < 3; k++) {
+    int f = m->vf[3 * b + k];
+    if (f == LR_OUT || f == left)
+      continue;
+    int i = lr_mesh_index(m, f, b);
+    if (i >= 0 && m->cv[(size_t)f * LR_MESH_MAXV + (i + 1) % m->cn[f]] == a)
+      return f;
+  }
+  return LR_OUT;
+}
+
+int lr_mesh_update_topology(lr_mesh *m)
+{
+  int need = 0;
+  for (int c = 0; c < m->nc; c++)
+    need += m->cn[c];
+  if (need > m->cap_e) {
+    lr_edge *e = realloc(m->e, (size_t)need * sizeof *e);
+    if (!e)
+      return LR_ENOMEM;
+    m->e = e;
+    m->cap_e = need;
+  }
+  m->ne = 0;
+  for (int c = 0; c < m->nc; c++) {
+    const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
+    for (int k = 0; k < m->cn[c]; k++) {
+      int a = l[k], b = l[(k + 1) % m->cn[c]];
+      int r = right_face(m, c, a, b);
+      if (r == LR_OUT || c < r)
+        m->e[m->ne++] = (lr_edge){a, b, c, r};
+    }
+  }
+  /* neighbour lists: count, prefix sums, fill */
+  memset(m->nb_ptr, 0, (size_t)(m->nc + 1) * sizeof *m->nb_ptr);
+  for (int k = 0; k < m->ne; k++)
+    if (m->e[k].right != LR_OUT)
+      m->nb_ptr[m->e[k].left + 1]++, m->nb_ptr[m->e[k].right + 1]++;
+  for (int c = 0; c < m->nc; c++)
+    m->nb_ptr[c + 1] += m->nb_ptr[c];
+  int *nb = realloc(m->nb, (size_t)(m->nb_ptr[m->nc] + 1) * sizeof *nb);
+  int *fill = calloc((size_t)m->nc + 1, sizeof *fill);
+  if (!nb || !fill) {
+    free(fill);
+    if (nb)
+      m->nb = nb;
+    return LR_ENOMEM;
+  }
+  m->nb = nb;
+  for (int k = 0; k < m->ne; k++) {
+    const lr_edge *e = &m->e[k];
+    if (e->right == LR_OUT)
+      continue;
+    nb[m->nb_ptr[e->left] + fill[e->left]++] = e->right;
+    nb[m->nb_ptr[e->right] + fill[e->right]++] = e->left;
+  }
+  free(fill);
+  return LR_OK;
+}
+
+/* 1 when point p lies strictly inside cell c (crossing number). */
+static int inside(const lr_mesh *m, int c, const double *p)
+{
+  const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
+  int n = m->cn[c], in = 0;
+  for (int i = 0, j = n - 1; i < n; j = i++) {
+    const double *a = m->x + 2 * l[i], *b = m->x + 2 * l[j];
+    if ((a[1] > p[1]) != (b[1] > p[1]) && p[0] < (b[0] - a[0]) * (p[1] - a[1]) / (b[1] - a[1]) + a[0])
+      in = !in;
+  }
+  return in;
+}
+
+int lr_mesh_point_owner(const lr_mesh *m, const double *p, int v)
+{
+  for (int c = 0; c < m->nc; c++) {
+    if (v >= 0 && lr_mesh_index(m, c, v) >= 0)
+      continue;
+    const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
+    int n = m->cn[c], out = 0;
+    const double *q = m->x + 2 * l[0];
+    double x0 = q[0], x1 = q[0], y0 = q[1], y1 = q[1];
+    for (int k = 1; k < n; k++) {
+      q = m->x + 2 * l[k];
+      x0 = fmin(x0, q[0]), x1 = fmax(x1, q[0]), y0 = fmin(y0, q[1]), y1 = fmax(y1, q[1]);
+    }
+    out = p[0] <= x0 || p[0] >= x1 || p[1] <= y0 || p[1] >= y1;
+    if (!out && inside(m, c, p))
+      return c;
+  }
+  return -1;
+}
+
+int lr_mesh_cell_covers(const lr_mesh *m, int c)
+{
+  const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  for (int k = 0; k < m->cn[c]; k++) {
+    const double *q = m->x + 2 * l[k];
+    x0 = fmin(x0, q[0]), x1 = fmax(x1, q[0]), y0 = fmin(y0, q[1]), y1 = fmax(y1, q[1]);
+  }
+  for (int v = 0; v < m->nv; v++) {
+    const double *p = m->x + 2 * v;
+    if (p[0] <= x0 || p[0] >= x1 || p[1] <= y0 || p[1] >= y1 || lr_mesh_index(m, c, v) >= 0)
+      continue;
+    if (inside(m, c, p))
+      return v;
+  }
+  return -1;
+}
+
+int lr_mesh_overlap(const lr_mesh *m, int *vertex, int *cell)
+{
+  for (int c = 0; c < m->nc; c++) {
+    const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
+    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+    for (int k = 0; k < m->cn[c]; k++) {
+      const double *p = m->x + 2 * l[k];
+      x0 = fmin(x0, p[0]), x1 = fmax(x1, p[0]), y0 = fmin(y0, p[1]), y1 = fmax(y1, p[1]);
+    }
+    for (int v = 0; v < m->nv; v++) {
+      const double *p = m->x + 2 * v;
+      if (p[0] <= x0 || p[0] >= x1 || p[1] <= y0 || p[1] >= y1 || lr_mesh_index(m, c, v) >= 0)
+        continue;
+      if (inside(m, c, p)) {
+        *vertex = v, *cell = c;
+        return 1;
+      }
+    }
+  }
+  return 0;
+}
+
+int lr_mesh_check(const lr_mesh *m, lr_error *err)
+{
+  for (int c = 0; c < m->nc; c++) {
+    if (m->cn[c] < 3 || m->cn[c] > LR_MESH_MAXV)
+      return lr_error_set(err, LR_EINVAL, "cell %d has %d vertices", c, m->cn[c]);
+    if (!lr_mesh_cell_valid(m, c))
+      return lr_error_set(err, LR_EINVAL, "cell %d is not a simple counter-clockwise polygon (area %g)",
+                          c, lr_mesh_area(m, c));
+    for (int k = 0; k < m->cn[c]; k++) {
+      int v = m->cv[(size_t)c * LR_MESH_MAXV + k], seen = 0;
+      if (v < 0 || v >= m->nv)
+        return lr_error_set(err, LR_EINVAL, "cell %d lists vertex %d out of range", c, v);
+      for (int j = 0; j < 3; j++)
+        seen += m->vf[3 * v + j] == c;
+      if (seen != 1)
+        return lr_error_set(err, LR_EINVAL, "vertex %d lists cell %d %d times", v, c, seen);
+      for (int j = k + 1; j < m->cn[c]; j++)
+        if (m->cv[(size_t)c * LR_MESH_MAXV + j] == v)
+          return lr_error_set(err, LR_EINVAL, "cell %d lists vertex %d twice", c, v);
+    }
+  }
+  for (int v = 0; v < m->nv; v++) {
+    int out = 0, nbr[6], nn = 0;
+    for (int j = 0; j < 3; j++) {
+      int f = m->vf[3 * v + j];
+      if (f == LR_OUT) {
+        out++;
+        continue;
+      }
+      if (f < 0 || f >= m->nc)
+        return lr_error_set(err, LR_EINVAL, "vertex %d lists face %d out of range", v, f);
+      int i = lr_mesh_index(m, f, v);
+      if (i < 0)
+        return lr_error_set(err, LR_EINVAL, "vertex %d lists cell %d, which does not list it", v, f);
+      const int *l = m->cv + (size_t)f * LR_MESH_MAXV;
+      int cand[2] = {l[(i + m->cn[f] - 1) % m->cn[f]], l[(i + 1) % m->cn[f]]};
+      for (int q = 0; q < 2; q++) {
+        int dup = 0;
+        for (int s = 0; s < nn; s++)
+          dup |= nbr[s] == cand[q];
+        if (!dup)
+          nbr[nn++] = cand[q];
+      }
+    }
+    if (out > 1)
+      return lr_error_set(err, LR_EINVAL, "vertex %d touches the exterior %d times", v, out);
+    if (nn != 3)
+      return lr_error_set(err, LR_EINVAL, "vertex %d has degree %d, not 3", v, nn);
+  }
+  for (int c = 0; c < m->nc; c++)
+    for (int k = m->nb_ptr[c]; k < m->nb_ptr[c + 1]; k++)
+      for (int j = k + 1; j < m->nb_ptr[c + 1]; j++)
+        if (m->nb[k] == m->nb[j])
+          return lr_error_set(err, LR_EINVAL, "cells %d and %d share more than one edge", c, m->nb[k]);
+  int ov, oc;
+  if (lr_mesh_overlap(m, &ov, &oc))
+    return lr_error_set(err, LR_EINVAL, "vertex %d lies inside cell %d, which does not hold it (cells overlap)",
+                        ov, oc);
+  return LR_OK;
+}
+
+/* --- Voronoi construction ------------------------------------------------------------------ */
+
+static void circumcentre(const double *a, const double *b, const double *c, double *o)
+{
+  double bx = b[0] - a[0], by = b[1] - a[1], cx = c[0] - a[0], cy = c[1] - a[1];
+  double d = 2 * (bx * cy - by * cx);
+  double b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
+  o[0] = a[0] + (cy * b2 - by * c2) / d;
+  o[1] = a[1] + (bx * c2 - cx * b2) / d;
+}
+
+typedef struct {
+  int tri;
+  double angle;
+} fan_item;
+
+static int by_angle(const void *p, const void *q)
+{
+  double a = ((const fan_item *)p)->angle, b = ((const fan_item *)q)->angle;
+  return a < b ? -1 : a > b;
+}
+
+lr_mesh *lr_mesh_voronoi(const double *pts, const int *real, const int *ring, int n, lr_error *err)
+{
+  qhT qh_qh, *qh = &qh_qh;
+  coordT *coords = malloc((size_t)n * 2 * sizeof *coords);
+  int *cell_of = malloc((size_t)n * sizeof *cell_of);
+  int ntri = 0, *tri = NULL, *vid = NULL, nc = 0;
+  double *cc = NULL;
+  lr_mesh *m = NULL;
+  fan_item *fan = NULL;
+  int *fan_n = NULL, *fan_items = NULL;
+  if (!coords || !cell_of) {
+    lr_error_set(err, LR_ENOMEM, "out of memory");
+    goto done;
+  }
+  memcpy(coords, pts, (size_t)n * 2 * sizeof *coords);
+  for (int i = 0; i < n; i++)
+    cell_of[i] = real[i] ? nc++ : LR_OUT;
+  qh_zero(qh, stderr);
+  char cmd[] = "qhull d Qbb QJ Pp";
+  if (qh_new_qhull(qh, 2, n, coords, False, cmd, NULL, stderr)) {
+    lr_error_set(err, LR_ENUM, "qhull could not triangulate the %d seed points", n);
+    qh_freeqhull(qh, !qh_ALL);
+    goto done;
+  }
+  facetT *facet;
+  vertexT *vertex, **vertexp;
+  FORALLfacets
+    if (!facet->upperdelaunay)
+      ntri++;
+  tri = malloc((size_t)ntri * 3 * sizeof *tri);
+  if (!tri) {
+    lr_error_set(err, LR_ENOMEM, "out of memory");
+    qh_freeqhull(qh, !qh_ALL);
+    goto done;
+  }
+  int t = 0;
+  FORALLfacets {
+    if (facet->upperdelaunay)
+      continue;
+    int k = 0;
+    FOREACHvertex_(facet->vertices) tri[3 * t + k++] = qh_pointid(qh, vertex->point);
+    t++;
+  }
+  qh_freeqhull(qh, !qh_ALL);
+  int curlong, totlong;
+  qh_memfreeshort(qh, &curlong, &totlong);
+
+  /* one vertex per triangle with >= 2 real corners; 1-real triangles are dropped (pruning) */
+  vid = malloc((size_t)ntri * sizeof *vid);
+  cc = malloc((size_t)ntri * 2 * sizeof *cc);
+  fan_n = calloc((size_t)nc + 1, sizeof *fan_n);
+  if (!vid || !cc || !fan_n) {
+    lr_error_set(err, LR_ENOMEM, "out of memory");
+    goto done;
+  }
+  int nv = 0;
+  for (t = 0; t < ntri; t++) {
+    int nreal = 0;
+    for (int k = 0; k < 3; k++)
+      nreal += real[tri[3 * t + k]] != 0;
+    vid[t] = nreal >= 2 ? nv++ : -1;
+    if (nreal >= 2) {
+      circumcentre(pts + 2 * tri[3 * t], pts + 2 * tri[3 * t + 1], pts + 2 * tri[3 * t + 2], cc + 2 * t);
+      for (int k = 0; k < 3; k++)
+        if (real[tri[3 * t + k]])
+          fan_n[cell_of[tri[3 * t + k]]]++;
+    }
+  }
+  m = lr_mesh_alloc(nv, nc);
+  if (!m) {
+    lr_error_set(err, LR_ENOMEM, "out of memory");
+    goto done;
+  }
+  fan = malloc((size_t)(ntri + 1) * sizeof *fan);
+  fan_items = malloc((size_t)(3 * ntri + 1) * sizeof *fan_items);
+  if (!fan || !fan_items) {
+    lr_error_set(err, LR_ENOMEM, "out of memory");
+    lr_mesh_free(m);
+    m = NULL;
+    goto done;
+  }
+  for (int i = 0; i < n; i++)
+    if (real[i])
+      m->ring[cell_of[i]] = ring ? ring[i] : 0;
+  for (t = 0; t < ntri; t++) {
+    if (vid[t] < 0)
+      continue;
+    m->x[2 * vid[t]] = cc[2 * t];
+    m->x[2 * vid[t] + 1] = cc[2 * t + 1];
+    for (int k = 0; k < 3; k++)
+      m->vf[3 * vid[t] + k] = cell_of[tri[3 * t + k]];
+  }
+  /* each real point's vertices, ordered by angle about the point: counter-clockwise */
+  int *start = calloc((size_t)nc + 1, sizeof *start);
+  if (!start) {
+    lr_error_set(err, LR_ENOMEM, "out of memory");
+    lr_mesh_free(m);
+    m = NULL;
+    goto done;
+  }
+  for (int c = 0; c < nc; c++)
+    start[c + 1] = start[c] + fan_n[c];
+  memset(fan_n, 0, (size_t)nc * sizeof *fan_n);
+  for (t = 0; t < ntri; t++)
+    if (vid[t] >= 0)
+      for (int k = 0; k < 3; k++)
+        if (real[tri[3 * t + k]]) {
+          int c = cell_of[tri[3 * t + k]];
+          fan_items[start[c] + fan_n[c]++] = t;
+        }
+  int pi = 0;
+  for (int i = 0; i < n; i++) {
+    if (!real[i])
+      continue;
+    int c = cell_of[i], cnt = fan_n[c];
+    if (cnt < 3 || cnt > LR_MESH_MAXV) {
+      lr_error_set(err, LR_EINVAL, "seed point %d (%.3g, %.3g) makes a cell with %d vertices", i,
+                   pts[2 * i], pts[2 * i + 1], cnt);
+      free(start);
+      lr_mesh_free(m);
+      m = NULL;
+      goto done;
+    }
+    for (int k = 0; k < cnt; k++) {
+      int tt = fan_items[start[c] + k];
+      fan[k] = (fan_item){tt, atan2(cc[2 * tt + 1] - pts[2 * i + 1], cc[2 * tt] - pts[2 * i])};
+    }
+    qsort(fan, (size_t)cnt, sizeof *fan, by_angle);
+    for (int k = 0; k < cnt; k++)
+      m->cv[(size_t)c * LR_MESH_MAXV + k] = vid[fan[k].tri];
+    m->cn[c] = cnt;
+    pi++;
+  }
+  free(start);
+  if (lr_mesh_update_topology(m)) {
+    lr_error_set(err, LR_ENOMEM, "out of memory");
+    lr_mesh_free(m);
+    m = NULL;
+  }
+done:
+  free(coords), free(cell_of), free(tri), free(vid), free(cc), free(fan), free(fan_n), free(fan_items);
+  return m;
+}

@@ -1,0 +1,76 @@
+/* A planar vertex mesh of cells over shared vertices. Every vertex touches exactly three faces,
+   a face being a cell or the exterior (LR_OUT): tricellular junctions in the bulk, junctions of
+   two cells on the tissue edge. Cells are counter-clockwise vertex lists. */
+#ifndef LR_MESH_H
+#define LR_MESH_H
+
+#include "base/error.h"
+
+#include <stddef.h>
+
+#define LR_OUT (-1)     /* the exterior face */
+#define LR_MESH_MAXV 24 /* most vertices a cell may have */
+
+typedef struct {
+  int a, b;       /* vertices, the edge runs a -> b counter-clockwise in cell `left` */
+  int left, right; /* faces on either side; right may be LR_OUT */
+} lr_edge;
+
+typedef struct {
+  int nv, nc;
+  double *x;   /* 2 nv vertex positions (um) */
+  int *cv;     /* nc x LR_MESH_MAXV vertex lists, counter-clockwise */
+  int *cn;     /* nc vertex counts */
+  int *vf;     /* 3 nv faces around each vertex (cells or LR_OUT) */
+  int *ring;   /* nc ring (component) of each cell, fixed */
+  /* derived by lr_mesh_update_topology */
+  int ne;
+  lr_edge *e;
+  int *nb_ptr, *nb; /* neighbour cells of each cell (CSR over cells) */
+  int cap_e;
+} lr_mesh;
+
+/* Allocates a mesh for nv vertices and nc cells, all lists empty. NULL when out of memory. */
+lr_mesh *lr_mesh_alloc(int nv, int nc);
+void lr_mesh_free(lr_mesh *m);
+
+/* Builds the mesh of the Voronoi cells of the points flagged `real` among n points (2 n
+   coordinates), the others being ghosts that bound the tissue (qhull Delaunay triangulation; a
+   Voronoi vertex is a Delaunay circumcentre). Vertices touching a single real cell are dropped
+   from it, so that every remaining vertex touches three faces. ring[k] labels real point k. */
+lr_mesh *lr_mesh_voronoi(const double *pts, const int *real, const int *ring, int n, lr_error *err);
+
+/* Recomputes edges and neighbour lists after the vertex lists changed. */
+int lr_mesh_update_topology(lr_mesh *m);
+
+/* Signed area (> 0 counter-clockwise), perimeter and vertex centre (mean of the vertices, the
+   paper's r_J) of cell c. */
+double lr_mesh_area(const lr_mesh *m, int c);
+double lr_mesh_perimeter(const lr_mesh *m, int c);
+void lr_mesh_center(const lr_mesh *m, int c, double *cx, double *cy);
+
+/* Checks the invariants: each cell a simple counter-clockwise polygon with >= 3 vertices, each
+   vertex in exactly three faces (at most one of them the exterior), the face lists of vertices
+   and the vertex lists of cells agreeing, vertices of degree 3, no two cells sharing two edges,
+   no cells overlapping. Returns 0
+   or LR_EINVAL with the first violation in err. */
+int lr_mesh_check(const lr_mesh *m, lr_error *err);
+
+/* 1 when some vertex lies strictly inside a cell that does not list it (cells overlap: the
+   mesh is no longer planar); the first such pair in *vertex, *cell. O(nv nc). */
+int lr_mesh_overlap(const lr_mesh *m, int *vertex, int *cell);
+
+/* The first cell not listing vertex v (v < 0: any cell) that holds point p strictly inside,
+   or -1. O(nc). */
+int lr_mesh_point_owner(const lr_mesh *m, const double *p, int v);
+
+/* The first vertex not of cell c lying strictly inside it, or -1. O(nv). */
+int lr_mesh_cell_covers(const lr_mesh *m, int c);
+
+/* 1 when cell c's polygon is simple (no two non-adjacent edges cross) and counter-clockwise. */
+int lr_mesh_cell_valid(const lr_mesh *m, int c);
+
+/* Position of vertex v in cell c's list, or -1. */
+int lr_mesh_index(const lr_mesh *m, int c, int v);
+
+#endif

@@ -1,0 +1,163 @@
+/* Adhesive patterns: signed distance, and seed points for the initial tissue. */
+#include "mesh/pattern.h"
+
+#include <gsl/gsl_randist.h>
+#include <math.h>
+#include <stdlib.h>
+
+const char *lr_geometry_name(lr_geometry g)
+{
+  static const char *names[] = {"single", "concentric", "double", "disk"};
+  return names[g];
+}
+
+/* Signed distance to one annulus: max(r_in - rho, rho - r_out). */
+static double annulus_distance(const lr_ring *r, double x, double y, double *gx, double *gy)
+{
+  double dx = x - r->cx, dy = y - r->cy, rho = hypot(dx, dy);
+  double ux = rho > 0 ? dx / rho : 1, uy = rho > 0 ? dy / rho : 0;
+  double outer = rho - r->r_out, inner = r->r_in - rho;
+  if (r->r_in > 0 && inner > outer) {
+    *gx = -ux, *gy = -uy;
+    return inner;
+  }
+  *gx = ux, *gy = uy;
+  return outer;
+}
+
+double lr_pattern_distance(const lr_pattern *p, int ring, double x, double y, double *gx, double *gy)
+{
+  if (p->kind != LR_GEOM_DOUBLE)
+    return annulus_distance(&p->ring[ring], x, y, gx, gy);
+  /* the two disks merged by a smooth minimum (it rounds the notches where the outer edges
+     cross), minus the two holes: d = max(smin(o0, o1), h0, h1) */
+  double ux[2], uy[2], o[2], h[2];
+  for (int k = 0; k < 2; k++) {
+    const lr_ring *r = &p->ring[k];
+    double dx = x - r->cx, dy = y - r->cy, rho = hypot(dx, dy);
+    ux[k] = rho > 0 ? dx / rho : 1, uy[k] = rho > 0 ? dy / rho : 0;
+    o[k] = rho - r->r_out;
+    h[k] = r->r_in - rho;
+  }
+  /* smin(a, b) = min(a, b) - k w^2 / 4, w = max(k - |a - b|, 0) / k; gradient weights
+     1 - w/2 for the smaller, w/2 for the other */
+  int lo = o[0] <= o[1] ? 0 : 1, hi = 1 - lo;
+  double k = p->fillet, w = k > 0 ? fmax(k - fabs(o[0] - o[1]), 0) / k : 0;
+  double d = o[lo] - k * w * w / 4;
+  *gx = (1 - w / 2) * ux[lo] + (w / 2) * ux[hi];
+  *gy = (1 - w / 2) * uy[lo] + (w / 2) * uy[hi];
+  for (int j = 0; j < 2; j++)
+    if (h[j] > d) {
+      d = h[j];
+      *gx = -ux[j], *gy = -uy[j];
+    }
+  return d;
+}
+
+typedef struct {
+  double *x;
+  int *real, *ring;
+  int n, cap;
+} seeds;
+
+static int push(seeds *s, double x, double y, int real, int ring)
+{
+  if (s->n == s->cap) {
+    int cap = s->cap ? 2 * s->cap : 1024;
+    double *nx = realloc(s->x, (size_t)cap * 2 * sizeof *nx);
+    if (nx)
+      s->x = nx;
+    int *nr = nx ? realloc(s->real, (size_t)cap * sizeof *nr) : NULL;
+    if (nr)
+      s->real = nr;
+    int *ng = nr ? realloc(s->ring, (size_t)cap * sizeof *ng) : NULL;
+    if (!ng)
+      return LR_ENOMEM;
+    s->ring = ng;
+    s->cap = cap;
+  }
+  s->x[2 * s->n] = x, s->x[2 * s->n + 1] = y;
+  s->real[s->n] = real, s->ring[s->n] = ring;
+  s->n++;
+  return LR_OK;
+}
+
+/* Rows of points at radius rr about (cx, cy): m points, rotated by phase (radians). */
+static int row(seeds *s, const lr_ring *r, double rr, int m, double phase, int real, int ring,
+               double jitter_um, gsl_rng *rng)
+{
+  for (int k = 0; k < m; k++) {
+    double a = phase + 2 * M_PI * k / m;
+    double jx = jitter_um > 0 ? gsl_ran_flat(rng, -jitter_um, jitter_um) : 0;
+    double jy = jitter_um > 0 ? gsl_ran_flat(rng, -jitter_um, jitter_um) : 0;
+    if (push(s, r->cx + rr * cos(a) + jx, r->cy + rr * sin(a) + jy, real, ring))
+      return LR_ENOMEM;
+  }
+  return LR_OK;
+}
+
+/* A ring's seeds: nrow rows of centres across its width, two ghost rows on either side. */
+static int ring_seeds(seeds *s, const lr_ring *r, int ring, double cell_area, double jitter,
+                      gsl_rng *rng)
+{
+  double a = sqrt(2 * cell_area / sqrt(3)); /* hexagon of area A has neighbour distance a */
+  double w = r->r_out - r->r_in, hrow = sqrt(3) / 2 * a;
+  int nrow = (int)fmax(1, round(w / hrow));
+  double h = w / nrow, phase0 = gsl_rng_uniform(rng) * 2 * M_PI;
+  for (int j = -2; j < nrow + 2; j++) {
+    double rr = r->r_in + h * (j + 0.5);
+    int real = j >= 0 && j < nrow;
+    if (rr <= 0.25 * h)
+      continue; /* no ghost rows inside a disk or a small hole */
+    int m = (int)fmax(3, round(2 * M_PI * rr * h / cell_area));
+    double dphi = 2 * M_PI / m, phase = phase0 + ((j + 2) % 2) * 0.5 * dphi;
+    if (row(s, r, rr, m, phase, real, ring, real ? jitter * a : 0, rng))
+      return LR_ENOMEM;
+  }
+  if (r->r_in > 0 && r->r_in - 1.5 * h <= 0.25 * h) /* hole too small for ghost rows: one ghost at its centre */
+    if (push(s, r->cx, r->cy, 0, ring))
+      return LR_ENOMEM;
+  return LR_OK;
+}
+
+int lr_pattern_seeds(const lr_pattern *p, double cell_area, double jitter, gsl_rng *rng,
+                     double **pts, int **real, int **ring, int *n, lr_error *err)
+{
+  seeds s = {0}, all = {0};
+  int st = LR_OK;
+  double a = sqrt(2 * cell_area / sqrt(3)), far = 0;
+  for (int k = 0; k < p->nrings && !st; k++) {
+    st = ring_seeds(&s, &p->ring[k], k, cell_area, jitter, rng);
+    far = fmax(far, fabs(p->ring[k].cx) + fabs(p->ring[k].cy) + p->ring[k].r_out);
+  }
+  /* the double ring holds one tissue: drop centres crowding an earlier ring's centres and ghosts
+     that fall inside the union of the rings or crowd a centre */
+  for (int i = 0; i < s.n && !st; i++) {
+    int keep = 1;
+    double x = s.x[2 * i], y = s.x[2 * i + 1], gx, gy;
+    if (p->kind == LR_GEOM_DOUBLE) {
+      if (!s.real[i] && lr_pattern_distance(p, 0, x, y, &gx, &gy) < 0)
+        keep = 0;
+      for (int j = 0; j < s.n && keep; j++) {
+        if (j == i || !s.real[j] || s.ring[j] == s.ring[i])
+          continue;
+        double d = hypot(s.x[2 * j] - x, s.x[2 * j + 1] - y);
+        if (s.real[i] ? (s.ring[j] < s.ring[i] && d < 0.5 * a) : d < 0.6 * a)
+          keep = 0;
+      }
+    }
+    if (keep)
+      st = push(&all, x, y, s.real[i], s.ring[i]);
+  }
+  /* a far frame closes the convex hull */
+  far = 4 * far + 10 * a;
+  for (int k = 0; k < 4 && !st; k++)
+    st = push(&all, k % 2 ? far : -far, k < 2 ? far : -far, 0, 0);
+  free(s.x), free(s.real), free(s.ring);
+  if (st) {
+    free(all.x), free(all.real), free(all.ring);
+    return lr_error_set(err, LR_ENOMEM, "out of memory");
+  }
+  *pts = all.x, *real = all.real, *ring = all.ring, *n = all.n;
+  return LR_OK;
+}

@@ -1,0 +1,42 @@
+/* Adhesive patterns: single rings, concentric non-interacting rings, the double ring (two
+   overlapping rings holding one tissue) and disks; their signed distance and the seed points
+   (cell centres and bounding ghosts) from which the initial Voronoi tissue is built. */
+#ifndef LR_PATTERN_H
+#define LR_PATTERN_H
+
+#include "base/error.h"
+
+#include <gsl/gsl_rng.h>
+
+#define LR_MAXRINGS 16
+
+typedef enum { LR_GEOM_SINGLE, LR_GEOM_CONCENTRIC, LR_GEOM_DOUBLE, LR_GEOM_DISK } lr_geometry;
+
+typedef struct {
+  double cx, cy, r_in, r_out; /* um; r_in = 0 for a disk */
+} lr_ring;
+
+typedef struct {
+  lr_geometry kind;
+  int nrings;
+  lr_ring ring[LR_MAXRINGS];
+  double fillet; /* double ring: smooth-min radius rounding the neck between the rings (um) */
+} lr_pattern;
+
+const char *lr_geometry_name(lr_geometry g);
+
+/* The domain a vertex of ring `ring` is confined to: the union of both rings for the double
+   ring (one tissue; its distance is the polynomial smooth minimum of the two rings' distances
+   with radius `fillet`, which rounds the notches where the outer edges cross, so that no spike
+   of exterior thinner than a cell reaches into the contact), its own ring otherwise. Returns the signed distance to its edge (> 0
+   outside, um) and its gradient in (gx, gy). */
+double lr_pattern_distance(const lr_pattern *p, int ring, double x, double y, double *gx, double *gy);
+
+/* Seed points for a tissue of cells of area about cell_area (um^2): rows of centres along each
+   ring (hexagonal order, alternate rows staggered), jittered by jitter times the spacing, with
+   ghost rows outside every edge so that the Voronoi cells of the centres fill the pattern.
+   Allocates *pts (2 n), *real and *ring (n each). */
+int lr_pattern_seeds(const lr_pattern *p, double cell_area, double jitter, gsl_rng *rng,
+                     double **pts, int **real, int **ring, int *n, lr_error *err);
+
+#endif

@@ -1,0 +1,38 @@
+/* Topological changes of the vertex mesh: T1 neighbour exchanges in the bulk and on the tissue
+   edge. All are one operation on the planar graph whose faces are the cells and the exterior:
+   the short edge between faces `left` and `right` is replaced by a perpendicular edge between
+   the faces at its ends, `end_a` and `end_b`. With the exterior as an end face, two edge cells
+   detach; with the exterior as a side, two edge cells press together and form a junction. */
+#ifndef LR_TOPO_H
+#define LR_TOPO_H
+
+#include "mesh/mesh.h"
+
+typedef enum { LR_T1_BULK = 0, LR_T1_DETACH = 1, LR_T1_JOIN = 2 } lr_t1_kind;
+
+typedef struct {
+  lr_t1_kind kind;
+  int lost_a, lost_b;     /* the pair losing contact (LR_OUT for the exterior) */
+  int gained_a, gained_b; /* the pair gaining it */
+  int va, vb;             /* the edge's vertices */
+} lr_t1;
+
+typedef enum {
+  LR_T1_OK = 0,
+  LR_T1_SPLITS_TISSUE, /* both end faces are the exterior: the tissue would break in two */
+  LR_T1_TRIANGLE,      /* a side cell would be left with fewer than 3 vertices */
+  LR_T1_FULL,          /* an end cell would exceed LR_MESH_MAXV vertices */
+  LR_T1_ADJACENT,      /* the end cells already share an edge */
+  LR_T1_INVALID        /* the new polygons would not be simple and counter-clockwise */
+} lr_t1_refusal;
+
+/* Flips edge (va, vb) (va -> vb counter-clockwise in its left cell), placing the new edge
+   perpendicular to it about its midpoint with length new_length. The mesh is left unchanged and
+   a refusal returned when the change would break an invariant. Does not recompute the derived
+   edge and neighbour lists (call lr_mesh_update_topology once after a batch). */
+lr_t1_refusal lr_topo_t1(lr_mesh *m, int va, int vb, double new_length, lr_t1 *out);
+
+/* The faces on either side of and at the ends of edge va -> vb of cell left. */
+void lr_topo_faces(const lr_mesh *m, int left, int va, int vb, int *right, int *end_a, int *end_b);
+
+#endif

@@ -1,0 +1,161 @@
+/* Self-avoidance of the tissue edge through a uniform grid of edge-edges. */
+#include "model/contact.h"
+
+#include "model/forces.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+void lr_contact_free(lr_contact *c)
+{
+  free(c->head), free(c->next), free(c->item);
+  c->head = c->next = c->item = NULL;
+  c->cap_items = c->cap_bins = 0;
+}
+
+static int bin_of(const lr_contact *c, double x, double y, int *ix, int *iy)
+{
+  *ix = (int)floor((x - c->x0) / c->h);
+  *iy = (int)floor((y - c->y0) / c->h);
+  *ix = *ix < 0 ? 0 : *ix >= c->nx ? c->nx - 1 : *ix;
+  *iy = *iy < 0 ? 0 : *iy >= c->ny ? c->ny - 1 : *iy;
+  return *iy * c->nx + *ix;
+}
+
+double lr_contact_forces(lr_contact *c, const lr_mesh *m, double *f)
+{
+  if (c->k <= 0 || c->delta <= 0)
+    return 0;
+  /* bounding box of the edge vertices */
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  int nb = 0;
+  for (int k = 0; k < m->ne; k++) {
+    if (m->e[k].right != LR_OUT)
+      continue;
+    nb++;
+    const double *a = m->x + 2 * m->e[k].a;
+    x0 = fmin(x0, a[0]), x1 = fmax(x1, a[0]), y0 = fmin(y0, a[1]), y1 = fmax(y1, a[1]);
+  }
+  if (nb == 0)
+    return 0;
+  /* bins of a few delta; an edge goes into every bin its inflated box touches */
+  double mean_len = 0;
+  for (int k = 0; k < m->ne; k++)
+    if (m->e[k].right == LR_OUT) {
+      const double *a = m->x + 2 * m->e[k].a, *b = m->x + 2 * m->e[k].b;
+      mean_len += hypot(b[0] - a[0], b[1] - a[1]) / nb;
+    }
+  c->h = fmax(4 * c->delta, mean_len);
+  c->x0 = x0 - c->h, c->y0 = y0 - c->h;
+  c->nx = (int)((x1 - x0) / c->h) + 3, c->ny = (int)((y1 - y0) / c->h) + 3;
+  if ((long)c->nx * c->ny > 4L * 1024 * 1024) { /* a runaway tissue: coarser bins */
+    double s = sqrt((double)c->nx * c->ny / (4.0 * 1024 * 1024));
+    c->h *= s;
+    c->nx = (int)((x1 - x0) / c->h) + 3, c->ny = (int)((y1 - y0) / c->h) + 3;
+  }
+  int nbins = c->nx * c->ny;
+  if (nbins > c->cap_bins) {
+    int *h = realloc(c->head, (size_t)nbins * sizeof *h);
+    if (!h)
+      return NAN;
+    c->head = h, c->cap_bins = nbins;
+  }
+  for (int i = 0; i < nbins; i++)
+    c->head[i] = -1;
+  int used = 0;
+  for (int k = 0; k < m->ne; k++) {
+    if (m->e[k].right != LR_OUT)
+      continue;
+    const double *a = m->x + 2 * m->e[k].a, *b = m->x + 2 * m->e[k].b;
+    int ax, ay, bx, by;
+    bin_of(c, fmin(a[0], b[0]) - c->delta, fmin(a[1], b[1]) - c->delta, &ax, &ay);
+    bin_of(c, fmax(a[0], b[0]) + c->delta, fmax(a[1], b[1]) + c->delta, &bx, &by);
+    for (int iy = ay; iy <= by; iy++)
+      for (int ix = ax; ix <= bx; ix++) {
+        if (used == c->cap_items) {
+          int cap = c->cap_items ? 2 * c->cap_items : 1024;
+          int *nx = realloc(c->next, (size_t)cap * sizeof *nx);
+          if (nx)
+            c->next = nx;
+          int *it = nx ? realloc(c->item, (size_t)cap * sizeof *it) : NULL;
+          if (!it)
+            return NAN;
+          c->item = it, c->cap_items = cap;
+        }
+        int bin = iy * c->nx + ix;
+        c->item[used] = k;
+        c->next[used] = c->head[bin];
+        c->head[bin] = used++;
+      }
+  }
+  double energy = 0;
+  for (int v = 0; v < m->nv; v++) {
+    if (!lr_vertex_on_edge(m, v))
+      continue;
+    const double *p = m->x + 2 * v;
+    int ix, iy, bin = bin_of(c, p[0], p[1], &ix, &iy);
+    for (int it = c->head[bin]; it >= 0; it = c->next[it]) {
+      const lr_edge *e = &m->e[c->item[it]];
+      if (e->a == v || e->b == v)
+        continue;
+      const double *a = m->x + 2 * e->a, *b = m->x + 2 * e->b;
+      double ex = b[0] - a[0], ey = b[1] - a[1], l2 = ex * ex + ey * ey;
+      double s = l2 > 0 ? ((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / l2 : 0;
+      s = s < 0 ? 0 : s > 1 ? 1 : s;
+      double qx = a[0] + s * ex, qy = a[1] + s * ey, dx = p[0] - qx, dy = p[1] - qy;
+      double d = sqrt(dx * dx + dy * dy);
+      if (d >= c->delta || d == 0)
+        continue;
+      /* E = K/2 (delta - d)^2: the vertex is pushed along (p - q)/d, the edge's ends back by
+         their share (1 - s, s) of the closest point */
+      double mag = c->k * (c->delta - d), fx = mag * dx / d, fy = mag * dy / d;
+      energy += 0.5 * c->k * (c->delta - d) * (c->delta - d);
+      f[2 * v] += fx, f[2 * v + 1] += fy;
+      f[2 * e->a] -= (1 - s) * fx, f[2 * e->a + 1] -= (1 - s) * fy;
+      f[2 * e->b] -= s * fx, f[2 * e->b + 1] -= s * fy;
+    }
+  }
+  return energy;
+}
+
+static double orient(const double *a, const double *b, const double *p)
+{
+  return (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]);
+}
+
+int lr_contact_crossing(const lr_contact *c, const lr_mesh *m, const double *x_old, int *vertex,
+                        int *edge)
+{
+  if (c->k <= 0 || c->delta <= 0 || !c->head)
+    return 0;
+  for (int v = 0; v < m->nv; v++) {
+    if (!lr_vertex_on_edge(m, v))
+      continue;
+    const double *p = m->x + 2 * v, *p0 = x_old + 2 * v;
+    int ix, iy, bin = bin_of(c, p0[0], p0[1], &ix, &iy);
+    for (int it = c->head[bin]; it >= 0; it = c->next[it]) {
+      int k = c->item[it];
+      if (k >= m->ne)
+        continue;
+      const lr_edge *e = &m->e[k];
+      if (e->right != LR_OUT || e->a == v || e->b == v)
+        continue;
+      const double *a = m->x + 2 * e->a, *b = m->x + 2 * e->b;
+      const double *a0 = x_old + 2 * e->a, *b0 = x_old + 2 * e->b;
+      double s0 = orient(a0, b0, p0), s1 = orient(a, b, p);
+      if ((s0 > 0) == (s1 > 0))
+        continue;
+      /* the side changed: a crossing if the vertex now lies within the edge's span */
+      double ex = b[0] - a[0], ey = b[1] - a[1], l2 = ex * ex + ey * ey;
+      double t = l2 > 0 ? ((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / l2 : -1;
+      double ex0 = b0[0] - a0[0], ey0 = b0[1] - a0[1], l20 = ex0 * ex0 + ey0 * ey0;
+      double t0 = l20 > 0 ? ((p0[0] - a0[0]) * ex0 + (p0[1] - a0[1]) * ey0) / l20 : -1;
+      if ((t >= 0 && t <= 1) || (t0 >= 0 && t0 <= 1)) {
+        *vertex = v, *edge = k;
+        return 1;
+      }
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,173 @@
+/* Dry and wet dissipation: vertex velocities from forces. */
+#include "model/dissipation.h"
+
+#include "base/error.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+void lr_wet_solver_free(lr_wet_solver *s)
+{
+  free(s->t), free(s->r), free(s->z), free(s->p), free(s->q), free(s->pinv);
+  memset(s, 0, sizeof *s);
+}
+
+void lr_velocity_dry(const lr_mesh *m, const double *w, double xi, const double *f, double *v)
+{
+  for (int i = 0; i < m->nv; i++) {
+    double g = 1 / (xi * w[i]);
+    v[2 * i] = f[2 * i] * g;
+    v[2 * i + 1] = f[2 * i + 1] * g;
+  }
+}
+
+static void edge_units(const lr_mesh *m, double *t)
+{
+  for (int k = 0; k < m->ne; k++) {
+    const double *a = m->x + 2 * m->e[k].a, *b = m->x + 2 * m->e[k].b;
+    double dx = b[0] - a[0], dy = b[1] - a[1], len = sqrt(dx * dx + dy * dy);
+    t[2 * k] = len > 0 ? dx / len : 0;
+    t[2 * k + 1] = len > 0 ? dy / len : 0;
+  }
+}
+
+void lr_wet_apply(const lr_wet_solver *s, const lr_mesh *m, const double *w, double xi, double eta,
+                  const double *v, double *y)
+{
+  for (int i = 0; i < m->nv; i++) {
+    y[2 * i] = xi * w[i] * v[2 * i];
+    y[2 * i + 1] = xi * w[i] * v[2 * i + 1];
+  }
+  for (int k = 0; k < m->ne; k++) {
+    int a = m->e[k].a, b = m->e[k].b;
+    double tx = s->t[2 * k], ty = s->t[2 * k + 1];
+    double d = eta * (tx * (v[2 * a] - v[2 * b]) + ty * (v[2 * a + 1] - v[2 * b + 1]));
+    y[2 * a] += d * tx, y[2 * a + 1] += d * ty;
+    y[2 * b] -= d * tx, y[2 * b + 1] -= d * ty;
+  }
+}
+
+void lr_viscous_force(const lr_mesh *m, double eta, const double *v, double *out)
+{
+  memset(out, 0, (size_t)m->nv * 2 * sizeof *out);
+  for (int k = 0; k < m->ne; k++) {
+    int a = m->e[k].a, b = m->e[k].b;
+    double dx = m->x[2 * b] - m->x[2 * a], dy = m->x[2 * b + 1] - m->x[2 * a + 1], len = hypot(dx, dy);
+    if (len == 0)
+      continue;
+    double tx = dx / len, ty = dy / len;
+    double d = eta * (tx * (v[2 * b] - v[2 * a]) + ty * (v[2 * b + 1] - v[2 * a + 1]));
+    out[2 * a] += d * tx, out[2 * a + 1] += d * ty;
+    out[2 * b] -= d * tx, out[2 * b + 1] -= d * ty;
+  }
+}
+
+static int reserve(lr_wet_solver *s, const lr_mesh *m)
+{
+  if (m->nv > s->cap_v) {
+    double *r = realloc(s->r, (size_t)m->nv * 2 * sizeof *r);
+    if (r)
+      s->r = r;
+    double *z = r ? realloc(s->z, (size_t)m->nv * 2 * sizeof *z) : NULL;
+    if (z)
+      s->z = z;
+    double *p = z ? realloc(s->p, (size_t)m->nv * 2 * sizeof *p) : NULL;
+    if (p)
+      s->p = p;
+    double *q = p ? realloc(s->q, (size_t)m->nv * 2 * sizeof *q) : NULL;
+    if (q)
+      s->q = q;
+    double *pi = q ? realloc(s->pinv, (size_t)m->nv * 4 * sizeof *pi) : NULL;
+    if (!pi)
+      return LR_ENOMEM;
+    s->pinv = pi;
+    s->cap_v = m->nv;
+  }
+  if (m->ne > s->cap_e) {
+    double *t = realloc(s->t, (size_t)m->ne * 2 * sizeof *t);
+    if (!t)
+      return LR_ENOMEM;
+    s->t = t;
+    s->cap_e = m->ne;
+  }
+  return LR_OK;
+}
+
+int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *w, double xi, double eta,
+                    const double *f, double tol, double *v)
+{
+  if (reserve(s, m))
+    return LR_ENOMEM;
+  int n2 = 2 * m->nv;
+  edge_units(m, s->t);
+  /* 2x2 diagonal blocks xi w_i I + eta sum t t^T, inverted */
+  for (int i = 0; i < m->nv; i++) {
+    s->pinv[4 * i] = s->pinv[4 * i + 3] = xi * w[i];
+    s->pinv[4 * i + 1] = s->pinv[4 * i + 2] = 0;
+  }
+  for (int k = 0; k < m->ne; k++) {
+    double tx = s->t[2 * k], ty = s->t[2 * k + 1];
+    int ends[2] = {m->e[k].a, m->e[k].b};
+    for (int e = 0; e < 2; e++) {
+      double *b = s->pinv + 4 * ends[e];
+      b[0] += eta * tx * tx, b[1] += eta * tx * ty, b[2] += eta * tx * ty, b[3] += eta * ty * ty;
+    }
+  }
+  for (int i = 0; i < m->nv; i++) {
+    double *b = s->pinv + 4 * i, det = b[0] * b[3] - b[1] * b[2];
+    double a = b[0];
+    b[0] = b[3] / det, b[3] = a / det, b[1] = -b[1] / det, b[2] = -b[2] / det;
+  }
+  double fnorm = 0;
+  for (int i = 0; i < n2; i++)
+    fnorm += f[i] * f[i];
+  fnorm = sqrt(fnorm);
+  if (fnorm == 0) {
+    memset(v, 0, (size_t)n2 * sizeof *v);
+    s->iterations = 0;
+    s->residual = 0;
+    return LR_OK;
+  }
+  double *r = s->r, *z = s->z, *p = s->p, *q = s->q;
+  lr_wet_apply(s, m, w, xi, eta, v, q);
+  double rz = 0, rr = 0;
+  for (int i = 0; i < n2; i++)
+    r[i] = f[i] - q[i];
+  for (int i = 0; i < m->nv; i++) {
+    const double *b = s->pinv + 4 * i;
+    z[2 * i] = b[0] * r[2 * i] + b[1] * r[2 * i + 1];
+    z[2 * i + 1] = b[2] * r[2 * i] + b[3] * r[2 * i + 1];
+  }
+  for (int i = 0; i < n2; i++)
+    p[i] = z[i], rz += r[i] * z[i], rr += r[i] * r[i];
+  int it = 0, maxit = 10 * m->nv + 20;
+  double goal = tol * fnorm;
+  while (sqrt(rr) > goal && it < maxit) {
+    lr_wet_apply(s, m, w, xi, eta, p, q);
+    double pq = 0;
+    for (int i = 0; i < n2; i++)
+      pq += p[i] * q[i];
+    double alpha = rz / pq, rz_new = 0;
+    rr = 0;
+    for (int i = 0; i < n2; i++) {
+      v[i] += alpha * p[i];
+      r[i] -= alpha * q[i];
+      rr += r[i] * r[i];
+    }
+    for (int i = 0; i < m->nv; i++) {
+      const double *b = s->pinv + 4 * i;
+      z[2 * i] = b[0] * r[2 * i] + b[1] * r[2 * i + 1];
+      z[2 * i + 1] = b[2] * r[2 * i] + b[3] * r[2 * i + 1];
+      rz_new += r[2 * i] * z[2 * i] + r[2 * i + 1] * z[2 * i + 1];
+    }
+    double beta = rz_new / rz;
+    rz = rz_new;
+    for (int i = 0; i < n2; i++)
+      p[i] = z[i] + beta * p[i];
+    it++;
+  }
+  s->iterations = it;
+  s->residual = sqrt(rr) / fnorm;
+  return sqrt(rr) <= goal ? LR_OK : LR_ENUM;
+}

@@ -1,0 +1,38 @@
+/* Vertex velocities from forces. Dry: xi_i v_i = F_i. Wet (Fu et al. 2024, the paper's
+   "wet vertex model"): xi_i v_i - eta sum_j t_ij (t_ij . (v_j - v_i)) = F_i over the edges
+   (i, j), t_ij their unit vectors: a sparse symmetric positive definite 2N x 2N system, solved
+   by conjugate gradients with a 2x2 block-Jacobi preconditioner, warm-started from the previous
+   velocities (the matrix changes little between steps). */
+#ifndef LR_DISSIPATION_H
+#define LR_DISSIPATION_H
+
+#include "mesh/mesh.h"
+
+typedef struct {
+  int cap_v, cap_e;
+  double *t;              /* 2 ne edge unit vectors */
+  double *r, *z, *p, *q;  /* 2 nv CG work vectors */
+  double *pinv;           /* 4 nv inverted preconditioner blocks */
+  int iterations;         /* of the last solve */
+  double residual;        /* relative residual |F - A v| / |F| of the last solve */
+} lr_wet_solver;
+
+void lr_wet_solver_free(lr_wet_solver *s);
+
+/* Dry: v_i = F_i / (xi w_i). */
+void lr_velocity_dry(const lr_mesh *m, const double *w, double xi, const double *f, double *v);
+
+/* Wet: solves A v = f with A = diag(xi w_i) + eta L_t to relative residual tol, v holding the
+   initial guess on entry. Returns 0, LR_ENOMEM, or LR_ENUM when CG does not converge in 10 nv
+   iterations. */
+int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *w, double xi, double eta,
+                    const double *f, double tol, double *v);
+
+/* y = A v for the wet operator (for tests and residuals); s->t must be current. */
+void lr_wet_apply(const lr_wet_solver *s, const lr_mesh *m, const double *w, double xi, double eta,
+                  const double *v, double *y);
+
+/* The viscous force on each vertex, eta sum_j t_ij (t_ij . (v_j - v_i)) (for tests). */
+void lr_viscous_force(const lr_mesh *m, double eta, const double *v, double *out);
+
+#endif

@@ -1,0 +1,109 @@
+/* Forces of the vertex model: area and perimeter elasticity, edge tension, confinement, traction. */
+#include "model/forces.h"
+
+#include <math.h>
+#include <string.h>
+
+int lr_vertex_ring(const lr_mesh *m, int v)
+{
+  for (int k = 0; k < 3; k++)
+    if (m->vf[3 * v + k] != LR_OUT)
+      return m->ring[m->vf[3 * v + k]];
+  return 0;
+}
+
+int lr_vertex_on_edge(const lr_mesh *m, int v)
+{
+  return m->vf[3 * v] == LR_OUT || m->vf[3 * v + 1] == LR_OUT || m->vf[3 * v + 2] == LR_OUT;
+}
+
+double lr_energy(const lr_mesh *m, const lr_mechanics *k)
+{
+  double e = 0;
+  for (int c = 0; c < m->nc; c++) {
+    double da = lr_mesh_area(m, c) - k->a0[c], dp = lr_mesh_perimeter(m, c) - k->p0;
+    e += 0.5 * k->k_area * da * da + 0.5 * k->k_perimeter * dp * dp;
+  }
+  for (int i = 0; i < m->ne; i++)
+    if (m->e[i].right == LR_OUT) {
+      const double *a = m->x + 2 * m->e[i].a, *b = m->x + 2 * m->e[i].b;
+      e += k->edge_tension * hypot(b[0] - a[0], b[1] - a[1]);
+    }
+  for (int v = 0; v < m->nv; v++) {
+    double gx, gy, d = lr_pattern_distance(k->pattern, lr_vertex_ring(m, v), m->x[2 * v], m->x[2 * v + 1], &gx, &gy);
+    if (d > 0)
+      e += 0.5 * k->k_confine * d * d;
+  }
+  return e;
+}
+
+void lr_forces(const lr_mesh *m, const lr_mechanics *k, double *f, double *area)
+{
+  memset(f, 0, (size_t)m->nv * 2 * sizeof *f);
+  const double *x = m->x;
+  for (int c = 0; c < m->nc; c++) {
+    const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
+    int n = m->cn[c];
+    double ux[LR_MESH_MAXV], uy[LR_MESH_MAXV], a = 0, p = 0;
+    for (int j = 0; j < n; j++) { /* unit vector of edge j -> j+1 */
+      const double *r0 = x + 2 * l[j], *r1 = x + 2 * l[j + 1 < n ? j + 1 : 0];
+      double dx = r1[0] - r0[0], dy = r1[1] - r0[1], len = sqrt(dx * dx + dy * dy);
+      a += r0[0] * r1[1] - r1[0] * r0[1];
+      p += len;
+      ux[j] = len > 0 ? dx / len : 0;
+      uy[j] = len > 0 ? dy / len : 0;
+    }
+    a *= 0.5;
+    if (area)
+      area[c] = a;
+    double ta = k->k_area * (a - k->a0[c]), tp = k->k_perimeter * (p - k->p0);
+    for (int j = 0; j < n; j++) {
+      int jp = j ? j - 1 : n - 1, jn = j + 1 < n ? j + 1 : 0;
+      const double *rp = x + 2 * l[jp], *rn = x + 2 * l[jn];
+      /* dA/dr_j = 1/2 (y_{j+1} - y_{j-1}, x_{j-1} - x_{j+1}); dP/dr_j = u_{j-1} - u_j */
+      double gax = 0.5 * (rn[1] - rp[1]), gay = 0.5 * (rp[0] - rn[0]);
+      double gpx = ux[jp] - ux[j], gpy = uy[jp] - uy[j];
+      f[2 * l[j]] -= ta * gax + tp * gpx;
+      f[2 * l[j] + 1] -= ta * gay + tp * gpy;
+    }
+  }
+  if (k->edge_tension != 0)
+    for (int i = 0; i < m->ne; i++) {
+      if (m->e[i].right != LR_OUT)
+        continue;
+      int a = m->e[i].a, b = m->e[i].b;
+      double dx = x[2 * b] - x[2 * a], dy = x[2 * b + 1] - x[2 * a + 1], len = hypot(dx, dy);
+      if (len == 0)
+        continue;
+      double fx = k->edge_tension * dx / len, fy = k->edge_tension * dy / len;
+      f[2 * a] += fx, f[2 * a + 1] += fy;
+      f[2 * b] -= fx, f[2 * b + 1] -= fy;
+    }
+  for (int v = 0; v < m->nv; v++) {
+    double gx, gy, d = lr_pattern_distance(k->pattern, lr_vertex_ring(m, v), x[2 * v], x[2 * v + 1], &gx, &gy);
+    if (d > 0) {
+      f[2 * v] -= k->k_confine * d * gx;
+      f[2 * v + 1] -= k->k_confine * d * gy;
+    }
+  }
+}
+
+void lr_active_forces(const lr_mesh *m, const double *theta, double f_a, double *f)
+{
+  for (int c = 0; c < m->nc; c++) {
+    const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
+    double fx = f_a * cos(theta[c]) / m->cn[c], fy = f_a * sin(theta[c]) / m->cn[c];
+    for (int j = 0; j < m->cn[c]; j++) {
+      f[2 * l[j]] += fx;
+      f[2 * l[j] + 1] += fy;
+    }
+  }
+}
+
+void lr_friction_weights(const lr_mesh *m, double *w)
+{
+  memset(w, 0, (size_t)m->nv * sizeof *w);
+  for (int c = 0; c < m->nc; c++)
+    for (int j = 0; j < m->cn[c]; j++)
+      w[m->cv[(size_t)c * LR_MESH_MAXV + j]] += 1.0 / m->cn[c];
+}

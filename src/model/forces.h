@@ -1,0 +1,39 @@
+/* Mechanical energy of the vertex model and its forces (minus the gradient), plus the active
+   polar traction. E = sum_J K_A/2 (A_J - A0_J)^2 + K_P/2 (P_J - P0)^2 (paper, "Model
+   definition") + sum over tissue-edge edges Lambda l + confinement, d the signed distance to the
+   pattern's edge: K_c/2 max(0, d)^2. */
+#ifndef LR_FORCES_H
+#define LR_FORCES_H
+
+#include "mesh/mesh.h"
+#include "mesh/pattern.h"
+
+typedef struct {
+  const lr_pattern *pattern;
+  const double *a0; /* preferred area of each cell */
+  double p0;        /* preferred perimeter */
+  double k_area, k_perimeter, edge_tension, k_confine;
+} lr_mechanics;
+
+/* The ring (component) whose confinement applies to vertex v: that of its first cell. */
+int lr_vertex_ring(const lr_mesh *m, int v);
+
+/* 1 when vertex v lies on the tissue edge (one of its faces is the exterior). */
+int lr_vertex_on_edge(const lr_mesh *m, int v);
+
+/* Total energy. */
+double lr_energy(const lr_mesh *m, const lr_mechanics *k);
+
+/* Writes -grad E to f (2 nv). If area is not NULL it receives every cell's area. */
+void lr_forces(const lr_mesh *m, const lr_mechanics *k, double *f, double *area);
+
+/* Adds the active forces: cell J pulls with F_a (cos th_J, sin th_J), shared equally among its
+   n_J vertices (F_a / n_J each). */
+void lr_active_forces(const lr_mesh *m, const double *theta, double f_a, double *f);
+
+/* Friction weight of each vertex, w_i = sum_{J ni i} 1 / n_J: a cell's friction xi is shared
+   among its vertices like its traction, so a uniformly polarised free tissue moves at exactly
+   v_a = F_a / xi. */
+void lr_friction_weights(const lr_mesh *m, double *w);
+
+#endif

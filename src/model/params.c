@@ -1,0 +1,134 @@
+/* The model's parameters: names, units, defaults and allowed ranges. */
+#include "model/params.h"
+
+#include <math.h>
+#include <stddef.h>
+#include <string.h>
+
+#define R(field) LR_KEY_REAL, offsetof(lr_params, field)
+#define I(field) LR_KEY_INT, offsetof(lr_params, field)
+
+/* Defaults and why (see data/params/default.ini): the paper's 10 um band (R_in 90, R_out 100,
+   Results) with cells of 100 um^2 gives trains about one cell across; WT activity from the
+   single-ring fit (v_a 32.9 um/h, mu_a 0.265 1/h); eta = 0.2 xi, the paper's WT viscosity. */
+const lr_param_key lr_param_keys[] = {
+    {"geometry", LR_KEY_GEOMETRY, offsetof(lr_params, geometry), LR_GEOM_DOUBLE, 0, 3, 0,
+     "single | concentric | double | disk"},
+    {"r_in_um", R(r_in_um), 90, 0, 1e5, 0, "inner radius of the (innermost) ring"},
+    {"r_out_um", R(r_out_um), 100, 0, 1e5, 1, "outer radius of the (innermost) ring; disk radius"},
+    {"center_distance_um", R(center_distance_um), 196, 0, 1e6, 1,
+     "double ring: distance between the centres (experiments 203; 196 overlaps the bands by 4 um)"},
+    {"neck_fillet_um", R(neck_fillet_um), 20, 0, 1e4, 0,
+     "double ring: smooth-min radius rounding the notches where the rings' outer edges cross"},
+    {"n_rings", I(n_rings), 2, 1, LR_MAXRINGS, 0, "concentric: number of non-interacting rings"},
+    {"ring_gap_um", R(ring_gap_um), 40, 0, 1e5, 1, "concentric: gap between successive rings"},
+    {"cell_area_um2", R(cell_area_um2), 100, 0, 1e6, 1, "mean preferred cell area A0"},
+    {"area_noise_rel", R(area_noise), 0.05, 0, 0.5, 0, "relative sd of A0 between cells (paper: 5%)"},
+    {"packing", R(packing), 1.1, 0.5, 2, 0,
+     "sum of preferred areas over the pattern area: > 1 presses the tissue against the edges, so no gap opens"},
+    {"shape_index", R(shape_index), 3.9, 0, 20, 1, "preferred shape index p0 = P0 / sqrt(A0)"},
+    {"k_area_per_um2_h", R(k_area), 1, 0, 1e6, 0, "area stiffness K_A, in xi/(um^2 h)"},
+    {"k_perimeter_per_h", R(k_perimeter), 20, 0, 1e6, 0, "perimeter stiffness K_P, in xi/h"},
+    {"edge_tension_um_per_h", R(edge_tension), 0, 0, 1e6, 0, "line tension on tissue-edge edges, xi um/h"},
+    {"k_confine_per_h", R(k_confine), 100, 0, 1e7, 0, "confinement stiffness outside the pattern, xi/h"},
+    {"contact_range_um", R(contact_range_um), 0.5, 0, 100, 0,
+     "tissue-edge vertices closer than this to another edge-edge are pushed off (self-avoidance)"},
+    {"k_contact_per_h", R(k_contact_per_h), 200, 0, 1e7, 0, "self-avoidance stiffness, xi/h"},
+    {"v_a_um_per_h", R(v_a_um_per_h), 32.9, 0, 1e5, 0, "free migration speed v_a = F_a / xi"},
+    {"mu_a_per_h", R(mu_a_per_h), 0.265, 0, 1e4, 0, "polarity-velocity alignment rate mu_a"},
+    {"noise_rot_rad2_per_h", R(noise_rot_per_h), 0, 0, 1e4, 0, "rotational diffusion D_r of the polarity"},
+    {"xi", R(xi), 1, 0, 1e6, 1, "substrate friction per cell (unit of force per speed)"},
+    {"eta", R(eta), 0.2, 0, 1e6, 0, "junctional viscosity (wet model, Fu et al. 2024); 0 = dry"},
+    {"cg_tol", R(cg_tol), 1e-9, 0, 1e-2, 1, "relative residual of the wet solve"},
+    {"t1_length_um", R(t1_length_um), 0.5, 0, 1e3, 1, "edges shorter than this are flipped (T1)"},
+    {"t1_new_factor", R(t1_new_factor), 1.5, 1, 100, 1, "new edge length over t1_length_um (> 1: no flip-flop)"},
+    {"t1_cooldown_h", R(t1_cooldown_h), 0.1, 0, 1e3, 0,
+     "an edge born in a T1 cannot flip back before this age (no flip-flop)"},
+    {"t_relax_h", R(t_relax_h), 1, 0, 1e4, 0, "passive relaxation before t = 0 (not recorded)"},
+    {"t_end_h", R(t_end_h), 48, 0, 1e6, 1, "simulated time"},
+    {"dt_h", R(dt_h), 0.001, 0, 1, 1, "time step (explicit Euler)"},
+    {"t_out_h", R(t_out_h), 0.1, 0, 1e6, 1, "time between recorded frames"},
+    {"max_move_um", R(max_move_um), 0.25, 0, 1e3, 1, "cap of one vertex move per step (half the T1 length)"},
+};
+const int lr_param_nkeys = sizeof lr_param_keys / sizeof lr_param_keys[0];
+
+const lr_param_key *lr_param_find(const char *name)
+{
+  for (int k = 0; k < lr_param_nkeys; k++)
+    if (strcmp(lr_param_keys[k].name, name) == 0)
+      return &lr_param_keys[k];
+  return NULL;
+}
+
+void lr_params_default(lr_params *p)
+{
+  memset(p, 0, sizeof *p);
+  for (int k = 0; k < lr_param_nkeys; k++) {
+    const lr_param_key *key = &lr_param_keys[k];
+    char *base = (char *)p + key->offset;
+    if (key->type == LR_KEY_REAL)
+      *(double *)base = key->def;
+    else if (key->type == LR_KEY_INT)
+      *(int *)base = (int)key->def;
+    else
+      *(lr_geometry *)base = (lr_geometry)key->def;
+  }
+}
+
+int lr_params_check(const lr_params *p, lr_error *err)
+{
+  if (p->geometry != LR_GEOM_DISK && !(p->r_in_um < p->r_out_um))
+    return lr_error_set(err, LR_EINVAL, "r_in_um = %g must be smaller than r_out_um = %g", p->r_in_um,
+                        p->r_out_um);
+  if (p->geometry == LR_GEOM_DOUBLE && !(p->center_distance_um > p->r_out_um))
+    return lr_error_set(err, LR_EINVAL, "center_distance_um = %g must exceed r_out_um = %g",
+                        p->center_distance_um, p->r_out_um);
+  if (p->geometry == LR_GEOM_DOUBLE && !(p->center_distance_um <= 2 * p->r_out_um + 1e-9))
+    return lr_error_set(err, LR_EINVAL,
+                        "center_distance_um = %g leaves the rings apart (> 2 r_out_um = %g): the tissues must touch",
+                        p->center_distance_um, 2 * p->r_out_um);
+  if (!(p->t_out_h >= p->dt_h))
+    return lr_error_set(err, LR_EINVAL, "t_out_h = %g is shorter than dt_h = %g", p->t_out_h, p->dt_h);
+  if (!(p->dt_h <= p->t_end_h))
+    return lr_error_set(err, LR_EINVAL, "dt_h = %g is longer than t_end_h = %g", p->dt_h, p->t_end_h);
+  if (!(p->k_area > 0 || p->k_perimeter > 0))
+    return lr_error_set(err, LR_EINVAL, "k_area_per_um2_h and k_perimeter_per_h cannot both be 0");
+  double area = p->geometry == LR_GEOM_DISK
+                    ? M_PI * p->r_out_um * p->r_out_um
+                    : M_PI * (p->r_out_um * p->r_out_um - p->r_in_um * p->r_in_um);
+  if (!(p->cell_area_um2 * 3 <= area))
+    return lr_error_set(err, LR_EINVAL, "cell_area_um2 = %g leaves fewer than 3 cells in a pattern of %g um^2",
+                        p->cell_area_um2, area);
+  return LR_OK;
+}
+
+void lr_params_pattern(const lr_params *p, lr_pattern *out)
+{
+  memset(out, 0, sizeof *out);
+  out->kind = p->geometry;
+  switch (p->geometry) {
+  case LR_GEOM_SINGLE:
+    out->nrings = 1;
+    out->ring[0] = (lr_ring){0, 0, p->r_in_um, p->r_out_um};
+    break;
+  case LR_GEOM_DISK:
+    out->nrings = 1;
+    out->ring[0] = (lr_ring){0, 0, 0, p->r_out_um};
+    break;
+  case LR_GEOM_DOUBLE:
+    out->nrings = 2;
+    out->ring[0] = (lr_ring){-p->center_distance_um / 2, 0, p->r_in_um, p->r_out_um};
+    out->ring[1] = (lr_ring){p->center_distance_um / 2, 0, p->r_in_um, p->r_out_um};
+    out->fillet = p->neck_fillet_um;
+    break;
+  case LR_GEOM_CONCENTRIC: {
+    out->nrings = p->n_rings;
+    double w = p->r_out_um - p->r_in_um, r = p->r_in_um;
+    for (int k = 0; k < p->n_rings; k++) {
+      out->ring[k] = (lr_ring){0, 0, r, r + w};
+      r += w + p->ring_gap_um;
+    }
+    break;
+  }
+  }
+}

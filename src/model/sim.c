@@ -1,0 +1,406 @@
+/* The simulation: initial tissue, forces, dissipation, polarity, T1s, blow-up detection. */
+#include "model/sim.h"
+
+#include <gsl/gsl_randist.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+void lr_sim_free(lr_sim *s)
+{
+  if (!s)
+    return;
+  lr_mesh_free(s->mesh);
+  free(s->a0), free(s->theta), free(s->f), free(s->v), free(s->w), free(s->area), free(s->cvel);
+  free(s->scratch), free(s->touched), free(s->events), free(s->x_old), free(s->born), free(s->partner);
+  lr_wet_solver_free(&s->wet);
+  lr_contact_free(&s->contact);
+  gsl_rng_free(s->rng);
+  free(s);
+}
+
+static void cell_velocities(lr_sim *s)
+{
+  const lr_mesh *m = s->mesh;
+  for (int c = 0; c < m->nc; c++) {
+    const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
+    double vx = 0, vy = 0;
+    for (int j = 0; j < m->cn[c]; j++)
+      vx += s->v[2 * l[j]], vy += s->v[2 * l[j] + 1];
+    s->cvel[2 * c] = vx / m->cn[c];
+    s->cvel[2 * c + 1] = vy / m->cn[c];
+  }
+}
+
+int lr_sim_velocities(lr_sim *s, lr_error *err)
+{
+  lr_mesh *m = s->mesh;
+  lr_forces(m, &s->mech, s->f, s->area);
+  for (int c = 0; c < m->nc; c++)
+    if (!(s->area[c] > 0))
+      return lr_error_set(err, LR_ENUM, "step %ld (t = %.4f h): cell %d is %s (area %g)", s->step,
+                          s->t, c, isnan(s->area[c]) ? "not a number" : "inverted or of zero area",
+                          s->area[c]);
+  if (isnan(lr_contact_forces(&s->contact, m, s->f)))
+    return lr_error_set(err, LR_ENOMEM, "out of memory");
+  if (s->active)
+    lr_active_forces(m, s->theta, s->p.xi * s->p.v_a_um_per_h, s->f);
+  lr_friction_weights(m, s->w);
+  if (s->p.eta > 0) {
+    int st = lr_velocity_wet(&s->wet, m, s->w, s->p.xi, s->p.eta, s->f, s->p.cg_tol, s->v);
+    s->cg_iterations += s->wet.iterations;
+    if (st)
+      return lr_error_set(err, LR_ENUM, "step %ld (t = %.4f h): the wet solve %s (residual %g)",
+                          s->step, s->t, st == LR_ENOMEM ? "ran out of memory" : "did not converge",
+                          s->wet.residual);
+  } else {
+    lr_velocity_dry(m, s->w, s->p.xi, s->f, s->v);
+  }
+  cell_velocities(s);
+  return LR_OK;
+}
+
+/* d th_J / dt = mu_a / n_J sum_K sin(th_K^vel - th_J) + sqrt(2 D_r) xi(t), with
+   sin(th_K^vel - th_J) = p_J x v_K / |v_K|; a resting neighbour (|v_K| ~ 0) does not pull. */
+static void update_polarity(lr_sim *s)
+{
+  const lr_mesh *m = s->mesh;
+  double dt = s->p.dt_h, mu = s->p.mu_a_per_h, vmin = 1e-9 * (s->p.v_a_um_per_h + 1);
+  double noise = s->p.noise_rot_per_h > 0 ? sqrt(2 * s->p.noise_rot_per_h * dt) : 0;
+  for (int c = 0; c < m->nc; c++) {
+    double px = cos(s->theta[c]), py = sin(s->theta[c]), sum = 0;
+    int n = m->nb_ptr[c + 1] - m->nb_ptr[c];
+    for (int k = m->nb_ptr[c]; k < m->nb_ptr[c + 1]; k++) {
+      const double *vk = s->cvel + 2 * m->nb[k];
+      double speed = hypot(vk[0], vk[1]);
+      if (speed > vmin)
+        sum += (px * vk[1] - py * vk[0]) / speed;
+    }
+    s->scratch[c] = s->theta[c] + (n > 0 ? dt * mu * sum / n : 0);
+  }
+  for (int c = 0; c < m->nc; c++) {
+    s->theta[c] = s->scratch[c] + (noise > 0 ? gsl_ran_gaussian_ziggurat(s->rng, noise) : 0);
+    s->theta[c] = remainder(s->theta[c], 2 * M_PI);
+  }
+}
+
+/* 1 when edge (a, b) was born in a T1 less than the cooldown ago: flipping it back now would
+   be a flip-flop. */
+static int young(const lr_sim *s, int a, int b)
+{
+  return s->partner[a] == b && s->partner[b] == a && s->t - s->born[a] < s->p.t1_cooldown_h;
+}
+
+/* A detachment opens the exterior between two cells; inside the pattern, away from its edge,
+   that would be a wound in a tissue that adheres everywhere on the pattern, so it is refused
+   when the edge's midpoint lies deeper than a quarter of a cell length inside the pattern. */
+static int wound(const lr_sim *s, int left, int a, int b)
+{
+  const lr_mesh *m = s->mesh;
+  int right, pa, pb;
+  lr_topo_faces(m, left, a, b, &right, &pa, &pb);
+  if (pa != LR_OUT && pb != LR_OUT)
+    return 0;
+  double mx = 0.5 * (m->x[2 * a] + m->x[2 * b]), my = 0.5 * (m->x[2 * a + 1] + m->x[2 * b + 1]), gx, gy;
+  double d = lr_pattern_distance(&s->pattern, m->ring[left], mx, my, &gx, &gy);
+  return d < -0.25 * sqrt(s->p.cell_area_um2);
+}
+
+/* Records the edge a T1 made. */
+static void birth(lr_sim *s, const lr_t1 *t1)
+{
+  s->partner[t1->va] = t1->vb, s->partner[t1->vb] = t1->va;
+  s->born[t1->va] = s->born[t1->vb] = s->t;
+}
+
+static int log_event(lr_sim *s, const lr_t1 *t1)
+{
+  if (s->nevents == s->cap_events) {
+    int cap = s->cap_events ? 2 * s->cap_events : 256;
+    lr_event *e = realloc(s->events, (size_t)cap * sizeof *e);
+    if (!e)
+      return LR_ENOMEM;
+    s->events = e;
+    s->cap_events = cap;
+  }
+  lr_event *e = &s->events[s->nevents++];
+  e->t = s->t;
+  e->kind = t1->kind;
+  int cells[4] = {t1->lost_a, t1->lost_b, t1->gained_a, t1->gained_b};
+  e->lost_a = cells[0], e->lost_b = cells[1], e->gained_a = cells[2], e->gained_b = cells[3];
+  for (int k = 0; k < 4; k++) {
+    if (cells[k] == LR_OUT)
+      e->center[2 * k] = e->center[2 * k + 1] = NAN;
+    else
+      lr_mesh_center(s->mesh, cells[k], &e->center[2 * k], &e->center[2 * k + 1]);
+  }
+  return LR_OK;
+}
+
+/* Flips every edge shorter than the T1 length, at most one change per cell per step. */
+static int do_t1s(lr_sim *s)
+{
+  lr_mesh *m = s->mesh;
+  double l1 = s->p.t1_length_um, l2 = l1 * l1;
+  int changed = 0;
+  memset(s->touched, 0, (size_t)m->nc);
+  for (int k = 0; k < m->ne; k++) {
+    const lr_edge e = m->e[k];
+    const double *a = m->x + 2 * e.a, *b = m->x + 2 * e.b;
+    double dx = b[0] - a[0], dy = b[1] - a[1];
+    if (dx * dx + dy * dy >= l2 || young(s, e.a, e.b))
+      continue;
+    int right, pa, pb;
+    lr_topo_faces(m, e.left, e.a, e.b, &right, &pa, &pb);
+    int faces[4] = {e.left, right, pa, pb}, busy = 0;
+    for (int f = 0; f < 4; f++)
+      busy |= faces[f] != LR_OUT && s->touched[faces[f]];
+    if (busy)
+      continue;
+    if (wound(s, e.left, e.a, e.b)) {
+      s->refused_t1++;
+      s->refused_by[0]++;
+      continue;
+    }
+    lr_t1 t1;
+    lr_t1_refusal why = lr_topo_t1(m, e.a, e.b, l1 * s->p.t1_new_factor, &t1);
+    if (why != LR_T1_OK) {
+      s->refused_t1++;
+      s->refused_by[why]++;
+      continue;
+    }
+    for (int f = 0; f < 4; f++)
+      if (faces[f] != LR_OUT)
+        s->touched[faces[f]] = 1;
+    birth(s, &t1);
+    changed = 1;
+    if (s->active) {
+      s->n_t1[t1.kind]++;
+      if (log_event(s, &t1))
+        return LR_ENOMEM;
+    }
+  }
+  return changed ? lr_mesh_update_topology(m) : LR_OK;
+}
+
+/* Fast test: positive area and only left turns (convex) implies simple, for a cell that was
+   simple a step ago; anything else gets the full test. */
+static int cell_ok(const lr_mesh *m, int c)
+{
+  const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
+  int n = m->cn[c], convex = 1;
+  double a = 0;
+  for (int j = 0; j < n; j++) {
+    const double *p0 = m->x + 2 * l[j ? j - 1 : n - 1], *p1 = m->x + 2 * l[j], *p2 = m->x + 2 * l[j + 1 < n ? j + 1 : 0];
+    double turn = (p1[0] - p0[0]) * (p2[1] - p1[1]) - (p1[1] - p0[1]) * (p2[0] - p1[0]);
+    convex &= turn > 0;
+    a += p1[0] * p2[1] - p2[0] * p1[1];
+  }
+  if (!(a > 0))
+    return 0;
+  return convex || lr_mesh_cell_valid(m, c);
+}
+
+/* The fold guard: an edge vertex that passed through an edge-edge is held, with that edge, at
+   its previous position; a cell that the last move made non-simple is mended by a T1 on its
+   shortest edge when that edge is short (< 3 T1 lengths), else its vertices are held. Checks
+   repeat until all pass (the old positions did). */
+static int guard_folds(lr_sim *s, lr_error *err)
+{
+  lr_mesh *m = s->mesh;
+  int changed = 0, bad = 1;
+  for (int pass = 0; bad; pass++) { /* restores only move towards the valid old state */
+    if (pass == 1000)
+      return lr_error_set(err, LR_ENUM, "step %ld (t = %.4f h): the mesh could not be kept planar",
+                          s->step, s->t);
+    bad = 0;
+    int cv, ce;
+    while (lr_contact_crossing(&s->contact, m, s->x_old, &cv, &ce)) {
+      /* an edge vertex went through an edge-edge: hold all three where they were */
+      int vs[3] = {cv, m->e[ce].a, m->e[ce].b};
+      for (int j = 0; j < 3; j++) {
+        m->x[2 * vs[j]] = s->x_old[2 * vs[j]];
+        m->x[2 * vs[j] + 1] = s->x_old[2 * vs[j] + 1];
+      }
+      if (s->active)
+        s->held_moves += 3;
+    }
+    for (int c = 0; c < m->nc; c++) {
+      if (cell_ok(m, c))
+        continue;
+      bad = 1;
+      const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
+      int n = m->cn[c], best = 0;
+      double shortest = INFINITY;
+      for (int j = 0; j < n; j++) {
+        const double *a = m->x + 2 * l[j], *b = m->x + 2 * l[(j + 1) % n];
+        double d = hypot(b[0] - a[0], b[1] - a[1]);
+        if (d < shortest)
+          shortest = d, best = j;
+      }
+      lr_t1 t1;
+      if (shortest < 3 * s->p.t1_length_um && !young(s, l[best], l[(best + 1) % n]) &&
+          !wound(s, c, l[best], l[(best + 1) % n]) &&
+          lr_topo_t1(m, l[best], l[(best + 1) % n], s->p.t1_length_um * s->p.t1_new_factor, &t1) == LR_T1_OK &&
+          cell_ok(m, c)) {
+        changed = 1;
+        birth(s, &t1);
+        s->forced_t1++;
+        /* the T1's positions are the new reference of its two vertices */
+        memcpy(s->x_old + 2 * t1.va, m->x + 2 * t1.va, 2 * sizeof *m->x);
+        memcpy(s->x_old + 2 * t1.vb, m->x + 2 * t1.vb, 2 * sizeof *m->x);
+        if (s->active) {
+          s->n_t1[t1.kind]++;
+          if (log_event(s, &t1))
+            return LR_ENOMEM;
+        }
+        continue;
+      }
+      for (int j = 0; j < m->cn[c]; j++) {
+        int v = l[j];
+        if (m->x[2 * v] != s->x_old[2 * v] || m->x[2 * v + 1] != s->x_old[2 * v + 1]) {
+          m->x[2 * v] = s->x_old[2 * v];
+          m->x[2 * v + 1] = s->x_old[2 * v + 1];
+          if (s->active)
+            s->held_moves++;
+        }
+      }
+    }
+  }
+  return changed && lr_mesh_update_topology(m) ? lr_error_set(err, LR_ENOMEM, "out of memory") : LR_OK;
+}
+
+int lr_sim_step(lr_sim *s, lr_error *err)
+{
+  lr_mesh *m = s->mesh;
+  int st = lr_sim_velocities(s, err);
+  if (st)
+    return st;
+  if (s->active)
+    update_polarity(s);
+  double dt = s->p.dt_h, cap = s->p.max_move_um;
+  memcpy(s->x_old, m->x, (size_t)m->nv * 2 * sizeof *m->x);
+  for (int i = 0; i < m->nv; i++) {
+    double dx = s->v[2 * i] * dt, dy = s->v[2 * i + 1] * dt, d = hypot(dx, dy);
+    if (!isfinite(d))
+      return lr_error_set(err, LR_ENUM, "step %ld (t = %.4f h): vertex %d (of cell %d) moved to NaN",
+                          s->step, s->t, i, m->vf[3 * i] >= 0 ? m->vf[3 * i] : m->vf[3 * i + 1]);
+    if (d > cap) { /* Chaste's rule: no vertex moves more than half the T1 length per step */
+      dx *= cap / d, dy *= cap / d;
+      if (s->active)
+        s->capped_moves++;
+    }
+    m->x[2 * i] += dx;
+    m->x[2 * i + 1] += dy;
+  }
+  if ((st = guard_folds(s, err)))
+    return st;
+  if (do_t1s(s))
+    return lr_error_set(err, LR_ENOMEM, "out of memory");
+  s->step++;
+  s->t = s->active ? s->step * dt : s->t + dt;
+  return LR_OK;
+}
+
+double lr_sim_ring_omega(const lr_sim *s, int k)
+{
+  const lr_mesh *m = s->mesh;
+  const lr_ring *r = &s->pattern.ring[k];
+  double sum = 0;
+  int n = 0;
+  for (int c = 0; c < m->nc; c++) {
+    if (m->ring[c] != k)
+      continue;
+    double cx, cy;
+    lr_mesh_center(m, c, &cx, &cy);
+    double dx = cx - r->cx, dy = cy - r->cy, d2 = dx * dx + dy * dy;
+    if (d2 > 0) {
+      sum += (dx * s->cvel[2 * c + 1] - dy * s->cvel[2 * c]) / d2;
+      n++;
+    }
+  }
+  return n ? sum / n : NAN;
+}
+
+void lr_sim_clear_events(lr_sim *s) { s->nevents = 0; }
+
+lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
+{
+  if (lr_params_check(p, err))
+    return NULL;
+  lr_sim *s = calloc(1, sizeof *s);
+  if (!s) {
+    lr_error_set(err, LR_ENOMEM, "out of memory");
+    return NULL;
+  }
+  s->p = *p;
+  s->seed = seed;
+  s->rng = gsl_rng_alloc(gsl_rng_mt19937);
+  if (!s->rng) {
+    lr_error_set(err, LR_ENOMEM, "out of memory");
+    lr_sim_free(s);
+    return NULL;
+  }
+  gsl_rng_set(s->rng, seed);
+  lr_params_pattern(p, &s->pattern);
+  double *pts;
+  int *real, *ring, n;
+  if (lr_pattern_seeds(&s->pattern, p->cell_area_um2 / p->packing, 0.02, s->rng, &pts, &real, &ring, &n, err)) {
+    lr_sim_free(s);
+    return NULL;
+  }
+  s->mesh = lr_mesh_voronoi(pts, real, ring, n, err);
+  free(pts), free(real), free(ring);
+  if (!s->mesh) {
+    lr_sim_free(s);
+    return NULL;
+  }
+  lr_mesh *m = s->mesh;
+  s->a0 = malloc((size_t)m->nc * sizeof *s->a0);
+  s->theta = malloc((size_t)m->nc * sizeof *s->theta);
+  s->area = malloc((size_t)m->nc * sizeof *s->area);
+  s->cvel = calloc((size_t)m->nc * 2, sizeof *s->cvel);
+  s->scratch = malloc((size_t)m->nc * sizeof *s->scratch);
+  s->touched = malloc((size_t)m->nc);
+  s->x_old = malloc((size_t)m->nv * 2 * sizeof *s->x_old);
+  s->born = malloc((size_t)m->nv * sizeof *s->born);
+  s->partner = malloc((size_t)m->nv * sizeof *s->partner);
+  s->f = malloc((size_t)m->nv * 2 * sizeof *s->f);
+  s->v = calloc((size_t)m->nv * 2, sizeof *s->v);
+  s->w = malloc((size_t)m->nv * sizeof *s->w);
+  if (!s->a0 || !s->theta || !s->area || !s->cvel || !s->scratch || !s->touched || !s->x_old || !s->born || !s->partner || !s->f || !s->v || !s->w) {
+    lr_error_set(err, LR_ENOMEM, "out of memory");
+    lr_sim_free(s);
+    return NULL;
+  }
+  for (int v = 0; v < m->nv; v++)
+    s->partner[v] = -1, s->born[v] = -INFINITY;
+  for (int c = 0; c < m->nc; c++) {
+    s->a0[c] = p->cell_area_um2 * (1 + gsl_ran_gaussian_ziggurat(s->rng, p->area_noise));
+    if (s->a0[c] < 0.2 * p->cell_area_um2)
+      s->a0[c] = 0.2 * p->cell_area_um2;
+    s->theta[c] = gsl_rng_uniform(s->rng) * 2 * M_PI - M_PI;
+  }
+  s->contact.delta = p->contact_range_um;
+  s->contact.k = p->k_contact_per_h;
+  s->mech = (lr_mechanics){&s->pattern, s->a0, p->shape_index * sqrt(p->cell_area_um2),
+                           p->k_area, p->k_perimeter, p->edge_tension, p->k_confine};
+  /* passive relaxation; its rearrangements are not logged */
+  s->t = -p->t_relax_h;
+  long nrelax = (long)ceil(p->t_relax_h / p->dt_h - 1e-9);
+  for (long k = 0; k < nrelax; k++)
+    if (lr_sim_step(s, err)) {
+      lr_sim_free(s);
+      return NULL;
+    }
+  s->active = 1;
+  s->t = 0;
+  s->step = 0;
+  s->capped_moves = 0;
+  s->held_moves = 0;
+  s->forced_t1 = 0;
+  s->refused_t1 = 0;
+  memset(s->refused_by, 0, sizeof s->refused_by);
+  s->cg_iterations = 0;
+  return s;
+}

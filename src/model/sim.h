@@ -1,0 +1,78 @@
+/* The simulation: an active (polar), dry or wet vertex model confined on a pattern, stepped by
+   explicit Euler, with T1 transitions in the bulk and on the tissue edge logged as events. */
+#ifndef LR_SIM_H
+#define LR_SIM_H
+
+#include "base/error.h"
+#include "mesh/mesh.h"
+#include "mesh/pattern.h"
+#include "mesh/topo.h"
+#include "model/contact.h"
+#include "model/dissipation.h"
+#include "model/forces.h"
+#include "model/params.h"
+
+#include <gsl/gsl_rng.h>
+
+/* One topological change: time, kind, the pair losing contact, the pair gaining it (LR_OUT is
+   the exterior) and the four cells' centres at that time (NaN for the exterior). */
+typedef struct {
+  double t;
+  int kind; /* lr_t1_kind */
+  int lost_a, lost_b, gained_a, gained_b;
+  double center[8]; /* lost_a, lost_b, gained_a, gained_b: x, y each */
+} lr_event;
+
+typedef struct {
+  lr_params p;
+  unsigned long seed;
+  lr_pattern pattern;
+  lr_mesh *mesh;
+  lr_mechanics mech;
+  double *a0;       /* nc preferred areas */
+  double *theta;    /* nc polarity angles */
+  double *f, *v, *w; /* 2nv forces, 2nv velocities, nv friction weights */
+  double *area;     /* nc areas of the last force evaluation */
+  double *cvel;     /* 2nc cell velocities (mean of their vertices') */
+  double *scratch;  /* nc */
+  double *x_old;    /* 2nv positions before the last move */
+  double *born;     /* nv: time of the T1 that made the vertex's newest edge */
+  int *partner;     /* nv: the other end of that edge (-1: none) */
+  char *touched;    /* nc: cell changed topology this step */
+  lr_wet_solver wet;
+  lr_contact contact;
+  gsl_rng *rng;
+  double t;         /* h; negative during the relaxation */
+  long step;
+  int active;       /* 0 during the passive relaxation */
+  lr_event *events;
+  int nevents, cap_events;
+  long n_t1[3];     /* counts by kind since t = 0 */
+  long refused_t1;
+  long refused_by[6]; /* by lr_t1_refusal; [0]: detachments that would wound the tissue */
+  long capped_moves;
+  long held_moves;  /* vertices held back because their move would fold a cell */
+  long forced_t1;   /* T1s done on a short edge of a folding cell */
+  long cg_iterations;
+} lr_sim;
+
+/* Builds the initial tissue (seed points, Voronoi, A0 noise, random polarities) and relaxes it
+   passively for t_relax_h. Same parameters and seed, same bits. */
+lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err);
+void lr_sim_free(lr_sim *s);
+
+/* One time step. Fails with the step and cell in err on a blow-up (NaN, an inverted or
+   zero-area cell) or a wet solve that does not converge. */
+int lr_sim_step(lr_sim *s, lr_error *err);
+
+/* Evaluates forces and velocities at the current positions without moving (fills f, v, cvel). */
+int lr_sim_velocities(lr_sim *s, lr_error *err);
+
+/* Angular velocity (rad/h) of ring k about its centre: mean over its cells of
+   (r - c) x v / |r - c|^2, r the cell centre and v the cell velocity. */
+double lr_sim_ring_omega(const lr_sim *s, int k);
+
+/* Removes the logged events (after they were written). */
+void lr_sim_clear_events(lr_sim *s);
+
+#endif

@@ -56,12 +56,12 @@ endif
 
 unit_tests = tests/test-describe tests/test-ttest tests/test-anova tests/test-fraction \
 	tests/test-pool tests/test-adjust tests/test-bootstrap tests/test-table tests/test-roundoff \
-	tests/test-ringlaw tests/test-ringfit
-check_PROGRAMS = $(unit_tests) tests/bench-bootstrap
-program_tests = tests/rheo-stats.sh tests/rheo-stats-errors.sh tests/paper-stats.sh tests/rheo-fit.sh
+	tests/test-ringlaw tests/test-ringfit tests/test-mesh tests/test-model
+check_PROGRAMS = $(unit_tests) tests/bench-bootstrap tests/bench-sim
+program_tests = tests/rheo-stats.sh tests/rheo-stats-errors.sh tests/paper-stats.sh tests/rheo-fit.sh tests/rheo-sim.sh
 TESTS = $(unit_tests) $(program_tests)
 noinst_HEADERS = tests/tap.h
-EXTRA_DIST = autogen.sh $(program_tests) tests/lib.sh tests/data README.md .ci data reports/README.md
+EXTRA_DIST = autogen.sh $(program_tests) tests/lib.sh tests/data README.md .ci data reports/README.md src/io/runfile-schema.md
 
 tests_test_describe_SOURCES = tests/test-describe.c
 tests_test_ttest_SOURCES = tests/test-ttest.c
@@ -74,7 +74,10 @@ tests_test_table_SOURCES = tests/test-table.c
 tests_test_roundoff_SOURCES = tests/test-roundoff.c
 tests_test_ringlaw_SOURCES = tests/test-ringlaw.c
 tests_test_ringfit_SOURCES = tests/test-ringfit.c
+tests_test_mesh_SOURCES = tests/test-mesh.c
+tests_test_model_SOURCES = tests/test-model.c
 tests_bench_bootstrap_SOURCES = tests/bench-bootstrap.c
+tests_bench_sim_SOURCES = tests/bench-sim.c
 
 # --- the paper's statistics, recomputed from data/paper -------------------------------------
 reproduce: src/rheo-report
@@ -82,8 +85,9 @@ reproduce: src/rheo-report
 	src/rheo-report paper-stats --data $(top_srcdir)/data/paper --out reports
 	@echo "wrote reports/paper-statistics.tsv and reports/paper-statistics.tex"
 
-bench: tests/bench-bootstrap
+bench: tests/bench-bootstrap tests/bench-sim
 	tests/bench-bootstrap
+	tests/bench-sim
 
 .PHONY: reproduce bench
 CLEANFILES = reports/paper-statistics.tsv reports/paper-statistics.tex
@@ -91,3 +95,5 @@ CLEANFILES = reports/paper-statistics.tsv reports/paper-statistics.tex
 paperdatadir = $(pkgdatadir)/paper
 dist_paperdata_DATA = data/paper/groups.tsv data/paper/pooled.tsv data/paper/tests.tsv \
 	data/paper/fractions.tsv data/paper/fits.tsv data/paper/geometry.tsv data/paper/README.md
+paramsdir = $(pkgdatadir)/params
+dist_params_DATA = data/params/default.ini

@@ -120,5 +120,5 @@ void lr_paramfile_format(const lr_params *p, const lr_param_key *k, char *buf, s
   else if (k->type == LR_KEY_INT)
     snprintf(buf, len, "%d", *(const int *)base);
   else
-    snprintf(buf, len, "%.17g", *(const double *)base);
+    snprintf(buf, len, "%.15g", *(const double *)base);
 }

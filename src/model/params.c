@@ -37,6 +37,8 @@ const lr_param_key lr_param_keys[] = {
     {"v_a_um_per_h", R(v_a_um_per_h), 32.9, 0, 1e5, 0, "free migration speed v_a = F_a / xi"},
     {"mu_a_per_h", R(mu_a_per_h), 0.265, 0, 1e4, 0, "polarity-velocity alignment rate mu_a"},
     {"noise_rot_rad2_per_h", R(noise_rot_per_h), 0, 0, 1e4, 0, "rotational diffusion D_r of the polarity"},
+    {"polarity_tangential", I(polarity_tangential), 0, 0, 1, 0,
+     "1: polarities start along each ring's counter-clockwise tangent (0: random, the paper's)"},
     {"xi", R(xi), 1, 0, 1e6, 1, "substrate friction per cell (unit of force per speed)"},
     {"eta", R(eta), 0.2, 0, 1e6, 0, "junctional viscosity (wet model, Fu et al. 2024); 0 = dry"},
     {"cg_tol", R(cg_tol), 1e-9, 0, 1e-2, 1, "relative residual of the wet solve"},

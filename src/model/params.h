@@ -31,6 +31,7 @@ typedef struct {
   double v_a_um_per_h;            /* free speed v_a = F_a / xi */
   double mu_a_per_h;              /* polarity alignment rate */
   double noise_rot_per_h;         /* rotational diffusion D_r of the polarity, rad^2/h */
+  int polarity_tangential;        /* 1: start with polarities along each ring's ccw tangent */
   /* dissipation */
   double xi;                      /* substrate friction per cell (the unit of force / speed) */
   double eta;                     /* junctional viscosity, xi (Fu et al. 2024); 0 = dry */

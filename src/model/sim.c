@@ -393,6 +393,13 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
       lr_sim_free(s);
       return NULL;
     }
+  if (p->polarity_tangential)
+    for (int c = 0; c < m->nc; c++) {
+      double cx, cy;
+      lr_mesh_center(m, c, &cx, &cy);
+      const lr_ring *r = &s->pattern.ring[m->ring[c]];
+      s->theta[c] = atan2(cx - r->cx, -(cy - r->cy)); /* direction of (-(y - cy), x - cx) */
+    }
   s->active = 1;
   s->t = 0;
   s->step = 0;

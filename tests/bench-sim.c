@@ -1,0 +1,79 @@
+/* Benchmark of the simulator: cell-steps per second (cells x steps / wall second, one core) for
+   the dry and the wet model on the double ring and on disks of about 10^3 and 10^4 cells, and
+   the wall time of a 48-hour double-ring run with output every t_out. Prints numbers only. */
+#include "io/runfile.h"
+#include "model/sim.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <time.h>
+
+static double now(void)
+{
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static void rate(const char *name, lr_geometry g, double r_out, double eta, int steps)
+{
+  lr_params p;
+  lr_params_default(&p);
+  p.geometry = g, p.eta = eta, p.t_relax_h = 0.05;
+  if (g == LR_GEOM_DISK)
+    p.r_out_um = r_out;
+  lr_error err;
+  lr_sim *s = lr_sim_alloc(&p, 1, &err);
+  if (!s) {
+    printf("%s: %s\n", name, err.msg);
+    return;
+  }
+  double t0 = now();
+  for (int k = 0; k < steps; k++)
+    if (lr_sim_step(s, &err)) {
+      printf("%s: %s\n", name, err.msg);
+      break;
+    }
+  double dt = now() - t0;
+  printf("%-28s %-4s %6d cells %6d steps %7.3f s  %.3g cell-steps/s  %.1f CG it/step\n", name,
+         eta > 0 ? "wet" : "dry", s->mesh->nc, steps, dt, (double)s->mesh->nc * steps / dt,
+         (double)s->cg_iterations / steps);
+  lr_sim_free(s);
+}
+
+int main(void)
+{
+  rate("double ring", LR_GEOM_DOUBLE, 0, 0, 10000);
+  rate("double ring", LR_GEOM_DOUBLE, 0, 0.2, 10000);
+  rate("disk ~1e3 cells", LR_GEOM_DISK, 170, 0, 1000);
+  rate("disk ~1e3 cells", LR_GEOM_DISK, 170, 0.2, 1000);
+  rate("disk ~1e4 cells", LR_GEOM_DISK, 538, 0, 100);
+  rate("disk ~1e4 cells", LR_GEOM_DISK, 538, 0.2, 100);
+
+  /* one 48 h WT double-ring run with frames every t_out, as rheo-sim does it */
+  lr_params p;
+  lr_params_default(&p);
+  lr_error err;
+  double t0 = now();
+  lr_sim *s = lr_sim_alloc(&p, 1, &err);
+  lr_runfile *f = s ? lr_runfile_create("bench-sim.h5", s, "bench", &err) : NULL;
+  long n = lrint(p.t_end_h / p.dt_h), every = lrint(p.t_out_h / p.dt_h);
+  int st = !f;
+  if (!st)
+    st = lr_sim_velocities(s, &err) || lr_runfile_frame(f, s, &err);
+  for (long k = 1; k <= n && !st; k++) {
+    st = lr_sim_step(s, &err);
+    if (!st && k % every == 0)
+      st = lr_sim_velocities(s, &err) || lr_runfile_frame(f, s, &err);
+  }
+  if (f)
+    lr_runfile_close(f, !st, NULL);
+  remove("bench-sim.h5");
+  if (st)
+    printf("48 h double ring: %s\n", err.msg);
+  else
+    printf("48 h WT double ring (wet, %d cells, %ld steps, %ld frames): %.2f s wall\n", s->mesh->nc, n,
+           n / every + 1, now() - t0);
+  lr_sim_free(s);
+  return 0;
+}

@@ -1,0 +1,45 @@
+#!/bin/sh
+# rheo-sim end to end: parameter errors name file, line and key; the HDF5 output is readable,
+# complete and bit-identical for the same seed; a killed run leaves a readable file marked
+# incomplete.
+. "${top_srcdir:-.}/tests/lib.sh"
+
+short="--set t_end_h=0.5 --set t_out_h=0.1 --set t_relax_h=0.1 --quiet"
+"$bin/rheo-sim" $short --seed 3 -o "$tmp/a.h5"
+"$bin/rheo-sim" $short --seed 3 -o "$tmp/b.h5"
+"$bin/rheo-sim" $short --seed 4 -o "$tmp/c.h5"
+check "h5dump reads the run file" h5dump -H "$tmp/a.h5"
+check "the run is marked complete" sh -c "h5dump -a /complete '$tmp/a.h5' | grep -q '(0): 1'"
+check "same seed, same datasets (h5diff)" h5diff "$tmp/a.h5" "$tmp/b.h5"
+check "another seed, other data" sh -c "! h5diff -q '$tmp/a.h5' '$tmp/c.h5'"
+check "6 frames: t = 0 and every 0.1 h" sh -c "h5dump -H -d /frames/time '$tmp/a.h5' | grep -q 'DATASPACE  SIMPLE { ( 6 )'"
+check "parameters are attributes" sh -c "h5dump -a /parameters/v_a_um_per_h '$tmp/a.h5' | grep -q 32.9"
+check "the seed is an attribute" sh -c "h5dump -a /seed '$tmp/a.h5' | grep -q '(0): 3'"
+check "the default ini parses" "$bin/rheo-sim" "$top_srcdir/data/params/default.ini" $short -o "$tmp/d.h5"
+check "and matches the built-in defaults" h5diff "$tmp/d.h5" "$tmp/a.h5" /parameters /parameters
+
+"$bin/rheo-sim" --set t_end_h=5 --set t_relax_h=0.1 --quiet --kill-at-frame 3 -o "$tmp/k.h5" 2>/dev/null && not_ok "killed run exits non-zero" || ok "killed run exits non-zero"
+check "a killed run leaves a readable file" h5dump -H "$tmp/k.h5"
+check "marked incomplete" sh -c "h5dump -a /complete '$tmp/k.h5' | grep -q '(0): 0'"
+
+fails() {
+  name=$1 pat=$2; shift 2
+  if "$@" > "$tmp/out" 2> "$tmp/err"; then not_ok "$name (exit 0)"; return; fi
+  if [ -s "$tmp/out" ] || [ "$(wc -l < "$tmp/err")" -ne 1 ] || ! grep -q -- "$pat" "$tmp/err"; then
+    not_ok "$name"; sed 's/^/#   /' "$tmp/err"; else ok "$name"; fi
+}
+printf '[pattern]\nr_in_um = 90\nbogus_key = 3\n' > "$tmp/bad1.ini"
+fails "unknown key names file:line:key" "bad1.ini:3: key 'bogus_key'" "$bin/rheo-sim" "$tmp/bad1.ini" -o "$tmp/x.h5"
+printf 'dt_h = fast\n' > "$tmp/bad2.ini"
+fails "malformed value" "bad2.ini:1: key 'dt_h'" "$bin/rheo-sim" "$tmp/bad2.ini" -o "$tmp/x.h5"
+printf 'dt_h = -1\n' > "$tmp/bad3.ini"
+fails "dt <= 0" "bad3.ini:1: key 'dt_h'" "$bin/rheo-sim" "$tmp/bad3.ini" -o "$tmp/x.h5"
+printf 'k_perimeter_per_h = -2\n' > "$tmp/bad4.ini"
+fails "negative stiffness" "key 'k_perimeter_per_h'" "$bin/rheo-sim" "$tmp/bad4.ini" -o "$tmp/x.h5"
+fails "R_in >= R_out" "r_in_um = 120 must be smaller" "$bin/rheo-sim" --set r_in_um=120 -o "$tmp/x.h5"
+fails "unknown --set key" "--set nope: unknown key" "$bin/rheo-sim" --set nope=1 -o "$tmp/x.h5"
+fails "bad geometry" "not one of single" "$bin/rheo-sim" --set geometry=triangle -o "$tmp/x.h5"
+fails "no output" "-o RUN.h5" "$bin/rheo-sim" --quiet
+check "no output file after a parameter error" test ! -e "$tmp/x.h5"
+check "--help" "$bin/rheo-sim" --help
+done_testing

@@ -1,0 +1,263 @@
+/* The model by its laws: forces against finite differences of the energy, viscous forces that
+   vanish for rigid motions, eta = 0 giving the dry velocities, the wet solve's residual,
+   monotone passive relaxation, invariants over a long run, the single-ring law
+   V1(r) = v_a mu_a r / sqrt(mu_a^2 r^2 + v_a^2) (paper Eq. vfinal) and both flow modes on
+   double rings. */
+#include "model/sim.h"
+#include "tap.h"
+
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+#include <stdlib.h>
+#include <string.h>
+
+static lr_sim *make(lr_geometry g, double r_in, double r_out, unsigned long seed, double eta)
+{
+  lr_params p;
+  lr_params_default(&p);
+  p.geometry = g, p.r_in_um = r_in, p.r_out_um = r_out, p.eta = eta;
+  lr_error err;
+  lr_sim *s = lr_sim_alloc(&p, seed, &err);
+  if (!s)
+    printf("# %s\n", err.msg);
+  return s;
+}
+
+/* Perturbs every vertex, some out of the pattern, so that every energy term acts. */
+static void shake(lr_sim *s, double amp)
+{
+  gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(r, 3);
+  for (int i = 0; i < 2 * s->mesh->nv; i++)
+    s->mesh->x[i] += gsl_ran_flat(r, -amp, amp);
+  gsl_rng_free(r);
+}
+
+static void test_forces(void)
+{
+  lr_sim *s = make(LR_GEOM_SINGLE, 70, 100, 1, 0.2);
+  shake(s, 2.0);
+  s->mech.edge_tension = 3; /* line tension on the tissue edge too */
+  lr_mesh *m = s->mesh;
+  double *f = malloc((size_t)m->nv * 2 * sizeof *f), worst = 0;
+  lr_forces(m, &s->mech, f, NULL);
+  int outside = 0;
+  for (int v = 0; v < m->nv; v++) {
+    double gx, gy;
+    outside += lr_pattern_distance(&s->pattern, lr_vertex_ring(m, v), m->x[2 * v], m->x[2 * v + 1], &gx, &gy) > 0;
+  }
+  tap_ok(outside > 10, "some vertices sit outside the pattern (confinement acts)");
+  for (int i = 0; i < 2 * m->nv; i++) {
+    double x = m->x[i], h = 1e-5;
+    m->x[i] = x + h;
+    double ep = lr_energy(m, &s->mech);
+    m->x[i] = x - h;
+    double em = lr_energy(m, &s->mech);
+    m->x[i] = x;
+    double fd = -(ep - em) / (2 * h), err = fabs(fd - f[i]) / (fabs(fd) + 1);
+    worst = err > worst ? err : worst;
+  }
+  tap_close(worst, 0, 1e-5, "forces = -grad E by central differences (area, perimeter, confinement, tension)");
+  free(f);
+  lr_sim_free(s);
+}
+
+static void test_viscous(void)
+{
+  lr_sim *s = make(LR_GEOM_DISK, 0, 50, 2, 0.7);
+  lr_mesh *m = s->mesh;
+  int n2 = 2 * m->nv;
+  double *v = malloc((size_t)n2 * sizeof *v), *out = malloc((size_t)n2 * sizeof *out), worst = 0;
+  for (int i = 0; i < m->nv; i++) /* translation + rotation about (3, -2) */
+    v[2 * i] = 5 - 0.7 * (m->x[2 * i + 1] + 2), v[2 * i + 1] = -2 + 0.7 * (m->x[2 * i] - 3);
+  lr_viscous_force(m, 0.7, v, out);
+  for (int i = 0; i < n2; i++)
+    worst = fabs(out[i]) > worst ? fabs(out[i]) : worst;
+  tap_close(worst, 0, 1e-10, "no viscous force for rigid translation plus rotation");
+  for (int i = 0; i < m->nv; i++) /* a shear does dissipate */
+    v[2 * i] = 0.5 * m->x[2 * i + 1], v[2 * i + 1] = 0;
+  lr_viscous_force(m, 0.7, v, out);
+  worst = 0;
+  for (int i = 0; i < n2; i++)
+    worst = fabs(out[i]) > worst ? fabs(out[i]) : worst;
+  tap_ok(worst > 0.1, "a shear flow feels junctional viscosity");
+
+  /* the wet solve: residual below tolerance; eta = 0 reproduces the dry velocities */
+  double *f = malloc((size_t)n2 * sizeof *f), *w = malloc((size_t)m->nv * sizeof *w);
+  double *vd = malloc((size_t)n2 * sizeof *vd), *r = malloc((size_t)n2 * sizeof *r);
+  shake(s, 1.0);
+  lr_forces(m, &s->mech, f, NULL);
+  lr_active_forces(m, s->theta, 32.9, f);
+  lr_friction_weights(m, w);
+  memset(v, 0, (size_t)n2 * sizeof *v);
+  lr_wet_solver ws = {0};
+  TAP_OK(lr_velocity_wet(&ws, m, w, 1, 0.7, f, 1e-10, v) == 0);
+  lr_wet_apply(&ws, m, w, 1, 0.7, v, r);
+  double rn = 0, fn = 0;
+  for (int i = 0; i < n2; i++)
+    rn += (f[i] - r[i]) * (f[i] - r[i]), fn += f[i] * f[i];
+  tap_ok(sqrt(rn / fn) <= 1e-10, "wet solve residual |F - A v| / |F| below its tolerance");
+  printf("# CG iterations from rest: %d\n", ws.iterations);
+  lr_velocity_dry(m, w, 1, f, vd);
+  memset(v, 0, (size_t)n2 * sizeof *v);
+  TAP_OK(lr_velocity_wet(&ws, m, w, 1, 0, f, 1e-13, v) == 0);
+  worst = 0;
+  for (int i = 0; i < n2; i++)
+    worst = fmax(worst, fabs(v[i] - vd[i]) / (fabs(vd[i]) + 1));
+  tap_close(worst, 0, 1e-11, "eta = 0 gives exactly the dry velocities");
+  /* a uniformly polarised free tissue moves at v_a = F_a / xi */
+  for (int c = 0; c < m->nc; c++)
+    s->theta[c] = 0.3;
+  memset(f, 0, (size_t)n2 * sizeof *f);
+  lr_active_forces(m, s->theta, 32.9, f);
+  lr_velocity_dry(m, w, 1, f, vd);
+  tap_close(vd[0], 32.9 * cos(0.3), 1e-12, "free speed of a polarised tissue is v_a (x)");
+  tap_close(vd[2 * m->nv - 1], 32.9 * sin(0.3), 1e-12, "free speed of a polarised tissue is v_a (y)");
+  lr_wet_solver_free(&ws);
+  free(v), free(out), free(f), free(w), free(vd), free(r);
+  lr_sim_free(s);
+}
+
+static void test_relaxation(void)
+{
+  lr_params p;
+  lr_params_default(&p);
+  /* explicit Euler is a gradient flow for small steps: dt well below the elastic time */
+  p.geometry = LR_GEOM_DISK, p.r_out_um = 50, p.v_a_um_per_h = 0, p.dt_h = 0.0002;
+  lr_error err;
+  lr_sim *s = lr_sim_alloc(&p, 4, &err);
+  shake(s, 0.3);
+  double e0 = lr_energy(s->mesh, &s->mech), prev = e0;
+  int monotone = 1, skipped = 0;
+  long t1s = 0;
+  for (int k = 0; k < 2000; k++) {
+    lr_sim_step(s, &err);
+    double e = lr_energy(s->mesh, &s->mech);
+    long now = s->n_t1[0] + s->n_t1[1] + s->n_t1[2];
+    if (now != t1s) /* a T1 is a jump between two energy landscapes, not a step of the flow */
+      skipped++;
+    else
+      monotone &= e <= prev * (1 + 1e-12);
+    t1s = now;
+    prev = e;
+  }
+  printf("# %d of 2000 steps had a T1 and were not compared\n", skipped);
+  tap_ok(monotone, "passive relaxation (F_a = 0, no noise) lowers the energy at every step without a T1");
+  tap_ok(prev < e0, "and overall");
+  lr_sim_free(s);
+}
+
+static void test_long_run(void)
+{
+  lr_params p;
+  lr_params_default(&p);
+  p.eta = 0;
+  lr_error err;
+  lr_sim *s = lr_sim_alloc(&p, 7, &err);
+  int nc = s->mesh->nc, ok = 1, checks = 0;
+  for (int k = 0; k < 8000 && ok; k++) {
+    if (lr_sim_step(s, &err)) {
+      printf("# %s\n", err.msg);
+      ok = 0;
+    }
+    if (k % 200 == 199) {
+      checks++;
+      if (lr_mesh_check(s->mesh, &err)) {
+        printf("# t = %g: %s\n", s->t, err.msg);
+        ok = 0;
+      }
+    }
+  }
+  long n = s->n_t1[0] + s->n_t1[1] + s->n_t1[2];
+  printf("# 8 h double ring: T1 bulk %ld, detach %ld, join %ld\n", s->n_t1[0], s->n_t1[1], s->n_t1[2]);
+  tap_ok(ok && checks == 40, "mesh invariants hold every 0.2 h over 8 h of a double ring");
+  tap_ok(s->mesh->nc == nc, "cell count conserved");
+  tap_ok(n > 0, "topological changes happened");
+  lr_sim_free(s);
+}
+
+/* Mean |omega| r over the last part of a single ring of mid-radius r, width 10 um. */
+static double ring_speed(double r, double *rms)
+{
+  lr_params p;
+  lr_params_default(&p);
+  p.geometry = LR_GEOM_SINGLE, p.r_in_um = r - 5, p.r_out_um = r + 5, p.eta = 0;
+  p.polarity_tangential = 1;
+  lr_error err;
+  lr_sim *s = lr_sim_alloc(&p, 11, &err);
+  double sum = 0;
+  int n = 0;
+  for (int k = 0; k < 20000; k++) {
+    lr_sim_step(s, &err);
+    if (k >= 10000 && k % 50 == 0) {
+      lr_sim_velocities(s, &err);
+      sum += lr_sim_ring_omega(s, 0);
+      n++;
+    }
+  }
+  lr_sim_free(s);
+  *rms = sqrt(((r - 5) * (r - 5) + (r + 5) * (r + 5)) / 2);
+  return fabs(sum / n) * *rms;
+}
+
+static void test_v1(void)
+{
+  const double va = 32.9, mua = 0.265, rc = va / mua; /* paper: WT single-ring fit */
+  const double radii[3] = {0.5 * rc, rc, 2 * rc};
+  for (int k = 0; k < 3; k++) {
+    double rms, v = ring_speed(radii[k], &rms);
+    double v1 = va * mua * rms / sqrt(mua * mua * rms * rms + va * va);
+    char name[96];
+    snprintf(name, sizeof name, "single ring r = %.0f um: V = %.2f vs V1 = %.2f um/h (5%%)", rms, v, v1);
+    tap_close(v / v1, 1, 0.05, name);
+  }
+}
+
+static void test_modes(void)
+{
+  int odr = 0, sdr = 0;
+  for (unsigned long seed = 1; seed <= 6; seed++) {
+    lr_params p;
+    lr_params_default(&p);
+    p.eta = 0;
+    lr_error err;
+    lr_sim *s = lr_sim_alloc(&p, seed, &err);
+    double w0 = 0, w1 = 0;
+    for (int k = 0; k < 24000; k++) {
+      lr_sim_step(s, &err);
+      if (k >= 16000 && k % 100 == 0) {
+        lr_sim_velocities(s, &err);
+        w0 += lr_sim_ring_omega(s, 0), w1 += lr_sim_ring_omega(s, 1);
+      }
+    }
+    printf("# seed %lu: mean omega %.4f %.4f rad/h\n", seed, w0 / 80, w1 / 80);
+    odr += w0 * w1 < 0;
+    sdr += w0 * w1 > 0;
+    lr_sim_free(s);
+  }
+  tap_ok(odr > 0, "counter-rotating rings (ODR) appear over six seeds");
+  tap_ok(sdr > 0, "co-rotating rings (SDR) appear over six seeds");
+}
+
+static void test_determinism(void)
+{
+  lr_sim *a = make(LR_GEOM_DOUBLE, 90, 100, 5, 0.2), *b = make(LR_GEOM_DOUBLE, 90, 100, 5, 0.2);
+  lr_error err;
+  for (int k = 0; k < 500; k++)
+    lr_sim_step(a, &err), lr_sim_step(b, &err);
+  TAP_OK(memcmp(a->mesh->x, b->mesh->x, (size_t)a->mesh->nv * 2 * sizeof(double)) == 0);
+  TAP_OK(memcmp(a->theta, b->theta, (size_t)a->mesh->nc * sizeof(double)) == 0);
+  lr_sim_free(a), lr_sim_free(b);
+}
+
+int main(void)
+{
+  test_forces();
+  test_viscous();
+  test_relaxation();
+  test_determinism();
+  test_long_run();
+  test_v1();
+  test_modes();
+  return tap_done();
+}

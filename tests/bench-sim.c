@@ -6,7 +6,9 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <time.h>
+#include <unistd.h>
 
 static double now(void)
 {
@@ -19,7 +21,7 @@ static void rate(const char *name, lr_geometry g, double r_out, double eta, int 
 {
   lr_params p;
   lr_params_default(&p);
-  p.geometry = g, p.eta = eta, p.t_relax_h = 0.05;
+  p.geometry = g, p.eta = eta, p.t_relax_h = 0.2;
   if (g == LR_GEOM_DISK)
     p.r_out_um = r_out;
   lr_error err;
@@ -56,7 +58,11 @@ int main(void)
   lr_error err;
   double t0 = now();
   lr_sim *s = lr_sim_alloc(&p, 1, &err);
-  lr_runfile *f = s ? lr_runfile_create("bench-sim.h5", s, "bench", &err) : NULL;
+  char path[] = "/tmp/bench-sim-XXXXXX";
+  int fd = mkstemp(path);
+  if (fd >= 0)
+    close(fd);
+  lr_runfile *f = s && fd >= 0 ? lr_runfile_create(path, s, "bench", &err) : NULL;
   long n = lrint(p.t_end_h / p.dt_h), every = lrint(p.t_out_h / p.dt_h);
   int st = !f;
   if (!st)
@@ -68,7 +74,7 @@ int main(void)
   }
   if (f)
     lr_runfile_close(f, !st, NULL);
-  remove("bench-sim.h5");
+  remove(path);
   if (st)
     printf("48 h double ring: %s\n", err.msg);
   else

@@ -14,7 +14,7 @@ const char *lr_geometry_name(lr_geometry g)
 /* Signed distance to one annulus: max(r_in - rho, rho - r_out). */
 static double annulus_distance(const lr_ring *r, double x, double y, double *gx, double *gy)
 {
-  double dx = x - r->cx, dy = y - r->cy, rho = hypot(dx, dy);
+  double dx = x - r->cx, dy = y - r->cy, rho = sqrt(dx * dx + dy * dy);
   double ux = rho > 0 ? dx / rho : 1, uy = rho > 0 ? dy / rho : 0;
   double outer = rho - r->r_out, inner = r->r_in - rho;
   if (r->r_in > 0 && inner > outer) {
@@ -34,7 +34,7 @@ double lr_pattern_distance(const lr_pattern *p, int ring, double x, double y, do
   double ux[2], uy[2], o[2], h[2];
   for (int k = 0; k < 2; k++) {
     const lr_ring *r = &p->ring[k];
-    double dx = x - r->cx, dy = y - r->cy, rho = hypot(dx, dy);
+    double dx = x - r->cx, dy = y - r->cy, rho = sqrt(dx * dx + dy * dy);
     ux[k] = rho > 0 ? dx / rho : 1, uy[k] = rho > 0 ? dy / rho : 0;
     o[k] = rho - r->r_out;
     h[k] = r->r_in - rho;

@@ -9,15 +9,15 @@
 
 void lr_contact_free(lr_contact *c)
 {
-  free(c->head), free(c->next), free(c->item);
-  c->head = c->next = c->item = NULL;
-  c->cap_items = c->cap_bins = 0;
+  free(c->head), free(c->next), free(c->item), free(c->pairs);
+  c->head = c->next = c->item = c->pairs = NULL;
+  c->cap_items = c->cap_bins = c->cap_pairs = c->npairs = 0;
 }
 
-static int bin_of(const lr_contact *c, double x, double y, int *ix, int *iy)
+static inline int bin_of(const lr_contact *c, double x, double y, int *ix, int *iy)
 {
-  *ix = (int)floor((x - c->x0) / c->h);
-  *iy = (int)floor((y - c->y0) / c->h);
+  *ix = (int)((x - c->x0) * c->inv_h); /* x >= x0 inside the box, so truncation floors */
+  *iy = (int)((y - c->y0) * c->inv_h);
   *ix = *ix < 0 ? 0 : *ix >= c->nx ? c->nx - 1 : *ix;
   *iy = *iy < 0 ? 0 : *iy >= c->ny ? c->ny - 1 : *iy;
   return *iy * c->nx + *ix;
@@ -44,14 +44,16 @@ double lr_contact_forces(lr_contact *c, const lr_mesh *m, double *f)
   for (int k = 0; k < m->ne; k++)
     if (m->e[k].right == LR_OUT) {
       const double *a = m->x + 2 * m->e[k].a, *b = m->x + 2 * m->e[k].b;
-      mean_len += hypot(b[0] - a[0], b[1] - a[1]) / nb;
+      mean_len += sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1])) / nb;
     }
   c->h = fmax(4 * c->delta, mean_len);
   c->x0 = x0 - c->h, c->y0 = y0 - c->h;
+  c->inv_h = 1 / c->h;
   c->nx = (int)((x1 - x0) / c->h) + 3, c->ny = (int)((y1 - y0) / c->h) + 3;
   if ((long)c->nx * c->ny > 4L * 1024 * 1024) { /* a runaway tissue: coarser bins */
     double s = sqrt((double)c->nx * c->ny / (4.0 * 1024 * 1024));
     c->h *= s;
+    c->inv_h = 1 / c->h;
     c->nx = (int)((x1 - x0) / c->h) + 3, c->ny = (int)((y1 - y0) / c->h) + 3;
   }
   int nbins = c->nx * c->ny;
@@ -89,7 +91,8 @@ double lr_contact_forces(lr_contact *c, const lr_mesh *m, double *f)
         c->head[bin] = used++;
       }
   }
-  double energy = 0;
+  double energy = 0, reach = c->delta + 2 * c->max_move;
+  c->npairs = 0;
   for (int v = 0; v < m->nv; v++) {
     if (!lr_vertex_on_edge(m, v))
       continue;
@@ -105,6 +108,17 @@ double lr_contact_forces(lr_contact *c, const lr_mesh *m, double *f)
       s = s < 0 ? 0 : s > 1 ? 1 : s;
       double qx = a[0] + s * ex, qy = a[1] + s * ey, dx = p[0] - qx, dy = p[1] - qy;
       double d = sqrt(dx * dx + dy * dy);
+      if (d < reach) { /* a candidate for the crossing check after the move */
+        if (c->npairs == c->cap_pairs) {
+          int cap = c->cap_pairs ? 2 * c->cap_pairs : 256;
+          int *pr = realloc(c->pairs, (size_t)cap * 2 * sizeof *pr);
+          if (!pr)
+            return NAN;
+          c->pairs = pr, c->cap_pairs = cap;
+        }
+        c->pairs[2 * c->npairs] = v, c->pairs[2 * c->npairs + 1] = c->item[it];
+        c->npairs++;
+      }
       if (d >= c->delta || d == 0)
         continue;
       /* E = K/2 (delta - d)^2: the vertex is pushed along (p - q)/d, the edge's ends back by
@@ -127,34 +141,27 @@ static double orient(const double *a, const double *b, const double *p)
 int lr_contact_crossing(const lr_contact *c, const lr_mesh *m, const double *x_old, int *vertex,
                         int *edge)
 {
-  if (c->k <= 0 || c->delta <= 0 || !c->head)
-    return 0;
-  for (int v = 0; v < m->nv; v++) {
-    if (!lr_vertex_on_edge(m, v))
+  for (int i = 0; i < c->npairs; i++) {
+    int v = c->pairs[2 * i], k = c->pairs[2 * i + 1];
+    if (k >= m->ne)
+      continue;
+    const lr_edge *e = &m->e[k];
+    if (e->right != LR_OUT || e->a == v || e->b == v)
       continue;
     const double *p = m->x + 2 * v, *p0 = x_old + 2 * v;
-    int ix, iy, bin = bin_of(c, p0[0], p0[1], &ix, &iy);
-    for (int it = c->head[bin]; it >= 0; it = c->next[it]) {
-      int k = c->item[it];
-      if (k >= m->ne)
-        continue;
-      const lr_edge *e = &m->e[k];
-      if (e->right != LR_OUT || e->a == v || e->b == v)
-        continue;
-      const double *a = m->x + 2 * e->a, *b = m->x + 2 * e->b;
-      const double *a0 = x_old + 2 * e->a, *b0 = x_old + 2 * e->b;
-      double s0 = orient(a0, b0, p0), s1 = orient(a, b, p);
-      if ((s0 > 0) == (s1 > 0))
-        continue;
-      /* the side changed: a crossing if the vertex now lies within the edge's span */
-      double ex = b[0] - a[0], ey = b[1] - a[1], l2 = ex * ex + ey * ey;
-      double t = l2 > 0 ? ((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / l2 : -1;
-      double ex0 = b0[0] - a0[0], ey0 = b0[1] - a0[1], l20 = ex0 * ex0 + ey0 * ey0;
-      double t0 = l20 > 0 ? ((p0[0] - a0[0]) * ex0 + (p0[1] - a0[1]) * ey0) / l20 : -1;
-      if ((t >= 0 && t <= 1) || (t0 >= 0 && t0 <= 1)) {
-        *vertex = v, *edge = k;
-        return 1;
-      }
+    const double *a = m->x + 2 * e->a, *b = m->x + 2 * e->b;
+    const double *a0 = x_old + 2 * e->a, *b0 = x_old + 2 * e->b;
+    double s0 = orient(a0, b0, p0), s1 = orient(a, b, p);
+    if ((s0 > 0) == (s1 > 0))
+      continue;
+    /* the side changed: a crossing if the vertex lies within the edge's span */
+    double ex = b[0] - a[0], ey = b[1] - a[1], l2 = ex * ex + ey * ey;
+    double t = l2 > 0 ? ((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / l2 : -1;
+    double ex0 = b0[0] - a0[0], ey0 = b0[1] - a0[1], l20 = ex0 * ex0 + ey0 * ey0;
+    double t0 = l20 > 0 ? ((p0[0] - a0[0]) * ex0 + (p0[1] - a0[1]) * ey0) / l20 : -1;
+    if ((t >= 0 && t <= 1) || (t0 >= 0 && t0 <= 1)) {
+      *vertex = v, *edge = k;
+      return 1;
     }
   }
   return 0;

@@ -9,10 +9,12 @@
 
 typedef struct {
   double delta, k;   /* range (um) and stiffness (xi/h) */
-  double x0, y0, h;  /* grid origin and bin size */
+  double max_move;   /* largest vertex move per step (um): reach of the crossing candidates */
+  double x0, y0, h, inv_h; /* grid origin and bin size */
   int nx, ny;
   int *head, *next, *item; /* bins: linked lists of edge-edge indices */
   int cap_items, cap_bins;
+  int *pairs, npairs, cap_pairs; /* (vertex, edge) pairs near enough to cross in one step */
 } lr_contact;
 
 void lr_contact_free(lr_contact *c);
@@ -20,8 +22,8 @@ void lr_contact_free(lr_contact *c);
 /* Adds the contact forces to f (2 nv); returns the contact energy, or NaN when out of memory. */
 double lr_contact_forces(lr_contact *c, const lr_mesh *m, double *f);
 
-/* After a move from x_old: 1 when an edge vertex passed through a nearby edge-edge (found in the
-   grid of the last lr_contact_forces call), with the vertex and the edge's index. */
+/* After a move from x_old: 1 when an edge vertex passed through a nearby edge-edge (among the
+   candidate pairs of the last lr_contact_forces call), with the vertex and the edge's index. */
 int lr_contact_crossing(const lr_contact *c, const lr_mesh *m, const double *x_old, int *vertex,
                         int *edge);
 

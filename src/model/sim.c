@@ -72,7 +72,7 @@ static void update_polarity(lr_sim *s)
     int n = m->nb_ptr[c + 1] - m->nb_ptr[c];
     for (int k = m->nb_ptr[c]; k < m->nb_ptr[c + 1]; k++) {
       const double *vk = s->cvel + 2 * m->nb[k];
-      double speed = hypot(vk[0], vk[1]);
+      double speed = sqrt(vk[0] * vk[0] + vk[1] * vk[1]);
       if (speed > vmin)
         sum += (px * vk[1] - py * vk[0]) / speed;
     }
@@ -80,7 +80,8 @@ static void update_polarity(lr_sim *s)
   }
   for (int c = 0; c < m->nc; c++) {
     s->theta[c] = s->scratch[c] + (noise > 0 ? gsl_ran_gaussian_ziggurat(s->rng, noise) : 0);
-    s->theta[c] = remainder(s->theta[c], 2 * M_PI);
+    if (fabs(s->theta[c]) > M_PI)
+      s->theta[c] = remainder(s->theta[c], 2 * M_PI);
   }
 }
 
@@ -202,13 +203,13 @@ static int cell_ok(const lr_mesh *m, int c)
 }
 
 /* The fold guard: an edge vertex that passed through an edge-edge is held, with that edge, at
-   its previous position; a cell that the last move made non-simple is mended by a T1 on its
-   shortest edge when that edge is short (< 3 T1 lengths), else its vertices are held. Checks
-   repeat until all pass (the old positions did). */
+   its previous position, and so are the vertices of a cell that the move made non-simple.
+   Holding only moves back towards the previous, valid positions, so the checks end with every
+   cell simple and the tissue edge planar; short edges are then left to the T1 pass. */
 static int guard_folds(lr_sim *s, lr_error *err)
 {
   lr_mesh *m = s->mesh;
-  int changed = 0, bad = 1;
+  int bad = 1;
   for (int pass = 0; bad; pass++) { /* restores only move towards the valid old state */
     if (pass == 1000)
       return lr_error_set(err, LR_ENUM, "step %ld (t = %.4f h): the mesh could not be kept planar",
@@ -230,32 +231,6 @@ static int guard_folds(lr_sim *s, lr_error *err)
         continue;
       bad = 1;
       const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
-      int n = m->cn[c], best = 0;
-      double shortest = INFINITY;
-      for (int j = 0; j < n; j++) {
-        const double *a = m->x + 2 * l[j], *b = m->x + 2 * l[(j + 1) % n];
-        double d = hypot(b[0] - a[0], b[1] - a[1]);
-        if (d < shortest)
-          shortest = d, best = j;
-      }
-      lr_t1 t1;
-      if (shortest < 3 * s->p.t1_length_um && !young(s, l[best], l[(best + 1) % n]) &&
-          !wound(s, c, l[best], l[(best + 1) % n]) &&
-          lr_topo_t1(m, l[best], l[(best + 1) % n], s->p.t1_length_um * s->p.t1_new_factor, &t1) == LR_T1_OK &&
-          cell_ok(m, c)) {
-        changed = 1;
-        birth(s, &t1);
-        s->forced_t1++;
-        /* the T1's positions are the new reference of its two vertices */
-        memcpy(s->x_old + 2 * t1.va, m->x + 2 * t1.va, 2 * sizeof *m->x);
-        memcpy(s->x_old + 2 * t1.vb, m->x + 2 * t1.vb, 2 * sizeof *m->x);
-        if (s->active) {
-          s->n_t1[t1.kind]++;
-          if (log_event(s, &t1))
-            return LR_ENOMEM;
-        }
-        continue;
-      }
       for (int j = 0; j < m->cn[c]; j++) {
         int v = l[j];
         if (m->x[2 * v] != s->x_old[2 * v] || m->x[2 * v + 1] != s->x_old[2 * v + 1]) {
@@ -267,7 +242,7 @@ static int guard_folds(lr_sim *s, lr_error *err)
       }
     }
   }
-  return changed && lr_mesh_update_topology(m) ? lr_error_set(err, LR_ENOMEM, "out of memory") : LR_OK;
+  return LR_OK;
 }
 
 int lr_sim_step(lr_sim *s, lr_error *err)
@@ -281,7 +256,7 @@ int lr_sim_step(lr_sim *s, lr_error *err)
   double dt = s->p.dt_h, cap = s->p.max_move_um;
   memcpy(s->x_old, m->x, (size_t)m->nv * 2 * sizeof *m->x);
   for (int i = 0; i < m->nv; i++) {
-    double dx = s->v[2 * i] * dt, dy = s->v[2 * i + 1] * dt, d = hypot(dx, dy);
+    double dx = s->v[2 * i] * dt, dy = s->v[2 * i + 1] * dt, d = sqrt(dx * dx + dy * dy);
     if (!isfinite(d))
       return lr_error_set(err, LR_ENUM, "step %ld (t = %.4f h): vertex %d (of cell %d) moved to NaN",
                           s->step, s->t, i, m->vf[3 * i] >= 0 ? m->vf[3 * i] : m->vf[3 * i + 1]);
@@ -383,6 +358,7 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
   }
   s->contact.delta = p->contact_range_um;
   s->contact.k = p->k_contact_per_h;
+  s->contact.max_move = p->max_move_um;
   s->mech = (lr_mechanics){&s->pattern, s->a0, p->shape_index * sqrt(p->cell_area_um2),
                            p->k_area, p->k_perimeter, p->edge_tension, p->k_confine};
   /* passive relaxation; its rearrangements are not logged */
@@ -405,7 +381,6 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
   s->step = 0;
   s->capped_moves = 0;
   s->held_moves = 0;
-  s->forced_t1 = 0;
   s->refused_t1 = 0;
   memset(s->refused_by, 0, sizeof s->refused_by);
   s->cg_iterations = 0;

@@ -52,7 +52,6 @@ typedef struct {
   long refused_by[6]; /* by lr_t1_refusal; [0]: detachments that would wound the tissue */
   long capped_moves;
   long held_moves;  /* vertices held back because their move would fold a cell */
-  long forced_t1;   /* T1s done on a short edge of a folding cell */
   long cg_iterations;
 } lr_sim;
 

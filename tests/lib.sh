@@ -27,4 +27,12 @@ field() {
   awk -F'\t' -v row="$2" -v col="$3" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == col) c = i; next }
        NR == row + 1 { print $c }' "$1"
 }
+# fails NAME PATTERN COMMAND...: the command fails, prints nothing on stdout and one line on
+# stderr matching PATTERN (the project's rule for bad input)
+fails() {
+  name=$1 pat=$2; shift 2
+  if "$@" > "$tmp/out" 2> "$tmp/err"; then not_ok "$name (exit 0)"; return 0; fi
+  if [ -s "$tmp/out" ] || [ "$(wc -l < "$tmp/err")" -ne 1 ] || ! grep -q -- "$pat" "$tmp/err"; then
+    not_ok "$name"; sed 's/^/#   /' "$tmp/err"; else ok "$name"; fi
+}
 done_testing() { echo "1..$n"; [ "$failed" -eq 0 ]; }

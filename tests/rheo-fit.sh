@@ -35,12 +35,6 @@ check "v2 names B_ODR and B_SDR" test "$(field "$tmp/v2.tsv" 1 param),$(field "$
 check "v2: B_ODR > B_SDR for faster ODR rings" awk -v a="$(field "$tmp/v2.tsv" 1 estimate)" -v b="$(field "$tmp/v2.tsv" 2 estimate)" 'BEGIN { exit !(a > b) }'
 
 # bad input: one line, non-zero exit, nothing on stdout
-fails() {
-  name=$1 pat=$2; shift 2
-  if "$@" > "$tmp/out" 2> "$tmp/err"; then not_ok "$name (exit 0)"; return; fi
-  if [ -s "$tmp/out" ] || [ "$(wc -l < "$tmp/err")" -ne 1 ] || ! grep -q -- "$pat" "$tmp/err"; then
-    not_ok "$name"; sed 's/^/#   /' "$tmp/err"; else ok "$name"; fi
-}
 printf 'r,v\n50,10\n-3,12\n90,15\n120,18\n' > "$tmp/neg.csv"
 fails "negative radius names file:line" "neg.csv:3: column 'r'" "$bin/rheo-fit" v1 "$tmp/neg.csv" --r r --v v
 printf 'r,v\n50,10\n0,12\n90,15\n120,18\n' > "$tmp/zero.csv"

@@ -22,12 +22,6 @@ check "and matches the built-in defaults" h5diff "$tmp/d.h5" "$tmp/a.h5" /parame
 check "a killed run leaves a readable file" h5dump -H "$tmp/k.h5"
 check "marked incomplete" sh -c "h5dump -a /complete '$tmp/k.h5' | grep -q '(0): 0'"
 
-fails() {
-  name=$1 pat=$2; shift 2
-  if "$@" > "$tmp/out" 2> "$tmp/err"; then not_ok "$name (exit 0)"; return; fi
-  if [ -s "$tmp/out" ] || [ "$(wc -l < "$tmp/err")" -ne 1 ] || ! grep -q -- "$pat" "$tmp/err"; then
-    not_ok "$name"; sed 's/^/#   /' "$tmp/err"; else ok "$name"; fi
-}
 printf '[pattern]\nr_in_um = 90\nbogus_key = 3\n' > "$tmp/bad1.ini"
 fails "unknown key names file:line:key" "bad1.ini:3: key 'bogus_key'" "$bin/rheo-sim" "$tmp/bad1.ini" -o "$tmp/x.h5"
 printf 'dt_h = fast\n' > "$tmp/bad2.ini"

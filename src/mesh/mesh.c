@@ -108,15 +108,14 @@ int lr_mesh_cell_valid(const lr_mesh *m, int c)
   return 1;
 }
 
-/* The face on the right of the edge a -> b of cell `left`: the face whose list has b -> a. */
-static int right_face(const lr_mesh *m, int left, int a, int b)
+int lr_mesh_edge_face(const lr_mesh *m, int a, int b)
 {
   for (int k = 0; k < 3; k++) {
-    int f = m->vf[3 * b + k];
-    if (f == LR_OUT || f == left)
+    int f = m->vf[3 * a + k];
+    if (f == LR_OUT)
       continue;
-    int i = lr_mesh_index(m, f, b);
-    if (i >= 0 && m->cv[(size_t)f * LR_MESH_MAXV + (i + 1) % m->cn[f]] == a)
+    int i = lr_mesh_index(m, f, a);
+    if (i >= 0 && m->cv[(size_t)f * LR_MESH_MAXV + (i + 1) % m->cn[f]] == b)
       return f;
   }
   return LR_OUT;
@@ -139,7 +138,7 @@ int lr_mesh_update_topology(lr_mesh *m)
     const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
     for (int k = 0; k < m->cn[c]; k++) {
       int a = l[k], b = l[(k + 1) % m->cn[c]];
-      int r = right_face(m, c, a, b);
+      int r = lr_mesh_edge_face(m, b, a); /* the face on the right lists b -> a */
       if (r == LR_OUT || c < r)
         m->e[m->ne++] = (lr_edge){a, b, c, r};
     }
@@ -171,6 +170,23 @@ int lr_mesh_update_topology(lr_mesh *m)
   return LR_OK;
 }
 
+/* Bounding box of cell c: x0, x1, y0, y1. */
+static void cell_box(const lr_mesh *m, int c, double *box)
+{
+  const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
+  box[0] = box[2] = INFINITY, box[1] = box[3] = -INFINITY;
+  for (int k = 0; k < m->cn[c]; k++) {
+    const double *q = m->x + 2 * l[k];
+    box[0] = fmin(box[0], q[0]), box[1] = fmax(box[1], q[0]);
+    box[2] = fmin(box[2], q[1]), box[3] = fmax(box[3], q[1]);
+  }
+}
+
+static int outside_box(const double *box, const double *p)
+{
+  return p[0] <= box[0] || p[0] >= box[1] || p[1] <= box[2] || p[1] >= box[3];
+}
+
 /* 1 when point p lies strictly inside cell c (crossing number). */
 static int inside(const lr_mesh *m, int c, const double *p)
 {
@@ -186,19 +202,12 @@ static int inside(const lr_mesh *m, int c, const double *p)
 
 int lr_mesh_point_owner(const lr_mesh *m, const double *p, int v)
 {
+  double box[4];
   for (int c = 0; c < m->nc; c++) {
     if (v >= 0 && lr_mesh_index(m, c, v) >= 0)
       continue;
-    const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
-    int n = m->cn[c], out = 0;
-    const double *q = m->x + 2 * l[0];
-    double x0 = q[0], x1 = q[0], y0 = q[1], y1 = q[1];
-    for (int k = 1; k < n; k++) {
-      q = m->x + 2 * l[k];
-      x0 = fmin(x0, q[0]), x1 = fmax(x1, q[0]), y0 = fmin(y0, q[1]), y1 = fmax(y1, q[1]);
-    }
-    out = p[0] <= x0 || p[0] >= x1 || p[1] <= y0 || p[1] >= y1;
-    if (!out && inside(m, c, p))
+    cell_box(m, c, box);
+    if (!outside_box(box, p) && inside(m, c, p))
       return c;
   }
   return -1;
@@ -206,39 +215,21 @@ int lr_mesh_point_owner(const lr_mesh *m, const double *p, int v)
 
 int lr_mesh_cell_covers(const lr_mesh *m, int c)
 {
-  const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
-  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
-  for (int k = 0; k < m->cn[c]; k++) {
-    const double *q = m->x + 2 * l[k];
-    x0 = fmin(x0, q[0]), x1 = fmax(x1, q[0]), y0 = fmin(y0, q[1]), y1 = fmax(y1, q[1]);
-  }
-  for (int v = 0; v < m->nv; v++) {
-    const double *p = m->x + 2 * v;
-    if (p[0] <= x0 || p[0] >= x1 || p[1] <= y0 || p[1] >= y1 || lr_mesh_index(m, c, v) >= 0)
-      continue;
-    if (inside(m, c, p))
+  double box[4];
+  cell_box(m, c, box);
+  for (int v = 0; v < m->nv; v++)
+    if (!outside_box(box, m->x + 2 * v) && lr_mesh_index(m, c, v) < 0 && inside(m, c, m->x + 2 * v))
       return v;
-  }
   return -1;
 }
 
 int lr_mesh_overlap(const lr_mesh *m, int *vertex, int *cell)
 {
   for (int c = 0; c < m->nc; c++) {
-    const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
-    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
-    for (int k = 0; k < m->cn[c]; k++) {
-      const double *p = m->x + 2 * l[k];
-      x0 = fmin(x0, p[0]), x1 = fmax(x1, p[0]), y0 = fmin(y0, p[1]), y1 = fmax(y1, p[1]);
-    }
-    for (int v = 0; v < m->nv; v++) {
-      const double *p = m->x + 2 * v;
-      if (p[0] <= x0 || p[0] >= x1 || p[1] <= y0 || p[1] >= y1 || lr_mesh_index(m, c, v) >= 0)
-        continue;
-      if (inside(m, c, p)) {
-        *vertex = v, *cell = c;
-        return 1;
-      }
+    int v = lr_mesh_cell_covers(m, c);
+    if (v >= 0) {
+      *vertex = v, *cell = c;
+      return 1;
     }
   }
   return 0;

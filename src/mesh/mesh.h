@@ -70,6 +70,9 @@ int lr_mesh_cell_covers(const lr_mesh *m, int c);
 /* 1 when cell c's polygon is simple (no two non-adjacent edges cross) and counter-clockwise. */
 int lr_mesh_cell_valid(const lr_mesh *m, int c);
 
+/* The cell whose counter-clockwise list has the edge a -> b, or LR_OUT. */
+int lr_mesh_edge_face(const lr_mesh *m, int a, int b);
+
 /* Position of vertex v in cell c's list, or -1. */
 int lr_mesh_index(const lr_mesh *m, int c, int v);
 

@@ -43,15 +43,7 @@ static int third_face(const lr_mesh *m, int v, int x, int y)
 
 void lr_topo_faces(const lr_mesh *m, int left, int va, int vb, int *right, int *end_a, int *end_b)
 {
-  *right = LR_OUT;
-  for (int k = 0; k < 3; k++) {
-    int f = m->vf[3 * vb + k];
-    if (f == LR_OUT || f == left)
-      continue;
-    int i = lr_mesh_index(m, f, vb);
-    if (m->cv[(size_t)f * LR_MESH_MAXV + (i + 1) % m->cn[f]] == va)
-      *right = f;
-  }
+  *right = lr_mesh_edge_face(m, vb, va);
   *end_a = third_face(m, va, left, *right);
   *end_b = third_face(m, vb, left, *right);
 }
@@ -80,29 +72,12 @@ static void split_end(lr_mesh *m, int f, int v, int left, int va, int vb)
 
 lr_t1_refusal lr_topo_t1(lr_mesh *m, int va, int vb, double new_length, lr_t1 *out)
 {
-  /* the left face: the cell listing va -> vb */
-  int left = LR_OUT;
-  for (int k = 0; k < 3; k++) {
-    int f = m->vf[3 * va + k];
-    if (f == LR_OUT)
-      continue;
-    int i = lr_mesh_index(m, f, va);
-    if (m->cv[(size_t)f * LR_MESH_MAXV + (i + 1) % m->cn[f]] == vb)
-      left = f;
-  }
-  int right, pa, pb;
+  int left = lr_mesh_edge_face(m, va, vb), right, pa, pb;
   if (left == LR_OUT) { /* va -> vb runs clockwise on a cell: look from the other side */
     int t = va;
     va = vb;
     vb = t;
-    for (int k = 0; k < 3; k++) {
-      int f = m->vf[3 * va + k];
-      if (f == LR_OUT)
-        continue;
-      int i = lr_mesh_index(m, f, va);
-      if (m->cv[(size_t)f * LR_MESH_MAXV + (i + 1) % m->cn[f]] == vb)
-        left = f;
-    }
+    left = lr_mesh_edge_face(m, va, vb);
   }
   if (left == LR_OUT)
     return LR_T1_INVALID; /* not an edge of any cell */

@@ -30,6 +30,8 @@ src_libliverheo_a_SOURCES = \
 	src/model/contact.c src/model/contact.h \
 	src/model/dissipation.c src/model/dissipation.h \
 	src/model/sim.c src/model/sim.h \
+	src/kin/tensor.c src/kin/tensor.h \
+	src/kin/kinematics.c src/kin/kinematics.h \
 	src/fit/ringlaw.c src/fit/ringlaw.h \
 	src/fit/nls.c src/fit/nls.h \
 	src/fit/ringfit.c src/fit/ringfit.h \
@@ -56,7 +58,8 @@ endif
 
 unit_tests = tests/test-describe tests/test-ttest tests/test-anova tests/test-fraction \
 	tests/test-pool tests/test-adjust tests/test-bootstrap tests/test-table tests/test-roundoff \
-	tests/test-ringlaw tests/test-ringfit tests/test-mesh tests/test-model
+	tests/test-ringlaw tests/test-ringfit tests/test-mesh tests/test-model \
+	tests/test-kinematics
 check_PROGRAMS = $(unit_tests) tests/bench-bootstrap tests/bench-sim
 program_tests = tests/rheo-stats.sh tests/rheo-stats-errors.sh tests/paper-stats.sh tests/rheo-fit.sh tests/rheo-sim.sh
 TESTS = $(unit_tests) $(program_tests)
@@ -76,6 +79,7 @@ tests_test_ringlaw_SOURCES = tests/test-ringlaw.c
 tests_test_ringfit_SOURCES = tests/test-ringfit.c
 tests_test_mesh_SOURCES = tests/test-mesh.c
 tests_test_model_SOURCES = tests/test-model.c
+tests_test_kinematics_SOURCES = tests/test-kinematics.c
 tests_bench_bootstrap_SOURCES = tests/bench-bootstrap.c
 tests_bench_sim_SOURCES = tests/bench-sim.c
 

@@ -22,6 +22,7 @@ src_libliverheo_a_SOURCES = \
 	src/io/atomic.c src/io/atomic.h \
 	src/io/paramfile.c src/io/paramfile.h \
 	src/io/runfile.c src/io/runfile.h \
+	src/io/runread.c src/io/runread.h \
 	src/mesh/mesh.c src/mesh/mesh.h \
 	src/mesh/topo.c src/mesh/topo.h \
 	src/mesh/pattern.c src/mesh/pattern.h \
@@ -32,6 +33,7 @@ src_libliverheo_a_SOURCES = \
 	src/model/sim.c src/model/sim.h \
 	src/kin/tensor.c src/kin/tensor.h \
 	src/kin/kinematics.c src/kin/kinematics.h \
+	src/kin/analysis.c src/kin/analysis.h \
 	src/fit/ringlaw.c src/fit/ringlaw.h \
 	src/fit/nls.c src/fit/nls.h \
 	src/fit/ringfit.c src/fit/ringfit.h \
@@ -39,13 +41,14 @@ src_libliverheo_a_SOURCES = \
 	src/report/paperstats.c src/report/paperstats.h \
 	src/cli/common.c src/cli/common.h
 
-bin_PROGRAMS = src/rheo-stats src/rheo-report src/rheo-fit src/rheo-sim
+bin_PROGRAMS = src/rheo-stats src/rheo-report src/rheo-fit src/rheo-sim src/rheo-kin
 src_rheo_stats_SOURCES = src/cli/rheo-stats.c
 src_rheo_report_SOURCES = src/cli/rheo-report.c
 src_rheo_fit_SOURCES = src/cli/rheo-fit.c
 src_rheo_sim_SOURCES = src/cli/rheo-sim.c
+src_rheo_kin_SOURCES = src/cli/rheo-kin.c
 
-dist_man_MANS = src/cli/rheo-stats.1 src/cli/rheo-report.1 src/cli/rheo-fit.1 src/cli/rheo-sim.1
+dist_man_MANS = src/cli/rheo-stats.1 src/cli/rheo-report.1 src/cli/rheo-fit.1 src/cli/rheo-sim.1 src/cli/rheo-kin.1
 
 # --- tests: C unit tests and shell program tests, all printing TAP --------------------------
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/tap-driver.sh
@@ -61,7 +64,7 @@ unit_tests = tests/test-describe tests/test-ttest tests/test-anova tests/test-fr
 	tests/test-ringlaw tests/test-ringfit tests/test-mesh tests/test-model \
 	tests/test-kinematics
 check_PROGRAMS = $(unit_tests) tests/bench-bootstrap tests/bench-sim
-program_tests = tests/rheo-stats.sh tests/rheo-stats-errors.sh tests/paper-stats.sh tests/rheo-fit.sh tests/rheo-sim.sh
+program_tests = tests/rheo-stats.sh tests/rheo-stats-errors.sh tests/paper-stats.sh tests/rheo-fit.sh tests/rheo-sim.sh tests/rheo-kin.sh
 TESTS = $(unit_tests) $(program_tests)
 noinst_HEADERS = tests/tap.h
 EXTRA_DIST = autogen.sh $(program_tests) tests/lib.sh tests/data README.md .ci data reports/README.md src/io/runfile-schema.md

@@ -1,0 +1,161 @@
+/* rheo-kin: tissue kinematics of a simulated run (ring velocities, flow mode, strain,
+   rearrangement rate, tau, elongation) as one summary row, plus the component fields. */
+#include "config.h"
+
+#include "cli/common.h"
+#include "io/atomic.h"
+#include "io/format.h"
+#include "io/runread.h"
+#include "kin/analysis.h"
+
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const char *prog = "rheo-kin";
+
+static void usage(FILE *fp)
+{
+  fprintf(fp,
+    "Usage: rheo-kin RUN.h5 [--from HOURS] [--to HOURS] [--sigma CELLS] [--cutoff SIGMAS]\n"
+    "                [--intercept] [--at X,Y]... [-o SUMMARY.tsv] [--fields FIELDS.tsv]\n"
+    "Kinematics of a rheo-sim run (the paper's Methods): mean angular velocity and speed of each\n"
+    "ring over a steady window, the double ring's flow mode, kernel-averaged cell strain and\n"
+    "rearrangement rate at sample points, tau (slope of eps_cell_dev on epsdot_r_dev over the\n"
+    "xx, yy, xy components, through the origin unless --intercept; minutes), elongation.\n"
+    "\n"
+    "  --from, --to H   steady window (default: the last half of the run)\n"
+    "  --sigma CELLS    kernel sd in cell lengths sqrt(A0) (default 0.75, the paper's)\n"
+    "  --cutoff S       kernel cut-off in sigmas (default 3)\n"
+    "  --at X,Y         a sample point in um (repeatable; default: a grid across the contact of a\n"
+    "                   double ring, 16 points on the mid-radius of a single ring)\n"
+    "  -o FILE          the summary (default: standard output)\n"
+    "  --fields FILE    columns x y component eps_cell_dev epsdot_r_dev\n"
+    "Mode rule: a ring is stable when >= 80%% of the window's frames share the sign of its mean\n"
+    "angular velocity; two stable rings are ODR (opposite signs) or SDR (same); otherwise\n"
+    "oscillating when a ring reverses >= 3 times, else unstable.\n"
+    "Summary columns: mode omega1 omega2 v1 v2 v_mean tau_min tau_r2 n_points elongation n_t1\n"
+    "from_h to_h (omega in rad/h, v in um/h; NaN with the reason on stderr when undefined).\n"
+    "Exit status: 0 success, 1 bad input data, 2 usage error, 3 file error.\n");
+}
+
+static void summary(FILE *fp, const lr_analysis *a)
+{
+  fputs("mode\tomega1\tomega2\tv1\tv2\tv_mean\ttau_min\ttau_r2\tn_points\telongation\tn_t1\tfrom_h\tto_h\n", fp);
+  fputs(a->has_mode ? lr_mode_name(a->mode) : "single", fp);
+  double v[] = {a->omega[0], a->omega[1], a->v[0], a->v[1], a->v_mean, a->tau_min, a->tau_r2,
+                (double)a->n_points, a->elongation, (double)a->n_t1, a->from_h, a->to_h};
+  for (int k = 0; k < 12; k++) {
+    fputc('\t', fp);
+    lr_fprint_num(fp, v[k]);
+  }
+  fputc('\n', fp);
+}
+
+static int write_fields(const char *path, const lr_analysis *a, lr_error *err)
+{
+  lr_atomic at;
+  if (lr_atomic_open(&at, path, err))
+    return LR_EIO;
+  static const char *comp[3] = {"xx", "yy", "xy"};
+  fputs("x\ty\tcomponent\teps_cell_dev\tepsdot_r_dev\n", at.fp);
+  for (int p = 0; p < a->nsample; p++)
+    for (int c = 0; c < 3; c++) {
+      lr_fprint_num(at.fp, a->sample[2 * p]);
+      fputc('\t', at.fp);
+      lr_fprint_num(at.fp, a->sample[2 * p + 1]);
+      fprintf(at.fp, "\t%s\t", comp[c]);
+      lr_fprint_num(at.fp, a->eps_dev[3 * p + c]);
+      fputc('\t', at.fp);
+      lr_fprint_num(at.fp, a->rate_dev[3 * p + c]);
+      fputc('\n', at.fp);
+    }
+  return lr_atomic_commit(&at, err);
+}
+
+int main(int argc, char **argv)
+{
+  enum { O_FROM = 256, O_TO, O_SIGMA, O_CUT, O_ICEPT, O_AT, O_FIELDS, O_HELP, O_VERSION };
+  static const struct option longopts[] = {
+      {"from", required_argument, 0, O_FROM},   {"to", required_argument, 0, O_TO},
+      {"sigma", required_argument, 0, O_SIGMA}, {"cutoff", required_argument, 0, O_CUT},
+      {"intercept", no_argument, 0, O_ICEPT},   {"at", required_argument, 0, O_AT},
+      {"output", required_argument, 0, 'o'},    {"fields", required_argument, 0, O_FIELDS},
+      {"help", no_argument, 0, O_HELP},         {"version", no_argument, 0, O_VERSION},
+      {0, 0, 0, 0}};
+  lr_analysis_options o = {NAN, NAN, 0.75, 3, 0, 0, NULL};
+  const char *out = NULL, *fields = NULL;
+  double pts[2 * 256];
+  lr_error err = {""};
+  int c;
+  opterr = 0;
+  while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
+    int st = LR_OK;
+    switch (c) {
+    case O_FROM: st = lr_cli_double("--from", optarg, &o.from_h, &err); break;
+    case O_TO: st = lr_cli_double("--to", optarg, &o.to_h, &err); break;
+    case O_SIGMA:
+      st = lr_cli_double("--sigma", optarg, &o.sigma_cells, &err);
+      if (!st && !(o.sigma_cells > 0))
+        st = lr_error_set(&err, LR_EINVAL, "option --sigma: %g is not > 0", o.sigma_cells);
+      break;
+    case O_CUT:
+      st = lr_cli_double("--cutoff", optarg, &o.cutoff_sigmas, &err);
+      if (!st && !(o.cutoff_sigmas > 0))
+        st = lr_error_set(&err, LR_EINVAL, "option --cutoff: %g is not > 0", o.cutoff_sigmas);
+      break;
+    case O_ICEPT: o.intercept = 1; break;
+    case O_AT: {
+      char *end;
+      if (o.npts == 256)
+        return lr_cli_fail(prog, LR_EXIT_USAGE, "at most 256 --at points");
+      pts[2 * o.npts] = strtod(optarg, &end);
+      if (*end != ',' || (pts[2 * o.npts + 1] = strtod(end + 1, &end), *end != '\0'))
+        return lr_cli_fail(prog, LR_EXIT_USAGE, "option --at: '%s' is not X,Y", optarg);
+      o.npts++;
+      o.pts = pts;
+      break;
+    }
+    case 'o': out = optarg; break;
+    case O_FIELDS: fields = optarg; break;
+    case 'h':
+    case O_HELP: usage(stdout); return LR_EXIT_OK;
+    case O_VERSION: puts(PACKAGE_STRING); return LR_EXIT_OK;
+    case ':': return lr_cli_fail(prog, LR_EXIT_USAGE, "option %s needs a value", argv[optind - 1]);
+    default: return lr_cli_fail(prog, LR_EXIT_USAGE, "unknown option '%s'", argv[optind - 1]);
+    }
+    if (st)
+      return lr_cli_fail(prog, LR_EXIT_USAGE, "%s", err.msg);
+  }
+  if (argc - optind != 1)
+    return lr_cli_fail(prog, LR_EXIT_USAGE, "give one RUN.h5 (try --help)");
+  lr_run run;
+  int st = lr_run_read(argv[optind], &run, &err);
+  if (st)
+    return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
+  lr_analysis a;
+  st = lr_analysis_run(&run, &o, &a, &err);
+  lr_run_free(&run);
+  if (st)
+    return lr_cli_fail(prog, lr_cli_exit_code(st), "%s: %s", argv[optind], err.msg);
+  if (a.note[0])
+    fprintf(stderr, "%s: %s\n", prog, a.note);
+  if (fields && write_fields(fields, &a, &err))
+    st = LR_EIO;
+  if (!st && out) {
+    lr_atomic at;
+    if (lr_atomic_open(&at, out, &err))
+      st = LR_EIO;
+    else {
+      summary(at.fp, &a);
+      st = lr_atomic_commit(&at, &err);
+    }
+  } else if (!st)
+    summary(stdout, &a);
+  lr_analysis_free(&a);
+  if (st)
+    return lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg);
+  return LR_EXIT_OK;
+}

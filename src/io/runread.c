@@ -1,0 +1,109 @@
+/* Reading run files back. */
+#include "io/runread.h"
+
+#include <hdf5.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Reads a whole dataset of the given memory type into a new buffer; *count gets its size. */
+static void *read_all(hid_t f, const char *name, hid_t type, size_t elem, size_t *count, const char *path,
+                      lr_error *err)
+{
+  hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
+  if (d < 0) {
+    lr_error_set(err, LR_EINVAL, "%s: missing dataset '%s'", path, name);
+    return NULL;
+  }
+  hid_t s = H5Dget_space(d);
+  hssize_t n = H5Sget_simple_extent_npoints(s);
+  H5Sclose(s);
+  void *buf = malloc((size_t)(n > 0 ? n : 1) * elem);
+  if (!buf || (n > 0 && H5Dread(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf) < 0)) {
+    free(buf);
+    H5Dclose(d);
+    lr_error_set(err, LR_EIO, "%s: cannot read dataset '%s'", path, name);
+    return NULL;
+  }
+  H5Dclose(d);
+  *count = (size_t)(n > 0 ? n : 0);
+  return buf;
+}
+
+static int read_attr(hid_t loc, const char *obj, const char *name, hid_t type, void *out,
+                     const char *path, lr_error *err)
+{
+  hid_t a = H5Aopen_by_name(loc, obj, name, H5P_DEFAULT, H5P_DEFAULT);
+  if (a < 0 || H5Aread(a, type, out) < 0) {
+    if (a >= 0)
+      H5Aclose(a);
+    return lr_error_set(err, LR_EINVAL, "%s: missing attribute '%s' of '%s'", path, name, obj);
+  }
+  H5Aclose(a);
+  return LR_OK;
+}
+
+void lr_run_free(lr_run *r)
+{
+  free(r->ring_center), free(r->ring_rin), free(r->ring_rout), free(r->cell_ring), free(r->time);
+  free(r->center), free(r->velocity), free(r->vertex), free(r->omega), free(r->ptr), free(r->start);
+  free(r->index), free(r->ev_time), free(r->ev_cells), free(r->ev_centers);
+  memset(r, 0, sizeof *r);
+}
+
+int lr_run_read(const char *path, lr_run *r, lr_error *err)
+{
+  memset(r, 0, sizeof *r);
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0)
+    return lr_error_set(err, LR_EIO, "%s: not a readable HDF5 file", path);
+  int st = read_attr(f, "/", "n_cells", H5T_NATIVE_INT, &r->nc, path, err);
+  if (!st)
+    st = read_attr(f, "/", "n_vertices", H5T_NATIVE_INT, &r->nv, path, err);
+  if (!st)
+    st = read_attr(f, "/", "n_rings", H5T_NATIVE_INT, &r->nr, path, err);
+  if (!st)
+    st = read_attr(f, "/parameters", "cell_area_um2", H5T_NATIVE_DOUBLE, &r->cell_area, path, err);
+  size_t n;
+  struct {
+    const char *name;
+    void **dst;
+    hid_t type;
+    size_t elem, per; /* expected elements per frame (0: not per frame) */
+  } sets[] = {
+      {"/rings/center", (void **)&r->ring_center, H5T_NATIVE_DOUBLE, sizeof(double), 0},
+      {"/rings/r_in", (void **)&r->ring_rin, H5T_NATIVE_DOUBLE, sizeof(double), 0},
+      {"/rings/r_out", (void **)&r->ring_rout, H5T_NATIVE_DOUBLE, sizeof(double), 0},
+      {"/cells/ring", (void **)&r->cell_ring, H5T_NATIVE_INT, sizeof(int), 0},
+      {"/frames/time", (void **)&r->time, H5T_NATIVE_DOUBLE, sizeof(double), 1},
+      {"/frames/cell_center", (void **)&r->center, H5T_NATIVE_DOUBLE, sizeof(double), 0},
+      {"/frames/cell_velocity", (void **)&r->velocity, H5T_NATIVE_DOUBLE, sizeof(double), 0},
+      {"/frames/vertex_position", (void **)&r->vertex, H5T_NATIVE_DOUBLE, sizeof(double), 0},
+      {"/frames/ring_omega", (void **)&r->omega, H5T_NATIVE_DOUBLE, sizeof(double), 0},
+      {"/frames/cell_vertex_ptr", (void **)&r->ptr, H5T_NATIVE_INT, sizeof(int), 0},
+      {"/frames/cell_vertex_start", (void **)&r->start, H5T_NATIVE_LLONG, sizeof(long long), 0},
+      {"/frames/cell_vertex_index", (void **)&r->index, H5T_NATIVE_INT, sizeof(int), 0},
+      {"/events/time", (void **)&r->ev_time, H5T_NATIVE_DOUBLE, sizeof(double), 0},
+      {"/events/cells", (void **)&r->ev_cells, H5T_NATIVE_INT, sizeof(int), 0},
+      {"/events/centers", (void **)&r->ev_centers, H5T_NATIVE_DOUBLE, sizeof(double), 0},
+  };
+  for (size_t k = 0; !st && k < sizeof sets / sizeof sets[0]; k++) {
+    *sets[k].dst = read_all(f, sets[k].name, sets[k].type, sets[k].elem, &n, path, err);
+    if (!*sets[k].dst)
+      st = LR_EINVAL;
+    else if (!strcmp(sets[k].name, "/frames/time"))
+      r->nf = (int)n;
+    else if (!strcmp(sets[k].name, "/events/time"))
+      r->ne = (int)n;
+  }
+  H5Fclose(f);
+  if (!st && r->nf == 0)
+    st = lr_error_set(err, LR_EINVAL, "%s: the run has no frames", path);
+  for (int i = 1; !st && i < r->nf; i++)
+    if (!(r->time[i] > r->time[i - 1]))
+      st = lr_error_set(err, LR_EINVAL, "%s: frames out of order at frame %d (t = %g after %g)", path,
+                        i, r->time[i], r->time[i - 1]);
+  if (st)
+    lr_run_free(r);
+  return st;
+}

@@ -1,0 +1,31 @@
+/* Reading run files (HDF5, schema in src/io/runfile-schema.md) back for the kinematics. */
+#ifndef LR_RUNREAD_H
+#define LR_RUNREAD_H
+
+#include "base/error.h"
+
+#include <stddef.h>
+
+typedef struct {
+  int nv, nc, nr, nf, ne;
+  double cell_area;  /* parameters/cell_area_um2 */
+  double *ring_center, *ring_rin, *ring_rout; /* nr x 2, nr, nr */
+  int *cell_ring;    /* nc */
+  double *time;      /* nf */
+  double *center, *velocity; /* nf x nc x 2 */
+  double *vertex;    /* nf x nv x 2 */
+  double *omega;     /* nf x nr */
+  int *ptr;          /* nf x (nc + 1) */
+  long long *start;  /* nf */
+  int *index;        /* all frames' cell-vertex lists */
+  double *ev_time;   /* ne */
+  int *ev_cells;     /* ne x 4 */
+  double *ev_centers; /* ne x 8 */
+} lr_run;
+
+/* Reads the whole run; a missing dataset or attribute, or frames out of time order, is an error
+   naming the file and the object. */
+int lr_run_read(const char *path, lr_run *run, lr_error *err);
+void lr_run_free(lr_run *run);
+
+#endif

@@ -1,0 +1,42 @@
+/* Kinematic analysis of a simulated run: ring velocities and flow mode over a steady window,
+   kernel-averaged cell strain, rearrangement rate, elongation and the viscoelastic time tau. */
+#ifndef LR_ANALYSIS_H
+#define LR_ANALYSIS_H
+
+#include "base/error.h"
+#include "io/runread.h"
+#include "kin/kinematics.h"
+
+typedef struct {
+  double from_h, to_h;  /* window; NaN: the default rule (the last half of the run) */
+  double sigma_cells;   /* kernel sd in cell lengths (paper: 0.75) */
+  double cutoff_sigmas; /* cut-off in sigmas (paper: 3) */
+  int intercept;        /* fit tau with a free intercept */
+  int npts;             /* user sample points (0: the default points) */
+  const double *pts;    /* 2 npts */
+} lr_analysis_options;
+
+typedef struct {
+  double from_h, to_h;
+  lr_mode mode;
+  int has_mode; /* double rings only */
+  double omega[2], v[2], v_mean;
+  double tau_min, tau_r2;
+  int n_points;
+  double elongation;
+  long n_t1;
+  /* fields: per sample point, components xx, yy, xy of eps_cell_dev and epsdot_r_dev */
+  int nsample;
+  double *sample;  /* 2 nsample */
+  double *eps_dev; /* 3 nsample */
+  double *rate_dev; /* 3 nsample */
+  char note[256];  /* why a quantity is NaN, "" otherwise */
+} lr_analysis;
+
+/* Analyses run r. The cell length is sqrt(cell_area); M0 is the texture of the stress-free
+   hexagonal tissue of that area; default sample points: a grid across the contact of a double
+   ring (x in -L..L, y in -3L..3L, step L/2 and L), 16 points on the mid-radius of a ring. */
+int lr_analysis_run(const lr_run *r, const lr_analysis_options *o, lr_analysis *out, lr_error *err);
+void lr_analysis_free(lr_analysis *a);
+
+#endif

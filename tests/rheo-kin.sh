@@ -1,0 +1,30 @@
+#!/bin/sh
+# rheo-kin on simulated runs: the single-ring speed follows V1 (paper Eq. vfinal) within 5%; a
+# kernel far wider than the tissue gives the plain average (equal fields at distant points);
+# bad input gets a one-line error.
+. "${top_srcdir:-.}/tests/lib.sh"
+
+"$bin/rheo-sim" --quiet --set geometry=single --set eta=0 --set polarity_tangential=1 \
+  --set t_end_h=20 --set t_out_h=0.2 -o "$tmp/ring.h5"
+"$bin/rheo-kin" "$tmp/ring.h5" -o "$tmp/s.tsv" --fields "$tmp/f.tsv" 2> "$tmp/err"
+check "single ring: mode column says single" test "$(field "$tmp/s.tsv" 1 mode)" = single
+# V1 at the rms radius sqrt((90^2 + 100^2)/2) = 95.13 with v_a 32.9, mu_a 0.265: 20.1048 um/h
+close "single ring speed within 5% of V1" "$(field "$tmp/s.tsv" 1 v1)" 20.1048 0.05
+check "no T1 in a one-cell train: tau is NaN" test "$(field "$tmp/s.tsv" 1 tau_min)" = NaN
+check "... with the reason on stderr" grep -q "no topological change" "$tmp/err"
+check "fields: 3 components per default point" test "$(awk 'NR > 1' "$tmp/f.tsv" | wc -l)" -eq 48
+check "the default window is the last half" test "$(field "$tmp/s.tsv" 1 from_h)" = 10
+
+"$bin/rheo-kin" "$tmp/ring.h5" --sigma 1e6 --cutoff 10 --at 0,95 --at 95,0 --fields "$tmp/g.tsv" > /dev/null 2>&1
+a=$(awk -F'\t' 'NR == 2 { print $4 }' "$tmp/g.tsv"); b=$(awk -F'\t' 'NR == 5 { print $4 }' "$tmp/g.tsv")
+close "a kernel wider than the tissue is the plain average" "$a" "$b" 1e-9
+
+fails "missing file" "nope.h5" "$bin/rheo-kin" "$tmp/nope.h5"
+printf 'not hdf5\n' > "$tmp/bad.h5"
+fails "not an HDF5 file" "not a readable HDF5 file" "$bin/rheo-kin" "$tmp/bad.h5"
+h5copy -i "$tmp/ring.h5" -o "$tmp/part.h5" -s /frames -d /frames
+fails "missing datasets or attributes" "part.h5: missing" "$bin/rheo-kin" "$tmp/part.h5"
+fails "an empty window" "holds fewer than 2 frames" "$bin/rheo-kin" "$tmp/ring.h5" --from 100
+fails "bad --at" "is not X,Y" "$bin/rheo-kin" "$tmp/ring.h5" --at 3
+check "--help" "$bin/rheo-kin" --help
+done_testing

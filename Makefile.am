@@ -87,17 +87,21 @@ tests_bench_bootstrap_SOURCES = tests/bench-bootstrap.c
 tests_bench_sim_SOURCES = tests/bench-sim.c
 
 # --- the paper's statistics, recomputed from data/paper -------------------------------------
-reproduce: src/rheo-report
+reproduce: src/rheo-report src/rheo-sim src/rheo-kin
 	$(MKDIR_P) reports
 	src/rheo-report paper-stats --data $(top_srcdir)/data/paper --out reports
 	@echo "wrote reports/paper-statistics.tsv and reports/paper-statistics.tex"
+	src/rheo-sim $(top_srcdir)/data/params/default.ini --seed 1 -o reports/default-run.h5
+	src/rheo-kin reports/default-run.h5 -o reports/default-run-summary.tsv --fields reports/default-run-fields.tsv
+	@echo "wrote reports/default-run.h5 (48 h WT double ring) and its kinematics, reports/default-run-summary.tsv"
 
 bench: tests/bench-bootstrap tests/bench-sim
 	tests/bench-bootstrap
 	tests/bench-sim
 
 .PHONY: reproduce bench
-CLEANFILES = reports/paper-statistics.tsv reports/paper-statistics.tex
+CLEANFILES = reports/paper-statistics.tsv reports/paper-statistics.tex reports/default-run.h5 \
+	reports/default-run-summary.tsv reports/default-run-fields.tsv
 
 paperdatadir = $(pkgdatadir)/paper
 dist_paperdata_DATA = data/paper/groups.tsv data/paper/pooled.tsv data/paper/tests.tsv \

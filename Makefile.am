@@ -33,6 +33,7 @@ src_libliverheo_a_SOURCES = \
 	src/model/sim.c src/model/sim.h \
 	src/kin/tensor.c src/kin/tensor.h \
 	src/kin/kinematics.c src/kin/kinematics.h \
+	src/kin/fields.c src/kin/fields.h \
 	src/kin/analysis.c src/kin/analysis.h \
 	src/fit/ringlaw.c src/fit/ringlaw.h \
 	src/fit/nls.c src/fit/nls.h \

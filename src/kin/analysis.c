@@ -1,6 +1,8 @@
 /* Kinematic analysis of a simulated run. */
 #include "kin/analysis.h"
 
+#include "kin/fields.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -107,9 +109,10 @@ int lr_analysis_run(const lr_run *r, const lr_analysis_options *o, lr_analysis *
     out->mode = lr_kin_mode(w, w + nw, (size_t)nw);
   free(w);
 
-  /* fields at the sample points, averaged over the window's frames */
-  double L = sqrt(r->cell_area), sigma = o->sigma_cells * L, cut = o->cutoff_sigmas * sigma;
-  double m0 = lr_kin_hex_m0(r->cell_area);
+  /* the window's frames: centres, neighbours (cells sharing an edge) and outlines */
+  double L = sqrt(r->cell_area);
+  lr_kin_field_options fo = {o->sigma_cells * L, o->cutoff_sigmas * o->sigma_cells * L,
+                             lr_kin_hex_m0(r->cell_area), o->intercept};
   double *pts;
   int np;
   if (o->npts > 0) {
@@ -119,64 +122,40 @@ int lr_analysis_run(const lr_run *r, const lr_analysis_options *o, lr_analysis *
       memcpy(pts, o->pts, (size_t)np * 2 * sizeof *pts);
   } else
     default_points(r, L, &pts, &np);
-  int *nb_ptr = malloc((size_t)(r->nc + 1) * sizeof *nb_ptr), *nb = malloc((size_t)r->nc * 24 * sizeof *nb);
-  int *vc = malloc((size_t)r->nv * 3 * sizeof *vc);
-  lr_sym2 *eps = calloc((size_t)np, sizeof *eps), *M = calloc((size_t)np, sizeof *M), *I = calloc((size_t)np, sizeof *I);
-  lr_sym2 *T = calloc((size_t)np, sizeof *T);
-  double *links = calloc((size_t)np, sizeof *links), *poly = malloc(2 * 64 * sizeof *poly);
-  int *frames_seen = calloc((size_t)np, sizeof *frames_seen);
-  if (!pts || !nb_ptr || !nb || !vc || !eps || !M || !I || !T || !links || !poly || !frames_seen) {
-    free(pts), free(nb_ptr), free(nb), free(vc), free(eps), free(M), free(I), free(T), free(links), free(poly), free(frames_seen);
+  lr_kin_frame *fr = calloc((size_t)nw, sizeof *fr);
+  int *nbp = malloc((size_t)nw * (r->nc + 1) * sizeof *nbp), *nb = malloc((size_t)nw * r->nc * 24 * sizeof *nb);
+  int *vc = malloc((size_t)r->nv * 3 * sizeof *vc), *pp = malloc((size_t)nw * (r->nc + 1) * sizeof *pp);
+  long total = 0;
+  for (int f = f0; f <= f1; f++)
+    total += r->ptr[(size_t)f * (r->nc + 1) + r->nc];
+  double *poly = malloc((size_t)(total + 1) * 2 * sizeof *poly);
+  lr_kin_link *links = malloc((size_t)(2 * r->ne + 1) * sizeof *links);
+  if (!pts || !fr || !nbp || !nb || !vc || !pp || !poly || !links) {
+    free(pts), free(fr), free(nbp), free(nb), free(vc), free(pp), free(poly), free(links);
     return lr_error_set(err, LR_ENOMEM, "out of memory");
   }
-  double nbxy[48];
+  long used = 0;
   for (int f = f0; f <= f1; f++) {
-    neighbours(r, f, nb_ptr, nb, vc);
-    const double *cen = r->center + (size_t)f * r->nc * 2, *vx = r->vertex + (size_t)f * r->nv * 2;
+    int i = f - f0, *fnbp = nbp + (size_t)i * (r->nc + 1), *fnb = nb + (size_t)i * r->nc * 24;
+    int *fpp = pp + (size_t)i * (r->nc + 1);
+    neighbours(r, f, fnbp, fnb, vc);
     const int *ptr = r->ptr + (size_t)f * (r->nc + 1), *idx = r->index + r->start[f];
-    for (int p = 0; p < np; p++) {
-      lr_sym2 se = {0, 0, 0}, sm = {0, 0, 0}, si = {0, 0, 0};
-      double sw = 0, sl = 0;
-      for (int c = 0; c < r->nc; c++) {
-        double wc = lr_kin_kernel(cen[2 * c] - pts[2 * p], cen[2 * c + 1] - pts[2 * p + 1], sigma, cut);
-        int nn = nb_ptr[c + 1] - nb_ptr[c];
-        for (int k = 0; k < nn && k < 24; k++) { /* links, counted once, at their midpoints */
-          int d = nb[nb_ptr[c] + k];
-          if (d > c)
-            sl += lr_kin_kernel(0.5 * (cen[2 * c] + cen[2 * d]) - pts[2 * p],
-                                0.5 * (cen[2 * c + 1] + cen[2 * d + 1]) - pts[2 * p + 1], sigma, cut);
-        }
-        if (wc == 0 || nn == 0)
-          continue;
-        for (int k = 0; k < nn && k < 24; k++)
-          nbxy[2 * k] = cen[2 * nb[nb_ptr[c] + k]], nbxy[2 * k + 1] = cen[2 * nb[nb_ptr[c] + k] + 1];
-        lr_sym2 mj = lr_kin_texture(cen[2 * c], cen[2 * c + 1], nbxy, nn < 24 ? nn : 24);
-        int len = ptr[c + 1] - ptr[c];
-        for (int k = 0; k < len && k < 64; k++)
-          poly[2 * k] = vx[2 * idx[ptr[c] + k]], poly[2 * k + 1] = vx[2 * idx[ptr[c] + k] + 1];
-        se = lr_sym2_add(se, lr_sym2_scale(lr_kin_strain(mj, m0), wc));
-        sm = lr_sym2_add(sm, lr_sym2_scale(mj, wc));
-        si = lr_sym2_add(si, lr_sym2_scale(lr_kin_boundary_moment(poly, len, cen[2 * c], cen[2 * c + 1]), wc));
-        sw += wc;
-      }
-      links[p] += sl / nw;
-      if (sw > 0) {
-        eps[p] = lr_sym2_add(eps[p], lr_sym2_scale(se, 1 / sw));
-        M[p] = lr_sym2_add(M[p], lr_sym2_scale(sm, 1 / sw));
-        I[p] = lr_sym2_add(I[p], lr_sym2_scale(si, 1 / sw));
-        frames_seen[p]++;
-      }
-    }
+    const double *vx = r->vertex + (size_t)f * r->nv * 2;
+    for (int c = 0; c <= r->nc; c++)
+      fpp[c] = ptr[c];
+    for (int k = 0; k < ptr[r->nc]; k++)
+      poly[2 * (used + k)] = vx[2 * idx[k]], poly[2 * (used + k) + 1] = vx[2 * idx[k] + 1];
+    fr[i] = (lr_kin_frame){r->nc, r->center + (size_t)f * r->nc * 2, fnbp, fnb, fpp, poly + 2 * used};
+    used += ptr[r->nc];
   }
-  /* the rearrangement tensor from the window's events */
-  double dt = r->time[f1] - r->time[f0];
+  /* link changes of the window's events, placed at the mean of the cells' centres */
+  long nl = 0;
   out->n_t1 = 0;
   for (int e = 0; e < r->ne; e++) {
     if (r->ev_time[e] <= r->time[f0] || r->ev_time[e] > r->time[f1])
       continue;
     const int *cc = r->ev_cells + 4 * e;
     const double *xy = r->ev_centers + 8 * e;
-    lr_sym2 d = {0, 0, 0};
     double ex = 0, ey = 0;
     int nce = 0;
     for (int k = 0; k < 4; k++)
@@ -184,50 +163,26 @@ int lr_analysis_run(const lr_run *r, const lr_analysis_options *o, lr_analysis *
         ex += xy[2 * k], ey += xy[2 * k + 1], nce++;
     if (nce == 0)
       continue;
-    ex /= nce, ey /= nce;
-    if (cc[0] >= 0 && cc[1] >= 0) /* disappearing link */
-      d = lr_sym2_add(d, lr_sym2_scale(lr_sym2_outer(xy[2] - xy[0], xy[3] - xy[1]), -1));
-    if (cc[2] >= 0 && cc[3] >= 0) /* appearing link */
-      d = lr_sym2_add(d, lr_sym2_outer(xy[6] - xy[4], xy[7] - xy[5]));
     out->n_t1++;
-    for (int p = 0; p < np; p++)
-      T[p] = lr_sym2_add(T[p], lr_sym2_scale(d, lr_kin_kernel(ex - pts[2 * p], ey - pts[2 * p + 1], sigma, cut)));
+    if (cc[0] >= 0 && cc[1] >= 0)
+      links[nl++] = (lr_kin_link){ex / nce, ey / nce, xy[2] - xy[0], xy[3] - xy[1], 0};
+    if (cc[2] >= 0 && cc[3] >= 0)
+      links[nl++] = (lr_kin_link){ex / nce, ey / nce, xy[6] - xy[4], xy[7] - xy[5], 1};
+  }
+  lr_kin_fields kf;
+  int st = lr_kin_fields_compute(fr, nw, r->time[f1] - r->time[f0], links, nl, pts, np, &fo, &kf, err);
+  free(fr), free(nbp), free(nb), free(vc), free(pp), free(poly), free(links);
+  if (st) {
+    free(pts);
+    return st;
   }
   out->nsample = np;
   out->sample = pts;
-  out->eps_dev = malloc((size_t)np * 3 * sizeof *out->eps_dev);
-  out->rate_dev = malloc((size_t)np * 3 * sizeof *out->rate_dev);
-  double *x = malloc((size_t)np * 3 * sizeof *x), *y = malloc((size_t)np * 3 * sizeof *y), el = 0;
-  int n = 0, nel = 0;
-  for (int p = 0; p < np && out->eps_dev && out->rate_dev && x && y; p++) {
-    double k = frames_seen[p] ? 1.0 / frames_seen[p] : NAN;
-    lr_sym2 ed = lr_sym2_dev(lr_sym2_scale(eps[p], k));
-    lr_sym2 rate = links[p] > 0 && dt > 0
-                       ? lr_kin_rearrangement_rate(lr_sym2_scale(M[p], k), lr_sym2_scale(T[p], 1 / (dt * links[p])))
-                       : (lr_sym2){NAN, NAN, NAN};
-    lr_sym2 rd = lr_sym2_dev(rate);
-    double ev[3] = {ed.xx, ed.yy, ed.xy}, rv[3] = {rd.xx, rd.yy, rd.xy};
-    for (int c = 0; c < 3; c++) {
-      out->eps_dev[3 * p + c] = ev[c], out->rate_dev[3 * p + c] = rv[c];
-      if (isfinite(ev[c]) && isfinite(rv[c]))
-        x[n] = rv[c], y[n] = ev[c], n++;
-    }
-    if (frames_seen[p]) {
-      el += lr_kin_elongation(lr_sym2_scale(I[p], k));
-      nel++;
-    }
-  }
-  out->n_points = n;
-  out->elongation = nel ? el / nel : NAN;
-  double b;
-  out->tau_min = NAN, out->tau_r2 = NAN;
-  if (out->n_t1 == 0)
-    snprintf(out->note, sizeof out->note, "no topological change in the window: tau is undefined");
-  else if (n < 2)
-    snprintf(out->note, sizeof out->note, "fewer than 2 sample components: tau is undefined");
-  else
-    out->tau_min = 60 * lr_kin_slope(x, y, (size_t)n, o->intercept, &out->tau_r2, &b);
-  free(x), free(y), free(nb_ptr), free(nb), free(vc), free(eps), free(M), free(I), free(T), free(links), free(poly), free(frames_seen);
+  out->eps_dev = kf.eps_dev;
+  out->rate_dev = kf.rate_dev;
+  out->tau_min = kf.tau_min, out->tau_r2 = kf.tau_r2, out->n_points = kf.n_points;
+  out->elongation = kf.elongation;
+  snprintf(out->note, sizeof out->note, "%s", kf.note);
   if (!out->eps_dev || !out->rate_dev)
     return lr_error_set(err, LR_ENOMEM, "out of memory");
   return LR_OK;

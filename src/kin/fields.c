@@ -1,0 +1,120 @@
+/* Coarse-grained kinematic fields shared by simulated runs and tracked experiments. */
+#include "kin/fields.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+void lr_kin_fields_free(lr_kin_fields *f)
+{
+  free(f->eps_dev), free(f->rate_dev);
+  f->eps_dev = f->rate_dev = NULL;
+}
+
+int lr_kin_fields_compute(const lr_kin_frame *frames, int nf, double duration, const lr_kin_link *links,
+                          long nl, const double *pts, int np, const lr_kin_field_options *o,
+                          lr_kin_fields *out, lr_error *err)
+{
+  memset(out, 0, sizeof *out);
+  lr_sym2 *eps = calloc((size_t)np, sizeof *eps), *M = calloc((size_t)np, sizeof *M);
+  lr_sym2 *I = calloc((size_t)np, sizeof *I), *T = calloc((size_t)np, sizeof *T);
+  double *nlink = calloc((size_t)np, sizeof *nlink), *x = malloc((size_t)np * 3 * sizeof *x);
+  double *y = malloc((size_t)np * 3 * sizeof *y);
+  int *seen = calloc((size_t)np, sizeof *seen), *seen_i = calloc((size_t)np, sizeof *seen_i);
+  out->eps_dev = malloc((size_t)np * 3 * sizeof *out->eps_dev);
+  out->rate_dev = malloc((size_t)np * 3 * sizeof *out->rate_dev);
+  int st = LR_OK;
+  if (!eps || !M || !I || !T || !nlink || !x || !y || !seen || !seen_i || !out->eps_dev || !out->rate_dev) {
+    st = lr_error_set(err, LR_ENOMEM, "out of memory");
+    goto done;
+  }
+  out->nsample = np;
+  double nbxy[2 * 64];
+  for (int f = 0; f < nf; f++) {
+    const lr_kin_frame *fr = &frames[f];
+    for (int p = 0; p < np; p++) {
+      lr_sym2 se = {0, 0, 0}, sm = {0, 0, 0}, si = {0, 0, 0};
+      double sw = 0, swi = 0, sl = 0;
+      for (int c = 0; c < fr->n; c++) {
+        const double *rc = fr->xy + 2 * c;
+        int nn = fr->nb_ptr[c + 1] - fr->nb_ptr[c];
+        for (int k = 0; k < nn; k++) { /* each link once, at its midpoint */
+          int d = fr->nb[fr->nb_ptr[c] + k];
+          if (d > c)
+            sl += lr_kin_kernel(0.5 * (rc[0] + fr->xy[2 * d]) - pts[2 * p],
+                                0.5 * (rc[1] + fr->xy[2 * d + 1]) - pts[2 * p + 1], o->sigma, o->cutoff);
+        }
+        double wc = lr_kin_kernel(rc[0] - pts[2 * p], rc[1] - pts[2 * p + 1], o->sigma, o->cutoff);
+        if (wc == 0 || nn == 0)
+          continue;
+        int m = nn < 64 ? nn : 64;
+        for (int k = 0; k < m; k++) {
+          int d = fr->nb[fr->nb_ptr[c] + k];
+          nbxy[2 * k] = fr->xy[2 * d], nbxy[2 * k + 1] = fr->xy[2 * d + 1];
+        }
+        lr_sym2 mj = lr_kin_texture(rc[0], rc[1], nbxy, m);
+        se = lr_sym2_add(se, lr_sym2_scale(lr_kin_strain(mj, o->m0), wc));
+        sm = lr_sym2_add(sm, lr_sym2_scale(mj, wc));
+        sw += wc;
+        if (fr->poly_ptr) {
+          int a = fr->poly_ptr[c], len = fr->poly_ptr[c + 1] - a;
+          si = lr_sym2_add(si, lr_sym2_scale(lr_kin_boundary_moment(fr->poly_xy + 2 * a, len, rc[0], rc[1]), wc));
+          swi += wc;
+        }
+      }
+      nlink[p] += sl / nf;
+      if (sw > 0) {
+        eps[p] = lr_sym2_add(eps[p], lr_sym2_scale(se, 1 / sw));
+        M[p] = lr_sym2_add(M[p], lr_sym2_scale(sm, 1 / sw));
+        seen[p]++;
+      }
+      if (swi > 0) {
+        I[p] = lr_sym2_add(I[p], lr_sym2_scale(si, 1 / swi));
+        seen_i[p]++;
+      }
+    }
+  }
+  for (long e = 0; e < nl; e++) {
+    lr_sym2 d = lr_sym2_scale(lr_sym2_outer(links[e].lx, links[e].ly), links[e].appeared ? 1 : -1);
+    for (int p = 0; p < np; p++)
+      T[p] = lr_sym2_add(T[p], lr_sym2_scale(d, lr_kin_kernel(links[e].x - pts[2 * p], links[e].y - pts[2 * p + 1],
+                                                              o->sigma, o->cutoff)));
+  }
+  out->n_links = nl;
+  int n = 0, nel = 0;
+  double el = 0;
+  for (int p = 0; p < np; p++) {
+    double k = seen[p] ? 1.0 / seen[p] : NAN;
+    lr_sym2 ed = lr_sym2_dev(lr_sym2_scale(eps[p], k));
+    lr_sym2 rate = nlink[p] > 0 && duration > 0
+                       ? lr_kin_rearrangement_rate(lr_sym2_scale(M[p], k), lr_sym2_scale(T[p], 1 / (duration * nlink[p])))
+                       : (lr_sym2){NAN, NAN, NAN};
+    lr_sym2 rd = lr_sym2_dev(rate);
+    double ev[3] = {ed.xx, ed.yy, ed.xy}, rv[3] = {rd.xx, rd.yy, rd.xy};
+    for (int c = 0; c < 3; c++) {
+      out->eps_dev[3 * p + c] = ev[c], out->rate_dev[3 * p + c] = rv[c];
+      if (isfinite(ev[c]) && isfinite(rv[c]))
+        x[n] = rv[c], y[n] = ev[c], n++;
+    }
+    if (seen_i[p])
+      el += lr_kin_elongation(lr_sym2_scale(I[p], 1.0 / seen_i[p])), nel++;
+  }
+  out->n_points = n;
+  out->elongation = nel ? el / nel : NAN;
+  out->tau_min = out->tau_r2 = NAN;
+  double b;
+  if (nl == 0)
+    snprintf(out->note, sizeof out->note, "no topological change in the window: tau is undefined");
+  else if (n < 2)
+    snprintf(out->note, sizeof out->note, "fewer than 2 sample components: tau is undefined");
+  else
+    out->tau_min = 60 * lr_kin_slope(x, y, (size_t)n, o->intercept, &out->tau_r2, &b);
+  if (nel == 0 && !out->note[0])
+    snprintf(out->note, sizeof out->note, "no cell outlines: the elongation is undefined");
+done:
+  free(eps), free(M), free(I), free(T), free(nlink), free(x), free(y), free(seen), free(seen_i);
+  if (st)
+    lr_kin_fields_free(out);
+  return st;
+}

@@ -1,0 +1,48 @@
+/* Coarse-grained kinematic fields from a sequence of frames of cells (centres, neighbour lists,
+   optional outlines) and the links that appeared or disappeared: the time-averaged deviatoric
+   cell strain and rearrangement rate at sample points, tau and the elongation. Shared by
+   simulated runs and tracked experiments. */
+#ifndef LR_FIELDS_H
+#define LR_FIELDS_H
+
+#include "base/error.h"
+#include "kin/kinematics.h"
+
+typedef struct {
+  int n;                  /* cells in the frame */
+  const double *xy;       /* 2n centres (um) */
+  const int *nb_ptr, *nb; /* neighbours: CSR over the frame's cells */
+  const int *poly_ptr;    /* outlines: CSR into poly_xy (NULL when unknown) */
+  const double *poly_xy;
+} lr_kin_frame;
+
+typedef struct {
+  double x, y;   /* where (um) */
+  double lx, ly; /* the link vector (um) */
+  int appeared;  /* 1 appearing, 0 disappearing */
+} lr_kin_link;
+
+typedef struct {
+  double sigma, cutoff; /* kernel (um) */
+  double m0;            /* reference texture (um^2) */
+  int intercept;
+} lr_kin_field_options;
+
+typedef struct {
+  int nsample;
+  double *eps_dev, *rate_dev; /* 3 nsample: xx, yy, xy */
+  double tau_min, tau_r2, elongation;
+  int n_points;
+  long n_links; /* link changes used */
+  char note[256];
+} lr_kin_fields;
+
+/* Computes the fields at np points pts over nf frames spanning duration (h) with nl link
+   changes. T = (sum_appearing w l (x) l - sum_disappearing w l (x) l) / (duration N_links), N_links
+   the time-averaged kernel-weighted number of links. */
+int lr_kin_fields_compute(const lr_kin_frame *frames, int nf, double duration, const lr_kin_link *links,
+                          long nl, const double *pts, int np, const lr_kin_field_options *o,
+                          lr_kin_fields *out, lr_error *err);
+void lr_kin_fields_free(lr_kin_fields *f);
+
+#endif

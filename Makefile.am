@@ -35,6 +35,7 @@ src_libliverheo_a_SOURCES = \
 	src/kin/kinematics.c src/kin/kinematics.h \
 	src/kin/fields.c src/kin/fields.h \
 	src/kin/analysis.c src/kin/analysis.h \
+	src/kin/tracks.c src/kin/tracks.h \
 	src/fit/ringlaw.c src/fit/ringlaw.h \
 	src/fit/nls.c src/fit/nls.h \
 	src/fit/ringfit.c src/fit/ringfit.h \
@@ -107,5 +108,7 @@ CLEANFILES = reports/paper-statistics.tsv reports/paper-statistics.tex reports/d
 paperdatadir = $(pkgdatadir)/paper
 dist_paperdata_DATA = data/paper/groups.tsv data/paper/pooled.tsv data/paper/tests.tsv \
 	data/paper/fractions.tsv data/paper/fits.tsv data/paper/geometry.tsv data/paper/README.md
+examplesdir = $(pkgdatadir)/examples
+dist_examples_DATA = data/examples/tracked-cells.csv data/examples/tracked-links.csv data/examples/README.md
 paramsdir = $(pkgdatadir)/params
 dist_params_DATA = data/params/default.ini

@@ -19,6 +19,26 @@ check "the default window is the last half" test "$(field "$tmp/s.tsv" 1 from_h)
 a=$(awk -F'\t' 'NR == 2 { print $4 }' "$tmp/g.tsv"); b=$(awk -F'\t' 'NR == 5 { print $4 }' "$tmp/g.tsv")
 close "a kernel wider than the tissue is the plain average" "$a" "$b" 1e-9
 
+# tracked cells (data/examples): one exchange losing a link along x and gaining one along y
+ex="$top_srcdir/data/examples"
+"$bin/rheo-kin" --cells "$ex/tracked-cells.csv" --links "$ex/tracked-links.csv" --dt-min 10 \
+  --um-per-px 1 --m0-um 30 --at 200,200 --fields "$tmp/tf.tsv" > "$tmp/ts.tsv" 2>/dev/null
+check "tracked cells: the x-to-y exchange gives epsdot_r,xx > 0" \
+  awk -F'\t' 'NR == 2 { exit !($3 == "xx" && $5 > 0) }' "$tmp/tf.tsv"
+check "tracked cells: one link lost and one gained" test "$(field "$tmp/ts.tsv" 1 n_t1)" = 2
+check "tracked cells: no rings, no mode" test "$(field "$tmp/ts.tsv" 1 mode)" = "-"
+printf 'frame,cell,x,y\n0,1,0,0\n0,2,30,0\n' > "$tmp/c.csv"
+printf 'frame,cell_a,cell_b\n0,1,2\n0,1,7\n' > "$tmp/l.csv"
+fails "a link to an unknown cell names file:line" "l.csv:3: column 'cell_b': link to an unknown cell 7 in frame 0" \
+  "$bin/rheo-kin" --cells "$tmp/c.csv" --links "$tmp/l.csv" --dt-min 10 --um-per-px 1 --m0-um 30
+printf 'frame,cell,x,y\n1,1,0,0\n0,2,30,0\n' > "$tmp/c2.csv"
+fails "frames out of order" "c2.csv:3: column 'frame'" \
+  "$bin/rheo-kin" --cells "$tmp/c2.csv" --links "$tmp/l.csv" --dt-min 10 --um-per-px 1 --m0-um 30
+printf 'frame,id,x,y\n0,1,0,0\n' > "$tmp/c3.csv"
+fails "a missing column" "no column 'cell'" \
+  "$bin/rheo-kin" --cells "$tmp/c3.csv" --links "$tmp/l.csv" --dt-min 10 --um-per-px 1 --m0-um 30
+fails "tracked cells need every option" "need --cells, --links" "$bin/rheo-kin" --cells "$tmp/c.csv"
+
 fails "missing file" "nope.h5" "$bin/rheo-kin" "$tmp/nope.h5"
 printf 'not hdf5\n' > "$tmp/bad.h5"
 fails "not an HDF5 file" "not a readable HDF5 file" "$bin/rheo-kin" "$tmp/bad.h5"

@@ -7,6 +7,7 @@
 #include "io/format.h"
 #include "io/runread.h"
 #include "kin/analysis.h"
+#include "kin/tracks.h"
 
 #include <getopt.h>
 #include <math.h>
@@ -21,6 +22,8 @@ static void usage(FILE *fp)
   fprintf(fp,
     "Usage: rheo-kin RUN.h5 [--from HOURS] [--to HOURS] [--sigma CELLS] [--cutoff SIGMAS]\n"
     "                [--intercept] [--at X,Y]... [-o SUMMARY.tsv] [--fields FIELDS.tsv]\n"
+    "       rheo-kin --cells CELLS.csv --links LINKS.csv --dt-min MIN --um-per-px X --m0-um L\n"
+    "                [--at X,Y]... [same options]\n"
     "Kinematics of a rheo-sim run (the paper's Methods): mean angular velocity and speed of each\n"
     "ring over a steady window, the double ring's flow mode, kernel-averaged cell strain and\n"
     "rearrangement rate at sample points, tau (slope of eps_cell_dev on epsdot_r_dev over the\n"
@@ -33,6 +36,12 @@ static void usage(FILE *fp)
     "                   double ring, 16 points on the mid-radius of a single ring)\n"
     "  -o FILE          the summary (default: standard output)\n"
     "  --fields FILE    columns x y component eps_cell_dev epsdot_r_dev\n"
+    "Tracked cells (experiments): CELLS has columns frame,cell,x,y (centroids in pixels), LINKS\n"
+    "frame,cell_a,cell_b (neighbour pairs); M0 = L^2 (the paper: 32.5 um), cell length L; links\n"
+    "appearing or disappearing between consecutive frames among cells present in both are the\n"
+    "topological events; the window defaults to the whole series; default sample points: a 5 x 5\n"
+    "grid over the first frame's cells (--at X,Y in um). No rings: mode and speeds are NaN;\n"
+    "no outlines: the elongation is NaN.\n"
     "Mode rule: a ring is stable when >= 80%% of the window's frames share the sign of its mean\n"
     "angular velocity; two stable rings are ODR (opposite signs) or SDR (same); otherwise\n"
     "oscillating when a ring reverses >= 3 times, else unstable.\n"
@@ -44,7 +53,7 @@ static void usage(FILE *fp)
 static void summary(FILE *fp, const lr_analysis *a)
 {
   fputs("mode\tomega1\tomega2\tv1\tv2\tv_mean\ttau_min\ttau_r2\tn_points\telongation\tn_t1\tfrom_h\tto_h\n", fp);
-  fputs(a->has_mode ? lr_mode_name(a->mode) : "single", fp);
+  fputs(a->has_mode ? lr_mode_name(a->mode) : a->no_rings ? "-" : "single", fp);
   double v[] = {a->omega[0], a->omega[1], a->v[0], a->v[1], a->v_mean, a->tau_min, a->tau_r2,
                 (double)a->n_points, a->elongation, (double)a->n_t1, a->from_h, a->to_h};
   for (int k = 0; k < 12; k++) {
@@ -75,16 +84,82 @@ static int write_fields(const char *path, const lr_analysis *a, lr_error *err)
   return lr_atomic_commit(&at, err);
 }
 
+/* Tracked cells: the window's frames and link changes into the shared field computation. */
+static int analyse_tracks(const char *cells, const char *links, double dt_min, double um_px, double m0_um,
+                          const lr_analysis_options *o, lr_analysis *a, lr_error *err)
+{
+  lr_tracks t;
+  int st = lr_tracks_read(cells, links, dt_min, um_px, &t, err);
+  if (st)
+    return st;
+  memset(a, 0, sizeof *a);
+  a->from_h = isnan(o->from_h) ? t.time[0] : o->from_h;
+  a->to_h = isnan(o->to_h) ? t.time[t.nf - 1] : o->to_h;
+  int f0 = -1, f1 = -1;
+  for (int f = 0; f < t.nf; f++)
+    if (t.time[f] >= a->from_h - 1e-9 && t.time[f] <= a->to_h + 1e-9)
+      f0 = f0 < 0 ? f : f0, f1 = f;
+  if (f0 < 0 || f1 <= f0) {
+    lr_tracks_free(&t);
+    return lr_error_set(err, LR_EINVAL, "%s: the window %g to %g h holds fewer than 2 frames", cells, a->from_h, a->to_h);
+  }
+  int np = o->npts;
+  double *pts = malloc((size_t)(np > 0 ? np : 25) * 2 * sizeof *pts);
+  lr_kin_link *sel = malloc((size_t)(t.nlink + 1) * sizeof *sel);
+  if (!pts || !sel) {
+    free(pts), free(sel), lr_tracks_free(&t);
+    return lr_error_set(err, LR_ENOMEM, "out of memory");
+  }
+  if (np > 0)
+    memcpy(pts, o->pts, (size_t)np * 2 * sizeof *pts);
+  else { /* a 5 x 5 grid over the first frame's cells */
+    const lr_kin_frame *fr = &t.frame[f0];
+    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+    for (int c = 0; c < fr->n; c++)
+      x0 = fmin(x0, fr->xy[2 * c]), x1 = fmax(x1, fr->xy[2 * c]), y0 = fmin(y0, fr->xy[2 * c + 1]),
+      y1 = fmax(y1, fr->xy[2 * c + 1]);
+    np = 25;
+    for (int i = 0; i < 5; i++)
+      for (int j = 0; j < 5; j++)
+        pts[2 * (5 * i + j)] = x0 + (x1 - x0) * (i + 0.5) / 5, pts[2 * (5 * i + j) + 1] = y0 + (y1 - y0) * (j + 0.5) / 5;
+  }
+  long nl = 0;
+  for (long k = 0; k < t.nlink; k++)
+    if (t.link_time[k] > t.time[f0] && t.link_time[k] <= t.time[f1])
+      sel[nl++] = t.link[k];
+  lr_kin_field_options fo = {o->sigma_cells * m0_um, o->cutoff_sigmas * o->sigma_cells * m0_um, m0_um * m0_um, o->intercept};
+  lr_kin_fields kf;
+  st = lr_kin_fields_compute(t.frame + f0, f1 - f0 + 1, t.time[f1] - t.time[f0], sel, nl, pts, np, &fo, &kf, err);
+  free(sel);
+  lr_tracks_free(&t);
+  if (st) {
+    free(pts);
+    return st;
+  }
+  a->omega[0] = a->omega[1] = a->v[0] = a->v[1] = a->v_mean = NAN;
+  a->nsample = np, a->sample = pts, a->eps_dev = kf.eps_dev, a->rate_dev = kf.rate_dev;
+  a->tau_min = kf.tau_min, a->tau_r2 = kf.tau_r2, a->n_points = kf.n_points, a->elongation = kf.elongation;
+  a->n_t1 = nl;
+  a->no_rings = 1;
+  snprintf(a->note, sizeof a->note, "%s", kf.note);
+  return LR_OK;
+}
+
 int main(int argc, char **argv)
 {
-  enum { O_FROM = 256, O_TO, O_SIGMA, O_CUT, O_ICEPT, O_AT, O_FIELDS, O_HELP, O_VERSION };
+  enum { O_FROM = 256, O_TO, O_SIGMA, O_CUT, O_ICEPT, O_AT, O_FIELDS, O_HELP, O_VERSION, O_CELLS,
+         O_LINKS, O_DT, O_PX, O_M0 };
   static const struct option longopts[] = {
       {"from", required_argument, 0, O_FROM},   {"to", required_argument, 0, O_TO},
       {"sigma", required_argument, 0, O_SIGMA}, {"cutoff", required_argument, 0, O_CUT},
       {"intercept", no_argument, 0, O_ICEPT},   {"at", required_argument, 0, O_AT},
       {"output", required_argument, 0, 'o'},    {"fields", required_argument, 0, O_FIELDS},
       {"help", no_argument, 0, O_HELP},         {"version", no_argument, 0, O_VERSION},
-      {0, 0, 0, 0}};
+      {"cells", required_argument, 0, O_CELLS}, {"links", required_argument, 0, O_LINKS},
+      {"dt-min", required_argument, 0, O_DT},   {"um-per-px", required_argument, 0, O_PX},
+      {"m0-um", required_argument, 0, O_M0},    {0, 0, 0, 0}};
+  const char *cells = NULL, *links = NULL;
+  double dt_min = NAN, um_px = NAN, m0_um = NAN;
   lr_analysis_options o = {NAN, NAN, 0.75, 3, 0, 0, NULL};
   const char *out = NULL, *fields = NULL;
   double pts[2 * 256];
@@ -118,6 +193,11 @@ int main(int argc, char **argv)
       o.pts = pts;
       break;
     }
+    case O_CELLS: cells = optarg; break;
+    case O_LINKS: links = optarg; break;
+    case O_DT: st = lr_cli_double("--dt-min", optarg, &dt_min, &err); break;
+    case O_PX: st = lr_cli_double("--um-per-px", optarg, &um_px, &err); break;
+    case O_M0: st = lr_cli_double("--m0-um", optarg, &m0_um, &err); break;
     case 'o': out = optarg; break;
     case O_FIELDS: fields = optarg; break;
     case 'h':
@@ -129,17 +209,30 @@ int main(int argc, char **argv)
     if (st)
       return lr_cli_fail(prog, LR_EXIT_USAGE, "%s", err.msg);
   }
-  if (argc - optind != 1)
-    return lr_cli_fail(prog, LR_EXIT_USAGE, "give one RUN.h5 (try --help)");
-  lr_run run;
-  int st = lr_run_read(argv[optind], &run, &err);
-  if (st)
-    return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
   lr_analysis a;
-  st = lr_analysis_run(&run, &o, &a, &err);
-  lr_run_free(&run);
-  if (st)
-    return lr_cli_fail(prog, lr_cli_exit_code(st), "%s: %s", argv[optind], err.msg);
+  int st;
+  if (cells || links) {
+    if (!cells || !links || isnan(dt_min) || isnan(um_px) || isnan(m0_um))
+      return lr_cli_fail(prog, LR_EXIT_USAGE, "tracked cells need --cells, --links, --dt-min, --um-per-px and --m0-um");
+    if (!(dt_min > 0 && um_px > 0 && m0_um > 0))
+      return lr_cli_fail(prog, LR_EXIT_USAGE, "--dt-min, --um-per-px and --m0-um must be > 0");
+    if (argc != optind)
+      return lr_cli_fail(prog, LR_EXIT_USAGE, "unexpected argument '%s' with --cells", argv[optind]);
+    st = analyse_tracks(cells, links, dt_min, um_px, m0_um, &o, &a, &err);
+    if (st)
+      return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
+  } else {
+    if (argc - optind != 1)
+      return lr_cli_fail(prog, LR_EXIT_USAGE, "give one RUN.h5 (try --help)");
+    lr_run run;
+    st = lr_run_read(argv[optind], &run, &err);
+    if (st)
+      return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
+    st = lr_analysis_run(&run, &o, &a, &err);
+    lr_run_free(&run);
+    if (st)
+      return lr_cli_fail(prog, lr_cli_exit_code(st), "%s: %s", argv[optind], err.msg);
+  }
   if (a.note[0])
     fprintf(stderr, "%s: %s\n", prog, a.note);
   if (fields && write_fields(fields, &a, &err))

@@ -20,6 +20,7 @@ typedef struct {
   double from_h, to_h;
   lr_mode mode;
   int has_mode; /* double rings only */
+  int no_rings; /* tracked cells: no ring geometry */
   double omega[2], v[2], v_mean;
   double tau_min, tau_r2;
   int n_points;

@@ -27,6 +27,13 @@ check "tracked cells: the x-to-y exchange gives epsdot_r,xx > 0" \
   awk -F'\t' 'NR == 2 { exit !($3 == "xx" && $5 > 0) }' "$tmp/tf.tsv"
 check "tracked cells: one link lost and one gained" test "$(field "$tmp/ts.tsv" 1 n_t1)" = 2
 check "tracked cells: no rings, no mode" test "$(field "$tmp/ts.tsv" 1 mode)" = "-"
+# an affine shear flow x += g y t (g = 0.5 1/h, frames 1 h apart): the flow's strain rate has
+# xy = g/2 exactly (the least-squares gradient of a linear field is exact)
+awk -F, 'NR == 1 { print; next } { printf "%s,%s,%.9f,%s\n", $1, $2, $3 + 0.5 * ($4 - 200) * $1, $4 }' \
+  "$ex/tracked-cells.csv" > "$tmp/shear.csv"
+"$bin/rheo-kin" --cells "$tmp/shear.csv" --links "$ex/tracked-links.csv" --dt-min 60 --um-per-px 1 \
+  --m0-um 30 --at 200,200 --fields "$tmp/sf.tsv" > /dev/null 2>&1
+close "shear flow: epsdot_total,xy = g/2" "$(awk -F'\t' '$3 == "xy" { print $6 }' "$tmp/sf.tsv")" 0.25 1e-9
 printf 'frame,cell,x,y\n0,1,0,0\n0,2,30,0\n' > "$tmp/c.csv"
 printf 'frame,cell_a,cell_b\n0,1,2\n0,1,7\n' > "$tmp/l.csv"
 fails "a link to an unknown cell names file:line" "l.csv:3: column 'cell_b': link to an unknown cell 7 in frame 0" \

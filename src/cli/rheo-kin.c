@@ -46,17 +46,22 @@ static void usage(FILE *fp)
     "angular velocity; two stable rings are ODR (opposite signs) or SDR (same); otherwise\n"
     "oscillating when a ring reverses >= 3 times, else unstable.\n"
     "Summary columns: mode omega1 omega2 v1 v2 v_mean tau_min tau_r2 n_points elongation n_t1\n"
-    "from_h to_h (omega in rad/h, v in um/h; NaN with the reason on stderr when undefined).\n"
+    "from_h to_h tau_indirect_min (omega in rad/h, v in um/h; NaN with the reason on stderr when\n"
+    "undefined). FIELDS also gives epsdot_total_dev (the flow's strain rate: symmetric part of the\n"
+    "kernel-weighted least-squares velocity gradient) and epsdot_r_indirect_dev = total - d eps/dt\n"
+    "(the indirect estimate of Tlili et al. 2020), so one estimator can check the other.\n"
     "Exit status: 0 success, 1 bad input data, 2 usage error, 3 file error.\n");
 }
 
 static void summary(FILE *fp, const lr_analysis *a)
 {
-  fputs("mode\tomega1\tomega2\tv1\tv2\tv_mean\ttau_min\ttau_r2\tn_points\telongation\tn_t1\tfrom_h\tto_h\n", fp);
+  fputs("mode\tomega1\tomega2\tv1\tv2\tv_mean\ttau_min\ttau_r2\tn_points\telongation\tn_t1\tfrom_h\tto_h\t"
+        "tau_indirect_min\n", fp);
   fputs(a->has_mode ? lr_mode_name(a->mode) : a->no_rings ? "-" : "single", fp);
   double v[] = {a->omega[0], a->omega[1], a->v[0], a->v[1], a->v_mean, a->tau_min, a->tau_r2,
-                (double)a->n_points, a->elongation, (double)a->n_t1, a->from_h, a->to_h};
-  for (int k = 0; k < 12; k++) {
+                (double)a->n_points, a->elongation, (double)a->n_t1, a->from_h, a->to_h,
+                a->tau_indirect_min};
+  for (int k = 0; k < 13; k++) {
     fputc('\t', fp);
     lr_fprint_num(fp, v[k]);
   }
@@ -69,7 +74,7 @@ static int write_fields(const char *path, const lr_analysis *a, lr_error *err)
   if (lr_atomic_open(&at, path, err))
     return LR_EIO;
   static const char *comp[3] = {"xx", "yy", "xy"};
-  fputs("x\ty\tcomponent\teps_cell_dev\tepsdot_r_dev\n", at.fp);
+  fputs("x\ty\tcomponent\teps_cell_dev\tepsdot_r_dev\tepsdot_total_dev\tepsdot_r_indirect_dev\n", at.fp);
   for (int p = 0; p < a->nsample; p++)
     for (int c = 0; c < 3; c++) {
       lr_fprint_num(at.fp, a->sample[2 * p]);
@@ -79,6 +84,10 @@ static int write_fields(const char *path, const lr_analysis *a, lr_error *err)
       lr_fprint_num(at.fp, a->eps_dev[3 * p + c]);
       fputc('\t', at.fp);
       lr_fprint_num(at.fp, a->rate_dev[3 * p + c]);
+      fputc('\t', at.fp);
+      lr_fprint_num(at.fp, a->total_dev[3 * p + c]);
+      fputc('\t', at.fp);
+      lr_fprint_num(at.fp, a->indirect_dev[3 * p + c]);
       fputc('\n', at.fp);
     }
   return lr_atomic_commit(&at, err);
@@ -139,6 +148,7 @@ static int analyse_tracks(const char *cells, const char *links, double dt_min, d
   a->omega[0] = a->omega[1] = a->v[0] = a->v[1] = a->v_mean = NAN;
   a->nsample = np, a->sample = pts, a->eps_dev = kf.eps_dev, a->rate_dev = kf.rate_dev;
   a->tau_min = kf.tau_min, a->tau_r2 = kf.tau_r2, a->n_points = kf.n_points, a->elongation = kf.elongation;
+  a->total_dev = kf.total_dev, a->indirect_dev = kf.indirect_dev, a->tau_indirect_min = kf.tau_indirect_min;
   a->n_t1 = nl;
   a->no_rings = 1;
   snprintf(a->note, sizeof a->note, "%s", kf.note);

@@ -10,8 +10,8 @@
 
 void lr_analysis_free(lr_analysis *a)
 {
-  free(a->sample), free(a->eps_dev), free(a->rate_dev);
-  a->sample = a->eps_dev = a->rate_dev = NULL;
+  free(a->sample), free(a->eps_dev), free(a->rate_dev), free(a->total_dev), free(a->indirect_dev);
+  a->sample = a->eps_dev = a->rate_dev = a->total_dev = a->indirect_dev = NULL;
 }
 
 /* Neighbour lists of one frame: cells sharing an edge (two consecutive vertices). */
@@ -145,7 +145,8 @@ int lr_analysis_run(const lr_run *r, const lr_analysis_options *o, lr_analysis *
       fpp[c] = ptr[c];
     for (int k = 0; k < ptr[r->nc]; k++)
       poly[2 * (used + k)] = vx[2 * idx[k]], poly[2 * (used + k) + 1] = vx[2 * idx[k] + 1];
-    fr[i] = (lr_kin_frame){r->nc, r->center + (size_t)f * r->nc * 2, fnbp, fnb, fpp, poly + 2 * used};
+    fr[i] = (lr_kin_frame){r->nc, r->center + (size_t)f * r->nc * 2, fnbp, fnb, fpp, poly + 2 * used,
+                           r->velocity + (size_t)f * r->nc * 2, r->time[f]};
     used += ptr[r->nc];
   }
   /* link changes of the window's events, placed at the mean of the cells' centres */
@@ -182,6 +183,7 @@ int lr_analysis_run(const lr_run *r, const lr_analysis_options *o, lr_analysis *
   out->rate_dev = kf.rate_dev;
   out->tau_min = kf.tau_min, out->tau_r2 = kf.tau_r2, out->n_points = kf.n_points;
   out->elongation = kf.elongation;
+  out->total_dev = kf.total_dev, out->indirect_dev = kf.indirect_dev, out->tau_indirect_min = kf.tau_indirect_min;
   snprintf(out->note, sizeof out->note, "%s", kf.note);
   if (!out->eps_dev || !out->rate_dev)
     return lr_error_set(err, LR_ENOMEM, "out of memory");

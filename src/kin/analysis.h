@@ -31,6 +31,8 @@ typedef struct {
   double *sample;  /* 2 nsample */
   double *eps_dev; /* 3 nsample */
   double *rate_dev; /* 3 nsample */
+  double *total_dev, *indirect_dev; /* 3 nsample: flow strain rate, indirect epsdot_r */
+  double tau_indirect_min;
   char note[256];  /* why a quantity is NaN, "" otherwise */
 } lr_analysis;
 

@@ -8,8 +8,43 @@
 
 void lr_kin_fields_free(lr_kin_fields *f)
 {
-  free(f->eps_dev), free(f->rate_dev);
-  f->eps_dev = f->rate_dev = NULL;
+  free(f->eps_dev), free(f->rate_dev), free(f->total_dev), free(f->indirect_dev);
+  f->eps_dev = f->rate_dev = f->total_dev = f->indirect_dev = NULL;
+}
+
+/* Weighted least-squares gradient of the velocity about (px, py): v = v0 + G (r - p). Returns 0
+   when the weighted positions do not span the plane. */
+static int velocity_gradient(const lr_kin_frame *fr, double px, double py, double sigma, double cut, double *g)
+{
+  double a[3][3] = {{0}}, bx[3] = {0}, by[3] = {0};
+  for (int c = 0; c < fr->n; c++) {
+    double dx = fr->xy[2 * c] - px, dy = fr->xy[2 * c + 1] - py, w = lr_kin_kernel(dx, dy, sigma, cut);
+    if (w == 0)
+      continue;
+    double u[3] = {1, dx, dy};
+    for (int i = 0; i < 3; i++) {
+      for (int j = 0; j < 3; j++)
+        a[i][j] += w * u[i] * u[j];
+      bx[i] += w * u[i] * fr->v[2 * c], by[i] += w * u[i] * fr->v[2 * c + 1];
+    }
+  }
+  /* Cramer's rule on the 3x3 normal equations */
+  double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+               a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+  if (!(fabs(det) > 1e-12 * (a[0][0] * a[1][1] * a[2][2] + 1e-300)))
+    return 0;
+  const double *rhs[2] = {bx, by};
+  for (int comp = 0; comp < 2; comp++)
+    for (int k = 1; k < 3; k++) { /* solve for unknown k: replace column k by the rhs */
+      double m[3][3];
+      for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+          m[i][j] = j == k ? rhs[comp][i] : a[i][j];
+      double dk = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+                  m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+      g[2 * comp + (k - 1)] = dk / det; /* g = [dvx/dx, dvx/dy, dvy/dx, dvy/dy] */
+    }
+  return 1;
 }
 
 int lr_kin_fields_compute(const lr_kin_frame *frames, int nf, double duration, const lr_kin_link *links,
@@ -24,8 +59,14 @@ int lr_kin_fields_compute(const lr_kin_frame *frames, int nf, double duration, c
   int *seen = calloc((size_t)np, sizeof *seen), *seen_i = calloc((size_t)np, sizeof *seen_i);
   out->eps_dev = malloc((size_t)np * 3 * sizeof *out->eps_dev);
   out->rate_dev = malloc((size_t)np * 3 * sizeof *out->rate_dev);
+  out->total_dev = malloc((size_t)np * 3 * sizeof *out->total_dev);
+  out->indirect_dev = malloc((size_t)np * 3 * sizeof *out->indirect_dev);
+  /* per point: summed velocity gradients, and sums for the slope of eps in time */
+  double *grad = calloc((size_t)np * 4, sizeof *grad), *ts = calloc((size_t)np * 9, sizeof *ts);
+  int *seen_g = calloc((size_t)np, sizeof *seen_g);
   int st = LR_OK;
-  if (!eps || !M || !I || !T || !nlink || !x || !y || !seen || !seen_i || !out->eps_dev || !out->rate_dev) {
+  if (!eps || !M || !I || !T || !nlink || !x || !y || !seen || !seen_i || !out->eps_dev || !out->rate_dev ||
+      !out->total_dev || !out->indirect_dev || !grad || !ts || !seen_g) {
     st = lr_error_set(err, LR_ENOMEM, "out of memory");
     goto done;
   }
@@ -65,9 +106,21 @@ int lr_kin_fields_compute(const lr_kin_frame *frames, int nf, double duration, c
       }
       nlink[p] += sl / nf;
       if (sw > 0) {
-        eps[p] = lr_sym2_add(eps[p], lr_sym2_scale(se, 1 / sw));
+        lr_sym2 ef = lr_sym2_scale(se, 1 / sw);
+        eps[p] = lr_sym2_add(eps[p], ef);
         M[p] = lr_sym2_add(M[p], lr_sym2_scale(sm, 1 / sw));
         seen[p]++;
+        double *q = ts + 9 * p; /* n, sum t, sum t^2, sum e_k, sum e_k t (k = xx, xy, yy) */
+        double e3[3] = {ef.xx, ef.xy, ef.yy};
+        q[0] += 1, q[1] += fr->t, q[2] += fr->t * fr->t;
+        for (int k = 0; k < 3; k++)
+          q[3 + k] += e3[k], q[6 + k] += e3[k] * fr->t;
+      }
+      double g[4];
+      if (fr->v && velocity_gradient(fr, pts[2 * p], pts[2 * p + 1], o->sigma, o->cutoff, g)) {
+        for (int k = 0; k < 4; k++)
+          grad[4 * p + k] += g[k];
+        seen_g[p]++;
       }
       if (swi > 0) {
         I[p] = lr_sym2_add(I[p], lr_sym2_scale(si, 1 / swi));
@@ -97,6 +150,21 @@ int lr_kin_fields_compute(const lr_kin_frame *frames, int nf, double duration, c
       if (isfinite(ev[c]) && isfinite(rv[c]))
         x[n] = rv[c], y[n] = ev[c], n++;
     }
+    /* indirect: total strain rate sym(G) minus d eps_cell / dt */
+    lr_sym2 tot = {NAN, NAN, NAN}, ind = {NAN, NAN, NAN};
+    if (seen_g[p]) {
+      const double *g = grad + 4 * p;
+      tot = lr_sym2_scale((lr_sym2){g[0], 0.5 * (g[1] + g[2]), g[3]}, 1.0 / seen_g[p]);
+      const double *q = ts + 9 * p;
+      double den = q[0] * q[2] - q[1] * q[1], de[3];
+      for (int j = 0; j < 3; j++)
+        de[j] = den > 0 ? (q[0] * q[6 + j] - q[1] * q[3 + j]) / den : NAN;
+      ind = (lr_sym2){tot.xx - de[0], tot.xy - de[1], tot.yy - de[2]};
+    }
+    lr_sym2 td = lr_sym2_dev(tot), id = lr_sym2_dev(ind);
+    double tv[3] = {td.xx, td.yy, td.xy}, iv[3] = {id.xx, id.yy, id.xy};
+    for (int c = 0; c < 3; c++)
+      out->total_dev[3 * p + c] = tv[c], out->indirect_dev[3 * p + c] = iv[c];
     if (seen_i[p])
       el += lr_kin_elongation(lr_sym2_scale(I[p], 1.0 / seen_i[p])), nel++;
   }
@@ -110,10 +178,19 @@ int lr_kin_fields_compute(const lr_kin_frame *frames, int nf, double duration, c
     snprintf(out->note, sizeof out->note, "fewer than 2 sample components: tau is undefined");
   else
     out->tau_min = 60 * lr_kin_slope(x, y, (size_t)n, o->intercept, &out->tau_r2, &b);
+  /* tau from the indirect estimate, over the same components */
+  int ni = 0;
+  for (int p = 0; p < np; p++)
+    for (int c = 0; c < 3; c++)
+      if (isfinite(out->indirect_dev[3 * p + c]) && isfinite(out->eps_dev[3 * p + c]))
+        x[ni] = out->indirect_dev[3 * p + c], y[ni] = out->eps_dev[3 * p + c], ni++;
+  double r2i;
+  out->tau_indirect_min = ni >= 2 ? 60 * lr_kin_slope(x, y, (size_t)ni, o->intercept, &r2i, &b) : NAN;
   if (nel == 0 && !out->note[0])
     snprintf(out->note, sizeof out->note, "no cell outlines: the elongation is undefined");
 done:
   free(eps), free(M), free(I), free(T), free(nlink), free(x), free(y), free(seen), free(seen_i);
+  free(grad), free(ts), free(seen_g);
   if (st)
     lr_kin_fields_free(out);
   return st;

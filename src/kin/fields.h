@@ -14,6 +14,8 @@ typedef struct {
   const int *nb_ptr, *nb; /* neighbours: CSR over the frame's cells */
   const int *poly_ptr;    /* outlines: CSR into poly_xy (NULL when unknown) */
   const double *poly_xy;
+  const double *v;        /* 2n cell velocities (um/h; NULL when unknown) */
+  double t;               /* time (h) */
 } lr_kin_frame;
 
 typedef struct {
@@ -31,6 +33,9 @@ typedef struct {
 typedef struct {
   int nsample;
   double *eps_dev, *rate_dev; /* 3 nsample: xx, yy, xy */
+  double *total_dev, *indirect_dev; /* 3 nsample: the strain rate of the velocity field and the
+                                       indirect estimate total - d eps_cell / dt (Tlili 2020) */
+  double tau_indirect_min;
   double tau_min, tau_r2, elongation;
   int n_points;
   long n_links; /* link changes used */
@@ -39,7 +44,9 @@ typedef struct {
 
 /* Computes the fields at np points pts over nf frames spanning duration (h) with nl link
    changes. T = (sum_appearing w l (x) l - sum_disappearing w l (x) l) / (duration N_links), N_links
-   the time-averaged kernel-weighted number of links. */
+   the time-averaged kernel-weighted number of links. With velocities, the strain rate of the
+   flow is the symmetric part of the kernel-weighted least-squares velocity gradient, averaged
+   over the frames, and d eps_cell / dt the least-squares slope of the point's strain in time. */
 int lr_kin_fields_compute(const lr_kin_frame *frames, int nf, double duration, const lr_kin_link *links,
                           long nl, const double *pts, int np, const lr_kin_field_options *o,
                           lr_kin_fields *out, lr_error *err);

@@ -9,7 +9,7 @@
 
 void lr_tracks_free(lr_tracks *t)
 {
-  free(t->time), free(t->frame), free(t->xy), free(t->nb_ptr), free(t->nb), free(t->link), free(t->link_time);
+  free(t->time), free(t->frame), free(t->xy), free(t->v), free(t->nb_ptr), free(t->nb), free(t->link), free(t->link_time);
   memset(t, 0, sizeof *t);
 }
 
@@ -90,8 +90,9 @@ int lr_tracks_read(const char *cells_path, const char *links_path, double dt_min
   start = malloc((nc + 1) * sizeof *start);
   fnum = malloc((nc + 1) * sizeof *fnum);
   out->xy = malloc(nc * 2 * sizeof *out->xy);
+  out->v = malloc(nc * 2 * sizeof *out->v);
   out->time = malloc((nc + 1) * sizeof *out->time);
-  if (!ids || !start || !fnum || !out->xy || !out->time) {
+  if (!ids || !start || !fnum || !out->xy || !out->v || !out->time) {
     st = lr_error_set(err, LR_ENOMEM, "out of memory");
     goto done;
   }
@@ -214,7 +215,7 @@ int lr_tracks_read(const char *cells_path, const char *links_path, double dt_min
       nbf[ptr[b] + fill[b]++] = a;
     }
     free(fill);
-    out->frame[f] = (lr_kin_frame){n, out->xy + 2 * start[f], ptr, nbf, NULL, NULL};
+    out->frame[f] = (lr_kin_frame){n, out->xy + 2 * start[f], ptr, nbf, NULL, NULL, out->v + 2 * start[f], out->time[f]};
     nbused += 2 * cnt[f];
     /* link changes from the previous frame, among cells present in both */
     if (f == 0)
@@ -235,6 +236,21 @@ int lr_tracks_read(const char *cells_path, const char *links_path, double dt_min
       }
     }
   }
+  /* velocities: central differences of each track where it has both neighbours in time, one-sided
+     at its ends, 0 for a cell seen once */
+  for (int f = 0; f < nf; f++)
+    for (int c = start[f]; c < start[f + 1]; c++) {
+      long id = -1;
+      for (int k = start[f]; k < start[f + 1]; k++)
+        if (ids[k].local == c - start[f])
+          id = ids[k].id;
+      int pf = f > 0 ? find(ids, start, f - 1, id) : -1, nf2 = f + 1 < nf ? find(ids, start, f + 1, id) : -1;
+      const double *a = pf >= 0 ? out->xy + 2 * (start[f - 1] + pf) : out->xy + 2 * c;
+      const double *b = nf2 >= 0 ? out->xy + 2 * (start[f + 1] + nf2) : out->xy + 2 * c;
+      double ta = pf >= 0 ? out->time[f - 1] : out->time[f], tb = nf2 >= 0 ? out->time[f + 1] : out->time[f];
+      out->v[2 * c] = tb > ta ? (b[0] - a[0]) / (tb - ta) : 0;
+      out->v[2 * c + 1] = tb > ta ? (b[1] - a[1]) / (tb - ta) : 0;
+    }
   free(byf), free(lstart);
 done:
   free(ids), free(start), free(fnum), free(cnt), free(keys);

@@ -12,7 +12,7 @@ typedef struct {
   int nf;
   double *time;        /* h */
   lr_kin_frame *frame; /* centres in um */
-  double *xy;          /* storage */
+  double *xy, *v;      /* storage: centres, velocities by finite differences of the tracks */
   int *nb_ptr, *nb;    /* storage */
   lr_kin_link *link;   /* link changes, each at its link's midpoint */
   double *link_time;

@@ -15,6 +15,10 @@ check "... with the reason on stderr" grep -q "no topological change" "$tmp/err"
 check "fields: 3 components per default point" test "$(awk 'NR > 1' "$tmp/f.tsv" | wc -l)" -eq 48
 check "the default window is the last half" test "$(field "$tmp/s.tsv" 1 from_h)" = 10
 
+"$bin/rheo-kin" "$tmp/ring.h5" --write-h5 > /dev/null 2>&1
+close "--write-h5 stores the summary in the run file" \
+  "$(h5dump -a /analysis/v1 "$tmp/ring.h5" | awk '/\(0\)/ { print $2 }')" "$(field "$tmp/s.tsv" 1 v1)" 1e-5
+check "... and the fields (16 points x 3 components, 7 columns)" sh -c "h5dump -H -d /analysis/fields '$tmp/ring.h5' | grep -q '( 48, 7 )'"
 "$bin/rheo-kin" "$tmp/ring.h5" --sigma 1e6 --cutoff 10 --at 0,95 --at 95,0 --fields "$tmp/g.tsv" > /dev/null 2>&1
 a=$(awk -F'\t' 'NR == 2 { print $4 }' "$tmp/g.tsv"); b=$(awk -F'\t' 'NR == 5 { print $4 }' "$tmp/g.tsv")
 close "a kernel wider than the tissue is the plain average" "$a" "$b" 1e-9

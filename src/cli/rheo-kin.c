@@ -35,7 +35,9 @@ static void usage(FILE *fp)
     "  --at X,Y         a sample point in um (repeatable; default: a grid across the contact of a\n"
     "                   double ring, 16 points on the mid-radius of a single ring)\n"
     "  -o FILE          the summary (default: standard output)\n"
-    "  --fields FILE    columns x y component eps_cell_dev epsdot_r_dev\n"
+    "  --fields FILE    columns x y component eps_cell_dev epsdot_r_dev ...\n"
+    "  --write-h5       also store the summary (attributes) and the fields (x, y, component 0/1/2\n"
+    "                   for xx/yy/xy, then the four field columns) in RUN.h5 under /analysis\n"
     "Tracked cells (experiments): CELLS has columns frame,cell,x,y (centroids in pixels), LINKS\n"
     "frame,cell_a,cell_b (neighbour pairs); M0 = L^2 (the paper: 32.5 um), cell length L; links\n"
     "appearing or disappearing between consecutive frames among cells present in both are the\n"
@@ -158,7 +160,7 @@ static int analyse_tracks(const char *cells, const char *links, double dt_min, d
 int main(int argc, char **argv)
 {
   enum { O_FROM = 256, O_TO, O_SIGMA, O_CUT, O_ICEPT, O_AT, O_FIELDS, O_HELP, O_VERSION, O_CELLS,
-         O_LINKS, O_DT, O_PX, O_M0 };
+         O_LINKS, O_DT, O_PX, O_M0, O_WRITE };
   static const struct option longopts[] = {
       {"from", required_argument, 0, O_FROM},   {"to", required_argument, 0, O_TO},
       {"sigma", required_argument, 0, O_SIGMA}, {"cutoff", required_argument, 0, O_CUT},
@@ -167,7 +169,9 @@ int main(int argc, char **argv)
       {"help", no_argument, 0, O_HELP},         {"version", no_argument, 0, O_VERSION},
       {"cells", required_argument, 0, O_CELLS}, {"links", required_argument, 0, O_LINKS},
       {"dt-min", required_argument, 0, O_DT},   {"um-per-px", required_argument, 0, O_PX},
-      {"m0-um", required_argument, 0, O_M0},    {0, 0, 0, 0}};
+      {"m0-um", required_argument, 0, O_M0},    {"write-h5", no_argument, 0, O_WRITE},
+      {0, 0, 0, 0}};
+  int write_h5 = 0;
   const char *cells = NULL, *links = NULL;
   double dt_min = NAN, um_px = NAN, m0_um = NAN;
   lr_analysis_options o = {NAN, NAN, 0.75, 3, 0, 0, NULL};
@@ -203,6 +207,7 @@ int main(int argc, char **argv)
       o.pts = pts;
       break;
     }
+    case O_WRITE: write_h5 = 1; break;
     case O_CELLS: cells = optarg; break;
     case O_LINKS: links = optarg; break;
     case O_DT: st = lr_cli_double("--dt-min", optarg, &dt_min, &err); break;
@@ -245,6 +250,28 @@ int main(int argc, char **argv)
   }
   if (a.note[0])
     fprintf(stderr, "%s: %s\n", prog, a.note);
+  if (write_h5 && !cells) {
+    static const char *const names[] = {"mode", "omega1", "omega2", "v1", "v2", "v_mean", "tau_min", "tau_r2",
+                                        "n_points", "elongation", "n_t1", "from_h", "to_h", "tau_indirect_min"};
+    double vals[] = {a.has_mode ? (double)a.mode : NAN, a.omega[0], a.omega[1], a.v[0], a.v[1], a.v_mean,
+                     a.tau_min, a.tau_r2, (double)a.n_points, a.elongation, (double)a.n_t1, a.from_h, a.to_h,
+                     a.tau_indirect_min};
+    double *fl = malloc((size_t)a.nsample * 3 * 7 * sizeof *fl);
+    for (int p = 0; fl && p < a.nsample; p++)
+      for (int k = 0; k < 3; k++) {
+        double *row = fl + 7 * (3 * p + k);
+        row[0] = a.sample[2 * p], row[1] = a.sample[2 * p + 1], row[2] = k;
+        row[3] = a.eps_dev[3 * p + k], row[4] = a.rate_dev[3 * p + k];
+        row[5] = a.total_dev[3 * p + k], row[6] = a.indirect_dev[3 * p + k];
+      }
+    st = fl ? lr_run_write_analysis(argv[optind], names, vals, 14, fl, 3 * a.nsample, 7, &err)
+            : lr_error_set(&err, LR_ENOMEM, "out of memory");
+    free(fl);
+    if (st) {
+      lr_analysis_free(&a);
+      return lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg);
+    }
+  }
   if (fields && write_fields(fields, &a, &err))
     st = LR_EIO;
   if (!st && out) {

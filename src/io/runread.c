@@ -107,3 +107,36 @@ int lr_run_read(const char *path, lr_run *r, lr_error *err)
     lr_run_free(r);
   return st;
 }
+
+int lr_run_write_analysis(const char *path, const char *const *names, const double *values, int n,
+                          const double *fields, int rows, int cols, lr_error *err)
+{
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  hid_t f = H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT);
+  if (f < 0)
+    return lr_error_set(err, LR_EIO, "%s: cannot open for writing", path);
+  if (H5Lexists(f, "/analysis", H5P_DEFAULT) > 0)
+    H5Ldelete(f, "/analysis", H5P_DEFAULT); /* a new analysis replaces the old one */
+  hid_t g = H5Gcreate2(f, "/analysis", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  int st = g < 0;
+  for (int k = 0; k < n && !st; k++) {
+    hid_t s = H5Screate(H5S_SCALAR), a = H5Acreate2(g, names[k], H5T_NATIVE_DOUBLE, s, H5P_DEFAULT, H5P_DEFAULT);
+    st |= a < 0 || H5Awrite(a, H5T_NATIVE_DOUBLE, &values[k]) < 0;
+    if (a >= 0)
+      H5Aclose(a);
+    H5Sclose(s);
+  }
+  if (!st && rows > 0) {
+    hsize_t dims[2] = {(hsize_t)rows, (hsize_t)cols};
+    hid_t s = H5Screate_simple(2, dims, NULL);
+    hid_t d = H5Dcreate2(g, "fields", H5T_NATIVE_DOUBLE, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    st |= d < 0 || H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, fields) < 0;
+    if (d >= 0)
+      H5Dclose(d);
+    H5Sclose(s);
+  }
+  if (g >= 0)
+    H5Gclose(g);
+  st |= H5Fclose(f) < 0;
+  return st ? lr_error_set(err, LR_EIO, "%s: cannot write the analysis group", path) : LR_OK;
+}

@@ -28,4 +28,9 @@ typedef struct {
 int lr_run_read(const char *path, lr_run *run, lr_error *err);
 void lr_run_free(lr_run *run);
 
+/* Writes (replacing) the group /analysis of run file path: one double attribute per name, and
+   a rows x cols dataset `fields` (rows may be 0). */
+int lr_run_write_analysis(const char *path, const char *const *names, const double *values, int n,
+                          const double *fields, int rows, int cols, lr_error *err);
+
 #endif

@@ -7,11 +7,20 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
+
+static double wall(void)
+{
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
 
 #define SCHEMA_VERSION 1
 
 struct lr_runfile {
   hid_t file;
+  double last_flush; /* wall clock of the last flush, s */
   char path[4096];
   int nv, nc, nr;
   long frames, events, index_total;
@@ -28,14 +37,14 @@ static hid_t create_ext(hid_t loc, const char *name, hid_t type, int rank, const
     max[k] = k ? dims[k] : H5S_UNLIMITED;
     chunk[k] = k ? dims[k] : 1;
   }
-  if (rank == 1)
-    chunk[0] = 4096;
-  else if (dims[1] * (rank > 2 ? dims[2] : 1) < 512)
-    chunk[0] = 64; /* small rows: several frames a chunk */
+  /* chunks of about 4 KiB: an append recompresses only the chunk it lands in */
+  hsize_t row = (rank > 1 ? dims[1] : 1) * (rank > 2 ? dims[2] : 1) * H5Tget_size(type);
+  chunk[0] = row >= 4096 ? 1 : 4096 / row;
   hid_t space = H5Screate_simple(rank, cur, max), plist = H5Pcreate(H5P_DATASET_CREATE);
   H5Pset_chunk(plist, rank, chunk);
   H5Pset_shuffle(plist);
-  H5Pset_deflate(plist, 4);
+  H5Pset_deflate(plist, 1); /* fast: frames are written while the run goes on */
+  H5Pset_fill_time(plist, H5D_FILL_TIME_NEVER); /* every row is written: no fill values */
   hid_t d = H5Dcreate2(loc, name, type, space, H5P_DEFAULT, plist, H5P_DEFAULT);
   H5Pclose(plist);
   H5Sclose(space);
@@ -248,7 +257,13 @@ int lr_runfile_frame(lr_runfile *f, lr_sim *s, lr_error *err)
     lr_sim_clear_events(s);
   }
   f->frames++;
-  if (st || H5Fflush(f->file, H5F_SCOPE_GLOBAL) < 0)
+  /* flushing makes the file readable if the run dies; at most twice a second keeps it cheap */
+  double now = wall();
+  if (!st && (f->frames == 1 || now - f->last_flush >= 0.5)) {
+    st = H5Fflush(f->file, H5F_SCOPE_GLOBAL) < 0;
+    f->last_flush = now;
+  }
+  if (st)
     return lr_error_set(err, LR_EIO, "%s: cannot write frame %ld", f->path, f->frames);
   return LR_OK;
 }

@@ -1,5 +1,6 @@
 /* Run files: the simulator's HDF5 output (schema in src/io/runfile-schema.md). Frames are
-   appended and flushed one by one, so a run killed part-way leaves a readable file whose root
+   appended and the file flushed after the first frame and then at most every half second, so a
+   run killed part-way leaves a readable file (holding the frames of its last flush) whose root
    attribute `complete` is 0. */
 #ifndef LR_RUNFILE_H
 #define LR_RUNFILE_H

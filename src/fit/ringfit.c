@@ -2,6 +2,7 @@
 #include "fit/ringfit.h"
 
 #include "fit/ringlaw.h"
+#include "stats/describe.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -126,17 +127,11 @@ static int finish(lr_ringfit *out, const lr_nls_data *d, const double *lo, const
 
 static double median_of(const double *x, size_t n)
 {
-  double *t = malloc(n * sizeof *t), m;
+  double *t = malloc(n * sizeof *t);
   if (!t)
     return x[0];
   memcpy(t, x, n * sizeof *t);
-  for (size_t i = 1; i < n; i++) /* insertion sort: n is small */
-    for (size_t k = i; k > 0 && t[k - 1] > t[k]; k--) {
-      double s = t[k];
-      t[k] = t[k - 1];
-      t[k - 1] = s;
-    }
-  m = n % 2 ? t[n / 2] : 0.5 * (t[n / 2 - 1] + t[n / 2]);
+  double m = lr_median_inplace(t, n);
   free(t);
   return m;
 }

@@ -223,16 +223,49 @@ int lr_mesh_cell_covers(const lr_mesh *m, int c)
   return -1;
 }
 
+typedef struct {
+  double x;
+  int v;
+} by_x_item;
+
+static int by_x(const void *a, const void *b)
+{
+  double p = ((const by_x_item *)a)->x, q = ((const by_x_item *)b)->x;
+  return p < q ? -1 : p > q;
+}
+
 int lr_mesh_overlap(const lr_mesh *m, int *vertex, int *cell)
 {
-  for (int c = 0; c < m->nc; c++) {
-    int v = lr_mesh_cell_covers(m, c);
-    if (v >= 0) {
-      *vertex = v, *cell = c;
-      return 1;
+  /* vertices sorted by x: each cell tests only those within its box's x range */
+  by_x_item *o = malloc((size_t)(m->nv + 1) * sizeof *o);
+  if (!o)
+    return -1;
+  for (int v = 0; v < m->nv; v++)
+    o[v] = (by_x_item){m->x[2 * v], v};
+  qsort(o, (size_t)m->nv, sizeof *o, by_x);
+  int found = 0;
+  double box[4];
+  for (int c = 0; c < m->nc && !found; c++) {
+    cell_box(m, c, box);
+    int lo = 0, hi = m->nv;
+    while (lo < hi) { /* first vertex with x > box[0] */
+      int mid = (lo + hi) / 2;
+      if (o[mid].x <= box[0])
+        lo = mid + 1;
+      else
+        hi = mid;
+    }
+    for (int k = lo; k < m->nv && o[k].x < box[1]; k++) {
+      const double *p = m->x + 2 * o[k].v;
+      if (!outside_box(box, p) && lr_mesh_index(m, c, o[k].v) < 0 && inside(m, c, p)) {
+        *vertex = o[k].v, *cell = c;
+        found = 1;
+        break;
+      }
     }
   }
-  return 0;
+  free(o);
+  return found;
 }
 
 int lr_mesh_check(const lr_mesh *m, lr_error *err)
@@ -289,8 +322,10 @@ int lr_mesh_check(const lr_mesh *m, lr_error *err)
       for (int j = k + 1; j < m->nb_ptr[c + 1]; j++)
         if (m->nb[k] == m->nb[j])
           return lr_error_set(err, LR_EINVAL, "cells %d and %d share more than one edge", c, m->nb[k]);
-  int ov, oc;
-  if (lr_mesh_overlap(m, &ov, &oc))
+  int ov, oc, overlap = lr_mesh_overlap(m, &ov, &oc);
+  if (overlap < 0)
+    return lr_error_set(err, LR_ENOMEM, "out of memory");
+  if (overlap)
     return lr_error_set(err, LR_EINVAL, "vertex %d lies inside cell %d, which does not hold it (cells overlap)",
                         ov, oc);
   return LR_OK;

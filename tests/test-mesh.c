@@ -1,6 +1,7 @@
 /* Mesh construction and topological changes, checked by the invariants (each cell a simple
    counter-clockwise polygon, three faces a vertex, consistent incidence, degree 3, planarity)
-   on constructed cases: bulk T1, edge detachment, edge joining, and the refusals. */
+   on constructed cases: bulk T1, edge detachment, edge joining, zips across the exterior, splits,
+   a hole closing, and the refusals. */
 #include "mesh/mesh.h"
 #include "mesh/pattern.h"
 #include "mesh/topo.h"
@@ -8,6 +9,7 @@
 #include "tap.h"
 
 #include <gsl/gsl_rng.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -51,6 +53,47 @@ static void shrink(lr_mesh *m, int a, int b)
   double mx = 0.5 * (m->x[2 * a] + m->x[2 * b]), my = 0.5 * (m->x[2 * a + 1] + m->x[2 * b + 1]);
   m->x[2 * a] = mx + 0.1 * (m->x[2 * a] - mx), m->x[2 * a + 1] = my + 0.1 * (m->x[2 * a + 1] - my);
   m->x[2 * b] = mx + 0.1 * (m->x[2 * b] - mx), m->x[2 * b + 1] = my + 0.1 * (m->x[2 * b + 1] - my);
+}
+
+/* Two patches of hexagonally packed cells, side by side, with a column of ghosts between them:
+   two tissues whose edges face each other across about one cell width of exterior. */
+static lr_mesh *build_two_patches(void)
+{
+  double pts[2 * 200];
+  int real[200], ring[200], n = 0;
+  for (int j = -4; j <= 4; j++)
+    for (int i = -5; i <= 5; i++) {
+      double x = 10 * i + (j % 2 ? 5 : 0), y = 8.660254037844386 * j;
+      pts[2 * n] = x, pts[2 * n + 1] = y;
+      real[n] = fabs(y) < 20 && fabs(x) > 6 && fabs(x) < 40;
+      ring[n] = x > 0;
+      n++;
+    }
+  lr_error err;
+  return lr_mesh_voronoi(pts, real, ring, n, &err);
+}
+
+static int live_vertices(const lr_mesh *m)
+{
+  int n = 0;
+  for (int v = 0; v < m->nv; v++)
+    n += !lr_mesh_vertex_free(m, v);
+  return n;
+}
+
+static int index_of(const lr_mesh *m, int c, int v) { return lr_mesh_index(m, c, v); }
+
+static int next_of(const lr_mesh *m, int c, int v)
+{
+  return m->cv[(size_t)c * LR_MESH_MAXV + (index_of(m, c, v) + 1) % m->cn[c]];
+}
+
+static void insert_after(lr_mesh *m, int c, int after, int v)
+{
+  int *l = m->cv + (size_t)c * LR_MESH_MAXV, k = index_of(m, c, after) + 1;
+  memmove(l + k + 1, l + k, (size_t)(m->cn[c] - k) * sizeof *l);
+  l[k] = v;
+  m->cn[c]++;
 }
 
 static int neighbours(const lr_mesh *m, int p, int q)
@@ -107,7 +150,125 @@ int main(void)
   lr_t1 t1;
   TAP_OK(lr_topo_t1(m, a, b, 0.75, &t1) == LR_T1_SPLITS_TISSUE);
   TAP_OK(lr_mesh_check(m, &err) == 0); /* unchanged */
-  /* a triangle cannot lose a side */
+  /* nor can it be cut (a split): its cells would keep two vertices each */
+  TAP_OK(lr_topo_split(m, a, b, &t1) == LR_T1_TRIANGLE);
+  TAP_OK(lr_mesh_check(m, &err) == 0);
+  lr_mesh_free(m);
+
+  /* zip: two patches facing each other; a vertex of the left one's edge is brought to 0.2 um
+     of the nearest edge of the right one's, from the exterior side */
+  m = build_two_patches();
+  TAP_OK(m && lr_mesh_check(m, &err) == 0 && lr_mesh_reserve(m, 4) == 0);
+  {
+    int v = -1, p = -1, q = -1;
+    double best = 1e9;
+    for (int k = 0; k < m->ne; k++) /* the closest (edge vertex, facing edge-edge) pair */
+      for (int j = 0; j < m->ne; j++) {
+        if (m->e[k].right != LR_OUT || m->ring[m->e[k].left] != 0 || m->e[j].right != LR_OUT ||
+            m->ring[m->e[j].left] != 1)
+          continue;
+        const double *xv = m->x + 2 * m->e[k].a, *xa = m->x + 2 * m->e[j].a, *xb = m->x + 2 * m->e[j].b;
+        double d = hypot(0.5 * (xa[0] + xb[0]) - xv[0], 0.5 * (xa[1] + xb[1]) - xv[1]);
+        if (d < best)
+          best = d, v = m->e[k].a, p = m->e[j].a, q = m->e[j].b;
+      }
+    const double *xp = m->x + 2 * p, *xq = m->x + 2 * q;
+    double tx = xq[0] - xp[0], ty = xq[1] - xp[1], len = hypot(tx, ty);
+    tx /= len, ty /= len;
+    /* the foot at the middle of the edge, 0.2 um to its right (the exterior) */
+    m->x[2 * v] = 0.5 * (xp[0] + xq[0]) + 0.2 * ty, m->x[2 * v + 1] = 0.5 * (xp[1] + xq[1]) - 0.2 * tx;
+    int live = live_vertices(m), C = lr_mesh_edge_face(m, p, q);
+    lr_t1 z[2];
+    lr_t1_refusal why = lr_topo_zip(m, v, p, q, 0.75, z);
+    tap_ok(why == LR_T1_OK, "a zip across the gap between the patches");
+    TAP_OK(lr_mesh_update_topology(m) == 0);
+    tap_ok(lr_mesh_check(m, &err) == 0, "invariants hold after a zip");
+    if (err.msg[0] && lr_mesh_check(m, &err))
+      printf("# %s\n", err.msg);
+    tap_ok(live_vertices(m) == live + 2, "a zip adds two vertices");
+    tap_ok(z[0].kind == LR_T1_ZIP && z[0].gained_b == C && z[1].gained_b == C &&
+               neighbours(m, z[0].gained_a, C) && neighbours(m, z[1].gained_a, C) && z[0].gained_a != z[1].gained_a,
+           "both cells at the vertex now touch the edge's cell");
+    tap_ok(m->vf[3 * v] != LR_OUT && m->vf[3 * v + 1] != LR_OUT && m->vf[3 * v + 2] != LR_OUT,
+           "the zipped vertex is inside the tissue");
+    /* the same vertex cannot zip again: it is no longer on the edge */
+    tap_ok(lr_topo_zip(m, v, p, z[0].vb, 0.75, NULL) != LR_T1_OK, "a zip needs a vertex on the tissue edge");
+    TAP_OK(lr_mesh_check(m, &err) == 0); /* unchanged */
+    /* a vertex on the tissue side of an edge is refused */
+    int w = -1;
+    for (int k = 0; k < m->ne && w < 0; k++)
+      if (m->e[k].right == LR_OUT && m->ring[m->e[k].left] == 0 && m->x[2 * m->e[k].a] < -30)
+        w = m->e[k].a; /* on the left patch's far edge: the right patch faces it from behind */
+    int pp = -1, qq = -1;
+    for (int k = 0; k < m->ne && pp < 0; k++)
+      if (m->e[k].right == LR_OUT && m->ring[m->e[k].left] == 1 && m->x[2 * m->e[k].a] > 30)
+        pp = m->e[k].a, qq = m->e[k].b; /* the right patch's far edge */
+    tap_ok(lr_topo_zip(m, w, pp, qq, 0.75, NULL) != LR_T1_OK, "a zip from the tissue side is refused");
+    TAP_OK(lr_mesh_check(m, &err) == 0);
+    /* undo it: B and C detach (the exterior reaches A), then A and C's junction, now with both
+       ends on the edge, is cut: two separate patches again */
+    int A = z[0].gained_a, n1 = z[0].vb, n2 = z[1].vb;
+    shrink(m, v, n2);
+    lr_t1 d;
+    TAP_OK(lr_topo_t1(m, v, n2, 0.75, &d) == LR_T1_OK && d.kind == LR_T1_DETACH);
+    TAP_OK(lr_mesh_update_topology(m) == 0 && lr_mesh_check(m, &err) == 0);
+    lr_t1 sp;
+    int ja = -1, jb = -1, ends;
+    for (int k = 0; k < m->ne; k++) /* the junction of A and C */
+      if ((m->e[k].left == A && m->e[k].right == C) || (m->e[k].left == C && m->e[k].right == A))
+        ja = m->e[k].a, jb = m->e[k].b;
+    int r_, e1, e2;
+    lr_topo_faces(m, lr_mesh_edge_face(m, ja, jb), ja, jb, &r_, &e1, &e2);
+    ends = (e1 == LR_OUT) + (e2 == LR_OUT);
+    tap_ok(ends == 2, "after the detachment both ends of A and C's junction are on the edge");
+    why = lr_topo_split(m, ja, jb, &sp);
+    (void)n1;
+    tap_ok(why == LR_T1_OK, "the junction left between the patches is cut (a split)");
+    TAP_OK(lr_mesh_update_topology(m) == 0);
+    tap_ok(lr_mesh_check(m, &err) == 0, "invariants hold after a split");
+    tap_ok(live_vertices(m) == live && !neighbours(m, A, C) && sp.kind == LR_T1_SPLIT,
+           "zip, detach and split give two patches with the vertex count they had");
+  }
+  lr_mesh_free(m);
+
+  /* a three-edge hole around an interior vertex, opened by hand, closes into one vertex */
+  m = build(LR_GEOM_DISK, 0, 40);
+  TAP_OK(m && lr_mesh_reserve(m, 2) == 0);
+  {
+    a = -1;
+    for (int v = 0; v < m->nv && a < 0; v++)
+      if (!lr_mesh_vertex_free(m, v) && m->vf[3 * v] != LR_OUT && m->vf[3 * v + 1] != LR_OUT && m->vf[3 * v + 2] != LR_OUT)
+        a = v;
+    int X = m->vf[3 * a], b_int = next_of(m, X, a), Y = lr_mesh_edge_face(m, b_int, a);
+    int c_int = next_of(m, Y, a), Z = lr_mesh_edge_face(m, c_int, a), a_int = next_of(m, Z, a);
+    int nb0[3] = {neighbours(m, X, Y), neighbours(m, Y, Z), neighbours(m, Z, X)}, s[2];
+    TAP_OK(nb0[0] && nb0[1] && nb0[2] && lr_mesh_take_slots(m, 2, s) == 0);
+    b = s[0];
+    int c = s[1], live = live_vertices(m);
+    double P[2] = {m->x[2 * a], m->x[2 * a + 1]};
+    int targets[3] = {a_int, b_int, c_int}, vs[3] = {a, b, c};
+    for (int k = 0; k < 3; k++) {
+      const double *t = m->x + 2 * targets[k];
+      double d = hypot(t[0] - P[0], t[1] - P[1]);
+      m->x[2 * vs[k]] = P[0] + 0.3 * (t[0] - P[0]) / d, m->x[2 * vs[k] + 1] = P[1] + 0.3 * (t[1] - P[1]) / d;
+    }
+    insert_after(m, X, a, b);                                   /* a_int, a, b, b_int */
+    m->cv[(size_t)Y * LR_MESH_MAXV + index_of(m, Y, a)] = b;    /* b_int, b, c, c_int */
+    insert_after(m, Y, b, c);
+    insert_after(m, Z, c_int, c);                               /* c_int, c, a, a_int */
+    int fa[3] = {X, Z, LR_OUT}, fb[3] = {X, Y, LR_OUT}, fc[3] = {Y, Z, LR_OUT};
+    memcpy(m->vf + 3 * a, fa, sizeof fa), memcpy(m->vf + 3 * b, fb, sizeof fb), memcpy(m->vf + 3 * c, fc, sizeof fc);
+    TAP_OK(lr_mesh_update_topology(m) == 0);
+    tap_ok(lr_mesh_check(m, &err) == 0, "a mesh with a hole passes the invariants");
+    tap_ok(lr_topo_close_hole(m, a, b, c) == LR_T1_OK, "the hole closes");
+    TAP_OK(lr_mesh_update_topology(m) == 0);
+    tap_ok(lr_mesh_check(m, &err) == 0, "invariants hold after closing it");
+    tap_ok(live_vertices(m) == live - 2 && lr_mesh_vertex_free(m, b) && lr_mesh_vertex_free(m, c),
+           "closing a hole removes two vertices");
+    tap_ok(neighbours(m, X, Y) && neighbours(m, Y, Z) && neighbours(m, Z, X), "no pair of cells changes contact");
+    tap_ok(hypot(m->x[2 * a] - P[0], m->x[2 * a + 1] - P[1]) < 0.3, "the vertex is back near where it was");
+    (void)a_int;
+  }
   lr_mesh_free(m);
 
   /* invariant checks catch broken meshes */

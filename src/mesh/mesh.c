@@ -26,6 +26,42 @@ lr_mesh *lr_mesh_alloc(int nv, int nc)
   return m;
 }
 
+int lr_mesh_reserve(lr_mesh *m, int extra)
+{
+  int nv = m->nv + extra;
+  double *x = realloc(m->x, (size_t)(2 * nv + 1) * sizeof *x);
+  if (!x)
+    return LR_ENOMEM;
+  m->x = x;
+  int *vf = realloc(m->vf, (size_t)(3 * nv + 1) * sizeof *vf);
+  if (!vf)
+    return LR_ENOMEM;
+  m->vf = vf;
+  for (int v = m->nv; v < nv; v++)
+    lr_mesh_release_slot(m, v);
+  m->nv = nv;
+  return LR_OK;
+}
+
+int lr_mesh_take_slots(lr_mesh *m, int n, int *out)
+{
+  int k = 0;
+  for (int v = 0; v < m->nv && k < n; v++)
+    if (lr_mesh_vertex_free(m, v))
+      out[k++] = v;
+  if (k < n)
+    return LR_ENOMEM;
+  for (int j = 0; j < n; j++) /* taken: no longer free, faces set by the caller */
+    m->vf[3 * out[j]] = m->vf[3 * out[j] + 1] = m->vf[3 * out[j] + 2] = LR_OUT;
+  return LR_OK;
+}
+
+void lr_mesh_release_slot(lr_mesh *m, int v)
+{
+  m->x[2 * v] = m->x[2 * v + 1] = NAN;
+  m->vf[3 * v] = m->vf[3 * v + 1] = m->vf[3 * v + 2] = LR_FREE;
+}
+
 void lr_mesh_free(lr_mesh *m)
 {
   if (!m)
@@ -218,7 +254,8 @@ int lr_mesh_cell_covers(const lr_mesh *m, int c)
   double box[4];
   cell_box(m, c, box);
   for (int v = 0; v < m->nv; v++)
-    if (!outside_box(box, m->x + 2 * v) && lr_mesh_index(m, c, v) < 0 && inside(m, c, m->x + 2 * v))
+    if (!lr_mesh_vertex_free(m, v) && !outside_box(box, m->x + 2 * v) && lr_mesh_index(m, c, v) < 0 &&
+        inside(m, c, m->x + 2 * v))
       return v;
   return -1;
 }
@@ -240,14 +277,16 @@ int lr_mesh_overlap(const lr_mesh *m, int *vertex, int *cell)
   by_x_item *o = malloc((size_t)(m->nv + 1) * sizeof *o);
   if (!o)
     return -1;
+  int n = 0;
   for (int v = 0; v < m->nv; v++)
-    o[v] = (by_x_item){m->x[2 * v], v};
-  qsort(o, (size_t)m->nv, sizeof *o, by_x);
+    if (!lr_mesh_vertex_free(m, v))
+      o[n++] = (by_x_item){m->x[2 * v], v};
+  qsort(o, (size_t)n, sizeof *o, by_x);
   int found = 0;
   double box[4];
   for (int c = 0; c < m->nc && !found; c++) {
     cell_box(m, c, box);
-    int lo = 0, hi = m->nv;
+    int lo = 0, hi = n;
     while (lo < hi) { /* first vertex with x > box[0] */
       int mid = (lo + hi) / 2;
       if (o[mid].x <= box[0])
@@ -255,7 +294,7 @@ int lr_mesh_overlap(const lr_mesh *m, int *vertex, int *cell)
       else
         hi = mid;
     }
-    for (int k = lo; k < m->nv && o[k].x < box[1]; k++) {
+    for (int k = lo; k < n && o[k].x < box[1]; k++) {
       const double *p = m->x + 2 * o[k].v;
       if (!outside_box(box, p) && lr_mesh_index(m, c, o[k].v) < 0 && inside(m, c, p)) {
         *vertex = o[k].v, *cell = c;
@@ -290,6 +329,8 @@ int lr_mesh_check(const lr_mesh *m, lr_error *err)
     }
   }
   for (int v = 0; v < m->nv; v++) {
+    if (lr_mesh_vertex_free(m, v))
+      continue;
     int out = 0, nbr[6], nn = 0;
     for (int j = 0; j < 3; j++) {
       int f = m->vf[3 * v + j];

@@ -9,6 +9,7 @@
 #include <stddef.h>
 
 #define LR_OUT (-1)     /* the exterior face */
+#define LR_FREE (-2)    /* face list of an unused vertex slot (position NaN) */
 #define LR_MESH_MAXV 24 /* most vertices a cell may have */
 
 typedef struct {
@@ -17,7 +18,8 @@ typedef struct {
 } lr_edge;
 
 typedef struct {
-  int nv, nc;
+  int nv, nc;  /* nv: vertex slots; a slot with faces LR_FREE is unused (the tissue edge's zips
+                  and splits change the number of vertices) */
   double *x;   /* 2 nv vertex positions (um) */
   int *cv;     /* nc x LR_MESH_MAXV vertex lists, counter-clockwise */
   int *cn;     /* nc vertex counts */
@@ -39,6 +41,18 @@ void lr_mesh_free(lr_mesh *m);
    Voronoi vertex is a Delaunay circumcentre). Vertices touching a single real cell are dropped
    from it, so that every remaining vertex touches three faces. ring[k] labels real point k. */
 lr_mesh *lr_mesh_voronoi(const double *pts, const int *real, const int *ring, int n, lr_error *err);
+
+/* Adds `extra` unused vertex slots. LR_ENOMEM when out of memory. */
+int lr_mesh_reserve(lr_mesh *m, int extra);
+
+/* 1 when vertex slot v is unused. */
+static inline int lr_mesh_vertex_free(const lr_mesh *m, int v) { return m->vf[3 * v] == LR_FREE; }
+
+/* Takes n unused slots into out[]; LR_ENOMEM (nothing taken) when fewer are left. */
+int lr_mesh_take_slots(lr_mesh *m, int n, int *out);
+
+/* Marks slot v unused. */
+void lr_mesh_release_slot(lr_mesh *m, int v);
 
 /* Recomputes edges and neighbour lists after the vertex lists changed. */
 int lr_mesh_update_topology(lr_mesh *m);

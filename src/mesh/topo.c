@@ -157,3 +157,183 @@ lr_t1_refusal lr_topo_t1(lr_mesh *m, int va, int vb, double new_length, lr_t1 *o
   }
   return LR_T1_OK;
 }
+
+/* What a zip, split or hole closure may change, for a rollback. */
+typedef struct {
+  int nc, cells[3], n[3], list[3][LR_MESH_MAXV];
+  int nv, verts[3], vf[3][3];
+  double x[3][2];
+} snapshot;
+
+static void snap(snapshot *s, const lr_mesh *m, const int *cells, int nc, const int *verts, int nv)
+{
+  s->nc = nc, s->nv = nv;
+  for (int k = 0; k < nc; k++) {
+    s->cells[k] = cells[k], s->n[k] = m->cn[cells[k]];
+    memcpy(s->list[k], m->cv + (size_t)cells[k] * LR_MESH_MAXV, sizeof s->list[k]);
+  }
+  for (int k = 0; k < nv; k++) {
+    s->verts[k] = verts[k];
+    memcpy(s->vf[k], m->vf + 3 * verts[k], sizeof s->vf[k]);
+    memcpy(s->x[k], m->x + 2 * verts[k], sizeof s->x[k]);
+  }
+}
+
+static void restore(const snapshot *s, lr_mesh *m)
+{
+  for (int k = 0; k < s->nc; k++) {
+    m->cn[s->cells[k]] = s->n[k];
+    memcpy(m->cv + (size_t)s->cells[k] * LR_MESH_MAXV, s->list[k], sizeof s->list[k]);
+  }
+  for (int k = 0; k < s->nv; k++) {
+    memcpy(m->vf + 3 * s->verts[k], s->vf[k], sizeof s->vf[k]);
+    memcpy(m->x + 2 * s->verts[k], s->x[k], sizeof s->x[k]);
+  }
+}
+
+/* The changed cells are simple and counter-clockwise, the moved vertices lie in no other cell
+   and no changed cell covers another vertex. */
+static int still_planar(const lr_mesh *m, const int *cells, int nc, const int *verts, int nv)
+{
+  for (int k = 0; k < nc; k++)
+    if (!lr_mesh_cell_valid(m, cells[k]) || lr_mesh_cell_covers(m, cells[k]) >= 0)
+      return 0;
+  for (int k = 0; k < nv; k++)
+    if (lr_mesh_point_owner(m, m->x + 2 * verts[k], verts[k]) >= 0)
+      return 0;
+  return 1;
+}
+
+static double orient3(const double *a, const double *b, const double *p)
+{
+  return (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]);
+}
+
+lr_t1_refusal lr_topo_zip(lr_mesh *m, int v, int p, int q, double new_length, lr_t1 out[2])
+{
+  int C = lr_mesh_edge_face(m, p, q);
+  if (C == LR_OUT || lr_mesh_edge_face(m, q, p) != LR_OUT || lr_mesh_vertex_free(m, v))
+    return LR_T1_INVALID; /* p -> q is not on the tissue edge */
+  /* A holds the edge-edge u -> v, B the edge-edge v -> w */
+  int A = LR_OUT, B = LR_OUT, u = -1, w = -1;
+  for (int k = 0; k < 3; k++) {
+    int f = m->vf[3 * v + k];
+    if (f == LR_OUT)
+      continue;
+    int i = lr_mesh_index(m, f, v), n = m->cn[f];
+    int prev = list(m, f)[(i + n - 1) % n], next = list(m, f)[(i + 1) % n];
+    if (lr_mesh_edge_face(m, v, prev) == LR_OUT)
+      A = f, u = prev;
+    if (lr_mesh_edge_face(m, next, v) == LR_OUT)
+      B = f, w = next;
+  }
+  if (A == LR_OUT || B == LR_OUT || A == B)
+    return LR_T1_INVALID; /* v is not on the tissue edge */
+  if (C == A || C == B || p == v || q == v || p == u || p == w || q == u || q == w)
+    return LR_T1_ADJACENT;
+  if (share_edge(m, A, C) || share_edge(m, B, C))
+    return LR_T1_ADJACENT;
+  if (m->cn[A] >= LR_MESH_MAXV || m->cn[B] >= LR_MESH_MAXV || m->cn[C] + 3 > LR_MESH_MAXV)
+    return LR_T1_FULL;
+  const double *xp = m->x + 2 * p, *xq = m->x + 2 * q, *xv = m->x + 2 * v;
+  if (!(orient3(xp, xq, xv) < 0))
+    return LR_T1_INVALID; /* v is not on the exterior side of the edge */
+  double ex = xq[0] - xp[0], ey = xq[1] - xp[1], len = hypot(ex, ey);
+  double s = ((xv[0] - xp[0]) * ex + (xv[1] - xp[1]) * ey) / (len * len);
+  /* the new vertices sit either side of v's foot on the edge, inside the edge's span */
+  double h = fmin(new_length, 0.45 * len * fmin(s, 1 - s));
+  if (!(len > 0) || !(h > 0.1 * new_length))
+    return LR_T1_INVALID;
+  int nn[2];
+  if (lr_mesh_take_slots(m, 2, nn))
+    return LR_T1_FULL;
+  int n1 = nn[0], n2 = nn[1], cells[3] = {A, B, C}, verts[3] = {v, n1, n2};
+  snapshot saved;
+  snap(&saved, m, cells, 3, verts, 1);
+  double tx = ex / len, ty = ey / len, fx = xp[0] + s * ex, fy = xp[1] + s * ey;
+  double cx = 0.5 * (xv[0] + fx), cy = 0.5 * (xv[1] + fy);
+  m->x[2 * v] = cx, m->x[2 * v + 1] = cy;
+  m->x[2 * n1] = cx + h * tx, m->x[2 * n1 + 1] = cy + h * ty; /* towards q (and u) */
+  m->x[2 * n2] = cx - h * tx, m->x[2 * n2 + 1] = cy - h * ty; /* towards p (and w) */
+  insert_at(m, A, lr_mesh_index(m, A, v), n1);     /* u, n1, v */
+  insert_at(m, B, lr_mesh_index(m, B, v) + 1, n2); /* v, n2, w */
+  int iq = lr_mesh_index(m, C, q);                 /* p, n2, v, n1, q */
+  insert_at(m, C, iq, n1);
+  insert_at(m, C, iq, v);
+  insert_at(m, C, iq, n2);
+  int fv[3] = {A, B, C}, f1[3] = {A, C, LR_OUT}, f2[3] = {B, C, LR_OUT};
+  memcpy(m->vf + 3 * v, fv, sizeof fv);
+  memcpy(m->vf + 3 * n1, f1, sizeof f1);
+  memcpy(m->vf + 3 * n2, f2, sizeof f2);
+  if (!still_planar(m, cells, 3, verts, 3)) {
+    restore(&saved, m);
+    lr_mesh_release_slot(m, n1);
+    lr_mesh_release_slot(m, n2);
+    return LR_T1_INVALID;
+  }
+  if (out) {
+    out[0] = (lr_t1){LR_T1_ZIP, LR_OUT, LR_OUT, A, C, v, n1};
+    out[1] = (lr_t1){LR_T1_ZIP, LR_OUT, LR_OUT, B, C, v, n2};
+  }
+  return LR_T1_OK;
+}
+
+lr_t1_refusal lr_topo_split(lr_mesh *m, int va, int vb, lr_t1 *out)
+{
+  int B = lr_mesh_edge_face(m, va, vb), C = lr_mesh_edge_face(m, vb, va);
+  if (B == LR_OUT || C == LR_OUT)
+    return LR_T1_INVALID; /* not a junction */
+  if (third_face(m, va, B, C) != LR_OUT || third_face(m, vb, B, C) != LR_OUT)
+    return LR_T1_INVALID; /* an end is not on the tissue edge */
+  if (m->cn[B] < 5 || m->cn[C] < 5)
+    return LR_T1_TRIANGLE;
+  int cells[2] = {B, C}, verts[2] = {va, vb};
+  snapshot saved;
+  snap(&saved, m, cells, 2, verts, 2);
+  for (int k = 0; k < 2; k++) {
+    remove_at(m, cells[k], lr_mesh_index(m, cells[k], va));
+    remove_at(m, cells[k], lr_mesh_index(m, cells[k], vb));
+  }
+  lr_mesh_release_slot(m, va);
+  lr_mesh_release_slot(m, vb);
+  if (!still_planar(m, cells, 2, verts, 0)) {
+    restore(&saved, m);
+    return LR_T1_INVALID;
+  }
+  if (out)
+    *out = (lr_t1){LR_T1_SPLIT, B, C, LR_OUT, LR_OUT, -1, -1};
+  return LR_T1_OK;
+}
+
+lr_t1_refusal lr_topo_close_hole(lr_mesh *m, int a, int b, int c)
+{
+  int X = lr_mesh_edge_face(m, a, b), Y = lr_mesh_edge_face(m, b, c), Z = lr_mesh_edge_face(m, c, a);
+  if (X == LR_OUT || Y == LR_OUT || Z == LR_OUT || lr_mesh_edge_face(m, b, a) != LR_OUT ||
+      lr_mesh_edge_face(m, c, b) != LR_OUT || lr_mesh_edge_face(m, a, c) != LR_OUT)
+    return LR_T1_INVALID; /* not three tissue-edge edges */
+  if (X == Y || Y == Z || Z == X)
+    return LR_T1_ADJACENT;
+  if (!(orient3(m->x + 2 * a, m->x + 2 * b, m->x + 2 * c) < 0))
+    return LR_T1_INVALID; /* counter-clockwise: the outline of a three-cell tissue, not a hole */
+  if (m->cn[X] < 4 || m->cn[Y] < 4 || m->cn[Z] < 4)
+    return LR_T1_TRIANGLE;
+  int cells[3] = {X, Y, Z}, verts[3] = {a, b, c};
+  snapshot saved;
+  snap(&saved, m, cells, 3, verts, 3);
+  double cx = (m->x[2 * a] + m->x[2 * b] + m->x[2 * c]) / 3;
+  double cy = (m->x[2 * a + 1] + m->x[2 * b + 1] + m->x[2 * c + 1]) / 3;
+  remove_at(m, X, lr_mesh_index(m, X, b));    /* a_int, a, b_int */
+  list(m, Y)[lr_mesh_index(m, Y, b)] = a;     /* b_int, a, c_int */
+  remove_at(m, Y, lr_mesh_index(m, Y, c));
+  remove_at(m, Z, lr_mesh_index(m, Z, c));    /* c_int, a, a_int */
+  lr_mesh_release_slot(m, b);
+  lr_mesh_release_slot(m, c);
+  int fa[3] = {X, Y, Z};
+  memcpy(m->vf + 3 * a, fa, sizeof fa);
+  m->x[2 * a] = cx, m->x[2 * a + 1] = cy;
+  if (!still_planar(m, cells, 3, verts, 1)) {
+    restore(&saved, m);
+    return LR_T1_INVALID;
+  }
+  return LR_T1_OK;
+}

@@ -8,7 +8,13 @@
 
 #include "mesh/mesh.h"
 
-typedef enum { LR_T1_BULK = 0, LR_T1_DETACH = 1, LR_T1_JOIN = 2 } lr_t1_kind;
+typedef enum {
+  LR_T1_BULK = 0,   /* four cells: one pair loses its junction, the other gains one */
+  LR_T1_DETACH = 1, /* two edge cells lose contact, the exterior reaches the cell behind */
+  LR_T1_JOIN = 2,   /* an edge cell leaves the edge, the two beside it meet */
+  LR_T1_ZIP = 3,    /* two parts of the tissue edge meet: a vertex joins an edge (two junctions) */
+  LR_T1_SPLIT = 4   /* a junction joining two parts of the tissue edge is cut */
+} lr_t1_kind;
 
 typedef struct {
   lr_t1_kind kind;
@@ -31,6 +37,23 @@ typedef enum {
    a refusal returned when the change would break an invariant. Does not recompute the derived
    edge and neighbour lists (call lr_mesh_update_topology once after a batch). */
 lr_t1_refusal lr_topo_t1(lr_mesh *m, int va, int vb, double new_length, lr_t1 *out);
+
+/* Zip (Chaste's T3 swap, without removing a cell): edge vertex v (cells A, B and the exterior)
+   has come within reach of the tissue-edge edge p -> q of cell C from the exterior side. v
+   moves halfway onto the edge and two new vertices (slots taken from the mesh) are placed
+   new_length from it along the edge, so that A and B each gain a junction with C. Logged as
+   two gained pairs (A, C) and (B, C) in out[0], out[1]. The mesh is unchanged on a refusal. */
+lr_t1_refusal lr_topo_zip(lr_mesh *m, int v, int p, int q, double new_length, lr_t1 out[2]);
+
+/* Split, the inverse of a zip: the junction (va, vb) whose two ends both lie on the tissue edge
+   is removed with its two vertices (slots released); its cells keep their other vertices and
+   lose contact. */
+lr_t1_refusal lr_topo_split(lr_mesh *m, int va, int vb, lr_t1 *out);
+
+/* A hole (exterior enclosed by tissue) bounded by the three edges a -> b -> c -> a, each of a
+   different cell, closes: its vertices merge into a at their centroid, b and c are released. No
+   pair of cells changes contact. */
+lr_t1_refusal lr_topo_close_hole(lr_mesh *m, int a, int b, int c);
 
 /* The faces on either side of and at the ends of edge va -> vb of cell left. */
 void lr_topo_faces(const lr_mesh *m, int left, int va, int vb, int *right, int *end_a, int *end_b);

@@ -112,7 +112,10 @@ static void test_viscous(void)
   lr_active_forces(m, s->theta, 32.9, f);
   lr_velocity_dry(m, w, 1, f, vd);
   tap_close(vd[0], 32.9 * cos(0.3), 1e-12, "free speed of a polarised tissue is v_a (x)");
-  tap_close(vd[2 * m->nv - 1], 32.9 * sin(0.3), 1e-12, "free speed of a polarised tissue is v_a (y)");
+  int last = m->nv - 1;
+  while (lr_mesh_vertex_free(m, last)) /* spare slots (for zips) sit at the end */
+    last--;
+  tap_close(vd[2 * last + 1], 32.9 * sin(0.3), 1e-12, "free speed of a polarised tissue is v_a (y)");
   lr_wet_solver_free(&ws);
   free(v), free(out), free(f), free(w), free(vd), free(r);
   lr_sim_free(s);
@@ -147,6 +150,14 @@ static void test_relaxation(void)
   lr_sim_free(s);
 }
 
+static int live_vertices(const lr_mesh *m)
+{
+  int n = 0;
+  for (int v = 0; v < m->nv; v++)
+    n += !lr_mesh_vertex_free(m, v);
+  return n;
+}
+
 static void test_long_run(void)
 {
   lr_params p;
@@ -154,7 +165,7 @@ static void test_long_run(void)
   p.eta = 0;
   lr_error err;
   lr_sim *s = lr_sim_alloc(&p, 7, &err);
-  int nc = s->mesh->nc, ok = 1, checks = 0;
+  int nc = s->mesh->nc, ok = 1, checks = 0, live0 = live_vertices(s->mesh);
   for (int k = 0; k < 8000 && ok; k++) {
     if (lr_sim_step(s, &err)) {
       printf("# %s\n", err.msg);
@@ -169,7 +180,10 @@ static void test_long_run(void)
     }
   }
   long n = s->n_t1[0] + s->n_t1[1] + s->n_t1[2];
-  printf("# 8 h double ring: T1 bulk %ld, detach %ld, join %ld\n", s->n_t1[0], s->n_t1[1], s->n_t1[2]);
+  printf("# 8 h double ring: T1 bulk %ld, detach %ld, join %ld; zips %ld, splits %ld, holes closed %ld\n",
+         s->n_t1[0], s->n_t1[1], s->n_t1[2], s->n_t1[LR_T1_ZIP], s->n_t1[LR_T1_SPLIT], s->holes_closed);
+  tap_ok(live_vertices(s->mesh) == live0 + 2 * (s->n_t1[LR_T1_ZIP] - s->n_t1[LR_T1_SPLIT] - s->holes_closed),
+         "vertex count: two more a zip, two fewer a split or a closed hole");
   tap_ok(ok && checks == 40, "mesh invariants hold every 0.2 h over 8 h of a double ring");
   tap_ok(s->mesh->nc == nc, "cell count conserved");
   tap_ok(n > 0, "topological changes happened");

@@ -106,4 +106,7 @@ void lr_friction_weights(const lr_mesh *m, double *w)
   for (int c = 0; c < m->nc; c++)
     for (int j = 0; j < m->cn[c]; j++)
       w[m->cv[(size_t)c * LR_MESH_MAXV + j]] += 1.0 / m->cn[c];
+  for (int v = 0; v < m->nv; v++)
+    if (lr_mesh_vertex_free(m, v))
+      w[v] = 1; /* an unused slot: no force, so it stays at rest in both solvers */
 }

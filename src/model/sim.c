@@ -13,6 +13,7 @@ void lr_sim_free(lr_sim *s)
   lr_mesh_free(s->mesh);
   free(s->a0), free(s->theta), free(s->f), free(s->v), free(s->w), free(s->area), free(s->cvel);
   free(s->scratch), free(s->touched), free(s->events), free(s->x_old), free(s->born), free(s->partner);
+  free(s->edge_next);
   lr_wet_solver_free(&s->wet);
   lr_contact_free(&s->contact);
   gsl_rng_free(s->rng);
@@ -110,6 +111,8 @@ static int wound(const lr_sim *s, int left, int a, int b)
 /* Records the edge a T1 made. */
 static void birth(lr_sim *s, const lr_t1 *t1)
 {
+  if (t1->va < 0)
+    return; /* a split makes no edge */
   s->partner[t1->va] = t1->vb, s->partner[t1->vb] = t1->va;
   s->born[t1->va] = s->born[t1->vb] = s->t;
 }
@@ -136,6 +139,84 @@ static int log_event(lr_sim *s, const lr_t1 *t1)
       lr_mesh_center(s->mesh, cells[k], &e->center[2 * k], &e->center[2 * k + 1]);
   }
   return LR_OK;
+}
+
+static int touched_any(const lr_sim *s, const int *cells, int n)
+{
+  for (int k = 0; k < n; k++)
+    if (cells[k] != LR_OUT && s->touched[cells[k]])
+      return 1;
+  return 0;
+}
+
+/* Two parts of the tissue edge that meet (an edge vertex within the contact range of an
+   edge-edge, on its exterior side) zip together: the tissue adheres wherever it touches. The
+   candidates are the contact pairs found before the move; skipped after a T1 changed the edge
+   list this step. */
+static int do_zips(lr_sim *s, int *changed)
+{
+  lr_mesh *m = s->mesh;
+  const lr_contact *c = &s->contact;
+  double reach = s->p.contact_range_um, h = s->p.t1_length_um * s->p.t1_new_factor;
+  for (int i = 0; i < c->npairs; i++) {
+    int v = c->pairs[2 * i], k = c->pairs[2 * i + 1];
+    const lr_edge e = m->e[k];
+    if (e.right != LR_OUT || e.a == v || e.b == v || !lr_vertex_on_edge(m, v))
+      continue;
+    const double *p = m->x + 2 * v, *a = m->x + 2 * e.a, *b = m->x + 2 * e.b;
+    double ex = b[0] - a[0], ey = b[1] - a[1], l2 = ex * ex + ey * ey;
+    double t = l2 > 0 ? ((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / l2 : 0;
+    t = t < 0 ? 0 : t > 1 ? 1 : t;
+    if (hypot(p[0] - a[0] - t * ex, p[1] - a[1] - t * ey) >= reach)
+      continue;
+    int cells[4] = {m->vf[3 * v], m->vf[3 * v + 1], m->vf[3 * v + 2], e.left};
+    if (touched_any(s, cells, 4))
+      continue;
+    lr_t1 z[2];
+    if (lr_topo_zip(m, v, e.a, e.b, h, z) != LR_T1_OK)
+      continue;
+    for (int j = 0; j < 4; j++)
+      if (cells[j] != LR_OUT)
+        s->touched[cells[j]] = 1;
+    if (s->active) {
+      s->n_t1[LR_T1_ZIP]++;
+      if (log_event(s, &z[0]) || log_event(s, &z[1]))
+        return LR_ENOMEM;
+    }
+    *changed = 1;
+  }
+  return LR_OK;
+}
+
+/* A hole of three edges (exterior enclosed by three cells, left by a zip) whose perimeter is
+   below three new-edge lengths closes into one vertex. */
+static void close_holes(lr_sim *s, int *changed)
+{
+  lr_mesh *m = s->mesh;
+  for (int v = 0; v < m->nv; v++)
+    s->edge_next[v] = -1;
+  for (int k = 0; k < m->ne; k++)
+    if (m->e[k].right == LR_OUT)
+      s->edge_next[m->e[k].a] = m->e[k].b;
+  double most = 3 * s->p.t1_length_um * s->p.t1_new_factor;
+  for (int a = 0; a < m->nv; a++) {
+    int b = s->edge_next[a], c = b >= 0 ? s->edge_next[b] : -1;
+    if (c < 0 || s->edge_next[c] != a || a > b || a > c)
+      continue; /* not a three-edge loop, or not its smallest vertex */
+    const double *xa = m->x + 2 * a, *xb = m->x + 2 * b, *xc = m->x + 2 * c;
+    double per = hypot(xb[0] - xa[0], xb[1] - xa[1]) + hypot(xc[0] - xb[0], xc[1] - xb[1]) +
+                 hypot(xa[0] - xc[0], xa[1] - xc[1]);
+    if (per >= most)
+      continue;
+    int cells[3] = {lr_mesh_edge_face(m, a, b), lr_mesh_edge_face(m, b, c), lr_mesh_edge_face(m, c, a)};
+    if (touched_any(s, cells, 3) || lr_topo_close_hole(m, a, b, c) != LR_T1_OK)
+      continue;
+    for (int j = 0; j < 3; j++)
+      s->touched[cells[j]] = 1;
+    s->edge_next[a] = s->edge_next[b] = s->edge_next[c] = -1;
+    s->holes_closed++;
+    *changed = 1;
+  }
 }
 
 /* Flips every edge shorter than the T1 length, at most one change per cell per step. */
@@ -165,6 +246,8 @@ static int do_t1s(lr_sim *s)
     }
     lr_t1 t1;
     lr_t1_refusal why = lr_topo_t1(m, e.a, e.b, l1 * s->p.t1_new_factor, &t1);
+    if (why == LR_T1_SPLITS_TISSUE) /* a junction between two parts of the edge: cut it */
+      why = lr_topo_split(m, e.a, e.b, &t1);
     if (why != LR_T1_OK) {
       s->refused_t1++;
       s->refused_by[why]++;
@@ -181,7 +264,13 @@ static int do_t1s(lr_sim *s)
         return LR_ENOMEM;
     }
   }
-  return changed ? lr_mesh_update_topology(m) : LR_OK;
+  if (!changed && do_zips(s, &changed))
+    return LR_ENOMEM;
+  if (changed && lr_mesh_update_topology(m))
+    return LR_ENOMEM;
+  int closed = 0;
+  close_holes(s, &closed);
+  return closed ? lr_mesh_update_topology(m) : LR_OK;
 }
 
 /* Fast test: positive area and only left turns (convex) implies simple, for a cell that was
@@ -331,6 +420,13 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
     return NULL;
   }
   lr_mesh *m = s->mesh;
+  /* spare vertex slots: a zip adds two vertices, a split or a closing hole removes two */
+  if (lr_mesh_reserve(m, m->nv / 4 + 16)) {
+    lr_error_set(err, LR_ENOMEM, "out of memory");
+    lr_sim_free(s);
+    return NULL;
+  }
+  s->edge_next = malloc((size_t)m->nv * sizeof *s->edge_next);
   s->a0 = malloc((size_t)m->nc * sizeof *s->a0);
   s->theta = malloc((size_t)m->nc * sizeof *s->theta);
   s->area = malloc((size_t)m->nc * sizeof *s->area);
@@ -343,7 +439,7 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
   s->f = malloc((size_t)m->nv * 2 * sizeof *s->f);
   s->v = calloc((size_t)m->nv * 2, sizeof *s->v);
   s->w = malloc((size_t)m->nv * sizeof *s->w);
-  if (!s->a0 || !s->theta || !s->area || !s->cvel || !s->scratch || !s->touched || !s->x_old || !s->born || !s->partner || !s->f || !s->v || !s->w) {
+  if (!s->a0 || !s->theta || !s->area || !s->cvel || !s->scratch || !s->touched || !s->x_old || !s->born || !s->partner || !s->edge_next || !s->f || !s->v || !s->w) {
     lr_error_set(err, LR_ENOMEM, "out of memory");
     lr_sim_free(s);
     return NULL;
@@ -384,5 +480,7 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
   s->refused_t1 = 0;
   memset(s->refused_by, 0, sizeof s->refused_by);
   s->cg_iterations = 0;
+  memset(s->n_t1, 0, sizeof s->n_t1);
+  s->holes_closed = 0;
   return s;
 }

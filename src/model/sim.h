@@ -39,6 +39,7 @@ typedef struct {
   double *born;     /* nv: time of the T1 that made the vertex's newest edge */
   int *partner;     /* nv: the other end of that edge (-1: none) */
   char *touched;    /* nc: cell changed topology this step */
+  int *edge_next;   /* nv: the next vertex along the tissue edge (hole search) */
   lr_wet_solver wet;
   lr_contact contact;
   gsl_rng *rng;
@@ -47,7 +48,8 @@ typedef struct {
   int active;       /* 0 during the passive relaxation */
   lr_event *events;
   int nevents, cap_events;
-  long n_t1[3];     /* counts by kind since t = 0 */
+  long n_t1[5];     /* counts by lr_t1_kind since t = 0 (a zip counts once) */
+  long holes_closed;
   long refused_t1;
   long refused_by[6]; /* by lr_t1_refusal; [0]: detachments that would wound the tissue */
   long capped_moves;

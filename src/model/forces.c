@@ -7,7 +7,7 @@
 int lr_vertex_ring(const lr_mesh *m, int v)
 {
   for (int k = 0; k < 3; k++)
-    if (m->vf[3 * v + k] != LR_OUT)
+    if (m->vf[3 * v + k] >= 0) /* a cell, not the exterior or an unused slot */
       return m->ring[m->vf[3 * v + k]];
   return 0;
 }
@@ -30,6 +30,8 @@ double lr_energy(const lr_mesh *m, const lr_mechanics *k)
       e += k->edge_tension * hypot(b[0] - a[0], b[1] - a[1]);
     }
   for (int v = 0; v < m->nv; v++) {
+    if (lr_mesh_vertex_free(m, v))
+      continue;
     double gx, gy, d = lr_pattern_distance(k->pattern, lr_vertex_ring(m, v), m->x[2 * v], m->x[2 * v + 1], &gx, &gy);
     if (d > 0)
       e += 0.5 * k->k_confine * d * d;
@@ -80,6 +82,8 @@ void lr_forces(const lr_mesh *m, const lr_mechanics *k, double *f, double *area)
       f[2 * b] -= fx, f[2 * b + 1] -= fy;
     }
   for (int v = 0; v < m->nv; v++) {
+    if (lr_mesh_vertex_free(m, v))
+      continue;
     double gx, gy, d = lr_pattern_distance(k->pattern, lr_vertex_ring(m, v), x[2 * v], x[2 * v + 1], &gx, &gy);
     if (d > 0) {
       f[2 * v] -= k->k_confine * d * gx;

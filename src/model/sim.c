@@ -228,6 +228,8 @@ static int do_t1s(lr_sim *s)
   memset(s->touched, 0, (size_t)m->nc);
   for (int k = 0; k < m->ne; k++) {
     const lr_edge e = m->e[k];
+    if (lr_mesh_vertex_free(m, e.a) || lr_mesh_vertex_free(m, e.b))
+      continue; /* removed by a split earlier in this pass */
     const double *a = m->x + 2 * e.a, *b = m->x + 2 * e.b;
     double dx = b[0] - a[0], dy = b[1] - a[1];
     if (dx * dx + dy * dy >= l2 || young(s, e.a, e.b))

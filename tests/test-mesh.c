@@ -81,16 +81,14 @@ static int live_vertices(const lr_mesh *m)
   return n;
 }
 
-static int index_of(const lr_mesh *m, int c, int v) { return lr_mesh_index(m, c, v); }
-
 static int next_of(const lr_mesh *m, int c, int v)
 {
-  return m->cv[(size_t)c * LR_MESH_MAXV + (index_of(m, c, v) + 1) % m->cn[c]];
+  return m->cv[(size_t)c * LR_MESH_MAXV + (lr_mesh_index(m, c, v) + 1) % m->cn[c]];
 }
 
 static void insert_after(lr_mesh *m, int c, int after, int v)
 {
-  int *l = m->cv + (size_t)c * LR_MESH_MAXV, k = index_of(m, c, after) + 1;
+  int *l = m->cv + (size_t)c * LR_MESH_MAXV, k = lr_mesh_index(m, c, after) + 1;
   memmove(l + k + 1, l + k, (size_t)(m->cn[c] - k) * sizeof *l);
   l[k] = v;
   m->cn[c]++;
@@ -207,7 +205,7 @@ int main(void)
     TAP_OK(lr_mesh_check(m, &err) == 0);
     /* undo it: B and C detach (the exterior reaches A), then A and C's junction, now with both
        ends on the edge, is cut: two separate patches again */
-    int A = z[0].gained_a, n1 = z[0].vb, n2 = z[1].vb;
+    int A = z[0].gained_a, n2 = z[1].vb;
     shrink(m, v, n2);
     lr_t1 d;
     TAP_OK(lr_topo_t1(m, v, n2, 0.75, &d) == LR_T1_OK && d.kind == LR_T1_DETACH);
@@ -222,7 +220,6 @@ int main(void)
     ends = (e1 == LR_OUT) + (e2 == LR_OUT);
     tap_ok(ends == 2, "after the detachment both ends of A and C's junction are on the edge");
     why = lr_topo_split(m, ja, jb, &sp);
-    (void)n1;
     tap_ok(why == LR_T1_OK, "the junction left between the patches is cut (a split)");
     TAP_OK(lr_mesh_update_topology(m) == 0);
     tap_ok(lr_mesh_check(m, &err) == 0, "invariants hold after a split");
@@ -253,7 +250,7 @@ int main(void)
       m->x[2 * vs[k]] = P[0] + 0.3 * (t[0] - P[0]) / d, m->x[2 * vs[k] + 1] = P[1] + 0.3 * (t[1] - P[1]) / d;
     }
     insert_after(m, X, a, b);                                   /* a_int, a, b, b_int */
-    m->cv[(size_t)Y * LR_MESH_MAXV + index_of(m, Y, a)] = b;    /* b_int, b, c, c_int */
+    m->cv[(size_t)Y * LR_MESH_MAXV + lr_mesh_index(m, Y, a)] = b;    /* b_int, b, c, c_int */
     insert_after(m, Y, b, c);
     insert_after(m, Z, c_int, c);                               /* c_int, c, a, a_int */
     int fa[3] = {X, Z, LR_OUT}, fb[3] = {X, Y, LR_OUT}, fc[3] = {Y, Z, LR_OUT};
@@ -267,7 +264,6 @@ int main(void)
            "closing a hole removes two vertices");
     tap_ok(neighbours(m, X, Y) && neighbours(m, Y, Z) && neighbours(m, Z, X), "no pair of cells changes contact");
     tap_ok(hypot(m->x[2 * a] - P[0], m->x[2 * a + 1] - P[1]) < 0.3, "the vertex is back near where it was");
-    (void)a_int;
   }
   lr_mesh_free(m);
 

@@ -18,6 +18,11 @@ static double wall(void)
 
 #define SCHEMA_VERSION 1
 
+/* The growing datasets, in the order of `growing` below. */
+enum { F_TIME, F_VERTEX_POSITION, F_CELL_CENTER, F_CELL_VELOCITY, F_POLARITY, F_CELL_VERTEX_PTR,
+       F_CELL_VERTEX_START, F_CELL_VERTEX_INDEX, F_RING_OMEGA, E_TIME, E_KIND, E_CELLS, E_CENTERS,
+       LR_NDATASETS };
+
 struct lr_runfile {
   hid_t file;
   double last_flush; /* wall clock of the last flush, s */
@@ -26,6 +31,7 @@ struct lr_runfile {
   long frames, events, index_total;
   int *ibuf;
   double *dbuf;
+  hid_t ds[LR_NDATASETS]; /* kept open: a closed dataset would recompress its chunk every frame */
 };
 
 /* An extendible dataset of rank r whose first dimension grows; dims[1..] fixed. */
@@ -37,9 +43,10 @@ static hid_t create_ext(hid_t loc, const char *name, hid_t type, int rank, const
     max[k] = k ? dims[k] : H5S_UNLIMITED;
     chunk[k] = k ? dims[k] : 1;
   }
-  /* chunks of about 4 KiB: an append recompresses only the chunk it lands in */
+  /* chunks of about 64 KiB: small enough to append to, large enough that deflate (which sets up
+     a 256 KiB state per chunk) is not called for every few rows */
   hsize_t row = (rank > 1 ? dims[1] : 1) * (rank > 2 ? dims[2] : 1) * H5Tget_size(type);
-  chunk[0] = row >= 4096 ? 1 : 4096 / row;
+  chunk[0] = row >= 65536 ? 1 : 65536 / row;
   hid_t space = H5Screate_simple(rank, cur, max), plist = H5Pcreate(H5P_DATASET_CREATE);
   H5Pset_chunk(plist, rank, chunk);
   H5Pset_shuffle(plist);
@@ -52,11 +59,8 @@ static hid_t create_ext(hid_t loc, const char *name, hid_t type, int rank, const
 }
 
 /* Appends k rows to an extendible dataset. */
-static int append(hid_t loc, const char *name, hid_t memtype, hsize_t k, const void *data)
+static int append(hid_t d, hid_t memtype, hsize_t k, const void *data)
 {
-  hid_t d = H5Dopen2(loc, name, H5P_DEFAULT);
-  if (d < 0)
-    return -1;
   hid_t space = H5Dget_space(d);
   hsize_t dims[3] = {0, 0, 0}, start[3] = {0, 0, 0};
   int rank = H5Sget_simple_extent_dims(space, dims, NULL);
@@ -71,7 +75,6 @@ static int append(hid_t loc, const char *name, hid_t memtype, hsize_t k, const v
   st |= H5Dwrite(d, memtype, mem, space, H5P_DEFAULT, data);
   H5Sclose(mem);
   H5Sclose(space);
-  H5Dclose(d);
   return st < 0 ? -1 : 0;
 }
 
@@ -111,6 +114,8 @@ lr_runfile *lr_runfile_create(const char *path, const lr_sim *s, const char *ver
     lr_error_set(err, LR_ENOMEM, "out of memory");
     return NULL;
   }
+  for (int k = 0; k < LR_NDATASETS; k++)
+    f->ds[k] = -1;
   const lr_mesh *m = s->mesh;
   f->nv = m->nv, f->nc = m->nc, f->nr = s->pattern.nrings;
   snprintf(f->path, sizeof f->path, "%s", path);
@@ -166,31 +171,31 @@ lr_runfile *lr_runfile_create(const char *path, const lr_sim *s, const char *ver
   st |= write_fixed(g, "ring", H5T_NATIVE_INT, 1, &dc, m->ring);
   st |= write_fixed(g, "a0", H5T_NATIVE_DOUBLE, 1, &dc, s->a0);
   H5Gclose(g);
-  g = H5Gcreate2(root, "frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  hsize_t dims[3] = {0, 0, 0};
-  hid_t d;
-  d = create_ext(g, "time", H5T_NATIVE_DOUBLE, 1, dims), st |= d < 0, H5Dclose(d);
-  dims[1] = (hsize_t)m->nv, dims[2] = 2;
-  d = create_ext(g, "vertex_position", H5T_NATIVE_DOUBLE, 3, dims), st |= d < 0, H5Dclose(d);
-  dims[1] = (hsize_t)m->nc;
-  d = create_ext(g, "cell_center", H5T_NATIVE_DOUBLE, 3, dims), st |= d < 0, H5Dclose(d);
-  d = create_ext(g, "cell_velocity", H5T_NATIVE_DOUBLE, 3, dims), st |= d < 0, H5Dclose(d);
-  d = create_ext(g, "polarity", H5T_NATIVE_DOUBLE, 2, dims), st |= d < 0, H5Dclose(d);
-  dims[1] = (hsize_t)m->nc + 1;
-  d = create_ext(g, "cell_vertex_ptr", H5T_NATIVE_INT, 2, dims), st |= d < 0, H5Dclose(d);
-  d = create_ext(g, "cell_vertex_start", H5T_NATIVE_LLONG, 1, dims), st |= d < 0, H5Dclose(d);
-  d = create_ext(g, "cell_vertex_index", H5T_NATIVE_INT, 1, dims), st |= d < 0, H5Dclose(d);
-  dims[1] = (hsize_t)f->nr;
-  d = create_ext(g, "ring_omega", H5T_NATIVE_DOUBLE, 2, dims), st |= d < 0, H5Dclose(d);
-  H5Gclose(g);
-  g = H5Gcreate2(root, "events", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  d = create_ext(g, "time", H5T_NATIVE_DOUBLE, 1, dims), st |= d < 0, H5Dclose(d);
-  d = create_ext(g, "kind", H5T_NATIVE_INT, 1, dims), st |= d < 0, H5Dclose(d);
-  dims[1] = 4;
-  d = create_ext(g, "cells", H5T_NATIVE_INT, 2, dims), st |= d < 0, H5Dclose(d);
-  dims[1] = 4, dims[2] = 2;
-  d = create_ext(g, "centers", H5T_NATIVE_DOUBLE, 3, dims), st |= d < 0, H5Dclose(d);
-  H5Gclose(g);
+  hsize_t nv = (hsize_t)m->nv, nc = (hsize_t)m->nc, nr = (hsize_t)f->nr;
+  const struct {
+    const char *name;
+    hid_t type;
+    int rank;
+    hsize_t dims[3];
+  } growing[LR_NDATASETS] = {
+      {"frames/time", H5T_NATIVE_DOUBLE, 1, {0}},
+      {"frames/vertex_position", H5T_NATIVE_DOUBLE, 3, {0, nv, 2}},
+      {"frames/cell_center", H5T_NATIVE_DOUBLE, 3, {0, nc, 2}},
+      {"frames/cell_velocity", H5T_NATIVE_DOUBLE, 3, {0, nc, 2}},
+      {"frames/polarity", H5T_NATIVE_DOUBLE, 2, {0, nc}},
+      {"frames/cell_vertex_ptr", H5T_NATIVE_INT, 2, {0, nc + 1}},
+      {"frames/cell_vertex_start", H5T_NATIVE_LLONG, 1, {0}},
+      {"frames/cell_vertex_index", H5T_NATIVE_INT, 1, {0}},
+      {"frames/ring_omega", H5T_NATIVE_DOUBLE, 2, {0, nr}},
+      {"events/time", H5T_NATIVE_DOUBLE, 1, {0}},
+      {"events/kind", H5T_NATIVE_INT, 1, {0}},
+      {"events/cells", H5T_NATIVE_INT, 2, {0, 4}},
+      {"events/centers", H5T_NATIVE_DOUBLE, 3, {0, 4, 2}},
+  };
+  H5Gclose(H5Gcreate2(root, "frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  H5Gclose(H5Gcreate2(root, "events", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  for (int k = 0; k < LR_NDATASETS; k++)
+    st |= (f->ds[k] = create_ext(root, growing[k].name, growing[k].type, growing[k].rank, growing[k].dims)) < 0;
   if (st || H5Fflush(f->file, H5F_SCOPE_GLOBAL) < 0) {
     lr_error_set(err, LR_EIO, "%s: cannot write the HDF5 layout", path);
     lr_runfile_close(f, 0, NULL);
@@ -202,16 +207,15 @@ lr_runfile *lr_runfile_create(const char *path, const lr_sim *s, const char *ver
 int lr_runfile_frame(lr_runfile *f, lr_sim *s, lr_error *err)
 {
   const lr_mesh *m = s->mesh;
-  hid_t g = H5Gopen2(f->file, "frames", H5P_DEFAULT);
   int st = 0;
   double t = s->t;
-  st |= append(g, "time", H5T_NATIVE_DOUBLE, 1, &t);
-  st |= append(g, "vertex_position", H5T_NATIVE_DOUBLE, 1, m->x);
+  st |= append(f->ds[F_TIME], H5T_NATIVE_DOUBLE, 1, &t);
+  st |= append(f->ds[F_VERTEX_POSITION], H5T_NATIVE_DOUBLE, 1, m->x);
   for (int c = 0; c < m->nc; c++)
     lr_mesh_center(m, c, &f->dbuf[2 * c], &f->dbuf[2 * c + 1]);
-  st |= append(g, "cell_center", H5T_NATIVE_DOUBLE, 1, f->dbuf);
-  st |= append(g, "cell_velocity", H5T_NATIVE_DOUBLE, 1, s->cvel);
-  st |= append(g, "polarity", H5T_NATIVE_DOUBLE, 1, s->theta);
+  st |= append(f->ds[F_CELL_CENTER], H5T_NATIVE_DOUBLE, 1, f->dbuf);
+  st |= append(f->ds[F_CELL_VELOCITY], H5T_NATIVE_DOUBLE, 1, s->cvel);
+  st |= append(f->ds[F_POLARITY], H5T_NATIVE_DOUBLE, 1, s->theta);
   /* compressed rows: ptr[c] .. ptr[c+1] index this frame's block of cell_vertex_index */
   int *ptr = f->ibuf, *idx = f->ibuf + m->nc + 1;
   ptr[0] = 0;
@@ -220,23 +224,20 @@ int lr_runfile_frame(lr_runfile *f, lr_sim *s, lr_error *err)
     ptr[c + 1] = ptr[c] + m->cn[c];
   }
   long long start = f->index_total;
-  st |= append(g, "cell_vertex_ptr", H5T_NATIVE_INT, 1, ptr);
-  st |= append(g, "cell_vertex_start", H5T_NATIVE_LLONG, 1, &start);
-  st |= append(g, "cell_vertex_index", H5T_NATIVE_INT, (hsize_t)ptr[m->nc], idx);
+  st |= append(f->ds[F_CELL_VERTEX_PTR], H5T_NATIVE_INT, 1, ptr);
+  st |= append(f->ds[F_CELL_VERTEX_START], H5T_NATIVE_LLONG, 1, &start);
+  st |= append(f->ds[F_CELL_VERTEX_INDEX], H5T_NATIVE_INT, (hsize_t)ptr[m->nc], idx);
   f->index_total += ptr[m->nc];
   double om[LR_MAXRINGS];
   for (int k = 0; k < f->nr; k++)
     om[k] = lr_sim_ring_omega(s, k);
-  st |= append(g, "ring_omega", H5T_NATIVE_DOUBLE, 1, om);
-  H5Gclose(g);
+  st |= append(f->ds[F_RING_OMEGA], H5T_NATIVE_DOUBLE, 1, om);
   if (s->nevents > 0) {
-    g = H5Gopen2(f->file, "events", H5P_DEFAULT);
     hsize_t ne = (hsize_t)s->nevents;
     double *tt = malloc(ne * 9 * sizeof *tt);
     int *kk = malloc(ne * 5 * sizeof *kk);
     if (!tt || !kk) {
       free(tt), free(kk);
-      H5Gclose(g);
       return lr_error_set(err, LR_ENOMEM, "out of memory");
     }
     for (hsize_t i = 0; i < ne; i++) {
@@ -247,12 +248,11 @@ int lr_runfile_frame(lr_runfile *f, lr_sim *s, lr_error *err)
       int cells[4] = {e->lost_a, e->lost_b, e->gained_a, e->gained_b};
       memcpy(kk + ne + 4 * i, cells, sizeof cells);
     }
-    st |= append(g, "time", H5T_NATIVE_DOUBLE, ne, tt);
-    st |= append(g, "kind", H5T_NATIVE_INT, ne, kk);
-    st |= append(g, "cells", H5T_NATIVE_INT, ne, kk + ne);
-    st |= append(g, "centers", H5T_NATIVE_DOUBLE, ne, tt + ne);
+    st |= append(f->ds[E_TIME], H5T_NATIVE_DOUBLE, ne, tt);
+    st |= append(f->ds[E_KIND], H5T_NATIVE_INT, ne, kk);
+    st |= append(f->ds[E_CELLS], H5T_NATIVE_INT, ne, kk + ne);
+    st |= append(f->ds[E_CENTERS], H5T_NATIVE_DOUBLE, ne, tt + ne);
     free(tt), free(kk);
-    H5Gclose(g);
     f->events += s->nevents;
     lr_sim_clear_events(s);
   }
@@ -279,6 +279,9 @@ int lr_runfile_close(lr_runfile *f, int complete, lr_error *err)
     if (a >= 0)
       H5Aclose(a);
   }
+  for (int k = 0; k < LR_NDATASETS; k++)
+    if (f->ds[k] >= 0)
+      H5Dclose(f->ds[k]);
   if (H5Fclose(f->file) < 0 && !st)
     st = lr_error_set(err, LR_EIO, "%s: cannot close the HDF5 file", f->path);
   free(f->ibuf), free(f->dbuf), free(f);

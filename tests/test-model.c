@@ -253,6 +253,112 @@ static void test_modes(void)
   tap_ok(sdr > 0, "co-rotating rings (SDR) appear over six seeds");
 }
 
+/* Two hexagonal patches pushed to within a fraction of the contact range of each other. */
+static lr_mesh *touching_patches(void)
+{
+  double pts[2 * 200];
+  int real[200], ring[200], n = 0;
+  for (int j = -4; j <= 4; j++)
+    for (int i = -5; i <= 5; i++) {
+      double x = 10 * i + (j % 2 ? 5 : 0), y = 8.660254037844386 * j;
+      pts[2 * n] = x, pts[2 * n + 1] = y;
+      real[n] = fabs(y) < 20 && fabs(x) > 6 && fabs(x) < 40;
+      ring[n] = x > 0;
+      n++;
+    }
+  lr_error err;
+  lr_mesh *m = lr_mesh_voronoi(pts, real, ring, n, &err);
+  double left = -INFINITY, right = INFINITY;
+  for (int v = 0; v < m->nv; v++)
+    if (lr_vertex_ring(m, v))
+      right = fmin(right, m->x[2 * v]);
+    else
+      left = fmax(left, m->x[2 * v]);
+  for (int v = 0; v < m->nv; v++)
+    if (lr_vertex_ring(m, v))
+      m->x[2 * v] -= right - left - 0.2;
+  gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(r, 11);
+  for (int i = 0; i < 2 * m->nv; i++)
+    m->x[i] += gsl_ran_flat(r, -0.1, 0.1);
+  gsl_rng_free(r);
+  return m;
+}
+
+/* Self-avoidance: forces are -grad of the returned energy K/2 (delta - d)^2, and the Verlet list
+   gives the forces of a fresh search after moves below half its skin. */
+static void test_contact(void)
+{
+  lr_mesh *m = touching_patches();
+  lr_contact c = {.delta = 0.5, .k = 200, .max_move = 0.25, .skin = 0};
+  size_t n2 = (size_t)m->nv * 2;
+  double *f = calloc(n2, sizeof *f), *g = calloc(n2, sizeof *g), worst = 0;
+  double e = lr_contact_forces(&c, m, f);
+  printf("# contact energy %g over %d candidate pairs\n", e, c.npairs);
+  tap_ok(e > 1 && c.npairs > 10, "the patches touch: contact energy and candidate pairs");
+  for (size_t i = 0; i < n2; i++) {
+    double x = m->x[i], h = 1e-6;
+    m->x[i] = x + h;
+    double ep = lr_contact_forces(&c, m, g);
+    m->x[i] = x - h;
+    double em = lr_contact_forces(&c, m, g);
+    m->x[i] = x;
+    double fd = -(ep - em) / (2 * h), err = fabs(fd - f[i]) / (fabs(fd) + 1);
+    worst = err > worst ? err : worst;
+  }
+  tap_close(worst, 0, 1e-6, "contact forces = -grad E by central differences");
+  lr_contact v = {.delta = 0.5, .k = 200, .max_move = 0.25, .skin = 0.5};
+  memset(f, 0, n2 * sizeof *f);
+  lr_contact_forces(&v, m, f); /* builds the list */
+  gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+  double diff = 0;
+  for (int round = 0; round < 20; round++) {
+    for (size_t i = 0; i < n2; i++) /* drifts of at most 20 * 0.012 = 0.24 < skin / 2 */
+      m->x[i] += gsl_ran_flat(r, -0.012, 0.012) / sqrt(2);
+    memset(f, 0, n2 * sizeof *f), memset(g, 0, n2 * sizeof *g);
+    lr_contact_forces(&v, m, f);
+    lr_contact_forces(&c, m, g);
+    for (size_t i = 0; i < n2; i++)
+      diff = fmax(diff, fabs(f[i] - g[i]));
+  }
+  tap_ok(v.builds == 1, "the Verlet list is not rebuilt while every vertex stays within half its skin");
+  tap_close(diff, 0, 1e-12, "and gives the forces of a fresh search");
+  v.stale = 1;
+  lr_contact_forces(&v, m, f);
+  tap_ok(v.builds == 2, "a topological change (stale) rebuilds it");
+  gsl_rng_free(r);
+  lr_contact_free(&c), lr_contact_free(&v);
+  free(f), free(g);
+  lr_mesh_free(m);
+}
+
+/* lr_pattern_inside never claims a point outside, and spares the distance for most inner points. */
+static void test_inside(void)
+{
+  gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+  int wrong = 0, spared = 0, deep = 0;
+  lr_geometry g[4] = {LR_GEOM_SINGLE, LR_GEOM_CONCENTRIC, LR_GEOM_DOUBLE, LR_GEOM_DISK};
+  for (int k = 0; k < 4; k++) {
+    lr_params p;
+    lr_params_default(&p);
+    p.geometry = g[k];
+    lr_pattern pat;
+    lr_params_pattern(&p, &pat);
+    for (int i = 0; i < 100000; i++) {
+      int ring = (int)gsl_rng_uniform_int(r, (unsigned long)pat.nrings);
+      double x = gsl_ran_flat(r, -400, 400), y = gsl_ran_flat(r, -400, 400), gx, gy;
+      double d = lr_pattern_distance(&pat, ring, x, y, &gx, &gy);
+      int in = lr_pattern_inside(&pat, ring, x, y);
+      wrong += in && d > 0;
+      deep += d < -pat.fillet - 1e-9;
+      spared += in && d < -pat.fillet - 1e-9;
+    }
+  }
+  gsl_rng_free(r);
+  tap_ok(wrong == 0, "the squared-radius test never calls an outside point inside");
+  tap_ok(spared == deep, "and calls every point deeper than the neck fillet inside");
+}
+
 static void test_determinism(void)
 {
   lr_sim *a = make(LR_GEOM_DOUBLE, 90, 100, 5, 0.2), *b = make(LR_GEOM_DOUBLE, 90, 100, 5, 0.2);
@@ -267,6 +373,8 @@ static void test_determinism(void)
 int main(void)
 {
   test_forces();
+  test_contact();
+  test_inside();
   test_viscous();
   test_relaxation();
   test_determinism();

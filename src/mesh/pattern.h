@@ -32,6 +32,23 @@ const char *lr_geometry_name(lr_geometry g);
    outside, um) and its gradient in (gx, gy). */
 double lr_pattern_distance(const lr_pattern *p, int ring, double x, double y, double *gx, double *gy);
 
+/* 1 when (x, y) is certainly not outside the domain of lr_pattern_distance (distance <= 0),
+   decided from squared radii alone: the confinement skips the distance there. */
+static inline int lr_pattern_inside(const lr_pattern *p, int ring, double x, double y)
+{
+  int k0 = p->kind == LR_GEOM_DOUBLE ? 0 : ring, k1 = p->kind == LR_GEOM_DOUBLE ? 1 : ring;
+  double margin = p->kind == LR_GEOM_DOUBLE ? p->fillet : 0;
+  int in_disk = 0;
+  for (int k = k0; k <= k1; k++) {
+    const lr_ring *r = &p->ring[k];
+    double dx = x - r->cx, dy = y - r->cy, rho2 = dx * dx + dy * dy, ro = r->r_out - margin;
+    if (rho2 < r->r_in * r->r_in)
+      return 0; /* in a hole */
+    in_disk |= ro > 0 && rho2 <= ro * ro; /* then the smooth minimum is below -margin <= 0 */
+  }
+  return in_disk;
+}
+
 /* Seed points for a tissue of cells of area about cell_area (um^2): rows of centres along each
    ring (hexagonal order, alternate rows staggered), jittered by jitter times the spacing, with
    ghost rows outside every edge so that the Voronoi cells of the centres fill the pattern.

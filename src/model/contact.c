@@ -1,6 +1,7 @@
 /* Self-avoidance of the tissue edge through a uniform grid of edge-edges. */
 #include "model/contact.h"
 
+#include "base/error.h"
 #include "model/forces.h"
 
 #include <math.h>
@@ -9,9 +10,10 @@
 
 void lr_contact_free(lr_contact *c)
 {
-  free(c->head), free(c->next), free(c->item), free(c->pairs);
+  free(c->head), free(c->next), free(c->item), free(c->pairs), free(c->x_ref);
   c->head = c->next = c->item = c->pairs = NULL;
-  c->cap_items = c->cap_bins = c->cap_pairs = c->npairs = 0;
+  c->x_ref = NULL;
+  c->cap_items = c->cap_bins = c->cap_pairs = c->npairs = c->cap_ref = 0;
 }
 
 static inline int bin_of(const lr_contact *c, double x, double y, int *ix, int *iy)
@@ -23,30 +25,40 @@ static inline int bin_of(const lr_contact *c, double x, double y, int *ix, int *
   return *iy * c->nx + *ix;
 }
 
-double lr_contact_forces(lr_contact *c, const lr_mesh *m, double *f)
+static int push_pair(lr_contact *c, int v, int k)
 {
-  if (c->k <= 0 || c->delta <= 0)
-    return 0;
-  /* bounding box of the edge vertices */
-  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  if (c->npairs == c->cap_pairs) {
+    int cap = c->cap_pairs ? 2 * c->cap_pairs : 256;
+    int *pr = realloc(c->pairs, (size_t)cap * 2 * sizeof *pr);
+    if (!pr)
+      return LR_ENOMEM;
+    c->pairs = pr, c->cap_pairs = cap;
+  }
+  c->pairs[2 * c->npairs] = v, c->pairs[2 * c->npairs + 1] = k;
+  c->npairs++;
+  return LR_OK;
+}
+
+/* The pair list: every (edge vertex, edge-edge not ending at it) within cut of each other, found
+   through a grid whose bins hold each edge wherever its box inflated by cut reaches. */
+static int build(lr_contact *c, const lr_mesh *m, double cut)
+{
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY, total_len = 0;
   int nb = 0;
   for (int k = 0; k < m->ne; k++) {
     if (m->e[k].right != LR_OUT)
       continue;
     nb++;
-    const double *a = m->x + 2 * m->e[k].a;
-    x0 = fmin(x0, a[0]), x1 = fmax(x1, a[0]), y0 = fmin(y0, a[1]), y1 = fmax(y1, a[1]);
+    const double *a = m->x + 2 * m->e[k].a, *b = m->x + 2 * m->e[k].b;
+    x0 = a[0] < x0 ? a[0] : x0, x1 = a[0] > x1 ? a[0] : x1;
+    y0 = a[1] < y0 ? a[1] : y0, y1 = a[1] > y1 ? a[1] : y1;
+    total_len += sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]));
   }
+  c->npairs = 0;
   if (nb == 0)
-    return 0;
-  /* bins of a few delta; an edge goes into every bin its inflated box touches */
-  double mean_len = 0;
-  for (int k = 0; k < m->ne; k++)
-    if (m->e[k].right == LR_OUT) {
-      const double *a = m->x + 2 * m->e[k].a, *b = m->x + 2 * m->e[k].b;
-      mean_len += sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1])) / nb;
-    }
-  c->h = fmax(4 * c->delta, mean_len);
+    return LR_OK;
+  /* bins of at least the cut-off and the mean edge length */
+  c->h = total_len / nb > 2 * cut ? total_len / nb : 2 * cut;
   c->x0 = x0 - c->h, c->y0 = y0 - c->h;
   c->inv_h = 1 / c->h;
   c->nx = (int)((x1 - x0) / c->h) + 3, c->ny = (int)((y1 - y0) / c->h) + 3;
@@ -60,7 +72,7 @@ double lr_contact_forces(lr_contact *c, const lr_mesh *m, double *f)
   if (nbins > c->cap_bins) {
     int *h = realloc(c->head, (size_t)nbins * sizeof *h);
     if (!h)
-      return NAN;
+      return LR_ENOMEM;
     c->head = h, c->cap_bins = nbins;
   }
   for (int i = 0; i < nbins; i++)
@@ -71,8 +83,8 @@ double lr_contact_forces(lr_contact *c, const lr_mesh *m, double *f)
       continue;
     const double *a = m->x + 2 * m->e[k].a, *b = m->x + 2 * m->e[k].b;
     int ax, ay, bx, by;
-    bin_of(c, fmin(a[0], b[0]) - c->delta, fmin(a[1], b[1]) - c->delta, &ax, &ay);
-    bin_of(c, fmax(a[0], b[0]) + c->delta, fmax(a[1], b[1]) + c->delta, &bx, &by);
+    bin_of(c, (a[0] < b[0] ? a[0] : b[0]) - cut, (a[1] < b[1] ? a[1] : b[1]) - cut, &ax, &ay);
+    bin_of(c, (a[0] > b[0] ? a[0] : b[0]) + cut, (a[1] > b[1] ? a[1] : b[1]) + cut, &bx, &by);
     for (int iy = ay; iy <= by; iy++)
       for (int ix = ax; ix <= bx; ix++) {
         if (used == c->cap_items) {
@@ -82,7 +94,7 @@ double lr_contact_forces(lr_contact *c, const lr_mesh *m, double *f)
             c->next = nx;
           int *it = nx ? realloc(c->item, (size_t)cap * sizeof *it) : NULL;
           if (!it)
-            return NAN;
+            return LR_ENOMEM;
           c->item = it, c->cap_items = cap;
         }
         int bin = iy * c->nx + ix;
@@ -91,8 +103,6 @@ double lr_contact_forces(lr_contact *c, const lr_mesh *m, double *f)
         c->head[bin] = used++;
       }
   }
-  double energy = 0, reach = c->delta + 2 * c->max_move;
-  c->npairs = 0;
   for (int v = 0; v < m->nv; v++) {
     if (!lr_vertex_on_edge(m, v))
       continue;
@@ -100,35 +110,62 @@ double lr_contact_forces(lr_contact *c, const lr_mesh *m, double *f)
     int ix, iy, bin = bin_of(c, p[0], p[1], &ix, &iy);
     for (int it = c->head[bin]; it >= 0; it = c->next[it]) {
       const lr_edge *e = &m->e[c->item[it]];
-      if (e->a == v || e->b == v)
-        continue;
-      const double *a = m->x + 2 * e->a, *b = m->x + 2 * e->b;
-      double ex = b[0] - a[0], ey = b[1] - a[1], l2 = ex * ex + ey * ey;
-      double s = l2 > 0 ? ((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / l2 : 0;
-      s = s < 0 ? 0 : s > 1 ? 1 : s;
-      double qx = a[0] + s * ex, qy = a[1] + s * ey, dx = p[0] - qx, dy = p[1] - qy;
-      double d = sqrt(dx * dx + dy * dy);
-      if (d < reach) { /* a candidate for the crossing check after the move */
-        if (c->npairs == c->cap_pairs) {
-          int cap = c->cap_pairs ? 2 * c->cap_pairs : 256;
-          int *pr = realloc(c->pairs, (size_t)cap * 2 * sizeof *pr);
-          if (!pr)
-            return NAN;
-          c->pairs = pr, c->cap_pairs = cap;
-        }
-        c->pairs[2 * c->npairs] = v, c->pairs[2 * c->npairs + 1] = c->item[it];
-        c->npairs++;
-      }
-      if (d >= c->delta || d == 0)
-        continue;
-      /* E = K/2 (delta - d)^2: the vertex is pushed along (p - q)/d, the edge's ends back by
-         their share (1 - s, s) of the closest point */
-      double mag = c->k * (c->delta - d), fx = mag * dx / d, fy = mag * dy / d;
-      energy += 0.5 * c->k * (c->delta - d) * (c->delta - d);
-      f[2 * v] += fx, f[2 * v + 1] += fy;
-      f[2 * e->a] -= (1 - s) * fx, f[2 * e->a + 1] -= (1 - s) * fy;
-      f[2 * e->b] -= s * fx, f[2 * e->b + 1] -= s * fy;
+      double s, dx, dy;
+      if (e->a != v && e->b != v && lr_point_segment(p, m->x + 2 * e->a, m->x + 2 * e->b, &s, &dx, &dy) < cut &&
+          push_pair(c, v, c->item[it]))
+        return LR_ENOMEM;
     }
+  }
+  return LR_OK;
+}
+
+/* 1 when the list must be rebuilt: no list yet, a topological change, or a vertex that moved
+   more than half the skin since the build (then a pair may have come closer than the cut-off
+   minus the skin without being listed). */
+static int needs_build(const lr_contact *c, const lr_mesh *m)
+{
+  if (c->stale || c->skin <= 0 || c->built_nv != m->nv || c->built_ne != m->ne)
+    return 1;
+  double lim = 0.25 * c->skin * c->skin;
+  for (int v = 0; v < m->nv; v++) {
+    double dx = m->x[2 * v] - c->x_ref[2 * v], dy = m->x[2 * v + 1] - c->x_ref[2 * v + 1];
+    if (dx * dx + dy * dy > lim)
+      return 1;
+  }
+  return 0;
+}
+
+double lr_contact_forces(lr_contact *c, const lr_mesh *m, double *f)
+{
+  if (c->k <= 0 || c->delta <= 0)
+    return 0;
+  if (needs_build(c, m)) {
+    if (m->nv > c->cap_ref) {
+      double *x = realloc(c->x_ref, (size_t)m->nv * 2 * sizeof *x);
+      if (!x)
+        return NAN;
+      c->x_ref = x, c->cap_ref = m->nv;
+    }
+    if (build(c, m, c->delta + 2 * c->max_move + c->skin))
+      return NAN;
+    memcpy(c->x_ref, m->x, (size_t)m->nv * 2 * sizeof *m->x); /* free slots: NaN, never "moved" */
+    c->built_nv = m->nv, c->built_ne = m->ne, c->stale = 0;
+    c->builds++;
+  }
+  double energy = 0;
+  for (int i = 0; i < c->npairs; i++) {
+    int v = c->pairs[2 * i];
+    const lr_edge *e = &m->e[c->pairs[2 * i + 1]];
+    double s, dx, dy, d = lr_point_segment(m->x + 2 * v, m->x + 2 * e->a, m->x + 2 * e->b, &s, &dx, &dy);
+    if (d >= c->delta || d == 0)
+      continue;
+    /* E = K/2 (delta - d)^2: the vertex is pushed along (p - q)/d, the edge's ends back by
+       their share (1 - s, s) of the closest point */
+    double mag = c->k * (c->delta - d), fx = mag * dx / d, fy = mag * dy / d;
+    energy += 0.5 * c->k * (c->delta - d) * (c->delta - d);
+    f[2 * v] += fx, f[2 * v + 1] += fy;
+    f[2 * e->a] -= (1 - s) * fx, f[2 * e->a + 1] -= (1 - s) * fy;
+    f[2 * e->b] -= s * fx, f[2 * e->b + 1] -= s * fy;
   }
   return energy;
 }

@@ -1,11 +1,15 @@
 /* Self-avoidance of the tissue edge: a vertex on the edge closer than delta to an edge-edge that
    does not end at it is pushed off with energy K/2 (delta - d)^2 (and the edge the other way),
    so that two parts of the tissue edge meeting across a thin exterior (the notches of the
-   double ring) cannot pass through each other. A uniform grid finds the near pairs. */
+   double ring) cannot pass through each other. A uniform grid finds the near pairs once, with a
+   skin, and the list is reused until a vertex has moved half the skin or the topology changed
+   (a Verlet list). */
 #ifndef LR_CONTACT_H
 #define LR_CONTACT_H
 
 #include "mesh/mesh.h"
+
+#include <math.h>
 
 typedef struct {
   double delta, k;   /* range (um) and stiffness (xi/h) */
@@ -14,8 +18,25 @@ typedef struct {
   int nx, ny;
   int *head, *next, *item; /* bins: linked lists of edge-edge indices */
   int cap_items, cap_bins;
-  int *pairs, npairs, cap_pairs; /* (vertex, edge) pairs near enough to cross in one step */
+  int *pairs, npairs, cap_pairs; /* (vertex, edge) pairs within delta + 2 max_move + skin at x_ref */
+  double skin;       /* um; 0 rebuilds the list at every call */
+  double *x_ref;     /* 2 nv positions at the last build */
+  int cap_ref, built_nv, built_ne;
+  int stale;         /* set by the caller when the topology changed */
+  long builds;       /* number of list builds */
 } lr_contact;
+
+/* Distance from p to the segment a-b; *s in [0, 1] is the closest point's position along it and
+   (dx, dy) = p minus that point. */
+static inline double lr_point_segment(const double *p, const double *a, const double *b, double *s,
+                                      double *dx, double *dy)
+{
+  double ex = b[0] - a[0], ey = b[1] - a[1], l2 = ex * ex + ey * ey;
+  double t = l2 > 0 ? ((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / l2 : 0;
+  t = t < 0 ? 0 : t > 1 ? 1 : t;
+  *s = t, *dx = p[0] - a[0] - t * ex, *dy = p[1] - a[1] - t * ey;
+  return sqrt(*dx * *dx + *dy * *dy);
+}
 
 void lr_contact_free(lr_contact *c);
 
@@ -23,7 +44,8 @@ void lr_contact_free(lr_contact *c);
 double lr_contact_forces(lr_contact *c, const lr_mesh *m, double *f);
 
 /* After a move from x_old: 1 when an edge vertex passed through a nearby edge-edge (among the
-   candidate pairs of the last lr_contact_forces call), with the vertex and the edge's index. */
+   candidate pairs of the last lr_contact_forces call), with the vertex and the edge's index. The
+   caller sets stale before calling it again after a topological change. */
 int lr_contact_crossing(const lr_contact *c, const lr_mesh *m, const double *x_old, int *vertex,
                         int *edge);
 

@@ -84,7 +84,10 @@ void lr_forces(const lr_mesh *m, const lr_mechanics *k, double *f, double *area)
   for (int v = 0; v < m->nv; v++) {
     if (lr_mesh_vertex_free(m, v))
       continue;
-    double gx, gy, d = lr_pattern_distance(k->pattern, lr_vertex_ring(m, v), x[2 * v], x[2 * v + 1], &gx, &gy);
+    int ring = lr_vertex_ring(m, v);
+    if (lr_pattern_inside(k->pattern, ring, x[2 * v], x[2 * v + 1]))
+      continue;
+    double gx, gy, d = lr_pattern_distance(k->pattern, ring, x[2 * v], x[2 * v + 1], &gx, &gy);
     if (d > 0) {
       f[2 * v] -= k->k_confine * d * gx;
       f[2 * v + 1] -= k->k_confine * d * gy;

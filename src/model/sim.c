@@ -163,11 +163,8 @@ static int do_zips(lr_sim *s, int *changed)
     const lr_edge e = m->e[k];
     if (e.right != LR_OUT || e.a == v || e.b == v || !lr_vertex_on_edge(m, v))
       continue;
-    const double *p = m->x + 2 * v, *a = m->x + 2 * e.a, *b = m->x + 2 * e.b;
-    double ex = b[0] - a[0], ey = b[1] - a[1], l2 = ex * ex + ey * ey;
-    double t = l2 > 0 ? ((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / l2 : 0;
-    t = t < 0 ? 0 : t > 1 ? 1 : t;
-    if (hypot(p[0] - a[0] - t * ex, p[1] - a[1] - t * ey) >= reach)
+    double t, dx, dy;
+    if (lr_point_segment(m->x + 2 * v, m->x + 2 * e.a, m->x + 2 * e.b, &t, &dx, &dy) >= reach)
       continue;
     int cells[4] = {m->vf[3 * v], m->vf[3 * v + 1], m->vf[3 * v + 2], e.left};
     if (touched_any(s, cells, 4))
@@ -272,6 +269,7 @@ static int do_t1s(lr_sim *s)
     return LR_ENOMEM;
   int closed = 0;
   close_holes(s, &closed);
+  s->contact.stale |= changed | closed; /* edge indices and positions changed */
   return closed ? lr_mesh_update_topology(m) : LR_OK;
 }
 
@@ -457,6 +455,7 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
   s->contact.delta = p->contact_range_um;
   s->contact.k = p->k_contact_per_h;
   s->contact.max_move = p->max_move_um;
+  s->contact.skin = 2 * p->max_move_um; /* rebuilt about every 2 max_move / (v dt) steps */
   s->mech = (lr_mechanics){&s->pattern, s->a0, p->shape_index * sqrt(p->cell_area_um2),
                            p->k_area, p->k_perimeter, p->edge_tension, p->k_confine};
   /* passive relaxation; its rearrangements are not logged */

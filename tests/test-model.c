@@ -87,7 +87,7 @@ static void test_viscous(void)
   double *vd = malloc((size_t)n2 * sizeof *vd), *r = malloc((size_t)n2 * sizeof *r);
   shake(s, 1.0);
   lr_forces(m, &s->mech, f, NULL);
-  lr_active_forces(m, s->theta, 32.9, f);
+  lr_active_forces(m, s->pol, 32.9, f);
   lr_friction_weights(m, w);
   memset(v, 0, (size_t)n2 * sizeof *v);
   lr_wet_solver ws = {0};
@@ -107,9 +107,9 @@ static void test_viscous(void)
   tap_close(worst, 0, 1e-11, "eta = 0 gives exactly the dry velocities");
   /* a uniformly polarised free tissue moves at v_a = F_a / xi */
   for (int c = 0; c < m->nc; c++)
-    s->theta[c] = 0.3;
+    s->pol[2 * c] = cos(0.3), s->pol[2 * c + 1] = sin(0.3);
   memset(f, 0, (size_t)n2 * sizeof *f);
-  lr_active_forces(m, s->theta, 32.9, f);
+  lr_active_forces(m, s->pol, 32.9, f);
   lr_velocity_dry(m, w, 1, f, vd);
   tap_close(vd[0], 32.9 * cos(0.3), 1e-12, "free speed of a polarised tissue is v_a (x)");
   int last = m->nv - 1;
@@ -350,13 +350,17 @@ static void test_inside(void)
       double d = lr_pattern_distance(&pat, ring, x, y, &gx, &gy);
       int in = lr_pattern_inside(&pat, ring, x, y);
       wrong += in && d > 0;
-      deep += d < -pat.fillet - 1e-9;
-      spared += in && d < -pat.fillet - 1e-9;
+      int far = d < -1.25 * pat.fillet - 1e-9, clear = 1; /* smin >= min - fillet / 4 */
+      if (pat.kind == LR_GEOM_DOUBLE) /* or a fillet clear of one of the disks */
+        clear = hypot(x - pat.ring[0].cx, y - pat.ring[0].cy) > pat.ring[0].r_out + pat.fillet ||
+                hypot(x - pat.ring[1].cx, y - pat.ring[1].cy) > pat.ring[1].r_out + pat.fillet;
+      deep += d < -1e-9 && (far || clear);
+      spared += in && d < -1e-9 && (far || clear);
     }
   }
   gsl_rng_free(r);
   tap_ok(wrong == 0, "the squared-radius test never calls an outside point inside");
-  tap_ok(spared == deep, "and calls every point deeper than the neck fillet inside");
+  tap_ok(spared == deep, "and calls inside every inner point 1.25 fillets deep or a fillet clear of the other disk");
 }
 
 static void test_determinism(void)

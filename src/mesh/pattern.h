@@ -33,20 +33,31 @@ const char *lr_geometry_name(lr_geometry g);
 double lr_pattern_distance(const lr_pattern *p, int ring, double x, double y, double *gx, double *gy);
 
 /* 1 when (x, y) is certainly not outside the domain of lr_pattern_distance (distance <= 0),
-   decided from squared radii alone: the confinement skips the distance there. */
+   decided from squared radii alone: the confinement skips the distance there. On the double
+   ring a point is inside when it is outside both holes and within one disk, and either a fillet
+   deep in it or a fillet clear of the other disk (then the smooth minimum is the plain one). */
 static inline int lr_pattern_inside(const lr_pattern *p, int ring, double x, double y)
 {
-  int k0 = p->kind == LR_GEOM_DOUBLE ? 0 : ring, k1 = p->kind == LR_GEOM_DOUBLE ? 1 : ring;
-  double margin = p->kind == LR_GEOM_DOUBLE ? p->fillet : 0;
-  int in_disk = 0;
-  for (int k = k0; k <= k1; k++) {
-    const lr_ring *r = &p->ring[k];
-    double dx = x - r->cx, dy = y - r->cy, rho2 = dx * dx + dy * dy, ro = r->r_out - margin;
-    if (rho2 < r->r_in * r->r_in)
-      return 0; /* in a hole */
-    in_disk |= ro > 0 && rho2 <= ro * ro; /* then the smooth minimum is below -margin <= 0 */
+  if (p->kind != LR_GEOM_DOUBLE) {
+    const lr_ring *r = &p->ring[ring];
+    double dx = x - r->cx, dy = y - r->cy, rho2 = dx * dx + dy * dy;
+    return rho2 >= r->r_in * r->r_in && rho2 <= r->r_out * r->r_out;
   }
-  return in_disk;
+  double rho2[2], k = p->fillet;
+  for (int j = 0; j < 2; j++) {
+    const lr_ring *r = &p->ring[j];
+    double dx = x - r->cx, dy = y - r->cy;
+    rho2[j] = dx * dx + dy * dy;
+    if (rho2[j] < r->r_in * r->r_in)
+      return 0; /* in a hole */
+  }
+  for (int j = 0; j < 2; j++) {
+    const lr_ring *r = &p->ring[j], *o = &p->ring[1 - j];
+    double deep = r->r_out - k, clear = o->r_out + k;
+    if (rho2[j] <= r->r_out * r->r_out && (rho2[1 - j] >= clear * clear || (deep > 0 && rho2[j] <= deep * deep)))
+      return 1;
+  }
+  return 0;
 }
 
 /* Seed points for a tissue of cells of area about cell_area (um^2): rows of centres along each

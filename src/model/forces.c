@@ -46,27 +46,30 @@ void lr_forces(const lr_mesh *m, const lr_mechanics *k, double *f, double *area)
   for (int c = 0; c < m->nc; c++) {
     const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
     int n = m->cn[c];
-    double ux[LR_MESH_MAXV], uy[LR_MESH_MAXV], a = 0, p = 0;
-    for (int j = 0; j < n; j++) { /* unit vector of edge j -> j+1 */
-      const double *r0 = x + 2 * l[j], *r1 = x + 2 * l[j + 1 < n ? j + 1 : 0];
-      double dx = r1[0] - r0[0], dy = r1[1] - r0[1], len = sqrt(dx * dx + dy * dy);
-      a += r0[0] * r1[1] - r1[0] * r0[1];
+    /* local copies, 1-based with both neighbours of the ends: vertex j has j - 1 and j + 1 */
+    double X[LR_MESH_MAXV + 2] = {0}, Y[LR_MESH_MAXV + 2] = {0}, ux[LR_MESH_MAXV + 1], uy[LR_MESH_MAXV + 1];
+    for (int j = 0; j < n; j++)
+      X[j + 1] = x[2 * l[j]], Y[j + 1] = x[2 * l[j] + 1];
+    X[0] = X[n], Y[0] = Y[n], X[n + 1] = X[1], Y[n + 1] = Y[1];
+    double a = 0, p = 0;
+    for (int j = 1; j <= n; j++) { /* unit vector u_j of edge j -> j+1 */
+      double dx = X[j + 1] - X[j], dy = Y[j + 1] - Y[j], len = sqrt(dx * dx + dy * dy);
+      a += X[j] * Y[j + 1] - X[j + 1] * Y[j];
       p += len;
       ux[j] = len > 0 ? dx / len : 0;
       uy[j] = len > 0 ? dy / len : 0;
     }
+    ux[0] = ux[n], uy[0] = uy[n];
     a *= 0.5;
     if (area)
       area[c] = a;
     double ta = k->k_area * (a - k->a0[c]), tp = k->k_perimeter * (p - k->p0);
-    for (int j = 0; j < n; j++) {
-      int jp = j ? j - 1 : n - 1, jn = j + 1 < n ? j + 1 : 0;
-      const double *rp = x + 2 * l[jp], *rn = x + 2 * l[jn];
+    for (int j = 1; j <= n; j++) {
       /* dA/dr_j = 1/2 (y_{j+1} - y_{j-1}, x_{j-1} - x_{j+1}); dP/dr_j = u_{j-1} - u_j */
-      double gax = 0.5 * (rn[1] - rp[1]), gay = 0.5 * (rp[0] - rn[0]);
-      double gpx = ux[jp] - ux[j], gpy = uy[jp] - uy[j];
-      f[2 * l[j]] -= ta * gax + tp * gpx;
-      f[2 * l[j] + 1] -= ta * gay + tp * gpy;
+      double gax = 0.5 * (Y[j + 1] - Y[j - 1]), gay = 0.5 * (X[j - 1] - X[j + 1]);
+      double gpx = ux[j - 1] - ux[j], gpy = uy[j - 1] - uy[j];
+      f[2 * l[j - 1]] -= ta * gax + tp * gpx;
+      f[2 * l[j - 1] + 1] -= ta * gay + tp * gpy;
     }
   }
   if (k->edge_tension != 0)
@@ -95,11 +98,11 @@ void lr_forces(const lr_mesh *m, const lr_mechanics *k, double *f, double *area)
   }
 }
 
-void lr_active_forces(const lr_mesh *m, const double *theta, double f_a, double *f)
+void lr_active_forces(const lr_mesh *m, const double *pol, double f_a, double *f)
 {
   for (int c = 0; c < m->nc; c++) {
     const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
-    double fx = f_a * cos(theta[c]) / m->cn[c], fy = f_a * sin(theta[c]) / m->cn[c];
+    double fx = f_a * pol[2 * c] / m->cn[c], fy = f_a * pol[2 * c + 1] / m->cn[c];
     for (int j = 0; j < m->cn[c]; j++) {
       f[2 * l[j]] += fx;
       f[2 * l[j] + 1] += fy;

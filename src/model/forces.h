@@ -27,9 +27,9 @@ double lr_energy(const lr_mesh *m, const lr_mechanics *k);
 /* Writes -grad E to f (2 nv). If area is not NULL it receives every cell's area. */
 void lr_forces(const lr_mesh *m, const lr_mechanics *k, double *f, double *area);
 
-/* Adds the active forces: cell J pulls with F_a (cos th_J, sin th_J), shared equally among its
-   n_J vertices (F_a / n_J each). */
-void lr_active_forces(const lr_mesh *m, const double *theta, double f_a, double *f);
+/* Adds the active forces: cell J pulls with F_a p_J, p_J = (cos th_J, sin th_J) given in pol
+   (2 nc), shared equally among its n_J vertices (F_a / n_J each). */
+void lr_active_forces(const lr_mesh *m, const double *pol, double f_a, double *f);
 
 /* Friction weight of each vertex, w_i = sum_{J ni i} 1 / n_J: a cell's friction xi is shared
    among its vertices like its traction, so a uniformly polarised free tissue moves at exactly

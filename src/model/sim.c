@@ -11,7 +11,7 @@ void lr_sim_free(lr_sim *s)
   if (!s)
     return;
   lr_mesh_free(s->mesh);
-  free(s->a0), free(s->theta), free(s->f), free(s->v), free(s->w), free(s->area), free(s->cvel);
+  free(s->a0), free(s->theta), free(s->pol), free(s->f), free(s->v), free(s->w), free(s->area), free(s->cvel);
   free(s->scratch), free(s->touched), free(s->events), free(s->x_old), free(s->born), free(s->partner);
   free(s->edge_next);
   lr_wet_solver_free(&s->wet);
@@ -45,8 +45,11 @@ int lr_sim_velocities(lr_sim *s, lr_error *err)
   if (isnan(lr_contact_forces(&s->contact, m, s->f)))
     return lr_error_set(err, LR_ENOMEM, "out of memory");
   if (s->active)
-    lr_active_forces(m, s->theta, s->p.xi * s->p.v_a_um_per_h, s->f);
-  lr_friction_weights(m, s->w);
+    lr_active_forces(m, s->pol, s->p.xi * s->p.v_a_um_per_h, s->f);
+  if (s->weights_stale) {
+    lr_friction_weights(m, s->w);
+    s->weights_stale = 0;
+  }
   if (s->p.eta > 0) {
     int st = lr_velocity_wet(&s->wet, m, s->w, s->p.xi, s->p.eta, s->f, s->p.cg_tol, s->v);
     s->cg_iterations += s->wet.iterations;
@@ -61,28 +64,50 @@ int lr_sim_velocities(lr_sim *s, lr_error *err)
   return LR_OK;
 }
 
+static void polarity_vectors(lr_sim *s)
+{
+  for (int c = 0; c < s->mesh->nc; c++)
+    s->pol[2 * c] = cos(s->theta[c]), s->pol[2 * c + 1] = sin(s->theta[c]);
+}
+
 /* d th_J / dt = mu_a / n_J sum_K sin(th_K^vel - th_J) + sqrt(2 D_r) xi(t), with
-   sin(th_K^vel - th_J) = p_J x v_K / |v_K|; a resting neighbour (|v_K| ~ 0) does not pull. */
+   sin(th_K^vel - th_J) = p_J x v_K / |v_K|; a resting neighbour (|v_K| ~ 0) does not pull.
+   p_J is turned by the same angle, by Taylor series for the small angles of a step (below
+   1e-3 rad the first terms left out, x^6 / 720 and x^7 / 5040, are under 1e-20). */
 static void update_polarity(lr_sim *s)
 {
   const lr_mesh *m = s->mesh;
   double dt = s->p.dt_h, mu = s->p.mu_a_per_h, vmin = 1e-9 * (s->p.v_a_um_per_h + 1);
   double noise = s->p.noise_rot_per_h > 0 ? sqrt(2 * s->p.noise_rot_per_h * dt) : 0;
+  double *dir = s->scratch, *turn = s->scratch + 2 * m->nc; /* unit cell velocities (0: at rest) */
   for (int c = 0; c < m->nc; c++) {
-    double px = cos(s->theta[c]), py = sin(s->theta[c]), sum = 0;
-    int n = m->nb_ptr[c + 1] - m->nb_ptr[c];
-    for (int k = m->nb_ptr[c]; k < m->nb_ptr[c + 1]; k++) {
-      const double *vk = s->cvel + 2 * m->nb[k];
-      double speed = sqrt(vk[0] * vk[0] + vk[1] * vk[1]);
-      if (speed > vmin)
-        sum += (px * vk[1] - py * vk[0]) / speed;
-    }
-    s->scratch[c] = s->theta[c] + (n > 0 ? dt * mu * sum / n : 0);
+    const double *vc = s->cvel + 2 * c;
+    double speed = sqrt(vc[0] * vc[0] + vc[1] * vc[1]);
+    dir[2 * c] = speed > vmin ? vc[0] / speed : 0;
+    dir[2 * c + 1] = speed > vmin ? vc[1] / speed : 0;
   }
   for (int c = 0; c < m->nc; c++) {
-    s->theta[c] = s->scratch[c] + (noise > 0 ? gsl_ran_gaussian_ziggurat(s->rng, noise) : 0);
+    double px = s->pol[2 * c], py = s->pol[2 * c + 1], sum = 0;
+    int n = m->nb_ptr[c + 1] - m->nb_ptr[c];
+    for (int k = m->nb_ptr[c]; k < m->nb_ptr[c + 1]; k++) {
+      const double *uk = dir + 2 * m->nb[k];
+      sum += px * uk[1] - py * uk[0];
+    }
+    turn[c] = n > 0 ? dt * mu * sum / n : 0;
+  }
+  for (int c = 0; c < m->nc; c++) {
+    double a = turn[c] + (noise > 0 ? gsl_ran_gaussian_ziggurat(s->rng, noise) : 0);
+    s->theta[c] += a;
     if (fabs(s->theta[c]) > M_PI)
       s->theta[c] = remainder(s->theta[c], 2 * M_PI);
+    double ca, sa, a2 = a * a;
+    if (fabs(a) < 1e-3)
+      ca = 1 - a2 / 2 * (1 - a2 / 12), sa = a * (1 - a2 / 6 * (1 - a2 / 20));
+    else
+      ca = cos(a), sa = sin(a);
+    double px = s->pol[2 * c], py = s->pol[2 * c + 1];
+    s->pol[2 * c] = ca * px - sa * py;
+    s->pol[2 * c + 1] = sa * px + ca * py;
   }
 }
 
@@ -186,10 +211,11 @@ static int do_zips(lr_sim *s, int *changed)
 }
 
 /* A hole of three edges (exterior enclosed by three cells, left by a zip) whose perimeter is
-   below three new-edge lengths closes into one vertex. */
+   below three new-edge lengths closes into one vertex. Counts the three-edge holes it saw. */
 static void close_holes(lr_sim *s, int *changed)
 {
   lr_mesh *m = s->mesh;
+  s->holes_seen = 0;
   for (int v = 0; v < m->nv; v++)
     s->edge_next[v] = -1;
   for (int k = 0; k < m->ne; k++)
@@ -200,6 +226,7 @@ static void close_holes(lr_sim *s, int *changed)
     int b = s->edge_next[a], c = b >= 0 ? s->edge_next[b] : -1;
     if (c < 0 || s->edge_next[c] != a || a > b || a > c)
       continue; /* not a three-edge loop, or not its smallest vertex */
+    s->holes_seen++;
     const double *xa = m->x + 2 * a, *xb = m->x + 2 * b, *xc = m->x + 2 * c;
     double per = hypot(xb[0] - xa[0], xb[1] - xa[1]) + hypot(xc[0] - xb[0], xc[1] - xb[1]) +
                  hypot(xa[0] - xc[0], xa[1] - xc[1]);
@@ -268,8 +295,10 @@ static int do_t1s(lr_sim *s)
   if (changed && lr_mesh_update_topology(m))
     return LR_ENOMEM;
   int closed = 0;
-  close_holes(s, &closed);
+  if (changed || s->holes_seen) /* only a topological change makes a new hole */
+    close_holes(s, &closed);
   s->contact.stale |= changed | closed; /* edge indices and positions changed */
+  s->weights_stale |= changed | closed;
   return closed ? lr_mesh_update_topology(m) : LR_OK;
 }
 
@@ -279,12 +308,14 @@ static int cell_ok(const lr_mesh *m, int c)
 {
   const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
   int n = m->cn[c], convex = 1;
-  double a = 0;
-  for (int j = 0; j < n; j++) {
-    const double *p0 = m->x + 2 * l[j ? j - 1 : n - 1], *p1 = m->x + 2 * l[j], *p2 = m->x + 2 * l[j + 1 < n ? j + 1 : 0];
-    double turn = (p1[0] - p0[0]) * (p2[1] - p1[1]) - (p1[1] - p0[1]) * (p2[0] - p1[0]);
+  double X[LR_MESH_MAXV + 2], Y[LR_MESH_MAXV + 2], a = 0;
+  for (int j = 0; j < n; j++)
+    X[j + 1] = m->x[2 * l[j]], Y[j + 1] = m->x[2 * l[j] + 1];
+  X[0] = X[n], Y[0] = Y[n], X[n + 1] = X[1], Y[n + 1] = Y[1];
+  for (int j = 1; j <= n; j++) {
+    double turn = (X[j] - X[j - 1]) * (Y[j + 1] - Y[j]) - (Y[j] - Y[j - 1]) * (X[j + 1] - X[j]);
     convex &= turn > 0;
-    a += p1[0] * p2[1] - p2[0] * p1[1];
+    a += X[j] * Y[j + 1] - X[j + 1] * Y[j];
   }
   if (!(a > 0))
     return 0;
@@ -345,11 +376,12 @@ int lr_sim_step(lr_sim *s, lr_error *err)
   double dt = s->p.dt_h, cap = s->p.max_move_um;
   memcpy(s->x_old, m->x, (size_t)m->nv * 2 * sizeof *m->x);
   for (int i = 0; i < m->nv; i++) {
-    double dx = s->v[2 * i] * dt, dy = s->v[2 * i + 1] * dt, d = sqrt(dx * dx + dy * dy);
-    if (!isfinite(d))
+    double dx = s->v[2 * i] * dt, dy = s->v[2 * i + 1] * dt, d2 = dx * dx + dy * dy;
+    if (!isfinite(d2))
       return lr_error_set(err, LR_ENUM, "step %ld (t = %.4f h): vertex %d (of cell %d) moved to NaN",
                           s->step, s->t, i, m->vf[3 * i] >= 0 ? m->vf[3 * i] : m->vf[3 * i + 1]);
-    if (d > cap) { /* Chaste's rule: no vertex moves more than half the T1 length per step */
+    if (d2 > cap * cap) { /* Chaste's rule: no vertex moves more than half the T1 length per step */
+      double d = sqrt(d2);
       dx *= cap / d, dy *= cap / d;
       if (s->active)
         s->capped_moves++;
@@ -429,9 +461,10 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
   s->edge_next = malloc((size_t)m->nv * sizeof *s->edge_next);
   s->a0 = malloc((size_t)m->nc * sizeof *s->a0);
   s->theta = malloc((size_t)m->nc * sizeof *s->theta);
+  s->pol = malloc((size_t)m->nc * 2 * sizeof *s->pol);
   s->area = malloc((size_t)m->nc * sizeof *s->area);
   s->cvel = calloc((size_t)m->nc * 2, sizeof *s->cvel);
-  s->scratch = malloc((size_t)m->nc * sizeof *s->scratch);
+  s->scratch = malloc((size_t)m->nc * 3 * sizeof *s->scratch);
   s->touched = malloc((size_t)m->nc);
   s->x_old = malloc((size_t)m->nv * 2 * sizeof *s->x_old);
   s->born = malloc((size_t)m->nv * sizeof *s->born);
@@ -439,13 +472,15 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
   s->f = malloc((size_t)m->nv * 2 * sizeof *s->f);
   s->v = calloc((size_t)m->nv * 2, sizeof *s->v);
   s->w = malloc((size_t)m->nv * sizeof *s->w);
-  if (!s->a0 || !s->theta || !s->area || !s->cvel || !s->scratch || !s->touched || !s->x_old || !s->born || !s->partner || !s->edge_next || !s->f || !s->v || !s->w) {
+  if (!s->a0 || !s->theta || !s->pol || !s->area || !s->cvel || !s->scratch || !s->touched || !s->x_old || !s->born || !s->partner || !s->edge_next || !s->f || !s->v || !s->w) {
     lr_error_set(err, LR_ENOMEM, "out of memory");
     lr_sim_free(s);
     return NULL;
   }
   for (int v = 0; v < m->nv; v++)
     s->partner[v] = -1, s->born[v] = -INFINITY;
+  s->weights_stale = 1;
+  s->holes_seen = 1; /* look once */
   for (int c = 0; c < m->nc; c++) {
     s->a0[c] = p->cell_area_um2 * (1 + gsl_ran_gaussian_ziggurat(s->rng, p->area_noise));
     if (s->a0[c] < 0.2 * p->cell_area_um2)
@@ -473,6 +508,7 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
       const lr_ring *r = &s->pattern.ring[m->ring[c]];
       s->theta[c] = atan2(cx - r->cx, -(cy - r->cy)); /* direction of (-(y - cy), x - cx) */
     }
+  polarity_vectors(s);
   s->active = 1;
   s->t = 0;
   s->step = 0;

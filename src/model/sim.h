@@ -31,10 +31,12 @@ typedef struct {
   lr_mechanics mech;
   double *a0;       /* nc preferred areas */
   double *theta;    /* nc polarity angles */
+  double *pol;      /* 2nc: (cos, sin) of theta, turned with it */
   double *f, *v, *w; /* 2nv forces, 2nv velocities, nv friction weights */
+  int weights_stale; /* w must be recomputed (the topology changed) */
   double *area;     /* nc areas of the last force evaluation */
   double *cvel;     /* 2nc cell velocities (mean of their vertices') */
-  double *scratch;  /* nc */
+  double *scratch;  /* 3nc */
   double *x_old;    /* 2nv positions before the last move */
   double *born;     /* nv: time of the T1 that made the vertex's newest edge */
   int *partner;     /* nv: the other end of that edge (-1: none) */
@@ -50,6 +52,7 @@ typedef struct {
   int nevents, cap_events;
   long n_t1[5];     /* counts by lr_t1_kind since t = 0 (a zip counts once) */
   long holes_closed;
+  int holes_seen;   /* three-edge holes open after the last hole search */
   long refused_t1;
   long refused_by[6]; /* by lr_t1_refusal; [0]: detachments that would wound the tissue */
   long capped_moves;

@@ -126,25 +126,28 @@ static void test_relaxation(void)
   lr_params p;
   lr_params_default(&p);
   /* explicit Euler is a gradient flow for small steps: dt well below the elastic time */
-  p.geometry = LR_GEOM_DISK, p.r_out_um = 50, p.v_a_um_per_h = 0, p.dt_h = 0.0002;
+  p.geometry = LR_GEOM_DISK, p.r_out_um = 50, p.v_a_um_per_h = 0, p.dt_h = 0.0002, p.k_area = 1;
   lr_error err;
   lr_sim *s = lr_sim_alloc(&p, 4, &err);
   shake(s, 0.3);
   double e0 = lr_energy(s->mesh, &s->mech), prev = e0;
   int monotone = 1, skipped = 0;
-  long t1s = 0;
+  long t1s = 0, held = 0;
   for (int k = 0; k < 2000; k++) {
     lr_sim_step(s, &err);
     double e = lr_energy(s->mesh, &s->mech);
-    long now = s->n_t1[0] + s->n_t1[1] + s->n_t1[2];
-    if (now != t1s) /* a T1 is a jump between two energy landscapes, not a step of the flow */
+    long now = s->n_t1[0] + s->n_t1[1] + s->n_t1[2] + s->n_t1[3] + s->n_t1[4] + s->holes_closed;
+    /* a T1 is a jump between two energy landscapes, and a step the fold guard held back is
+       constrained: neither is a step of the gradient flow */
+    if (now != t1s || s->held_moves != held)
       skipped++;
     else
       monotone &= e <= prev * (1 + 1e-12);
-    t1s = now;
+    t1s = now, held = s->held_moves;
     prev = e;
   }
-  printf("# %d of 2000 steps had a T1 and were not compared\n", skipped);
+  printf("# %d of 2000 steps had a T1 or held moves and were not compared\n", skipped);
+  tap_ok(skipped < 20, "fewer than 1% of the steps were not compared");
   tap_ok(monotone, "passive relaxation (F_a = 0, no noise) lowers the energy at every step without a T1");
   tap_ok(prev < e0, "and overall");
   lr_sim_free(s);
@@ -158,20 +161,26 @@ static int live_vertices(const lr_mesh *m)
   return n;
 }
 
-static void test_long_run(void)
+/* 8 h of a double ring, the mesh checked every 0.2 h. `rough`: softer cells that do not spread
+   to the border, so that cracks open and zip, junctions split and holes close. */
+static void test_long_run(int rough)
 {
   lr_params p;
   lr_params_default(&p);
   p.eta = 0;
+  if (rough)
+    p.k_area = 1, p.k_spread = 0;
+  const char *what = rough ? " (soft, no spreading)" : "";
   lr_error err;
   lr_sim *s = lr_sim_alloc(&p, 7, &err);
   int nc = s->mesh->nc, ok = 1, checks = 0, live0 = live_vertices(s->mesh);
-  for (int k = 0; k < 8000 && ok; k++) {
+  long steps = lrint(8 / p.dt_h), every = lrint(0.2 / p.dt_h);
+  for (long k = 0; k < steps && ok; k++) {
     if (lr_sim_step(s, &err)) {
       printf("# %s\n", err.msg);
       ok = 0;
     }
-    if (k % 200 == 199) {
+    if (k % every == every - 1) {
       checks++;
       if (lr_mesh_check(s->mesh, &err)) {
         printf("# t = %g: %s\n", s->t, err.msg);
@@ -180,13 +189,23 @@ static void test_long_run(void)
     }
   }
   long n = s->n_t1[0] + s->n_t1[1] + s->n_t1[2];
-  printf("# 8 h double ring: T1 bulk %ld, detach %ld, join %ld; zips %ld, splits %ld, holes closed %ld\n",
-         s->n_t1[0], s->n_t1[1], s->n_t1[2], s->n_t1[LR_T1_ZIP], s->n_t1[LR_T1_SPLIT], s->holes_closed);
-  tap_ok(live_vertices(s->mesh) == live0 + 2 * (s->n_t1[LR_T1_ZIP] - s->n_t1[LR_T1_SPLIT] - s->holes_closed),
-         "vertex count: two more a zip, two fewer a split or a closed hole");
-  tap_ok(ok && checks == 40, "mesh invariants hold every 0.2 h over 8 h of a double ring");
-  tap_ok(s->mesh->nc == nc, "cell count conserved");
-  tap_ok(n > 0, "topological changes happened");
+  printf("# 8 h double ring%s: T1 bulk %ld, detach %ld, join %ld; zips %ld, splits %ld, holes closed %ld; "
+         "%ld held moves\n", what, s->n_t1[0], s->n_t1[1], s->n_t1[2], s->n_t1[LR_T1_ZIP],
+         s->n_t1[LR_T1_SPLIT], s->holes_closed, s->held_moves);
+  char name[160];
+  snprintf(name, sizeof name, "vertex count: two more a zip, two fewer a split or a closed hole%s", what);
+  tap_ok(live_vertices(s->mesh) == live0 + 2 * (s->n_t1[LR_T1_ZIP] - s->n_t1[LR_T1_SPLIT] - s->holes_closed), name);
+  snprintf(name, sizeof name, "mesh invariants hold every 0.2 h over 8 h of a double ring%s", what);
+  tap_ok(ok && checks == 40, name);
+  snprintf(name, sizeof name, "cell count conserved%s", what);
+  tap_ok(s->mesh->nc == nc, name);
+  if (rough) {
+    tap_ok(s->n_t1[LR_T1_ZIP] > 0 && s->n_t1[LR_T1_SPLIT] > 0 && s->holes_closed > 0,
+           "zips, splits and closing holes all happened (soft, no spreading)");
+  } else {
+    tap_ok(n > 0, "topological changes happened");
+    tap_ok(s->held_moves == 0, "the fold guard never held a vertex (default parameters)");
+  }
   lr_sim_free(s);
 }
 
@@ -201,9 +220,10 @@ static double ring_speed(double r, double *rms)
   lr_sim *s = lr_sim_alloc(&p, 11, &err);
   double sum = 0;
   int n = 0;
-  for (int k = 0; k < 20000; k++) {
+  long steps = lrint(20 / p.dt_h), every = lrint(0.05 / p.dt_h); /* 20 h; mean over the last 10 */
+  for (long k = 0; k < steps; k++) {
     lr_sim_step(s, &err);
-    if (k >= 10000 && k % 50 == 0) {
+    if (k >= steps / 2 && k % every == 0) {
       lr_sim_velocities(s, &err);
       sum += lr_sim_ring_omega(s, 0);
       n++;
@@ -237,14 +257,16 @@ static void test_modes(void)
     lr_error err;
     lr_sim *s = lr_sim_alloc(&p, seed, &err);
     double w0 = 0, w1 = 0;
-    for (int k = 0; k < 24000; k++) {
+    long steps = lrint(24 / p.dt_h), every = lrint(0.1 / p.dt_h), n = 0; /* mean over 16-24 h */
+    for (long k = 0; k < steps; k++) {
       lr_sim_step(s, &err);
-      if (k >= 16000 && k % 100 == 0) {
+      if (k >= steps * 2 / 3 && k % every == 0) {
         lr_sim_velocities(s, &err);
-        w0 += lr_sim_ring_omega(s, 0), w1 += lr_sim_ring_omega(s, 1);
+        w0 += lr_sim_ring_omega(s, 0), w1 += lr_sim_ring_omega(s, 1), n++;
       }
     }
-    printf("# seed %lu: mean omega %.4f %.4f rad/h\n", seed, w0 / 80, w1 / 80);
+    w0 /= n, w1 /= n;
+    printf("# seed %lu: mean omega %.4f %.4f rad/h\n", seed, w0, w1);
     odr += w0 * w1 < 0;
     sdr += w0 * w1 > 0;
     lr_sim_free(s);
@@ -382,7 +404,8 @@ int main(void)
   test_viscous();
   test_relaxation();
   test_determinism();
-  test_long_run();
+  test_long_run(0);
+  test_long_run(1);
   test_v1();
   test_modes();
   return tap_done();

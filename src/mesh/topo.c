@@ -116,26 +116,37 @@ lr_t1_refusal lr_topo_t1(lr_mesh *m, int va, int vb, double new_length, lr_t1 *o
   m->vf[3 * va] = left, m->vf[3 * va + 1] = pa, m->vf[3 * va + 2] = pb;
   m->vf[3 * vb] = right, m->vf[3 * vb + 1] = pa, m->vf[3 * vb + 2] = pb;
 
-  /* new edge: perpendicular about the midpoint, va on the left cell's side */
+  /* new edge about the midpoint, va on the left cell's side: perpendicular to the old edge,
+     or else pointing at the left cell's centroid (a squeezed, near-degenerate corner), at full
+     length or else 0.7 of it */
   double mx = 0.5 * (xa[0] + xb[0]), my = 0.5 * (xa[1] + xb[1]);
   double ex = xb[0] - xa[0], ey = xb[1] - xa[1], len = hypot(ex, ey);
   if (len == 0)
     ex = 1, ey = 0, len = 1;
-  double nx = -ey / len, ny = ex / len, h = 0.5 * new_length;
-  xa[0] = mx + h * nx, xa[1] = my + h * ny;
-  xb[0] = mx - h * nx, xb[1] = my - h * ny;
-
-  int ok = 1;
-  for (int f = 0; f < 4; f++)
-    if (faces[f] != LR_OUT && !lr_mesh_cell_valid(m, faces[f]))
-      ok = 0;
-  /* on the tissue edge the moved vertices face the exterior, where another part of the tissue
-     may lie close (the notches of a double ring): they must not land inside a cell */
-  if (ok && (right == LR_OUT || pa == LR_OUT || pb == LR_OUT)) {
-    ok = lr_mesh_point_owner(m, xa, va) < 0 && lr_mesh_point_owner(m, xb, vb) < 0;
-    for (int f = 0; f < 4 && ok; f++)
-      if (faces[f] != LR_OUT && lr_mesh_cell_covers(m, faces[f]) >= 0)
+  double dir[2][2] = {{-ey / len, ex / len}, {0, 0}};
+  double cx, cy;
+  lr_mesh_center(m, left, &cx, &cy);
+  double cl = hypot(cx - mx, cy - my);
+  int ndir = cl > 0 ? 2 : 1;
+  if (cl > 0)
+    dir[1][0] = (cx - mx) / cl, dir[1][1] = (cy - my) / cl;
+  int ok = 0;
+  for (int k = 0; k < 2 * ndir && !ok; k++) {
+    double nx = dir[k % ndir][0], ny = dir[k % ndir][1], h = 0.5 * new_length * (k < ndir ? 1 : 0.7);
+    xa[0] = mx + h * nx, xa[1] = my + h * ny;
+    xb[0] = mx - h * nx, xb[1] = my - h * ny;
+    ok = 1;
+    for (int f = 0; f < 4; f++)
+      if (faces[f] != LR_OUT && !lr_mesh_cell_valid(m, faces[f]))
         ok = 0;
+    /* on the tissue edge the moved vertices face the exterior, where another part of the tissue
+       may lie close (the notches of a double ring): they must not land inside a cell */
+    if (ok && (right == LR_OUT || pa == LR_OUT || pb == LR_OUT)) {
+      ok = lr_mesh_point_owner(m, xa, va) < 0 && lr_mesh_point_owner(m, xb, vb) < 0;
+      for (int f = 0; f < 4 && ok; f++)
+        if (faces[f] != LR_OUT && lr_mesh_cell_covers(m, faces[f]) >= 0)
+          ok = 0;
+    }
   }
   if (!ok) {
     for (int f = 0; f < 4; f++)

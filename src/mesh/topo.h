@@ -33,7 +33,9 @@ typedef enum {
 } lr_t1_refusal;
 
 /* Flips edge (va, vb) (va -> vb counter-clockwise in its left cell), placing the new edge
-   perpendicular to it about its midpoint with length new_length. The mesh is left unchanged and
+   about its midpoint with length new_length, perpendicular to the old edge (or, when that
+   would make a polygon non-simple, towards the left cell's centroid, then at 0.7 of the
+   length). The mesh is left unchanged and
    a refusal returned when the change would break an invariant. Does not recompute the derived
    edge and neighbour lists (call lr_mesh_update_topology once after a batch). */
 lr_t1_refusal lr_topo_t1(lr_mesh *m, int va, int vb, double new_length, lr_t1 *out);

@@ -35,6 +35,8 @@ double lr_energy(const lr_mesh *m, const lr_mechanics *k)
     double gx, gy, d = lr_pattern_distance(k->pattern, lr_vertex_ring(m, v), m->x[2 * v], m->x[2 * v + 1], &gx, &gy);
     if (d > 0)
       e += 0.5 * k->k_confine * d * d;
+    else if (lr_vertex_on_edge(m, v))
+      e += 0.5 * k->k_spread * d * d;
   }
   return e;
 }
@@ -87,14 +89,13 @@ void lr_forces(const lr_mesh *m, const lr_mechanics *k, double *f, double *area)
   for (int v = 0; v < m->nv; v++) {
     if (lr_mesh_vertex_free(m, v))
       continue;
-    int ring = lr_vertex_ring(m, v);
-    if (lr_pattern_inside(k->pattern, ring, x[2 * v], x[2 * v + 1]))
+    int ring = lr_vertex_ring(m, v), edge = k->k_spread > 0 && lr_vertex_on_edge(m, v);
+    if (!edge && lr_pattern_inside(k->pattern, ring, x[2 * v], x[2 * v + 1]))
       continue;
     double gx, gy, d = lr_pattern_distance(k->pattern, ring, x[2 * v], x[2 * v + 1], &gx, &gy);
-    if (d > 0) {
-      f[2 * v] -= k->k_confine * d * gx;
-      f[2 * v + 1] -= k->k_confine * d * gy;
-    }
+    double kd = d > 0 ? k->k_confine * d : edge ? k->k_spread * d : 0;
+    f[2 * v] -= kd * gx;
+    f[2 * v + 1] -= kd * gy;
   }
 }
 

@@ -13,6 +13,7 @@ typedef struct {
   const double *a0; /* preferred area of each cell */
   double p0;        /* preferred perimeter */
   double k_area, k_perimeter, edge_tension, k_confine;
+  double k_spread; /* E = k_spread/2 d^2 for a tissue-edge vertex at depth d inside the pattern */
 } lr_mechanics;
 
 /* The ring (component) whose confinement applies to vertex v: that of its first cell. */

@@ -25,6 +25,7 @@ typedef struct {
   double k_perimeter;             /* K_P, xi/h */
   double edge_tension;            /* line tension on tissue-edge edges, xi um/h */
   double k_confine;               /* confinement stiffness, xi/h */
+  double k_spread;                /* pull of tissue-edge vertices inside the pattern to its edge, xi/h */
   double contact_range_um;        /* self-avoidance range of the tissue edge */
   double k_contact_per_h;         /* self-avoidance stiffness, xi/h */
   /* activity */

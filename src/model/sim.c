@@ -11,8 +11,8 @@ void lr_sim_free(lr_sim *s)
   if (!s)
     return;
   lr_mesh_free(s->mesh);
-  free(s->a0), free(s->theta), free(s->pol), free(s->f), free(s->v), free(s->w), free(s->area), free(s->cvel);
-  free(s->scratch), free(s->touched), free(s->events), free(s->x_old), free(s->born), free(s->partner);
+  free(s->a0), free(s->theta), free(s->pol), free(s->f), free(s->v), free(s->v_prev), free(s->w), free(s->area), free(s->cvel);
+  free(s->scratch), free(s->touched), free(s->held), free(s->events), free(s->x_old), free(s->born), free(s->partner);
   free(s->edge_next);
   lr_wet_solver_free(&s->wet);
   lr_contact_free(&s->contact);
@@ -51,6 +51,12 @@ int lr_sim_velocities(lr_sim *s, lr_error *err)
     s->weights_stale = 0;
   }
   if (s->p.eta > 0) {
+    /* initial guess: the velocities extrapolated linearly from the last two solves */
+    for (int i = 0; i < 2 * m->nv; i++) {
+      double v = s->v[i];
+      s->v[i] = 2 * v - s->v_prev[i];
+      s->v_prev[i] = v;
+    }
     int st = lr_velocity_wet(&s->wet, m, s->w, s->p.xi, s->p.eta, s->f, s->p.cg_tol, s->v);
     s->cg_iterations += s->wet.iterations;
     if (st)
@@ -211,7 +217,7 @@ static int do_zips(lr_sim *s, int *changed)
 }
 
 /* A hole of three edges (exterior enclosed by three cells, left by a zip) whose perimeter is
-   below three new-edge lengths closes into one vertex. Counts the three-edge holes it saw. */
+   below six new-edge lengths closes into one vertex. Counts the three-edge holes it saw. */
 static void close_holes(lr_sim *s, int *changed)
 {
   lr_mesh *m = s->mesh;
@@ -221,7 +227,7 @@ static void close_holes(lr_sim *s, int *changed)
   for (int k = 0; k < m->ne; k++)
     if (m->e[k].right == LR_OUT)
       s->edge_next[m->e[k].a] = m->e[k].b;
-  double most = 3 * s->p.t1_length_um * s->p.t1_new_factor;
+  double most = 6 * s->p.t1_length_um * s->p.t1_new_factor;
   for (int a = 0; a < m->nv; a++) {
     int b = s->edge_next[a], c = b >= 0 ? s->edge_next[b] : -1;
     if (c < 0 || s->edge_next[c] != a || a > b || a > c)
@@ -256,7 +262,10 @@ static int do_t1s(lr_sim *s)
       continue; /* removed by a split earlier in this pass */
     const double *a = m->x + 2 * e.a, *b = m->x + 2 * e.b;
     double dx = b[0] - a[0], dy = b[1] - a[1];
-    if (dx * dx + dy * dy >= l2 || young(s, e.a, e.b))
+    /* an edge the fold guard holds cannot shrink further (a needle-shaped corner that would
+       fold): it flips from three T1 lengths */
+    double lim = s->held[e.a] || s->held[e.b] ? 9 * l2 : l2;
+    if (dx * dx + dy * dy >= lim || young(s, e.a, e.b))
       continue;
     int right, pa, pb;
     lr_topo_faces(m, e.left, e.a, e.b, &right, &pa, &pb);
@@ -330,6 +339,7 @@ static int guard_folds(lr_sim *s, lr_error *err)
 {
   lr_mesh *m = s->mesh;
   int bad = 1;
+  memset(s->held, 0, (size_t)m->nv);
   for (int pass = 0; bad; pass++) { /* restores only move towards the valid old state */
     if (pass == 1000)
       return lr_error_set(err, LR_ENUM, "step %ld (t = %.4f h): the mesh could not be kept planar",
@@ -342,6 +352,7 @@ static int guard_folds(lr_sim *s, lr_error *err)
       for (int j = 0; j < 3; j++) {
         m->x[2 * vs[j]] = s->x_old[2 * vs[j]];
         m->x[2 * vs[j] + 1] = s->x_old[2 * vs[j] + 1];
+        s->held[vs[j]] = 1;
       }
       if (s->active)
         s->held_moves += 3;
@@ -350,14 +361,18 @@ static int guard_folds(lr_sim *s, lr_error *err)
       if (cell_ok(m, c))
         continue;
       bad = 1;
+      /* the first passes halve the move of the cell's vertices (a short step may be valid and
+         lets a squeezed cell go on deforming); then they are held */
+      double keep = pass < 4 ? 0.5 : 0;
       const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
       for (int j = 0; j < m->cn[c]; j++) {
         int v = l[j];
-        if (m->x[2 * v] != s->x_old[2 * v] || m->x[2 * v + 1] != s->x_old[2 * v + 1]) {
-          m->x[2 * v] = s->x_old[2 * v];
-          m->x[2 * v + 1] = s->x_old[2 * v + 1];
-          if (s->active)
-            s->held_moves++;
+        double *x = m->x + 2 * v, *x0 = s->x_old + 2 * v;
+        if (x[0] != x0[0] || x[1] != x0[1]) {
+          x[0] = x0[0] + keep * (x[0] - x0[0]);
+          x[1] = x0[1] + keep * (x[1] - x0[1]);
+          if (keep == 0)
+            s->held[v] = 1, s->held_moves += s->active;
         }
       }
     }
@@ -466,13 +481,15 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
   s->cvel = calloc((size_t)m->nc * 2, sizeof *s->cvel);
   s->scratch = malloc((size_t)m->nc * 3 * sizeof *s->scratch);
   s->touched = malloc((size_t)m->nc);
+  s->held = calloc((size_t)m->nv, 1);
   s->x_old = malloc((size_t)m->nv * 2 * sizeof *s->x_old);
   s->born = malloc((size_t)m->nv * sizeof *s->born);
   s->partner = malloc((size_t)m->nv * sizeof *s->partner);
   s->f = malloc((size_t)m->nv * 2 * sizeof *s->f);
   s->v = calloc((size_t)m->nv * 2, sizeof *s->v);
+  s->v_prev = calloc((size_t)m->nv * 2, sizeof *s->v_prev);
   s->w = malloc((size_t)m->nv * sizeof *s->w);
-  if (!s->a0 || !s->theta || !s->pol || !s->area || !s->cvel || !s->scratch || !s->touched || !s->x_old || !s->born || !s->partner || !s->edge_next || !s->f || !s->v || !s->w) {
+  if (!s->a0 || !s->theta || !s->pol || !s->area || !s->cvel || !s->scratch || !s->touched || !s->held || !s->x_old || !s->born || !s->partner || !s->edge_next || !s->f || !s->v || !s->v_prev || !s->w) {
     lr_error_set(err, LR_ENOMEM, "out of memory");
     lr_sim_free(s);
     return NULL;
@@ -492,7 +509,7 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
   s->contact.max_move = p->max_move_um;
   s->contact.skin = 2 * p->max_move_um; /* rebuilt about every 2 max_move / (v dt) steps */
   s->mech = (lr_mechanics){&s->pattern, s->a0, p->shape_index * sqrt(p->cell_area_um2),
-                           p->k_area, p->k_perimeter, p->edge_tension, p->k_confine};
+                           p->k_area, p->k_perimeter, p->edge_tension, p->k_confine, p->k_spread};
   /* passive relaxation; its rearrangements are not logged */
   s->t = -p->t_relax_h;
   long nrelax = (long)ceil(p->t_relax_h / p->dt_h - 1e-9);

@@ -33,6 +33,7 @@ typedef struct {
   double *theta;    /* nc polarity angles */
   double *pol;      /* 2nc: (cos, sin) of theta, turned with it */
   double *f, *v, *w; /* 2nv forces, 2nv velocities, nv friction weights */
+  double *v_prev;   /* 2nv velocities of the solve before the last (wet initial guess) */
   int weights_stale; /* w must be recomputed (the topology changed) */
   double *area;     /* nc areas of the last force evaluation */
   double *cvel;     /* 2nc cell velocities (mean of their vertices') */
@@ -41,6 +42,7 @@ typedef struct {
   double *born;     /* nv: time of the T1 that made the vertex's newest edge */
   int *partner;     /* nv: the other end of that edge (-1: none) */
   char *touched;    /* nc: cell changed topology this step */
+  char *held;       /* nv: vertex held back by the fold guard this step */
   int *edge_next;   /* nv: the next vertex along the tissue edge (hole search) */
   lr_wet_solver wet;
   lr_contact contact;

@@ -157,6 +157,23 @@ int lr_mesh_edge_face(const lr_mesh *m, int a, int b)
   return LR_OUT;
 }
 
+/* The face on the right of edge a -> b of cell c, the one listing b -> a. It touches both ends,
+   so it is among the faces common to a and b; only when two remain (a junction between two
+   edge vertices: the exterior touches both) are the lists searched. */
+static int right_face(const lr_mesh *m, int c, int a, int b)
+{
+  const int *fa = m->vf + 3 * a, *fb = m->vf + 3 * b;
+  int common[3], n = 0;
+  for (int i = 0; i < 3; i++)
+    if (fa[i] != c && (fa[i] == fb[0] || fa[i] == fb[1] || fa[i] == fb[2]))
+      common[n++] = fa[i];
+  if (n == 1 && common[0] == LR_OUT)
+    return LR_OUT;
+  if (n == 1 && lr_mesh_index(m, common[0], a) >= 0)
+    return common[0];
+  return lr_mesh_edge_face(m, b, a);
+}
+
 int lr_mesh_update_topology(lr_mesh *m)
 {
   int need = 0;
@@ -174,7 +191,7 @@ int lr_mesh_update_topology(lr_mesh *m)
     const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
     for (int k = 0; k < m->cn[c]; k++) {
       int a = l[k], b = l[(k + 1) % m->cn[c]];
-      int r = lr_mesh_edge_face(m, b, a); /* the face on the right lists b -> a */
+      int r = right_face(m, c, a, b);
       if (r == LR_OUT || c < r)
         m->e[m->ne++] = (lr_edge){a, b, c, r};
     }

@@ -12,7 +12,7 @@ void lr_sim_free(lr_sim *s)
     return;
   lr_mesh_free(s->mesh);
   free(s->a0), free(s->theta), free(s->pol), free(s->f), free(s->v), free(s->v_prev), free(s->w), free(s->area), free(s->cvel);
-  free(s->scratch), free(s->touched), free(s->held), free(s->events), free(s->x_old), free(s->born), free(s->partner);
+  free(s->scratch), free(s->touched), free(s->held), free(s->queued), free(s->guard_list), free(s->events), free(s->x_old), free(s->born), free(s->partner);
   free(s->edge_next);
   lr_wet_solver_free(&s->wet);
   lr_contact_free(&s->contact);
@@ -335,16 +335,29 @@ static int cell_ok(const lr_mesh *m, int c)
    its previous position, and so are the vertices of a cell that the move made non-simple.
    Holding only moves back towards the previous, valid positions, so the checks end with every
    cell simple and the tissue edge planar; short edges are then left to the T1 pass. */
+/* Queues the cells of vertex v for the next pass of the fold guard. */
+static void requeue(lr_sim *s, int v, int *next, int *nnext)
+{
+  for (int k = 0; k < 3; k++) {
+    int c = s->mesh->vf[3 * v + k];
+    if (c >= 0 && !s->queued[c])
+      s->queued[c] = 1, next[(*nnext)++] = c;
+  }
+}
+
 static int guard_folds(lr_sim *s, lr_error *err)
 {
   lr_mesh *m = s->mesh;
-  int bad = 1;
   memset(s->held, 0, (size_t)m->nv);
-  for (int pass = 0; bad; pass++) { /* restores only move towards the valid old state */
+  memset(s->queued, 0, (size_t)m->nc);
+  /* the first pass checks every cell, later ones the cells whose vertices the last pass moved */
+  int *list = s->guard_list, *next = s->guard_list + m->nc, nlist = m->nc, nnext = 0;
+  for (int c = 0; c < m->nc; c++)
+    list[c] = c;
+  for (int pass = 0; nlist > 0; pass++) { /* restores only move towards the valid old state */
     if (pass == 1000)
       return lr_error_set(err, LR_ENUM, "step %ld (t = %.4f h): the mesh could not be kept planar",
                           s->step, s->t);
-    bad = 0;
     int cv, ce;
     while (lr_contact_crossing(&s->contact, m, s->x_old, &cv, &ce)) {
       /* an edge vertex went through an edge-edge: hold all three where they were */
@@ -353,14 +366,15 @@ static int guard_folds(lr_sim *s, lr_error *err)
         m->x[2 * vs[j]] = s->x_old[2 * vs[j]];
         m->x[2 * vs[j] + 1] = s->x_old[2 * vs[j] + 1];
         s->held[vs[j]] = 1;
+        requeue(s, vs[j], next, &nnext);
       }
       if (s->active)
         s->held_moves += 3;
     }
-    for (int c = 0; c < m->nc; c++) {
+    for (int i = 0; i < nlist; i++) {
+      int c = list[i];
       if (cell_ok(m, c))
         continue;
-      bad = 1;
       /* the first passes halve the move of the cell's vertices (a short step may be valid and
          lets a squeezed cell go on deforming); then they are held */
       double keep = pass < 4 ? 0.5 : 0;
@@ -373,9 +387,14 @@ static int guard_folds(lr_sim *s, lr_error *err)
           x[1] = x0[1] + keep * (x[1] - x0[1]);
           if (keep == 0)
             s->held[v] = 1, s->held_moves += s->active;
+          requeue(s, v, next, &nnext);
         }
       }
     }
+    int *t = list;
+    list = next, next = t, nlist = nnext, nnext = 0;
+    for (int i = 0; i < nlist; i++)
+      s->queued[list[i]] = 0;
   }
   return LR_OK;
 }
@@ -482,6 +501,8 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
   s->scratch = malloc((size_t)m->nc * 3 * sizeof *s->scratch);
   s->touched = malloc((size_t)m->nc);
   s->held = calloc((size_t)m->nv, 1);
+  s->queued = calloc((size_t)m->nc, 1);
+  s->guard_list = malloc((size_t)m->nc * 2 * sizeof *s->guard_list);
   s->x_old = malloc((size_t)m->nv * 2 * sizeof *s->x_old);
   s->born = malloc((size_t)m->nv * sizeof *s->born);
   s->partner = malloc((size_t)m->nv * sizeof *s->partner);
@@ -489,7 +510,7 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
   s->v = calloc((size_t)m->nv * 2, sizeof *s->v);
   s->v_prev = calloc((size_t)m->nv * 2, sizeof *s->v_prev);
   s->w = malloc((size_t)m->nv * sizeof *s->w);
-  if (!s->a0 || !s->theta || !s->pol || !s->area || !s->cvel || !s->scratch || !s->touched || !s->held || !s->x_old || !s->born || !s->partner || !s->edge_next || !s->f || !s->v || !s->v_prev || !s->w) {
+  if (!s->a0 || !s->theta || !s->pol || !s->area || !s->cvel || !s->scratch || !s->touched || !s->held || !s->queued || !s->guard_list || !s->x_old || !s->born || !s->partner || !s->edge_next || !s->f || !s->v || !s->v_prev || !s->w) {
     lr_error_set(err, LR_ENOMEM, "out of memory");
     lr_sim_free(s);
     return NULL;

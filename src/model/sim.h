@@ -43,6 +43,8 @@ typedef struct {
   int *partner;     /* nv: the other end of that edge (-1: none) */
   char *touched;    /* nc: cell changed topology this step */
   char *held;       /* nv: vertex held back by the fold guard this step */
+  char *queued;     /* nc: cell queued for the fold guard's next pass */
+  int *guard_list;  /* 2nc: the fold guard's cells to check, this pass and the next */
   int *edge_next;   /* nv: the next vertex along the tissue edge (hole search) */
   lr_wet_solver wet;
   lr_contact contact;

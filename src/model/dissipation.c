@@ -132,34 +132,40 @@ int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *w, double 
   double *r = s->r, *z = s->z, *p = s->p, *q = s->q;
   lr_wet_apply(s, m, w, xi, eta, v, q);
   double rz = 0, rr = 0;
-  for (int i = 0; i < n2; i++)
-    r[i] = f[i] - q[i];
   for (int i = 0; i < m->nv; i++) {
     const double *b = s->pinv + 4 * i;
-    z[2 * i] = b[0] * r[2 * i] + b[1] * r[2 * i + 1];
-    z[2 * i + 1] = b[2] * r[2 * i] + b[3] * r[2 * i + 1];
+    double rx = f[2 * i] - q[2 * i], ry = f[2 * i + 1] - q[2 * i + 1];
+    double zx = b[0] * rx + b[1] * ry, zy = b[2] * rx + b[3] * ry;
+    r[2 * i] = rx, r[2 * i + 1] = ry, p[2 * i] = zx, p[2 * i + 1] = zy;
+    rz += rx * zx + ry * zy, rr += rx * rx + ry * ry;
   }
-  for (int i = 0; i < n2; i++)
-    p[i] = z[i], rz += r[i] * z[i], rr += r[i] * r[i];
   int it = 0, maxit = 10 * m->nv + 20;
   double goal = tol * fnorm;
   while (sqrt(rr) > goal && it < maxit) {
-    lr_wet_apply(s, m, w, xi, eta, p, q);
+    /* q = A p, with p . A p = sum_i xi w_i |p_i|^2 + eta sum_edges (t . (p_a - p_b))^2 */
     double pq = 0;
-    for (int i = 0; i < n2; i++)
-      pq += p[i] * q[i];
+    for (int i = 0; i < m->nv; i++) {
+      double d = xi * w[i];
+      q[2 * i] = d * p[2 * i], q[2 * i + 1] = d * p[2 * i + 1];
+      pq += d * (p[2 * i] * p[2 * i] + p[2 * i + 1] * p[2 * i + 1]);
+    }
+    for (int k = 0; k < m->ne; k++) {
+      int a = m->e[k].a, b = m->e[k].b;
+      double tx = s->t[2 * k], ty = s->t[2 * k + 1];
+      double dp = tx * (p[2 * a] - p[2 * b]) + ty * (p[2 * a + 1] - p[2 * b + 1]), d = eta * dp;
+      q[2 * a] += d * tx, q[2 * a + 1] += d * ty;
+      q[2 * b] -= d * tx, q[2 * b + 1] -= d * ty;
+      pq += d * dp;
+    }
     double alpha = rz / pq, rz_new = 0;
     rr = 0;
-    for (int i = 0; i < n2; i++) {
-      v[i] += alpha * p[i];
-      r[i] -= alpha * q[i];
-      rr += r[i] * r[i];
-    }
     for (int i = 0; i < m->nv; i++) {
       const double *b = s->pinv + 4 * i;
-      z[2 * i] = b[0] * r[2 * i] + b[1] * r[2 * i + 1];
-      z[2 * i + 1] = b[2] * r[2 * i] + b[3] * r[2 * i + 1];
-      rz_new += r[2 * i] * z[2 * i] + r[2 * i + 1] * z[2 * i + 1];
+      v[2 * i] += alpha * p[2 * i], v[2 * i + 1] += alpha * p[2 * i + 1];
+      double rx = r[2 * i] - alpha * q[2 * i], ry = r[2 * i + 1] - alpha * q[2 * i + 1];
+      double zx = b[0] * rx + b[1] * ry, zy = b[2] * rx + b[3] * ry;
+      r[2 * i] = rx, r[2 * i + 1] = ry, z[2 * i] = zx, z[2 * i + 1] = zy;
+      rz_new += rx * zx + ry * zy, rr += rx * rx + ry * ry;
     }
     double beta = rz_new / rz;
     rz = rz_new;

@@ -253,7 +253,7 @@ static void close_holes(lr_sim *s, int *changed)
 static int do_t1s(lr_sim *s)
 {
   lr_mesh *m = s->mesh;
-  double l1 = s->p.t1_length_um, l2 = l1 * l1;
+  double l1 = s->p.t1_length_um, l2 = l1 * l1, ln2 = l2 * s->p.t1_new_factor * s->p.t1_new_factor;
   int changed = 0;
   memset(s->touched, 0, (size_t)m->nc);
   for (int k = 0; k < m->ne; k++) {
@@ -263,9 +263,11 @@ static int do_t1s(lr_sim *s)
     const double *a = m->x + 2 * e.a, *b = m->x + 2 * e.b;
     double dx = b[0] - a[0], dy = b[1] - a[1];
     /* an edge the fold guard holds cannot shrink further (a needle-shaped corner that would
-       fold): it flips from three T1 lengths */
-    double lim = s->held[e.a] || s->held[e.b] ? 9 * l2 : l2;
-    if (dx * dx + dy * dy >= lim || young(s, e.a, e.b))
+       fold): it flips from three new-edge lengths; a young edge flips back only when it has
+       collapsed (below a quarter of the T1 length): that flip did not take */
+    int held = s->held[e.a] || s->held[e.b];
+    double len2 = dx * dx + dy * dy;
+    if (len2 >= (held ? 9 * ln2 : l2) || (young(s, e.a, e.b) && len2 >= l2 / 16))
       continue;
     int right, pa, pb;
     lr_topo_faces(m, e.left, e.a, e.b, &right, &pa, &pb);

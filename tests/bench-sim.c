@@ -1,6 +1,7 @@
-/* Benchmark of the simulator: cell-steps per second (cells x steps / wall second, one core) for
-   the dry and the wet model on the double ring and on disks of about 10^3 and 10^4 cells, and
-   the wall time of a 48-hour double-ring run with output every t_out. Prints numbers only. */
+/* Benchmark of the simulator: cell-steps per second (cells x steps / wall second, one core, the
+   best of three rounds) for the dry and the wet model on the double ring and on disks of about
+   10^3 and 10^4 cells, and the wall time of a 48-hour double-ring run with output every t_out.
+   Prints numbers only. */
 #include "io/runfile.h"
 #include "model/sim.h"
 
@@ -30,16 +31,24 @@ static void rate(const char *name, lr_geometry g, double r_out, double eta, int 
     printf("%s: %s\n", name, err.msg);
     return;
   }
-  double t0 = now();
-  for (int k = 0; k < steps; k++)
-    if (lr_sim_step(s, &err)) {
-      printf("%s: %s\n", name, err.msg);
-      break;
-    }
-  double dt = now() - t0;
+  /* three rounds of `steps` steps; the fastest one is reported (the others show the noise of a
+     shared machine) */
+  double best = INFINITY;
+  long it0 = s->cg_iterations;
+  for (int round = 0; round < 3; round++) {
+    double t0 = now();
+    for (int k = 0; k < steps; k++)
+      if (lr_sim_step(s, &err)) {
+        printf("%s: %s\n", name, err.msg);
+        lr_sim_free(s);
+        return;
+      }
+    double dt = now() - t0;
+    best = dt < best ? dt : best;
+  }
   printf("%-28s %-4s %6d cells %6d steps %7.3f s  %.3g cell-steps/s  %.1f CG it/step\n", name,
-         eta > 0 ? "wet" : "dry", s->mesh->nc, steps, dt, (double)s->mesh->nc * steps / dt,
-         (double)s->cg_iterations / steps);
+         eta > 0 ? "wet" : "dry", s->mesh->nc, steps, best, (double)s->mesh->nc * steps / best,
+         (double)(s->cg_iterations - it0) / (3.0 * steps));
   lr_sim_free(s);
 }
 

@@ -22,16 +22,6 @@ void lr_velocity_dry(const lr_mesh *m, const double *w, double xi, const double 
   }
 }
 
-static void edge_units(const lr_mesh *m, double *t)
-{
-  for (int k = 0; k < m->ne; k++) {
-    const double *a = m->x + 2 * m->e[k].a, *b = m->x + 2 * m->e[k].b;
-    double dx = b[0] - a[0], dy = b[1] - a[1], len = sqrt(dx * dx + dy * dy);
-    t[2 * k] = len > 0 ? dx / len : 0;
-    t[2 * k + 1] = len > 0 ? dy / len : 0;
-  }
-}
-
 void lr_wet_apply(const lr_wet_solver *s, const lr_mesh *m, const double *w, double xi, double eta,
                   const double *v, double *y)
 {
@@ -100,28 +90,29 @@ int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *w, double 
   if (reserve(s, m))
     return LR_ENOMEM;
   int n2 = 2 * m->nv;
-  edge_units(m, s->t);
-  /* 2x2 diagonal blocks xi w_i I + eta sum t t^T, inverted */
+  double *r = s->r, *z = s->z, *p = s->p, *q = s->q, fnorm = 0;
+  /* one pass over the vertices and one over the edges assemble the 2x2 diagonal blocks
+     xi w_i I + eta sum t t^T (the preconditioner), the edge units and q = A v */
   for (int i = 0; i < m->nv; i++) {
-    s->pinv[4 * i] = s->pinv[4 * i + 3] = xi * w[i];
-    s->pinv[4 * i + 1] = s->pinv[4 * i + 2] = 0;
+    double d = xi * w[i], *b = s->pinv + 4 * i;
+    b[0] = b[3] = d, b[1] = b[2] = 0;
+    q[2 * i] = d * v[2 * i], q[2 * i + 1] = d * v[2 * i + 1];
+    fnorm += f[2 * i] * f[2 * i] + f[2 * i + 1] * f[2 * i + 1];
   }
   for (int k = 0; k < m->ne; k++) {
-    double tx = s->t[2 * k], ty = s->t[2 * k + 1];
-    int ends[2] = {m->e[k].a, m->e[k].b};
-    for (int e = 0; e < 2; e++) {
-      double *b = s->pinv + 4 * ends[e];
-      b[0] += eta * tx * tx, b[1] += eta * tx * ty, b[2] += eta * tx * ty, b[3] += eta * ty * ty;
-    }
+    int a = m->e[k].a, b = m->e[k].b;
+    const double *xa = m->x + 2 * a, *xb = m->x + 2 * b;
+    double dx = xb[0] - xa[0], dy = xb[1] - xa[1], len = sqrt(dx * dx + dy * dy);
+    double inv = len > 0 ? 1 / len : 0, tx = dx * inv, ty = dy * inv;
+    s->t[2 * k] = tx, s->t[2 * k + 1] = ty;
+    double txx = eta * tx * tx, txy = eta * tx * ty, tyy = eta * ty * ty;
+    double *ba = s->pinv + 4 * a, *bb = s->pinv + 4 * b;
+    ba[0] += txx, ba[1] += txy, ba[2] += txy, ba[3] += tyy;
+    bb[0] += txx, bb[1] += txy, bb[2] += txy, bb[3] += tyy;
+    double d = eta * (tx * (v[2 * a] - v[2 * b]) + ty * (v[2 * a + 1] - v[2 * b + 1]));
+    q[2 * a] += d * tx, q[2 * a + 1] += d * ty;
+    q[2 * b] -= d * tx, q[2 * b + 1] -= d * ty;
   }
-  for (int i = 0; i < m->nv; i++) {
-    double *b = s->pinv + 4 * i, det = b[0] * b[3] - b[1] * b[2];
-    double a = b[0];
-    b[0] = b[3] / det, b[3] = a / det, b[1] = -b[1] / det, b[2] = -b[2] / det;
-  }
-  double fnorm = 0;
-  for (int i = 0; i < n2; i++)
-    fnorm += f[i] * f[i];
   fnorm = sqrt(fnorm);
   if (fnorm == 0) {
     memset(v, 0, (size_t)n2 * sizeof *v);
@@ -129,11 +120,10 @@ int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *w, double 
     s->residual = 0;
     return LR_OK;
   }
-  double *r = s->r, *z = s->z, *p = s->p, *q = s->q;
-  lr_wet_apply(s, m, w, xi, eta, v, q);
   double rz = 0, rr = 0;
   for (int i = 0; i < m->nv; i++) {
-    const double *b = s->pinv + 4 * i;
+    double *b = s->pinv + 4 * i, inv = 1 / (b[0] * b[3] - b[1] * b[2]), b0 = b[0];
+    b[0] = b[3] * inv, b[3] = b0 * inv, b[1] = -b[1] * inv, b[2] = -b[2] * inv;
     double rx = f[2 * i] - q[2 * i], ry = f[2 * i + 1] - q[2 * i + 1];
     double zx = b[0] * rx + b[1] * ry, zy = b[2] * rx + b[3] * ry;
     r[2 * i] = rx, r[2 * i + 1] = ry, p[2 * i] = zx, p[2 * i + 1] = zy;

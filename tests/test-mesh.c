@@ -96,8 +96,8 @@ static void insert_after(lr_mesh *m, int c, int after, int v)
 
 static int neighbours(const lr_mesh *m, int p, int q)
 {
-  for (int k = m->nb_ptr[p]; k < m->nb_ptr[p + 1]; k++)
-    if (m->nb[k] == q)
+  for (int k = 0; k < m->nn[p]; k++)
+    if (m->nb[(size_t)p * LR_MESH_MAXV + k] == q)
       return 1;
   return 0;
 }

@@ -18,8 +18,9 @@ lr_mesh *lr_mesh_alloc(int nv, int nc)
   m->cn = calloc((size_t)nc + 1, sizeof *m->cn);
   m->vf = calloc((size_t)(3 * nv + 1), sizeof *m->vf);
   m->ring = calloc((size_t)nc + 1, sizeof *m->ring);
-  m->nb_ptr = calloc((size_t)nc + 1, sizeof *m->nb_ptr);
-  if (!m->x || !m->cv || !m->cn || !m->vf || !m->ring || !m->nb_ptr) {
+  m->nb = calloc((size_t)nc * LR_MESH_MAXV + 1, sizeof *m->nb);
+  m->nn = calloc((size_t)nc + 1, sizeof *m->nn);
+  if (!m->x || !m->cv || !m->cn || !m->vf || !m->ring || !m->nb || !m->nn) {
     lr_mesh_free(m);
     return NULL;
   }
@@ -67,7 +68,7 @@ void lr_mesh_free(lr_mesh *m)
   if (!m)
     return;
   free(m->x), free(m->cv), free(m->cn), free(m->vf), free(m->ring);
-  free(m->e), free(m->nb_ptr), free(m->nb);
+  free(m->e), free(m->nb), free(m->nn);
   free(m);
 }
 
@@ -174,52 +175,67 @@ static int right_face(const lr_mesh *m, int c, int a, int b)
   return lr_mesh_edge_face(m, b, a);
 }
 
+static int reserve_edges(lr_mesh *m, int need)
+{
+  if (need > m->cap_e) {
+    int cap = need > 2 * m->cap_e ? need : 2 * m->cap_e;
+    lr_edge *e = realloc(m->e, (size_t)cap * sizeof *e);
+    if (!e)
+      return LR_ENOMEM;
+    m->e = e;
+    m->cap_e = cap;
+  }
+  return LR_OK;
+}
+
+/* Appends the edges cell c owns (the exterior or a higher-numbered cell on the right), only
+   those whose right face is the exterior or a changed cell unless changed is NULL, and lists
+   c's neighbours. */
+static void cell_edges(lr_mesh *m, int c, const char *changed)
+{
+  const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
+  int n = m->cn[c], nn = 0;
+  for (int k = 0; k < n; k++) {
+    int a = l[k], b = l[k + 1 < n ? k + 1 : 0], r = right_face(m, c, a, b);
+    if (r != LR_OUT)
+      m->nb[(size_t)c * LR_MESH_MAXV + nn++] = r;
+    if ((r == LR_OUT || c < r) && (!changed || r == LR_OUT || changed[r]))
+      m->e[m->ne++] = (lr_edge){a, b, c, r};
+  }
+  m->nn[c] = nn;
+}
+
 int lr_mesh_update_topology(lr_mesh *m)
 {
   int need = 0;
   for (int c = 0; c < m->nc; c++)
     need += m->cn[c];
-  if (need > m->cap_e) {
-    lr_edge *e = realloc(m->e, (size_t)need * sizeof *e);
-    if (!e)
-      return LR_ENOMEM;
-    m->e = e;
-    m->cap_e = need;
-  }
-  m->ne = 0;
-  for (int c = 0; c < m->nc; c++) {
-    const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
-    for (int k = 0; k < m->cn[c]; k++) {
-      int a = l[k], b = l[(k + 1) % m->cn[c]];
-      int r = right_face(m, c, a, b);
-      if (r == LR_OUT || c < r)
-        m->e[m->ne++] = (lr_edge){a, b, c, r};
-    }
-  }
-  /* neighbour lists: count, prefix sums, fill */
-  memset(m->nb_ptr, 0, (size_t)(m->nc + 1) * sizeof *m->nb_ptr);
-  for (int k = 0; k < m->ne; k++)
-    if (m->e[k].right != LR_OUT)
-      m->nb_ptr[m->e[k].left + 1]++, m->nb_ptr[m->e[k].right + 1]++;
-  for (int c = 0; c < m->nc; c++)
-    m->nb_ptr[c + 1] += m->nb_ptr[c];
-  int *nb = realloc(m->nb, (size_t)(m->nb_ptr[m->nc] + 1) * sizeof *nb);
-  int *fill = calloc((size_t)m->nc + 1, sizeof *fill);
-  if (!nb || !fill) {
-    free(fill);
-    if (nb)
-      m->nb = nb;
+  if (reserve_edges(m, need))
     return LR_ENOMEM;
-  }
-  m->nb = nb;
+  m->ne = 0;
+  for (int c = 0; c < m->nc; c++)
+    cell_edges(m, c, NULL);
+  return LR_OK;
+}
+
+int lr_mesh_update_cells(lr_mesh *m, const char *changed)
+{
+  /* an edge with an unchanged cell on one side keeps its vertices (that cell's list did not
+     change) and the cell on its other side (the only one listing the reverse) */
+  int kept = 0, need = 0;
   for (int k = 0; k < m->ne; k++) {
     const lr_edge *e = &m->e[k];
-    if (e->right == LR_OUT)
-      continue;
-    nb[m->nb_ptr[e->left] + fill[e->left]++] = e->right;
-    nb[m->nb_ptr[e->right] + fill[e->right]++] = e->left;
+    if (!(changed[e->left] && (e->right == LR_OUT || changed[e->right])))
+      m->e[kept++] = *e;
   }
-  free(fill);
+  m->ne = kept;
+  for (int c = 0; c < m->nc; c++)
+    need += changed[c] ? m->cn[c] : 0;
+  if (reserve_edges(m, kept + need))
+    return LR_ENOMEM;
+  for (int c = 0; c < m->nc; c++)
+    if (changed[c])
+      cell_edges(m, c, changed);
   return LR_OK;
 }
 
@@ -375,11 +391,48 @@ int lr_mesh_check(const lr_mesh *m, lr_error *err)
     if (nn != 3)
       return lr_error_set(err, LR_EINVAL, "vertex %d has degree %d, not 3", v, nn);
   }
-  for (int c = 0; c < m->nc; c++)
-    for (int k = m->nb_ptr[c]; k < m->nb_ptr[c + 1]; k++)
-      for (int j = k + 1; j < m->nb_ptr[c + 1]; j++)
-        if (m->nb[k] == m->nb[j])
-          return lr_error_set(err, LR_EINVAL, "cells %d and %d share more than one edge", c, m->nb[k]);
+  /* the derived lists: each edge-side of a cell appears once, owned by the exterior's or the
+     lower-numbered cell's side, and the neighbours are the cells across the edges */
+  long sides = 0;
+  for (int c = 0; c < m->nc; c++) {
+    const int *l = m->cv + (size_t)c * LR_MESH_MAXV, *nb = m->nb + (size_t)c * LR_MESH_MAXV;
+    int nn = 0;
+    for (int k = 0; k < m->cn[c]; k++) {
+      int a = l[k], b = l[(k + 1) % m->cn[c]], r = lr_mesh_edge_face(m, b, a);
+      sides += r == LR_OUT || c < r;
+      if (r == LR_OUT)
+        continue;
+      if (nn >= m->nn[c] || nb[nn] != r)
+        return lr_error_set(err, LR_EINVAL, "cell %d: neighbour list does not match its edges", c);
+      nn++;
+    }
+    if (nn != m->nn[c])
+      return lr_error_set(err, LR_EINVAL, "cell %d: neighbour list does not match its edges", c);
+    for (int k = 0; k < nn; k++)
+      for (int j = k + 1; j < nn; j++)
+        if (nb[k] == nb[j])
+          return lr_error_set(err, LR_EINVAL, "cells %d and %d share more than one edge", c, nb[k]);
+  }
+  if (sides != m->ne)
+    return lr_error_set(err, LR_EINVAL, "%d edges listed, the cells have %ld", m->ne, sides);
+  int *degree = calloc((size_t)m->nv + 1, sizeof *degree);
+  if (!degree)
+    return lr_error_set(err, LR_ENOMEM, "out of memory");
+  for (int k = 0; k < m->ne; k++)
+    degree[m->e[k].a]++, degree[m->e[k].b]++;
+  for (int v = 0; v < m->nv; v++)
+    if (degree[v] != (lr_mesh_vertex_free(m, v) ? 0 : 3)) {
+      int d = degree[v];
+      free(degree);
+      return lr_error_set(err, LR_EINVAL, "vertex %d ends %d listed edges, not 3", v, d);
+    }
+  free(degree);
+  for (int k = 0; k < m->ne; k++) {
+    const lr_edge *e = &m->e[k];
+    if (e->left < 0 || e->left >= m->nc || lr_mesh_edge_face(m, e->a, e->b) != e->left ||
+        lr_mesh_edge_face(m, e->b, e->a) != e->right || (e->right != LR_OUT && e->right < e->left))
+      return lr_error_set(err, LR_EINVAL, "edge %d (%d -> %d) does not match the cells", k, e->a, e->b);
+  }
   int ov, oc, overlap = lr_mesh_overlap(m, &ov, &oc);
   if (overlap < 0)
     return lr_error_set(err, LR_ENOMEM, "out of memory");

@@ -25,10 +25,12 @@ typedef struct {
   int *cn;     /* nc vertex counts */
   int *vf;     /* 3 nv faces around each vertex (cells or LR_OUT) */
   int *ring;   /* nc ring (component) of each cell, fixed */
-  /* derived by lr_mesh_update_topology */
+  /* derived by lr_mesh_update_topology (or lr_mesh_update_cells) */
   int ne;
-  lr_edge *e;
-  int *nb_ptr, *nb; /* neighbour cells of each cell (CSR over cells) */
+  lr_edge *e;  /* an edge runs counter-clockwise in `left`: the exterior or the higher-numbered
+                  cell is on its right */
+  int *nb;     /* nc x LR_MESH_MAXV neighbour cells (those sharing an edge) */
+  int *nn;     /* nc neighbour counts */
   int cap_e;
 } lr_mesh;
 
@@ -57,6 +59,12 @@ void lr_mesh_release_slot(lr_mesh *m, int v);
 /* Recomputes edges and neighbour lists after the vertex lists changed. */
 int lr_mesh_update_topology(lr_mesh *m);
 
+/* The same after only the cells flagged in changed (nc flags) changed their vertex lists: the
+   edges with a changed cell or the exterior on both sides are derived again, the others kept
+   (in their order, the new ones appended). A pass over the edges plus work in the changed
+   cells, where lr_mesh_update_topology searches every cell. */
+int lr_mesh_update_cells(lr_mesh *m, const char *changed);
+
 /* Signed area (> 0 counter-clockwise), perimeter and vertex centre (mean of the vertices, the
    paper's r_J) of cell c. */
 double lr_mesh_area(const lr_mesh *m, int c);
@@ -66,7 +74,7 @@ void lr_mesh_center(const lr_mesh *m, int c, double *cx, double *cy);
 /* Checks the invariants: each cell a simple counter-clockwise polygon with >= 3 vertices, each
    vertex in exactly three faces (at most one of them the exterior), the face lists of vertices
    and the vertex lists of cells agreeing, vertices of degree 3, no two cells sharing two edges,
-   no cells overlapping. Returns 0
+   the edge and neighbour lists those the vertex lists imply, no cells overlapping. Returns 0
    or LR_EINVAL with the first violation in err. */
 int lr_mesh_check(const lr_mesh *m, lr_error *err);
 

@@ -94,9 +94,9 @@ static void update_polarity(lr_sim *s)
   }
   for (int c = 0; c < m->nc; c++) {
     double px = s->pol[2 * c], py = s->pol[2 * c + 1], sum = 0;
-    int n = m->nb_ptr[c + 1] - m->nb_ptr[c];
-    for (int k = m->nb_ptr[c]; k < m->nb_ptr[c + 1]; k++) {
-      const double *uk = dir + 2 * m->nb[k];
+    int n = m->nn[c];
+    for (int k = 0; k < n; k++) {
+      const double *uk = dir + 2 * m->nb[(size_t)c * LR_MESH_MAXV + k];
       sum += px * uk[1] - py * uk[0];
     }
     turn[c] = n > 0 ? dt * mu * sum / n : 0;
@@ -303,14 +303,14 @@ static int do_t1s(lr_sim *s)
   }
   if (!changed && do_zips(s, &changed))
     return LR_ENOMEM;
-  if (changed && lr_mesh_update_topology(m))
+  if (changed && lr_mesh_update_cells(m, s->touched))
     return LR_ENOMEM;
   int closed = 0;
   if (changed || s->holes_seen) /* only a topological change makes a new hole */
     close_holes(s, &closed);
   s->contact.stale |= changed | closed; /* edge indices and positions changed */
   s->weights_stale |= changed | closed;
-  return closed ? lr_mesh_update_topology(m) : LR_OK;
+  return closed ? lr_mesh_update_cells(m, s->touched) : LR_OK;
 }
 
 /* Fast test: positive area and only left turns (convex) implies simple, for a cell that was

@@ -102,9 +102,42 @@ static int neighbours(const lr_mesh *m, int p, int q)
   return 0;
 }
 
+/* One cell with the given outline (n points), to test the polygon check on. */
+static int polygon_valid(const double *xy, int n)
+{
+  lr_mesh *m = lr_mesh_alloc(n, 1);
+  for (int j = 0; j < n; j++) {
+    m->x[2 * j] = xy[2 * j], m->x[2 * j + 1] = xy[2 * j + 1];
+    m->cv[j] = j;
+  }
+  m->cn[0] = n;
+  int ok = lr_mesh_cell_valid(m, 0);
+  lr_mesh_free(m);
+  return ok;
+}
+
+/* Simple and counter-clockwise, by construction: a concave arrow, a polygon that is not
+   star-shaped from its vertex mean (a C), a bow-tie, a pentagram (winding number 2: every edge
+   turns counter-clockwise about the centre), a clockwise square. */
+static void test_polygons(void)
+{
+  double arrow[] = {0, 0, 4, 2, 0, 4, 1, 2};
+  double c_shape[] = {0, 0, 6, 0, 6, 1, 1, 1, 1, 5, 6, 5, 6, 6, 0, 6};
+  double bowtie[] = {0, 0, 2, 2, 2, 0, 0, 2};
+  double star[10], square_cw[] = {0, 0, 0, 1, 1, 1, 1, 0};
+  for (int j = 0; j < 5; j++)
+    star[2 * j] = cos(M_PI / 2 + 4 * M_PI * j / 5), star[2 * j + 1] = sin(M_PI / 2 + 4 * M_PI * j / 5);
+  tap_ok(polygon_valid(arrow, 4), "a concave arrow is a valid cell");
+  tap_ok(polygon_valid(c_shape, 8), "a C-shaped cell (not star-shaped from its vertex mean) is valid");
+  tap_ok(!polygon_valid(bowtie, 4), "a bow-tie is not");
+  tap_ok(!polygon_valid(star, 5), "a pentagram (winding twice) is not");
+  tap_ok(!polygon_valid(square_cw, 4), "a clockwise square is not");
+}
+
 int main(void)
 {
   lr_error err;
+  test_polygons();
   lr_mesh *m = build(LR_GEOM_DISK, 0, 60);
   TAP_OK(m != NULL);
   TAP_OK(lr_mesh_check(m, &err) == 0);

@@ -128,11 +128,32 @@ static int segments_cross(const double *p, const double *q, const double *r, con
          d4 != 0;
 }
 
+/* 1 when cell c is star-shaped from its vertex mean k (hence simple): every edge turns
+   counter-clockwise about k, and the ray from k along +x meets the boundary once (winding 1). */
+static int star_shaped(const lr_mesh *m, int c)
+{
+  const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
+  int n = m->cn[c], crossings = 0;
+  double kx, ky;
+  lr_mesh_center(m, c, &kx, &ky);
+  for (int j = 0; j < n; j++) {
+    const double *p = m->x + 2 * l[j], *q = m->x + 2 * l[j + 1 < n ? j + 1 : 0];
+    double px = p[0] - kx, py = p[1] - ky, qx = q[0] - kx, qy = q[1] - ky;
+    if (!(px * qy - py * qx > 0))
+      return 0;
+    if (py < 0 && qy >= 0) /* a counter-clockwise edge crosses y = 0 upwards at x > 0 */
+      crossings++;
+  }
+  return crossings == 1;
+}
+
 int lr_mesh_cell_valid(const lr_mesh *m, int c)
 {
   int n = m->cn[c];
   if (n < 3 || !(lr_mesh_area(m, c) > 0))
     return 0;
+  if (star_shaped(m, c))
+    return 1;
   const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
   for (int i = 0; i < n; i++)
     for (int j = i + 2; j < n; j++) {

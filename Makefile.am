@@ -68,7 +68,7 @@ unit_tests = tests/test-describe tests/test-ttest tests/test-anova tests/test-fr
 check_PROGRAMS = $(unit_tests) tests/bench-bootstrap tests/bench-sim
 program_tests = tests/rheo-stats.sh tests/rheo-stats-errors.sh tests/paper-stats.sh tests/rheo-fit.sh tests/rheo-sim.sh tests/rheo-kin.sh
 TESTS = $(unit_tests) $(program_tests)
-noinst_HEADERS = tests/tap.h
+noinst_HEADERS = tests/tap.h tests/meshes.h
 EXTRA_DIST = autogen.sh $(program_tests) tests/lib.sh tests/data README.md .ci data reports/README.md src/io/runfile-schema.md
 
 tests_test_describe_SOURCES = tests/test-describe.c

@@ -6,6 +6,7 @@
 #include "mesh/pattern.h"
 #include "mesh/topo.h"
 #include "model/params.h"
+#include "meshes.h"
 #include "tap.h"
 
 #include <gsl/gsl_rng.h>
@@ -53,32 +54,6 @@ static void shrink(lr_mesh *m, int a, int b)
   double mx = 0.5 * (m->x[2 * a] + m->x[2 * b]), my = 0.5 * (m->x[2 * a + 1] + m->x[2 * b + 1]);
   m->x[2 * a] = mx + 0.1 * (m->x[2 * a] - mx), m->x[2 * a + 1] = my + 0.1 * (m->x[2 * a + 1] - my);
   m->x[2 * b] = mx + 0.1 * (m->x[2 * b] - mx), m->x[2 * b + 1] = my + 0.1 * (m->x[2 * b + 1] - my);
-}
-
-/* Two patches of hexagonally packed cells, side by side, with a column of ghosts between them:
-   two tissues whose edges face each other across about one cell width of exterior. */
-static lr_mesh *build_two_patches(void)
-{
-  double pts[2 * 200];
-  int real[200], ring[200], n = 0;
-  for (int j = -4; j <= 4; j++)
-    for (int i = -5; i <= 5; i++) {
-      double x = 10 * i + (j % 2 ? 5 : 0), y = 8.660254037844386 * j;
-      pts[2 * n] = x, pts[2 * n + 1] = y;
-      real[n] = fabs(y) < 20 && fabs(x) > 6 && fabs(x) < 40;
-      ring[n] = x > 0;
-      n++;
-    }
-  lr_error err;
-  return lr_mesh_voronoi(pts, real, ring, n, &err);
-}
-
-static int live_vertices(const lr_mesh *m)
-{
-  int n = 0;
-  for (int v = 0; v < m->nv; v++)
-    n += !lr_mesh_vertex_free(m, v);
-  return n;
 }
 
 static int next_of(const lr_mesh *m, int c, int v)
@@ -188,7 +163,7 @@ int main(void)
 
   /* zip: two patches facing each other; a vertex of the left one's edge is brought to 0.2 um
      of the nearest edge of the right one's, from the exterior side */
-  m = build_two_patches();
+  m = two_patches();
   TAP_OK(m && lr_mesh_check(m, &err) == 0 && lr_mesh_reserve(m, 4) == 0);
   {
     int v = -1, p = -1, q = -1;

@@ -4,6 +4,7 @@
    V1(r) = v_a mu_a r / sqrt(mu_a^2 r^2 + v_a^2) (paper Eq. vfinal) and both flow modes on
    double rings. */
 #include "model/sim.h"
+#include "meshes.h"
 #include "tap.h"
 
 #include <gsl/gsl_randist.h>
@@ -153,14 +154,6 @@ static void test_relaxation(void)
   lr_sim_free(s);
 }
 
-static int live_vertices(const lr_mesh *m)
-{
-  int n = 0;
-  for (int v = 0; v < m->nv; v++)
-    n += !lr_mesh_vertex_free(m, v);
-  return n;
-}
-
 /* 8 h of a double ring, the mesh checked every 0.2 h. `rough`: softer cells that do not spread
    to the border, so that cracks open and zip, junctions split and holes close. */
 static void test_long_run(int rough)
@@ -278,18 +271,7 @@ static void test_modes(void)
 /* Two hexagonal patches pushed to within a fraction of the contact range of each other. */
 static lr_mesh *touching_patches(void)
 {
-  double pts[2 * 200];
-  int real[200], ring[200], n = 0;
-  for (int j = -4; j <= 4; j++)
-    for (int i = -5; i <= 5; i++) {
-      double x = 10 * i + (j % 2 ? 5 : 0), y = 8.660254037844386 * j;
-      pts[2 * n] = x, pts[2 * n + 1] = y;
-      real[n] = fabs(y) < 20 && fabs(x) > 6 && fabs(x) < 40;
-      ring[n] = x > 0;
-      n++;
-    }
-  lr_error err;
-  lr_mesh *m = lr_mesh_voronoi(pts, real, ring, n, &err);
+  lr_mesh *m = two_patches();
   double left = -INFINITY, right = INFINITY;
   for (int v = 0; v < m->nv; v++)
     if (lr_vertex_ring(m, v))

@@ -367,6 +367,33 @@ static void test_inside(void)
   tap_ok(spared == deep, "and calls inside every inner point 1.25 fillets deep or a fillet clear of the other disk");
 }
 
+/* The gradient lr_pattern_distance returns against central differences of the distance, on
+   all four patterns (random points: the kinks where the max switches have measure zero). */
+static void test_pattern_gradient(void)
+{
+  gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(r, 5);
+  double worst = 0;
+  lr_geometry g[4] = {LR_GEOM_SINGLE, LR_GEOM_CONCENTRIC, LR_GEOM_DOUBLE, LR_GEOM_DISK};
+  for (int k = 0; k < 4; k++) {
+    lr_params p;
+    lr_params_default(&p);
+    p.geometry = g[k];
+    lr_pattern pat;
+    lr_params_pattern(&p, &pat);
+    for (int i = 0; i < 20000; i++) {
+      int ring = (int)gsl_rng_uniform_int(r, (unsigned long)pat.nrings);
+      double x = gsl_ran_flat(r, -300, 300), y = gsl_ran_flat(r, -300, 300), h = 1e-6, gx, gy, t;
+      lr_pattern_distance(&pat, ring, x, y, &gx, &gy);
+      double fx = (lr_pattern_distance(&pat, ring, x + h, y, &t, &t) - lr_pattern_distance(&pat, ring, x - h, y, &t, &t)) / (2 * h);
+      double fy = (lr_pattern_distance(&pat, ring, x, y + h, &t, &t) - lr_pattern_distance(&pat, ring, x, y - h, &t, &t)) / (2 * h);
+      worst = fmax(worst, fmax(fabs(fx - gx), fabs(fy - gy)));
+    }
+  }
+  gsl_rng_free(r);
+  tap_close(worst, 0, 1e-6, "pattern distance gradient = central differences (four patterns, the double ring's smooth neck)");
+}
+
 static void test_determinism(void)
 {
   lr_sim *a = make(LR_GEOM_DOUBLE, 90, 100, 5, 0.2), *b = make(LR_GEOM_DOUBLE, 90, 100, 5, 0.2);
@@ -383,6 +410,7 @@ int main(void)
   test_forces();
   test_contact();
   test_inside();
+  test_pattern_gradient();
   test_viscous();
   test_relaxation();
   test_determinism();

@@ -15,7 +15,7 @@ const char *lr_geometry_name(lr_geometry g)
 static double annulus_distance(const lr_ring *r, double x, double y, double *gx, double *gy)
 {
   double dx = x - r->cx, dy = y - r->cy, rho = sqrt(dx * dx + dy * dy);
-  double ux = rho > 0 ? dx / rho : 1, uy = rho > 0 ? dy / rho : 0;
+  double inv = rho > 0 ? 1 / rho : 0, ux = rho > 0 ? dx * inv : 1, uy = dy * inv;
   double outer = rho - r->r_out, inner = r->r_in - rho;
   if (r->r_in > 0 && inner > outer) {
     *gx = -ux, *gy = -uy;
@@ -31,26 +31,30 @@ double lr_pattern_distance(const lr_pattern *p, int ring, double x, double y, do
     return annulus_distance(&p->ring[ring], x, y, gx, gy);
   /* the two disks merged by a smooth minimum (it rounds the notches where the outer edges
      cross), minus the two holes: d = max(smin(o0, o1), h0, h1) */
-  double ux[2], uy[2], o[2], h[2];
+  double dx[2], dy[2], rho[2];
   for (int k = 0; k < 2; k++) {
-    const lr_ring *r = &p->ring[k];
-    double dx = x - r->cx, dy = y - r->cy, rho = sqrt(dx * dx + dy * dy);
-    ux[k] = rho > 0 ? dx / rho : 1, uy[k] = rho > 0 ? dy / rho : 0;
-    o[k] = rho - r->r_out;
-    h[k] = r->r_in - rho;
+    dx[k] = x - p->ring[k].cx, dy[k] = y - p->ring[k].cy;
+    rho[k] = sqrt(dx[k] * dx[k] + dy[k] * dy[k]);
   }
   /* smin(a, b) = min(a, b) - k w^2 / 4, w = max(k - |a - b|, 0) / k; gradient weights
-     1 - w/2 for the smaller, w/2 for the other */
-  int lo = o[0] <= o[1] ? 0 : 1, hi = 1 - lo;
-  double k = p->fillet, w = k > 0 ? fmax(k - fabs(o[0] - o[1]), 0) / k : 0;
-  double d = o[lo] - k * w * w / 4;
-  *gx = (1 - w / 2) * ux[lo] + (w / 2) * ux[hi];
-  *gy = (1 - w / 2) * uy[lo] + (w / 2) * uy[hi];
+     1 - w/2 for the smaller, w/2 for the other; the gradient of rho_k is the unit vector
+     (dx_k, dy_k) / rho_k */
+  double o0 = rho[0] - p->ring[0].r_out, o1 = rho[1] - p->ring[1].r_out;
+  int lo = o0 <= o1 ? 0 : 1, hi = 1 - lo;
+  double k = p->fillet, w = k > 0 ? fmax(k - fabs(o0 - o1), 0) / k : 0;
+  double d = (lo ? o1 : o0) - k * w * w / 4;
+  int hole = -1;
   for (int j = 0; j < 2; j++)
-    if (h[j] > d) {
-      d = h[j];
-      *gx = -ux[j], *gy = -uy[j];
-    }
+    if (p->ring[j].r_in - rho[j] > d)
+      d = p->ring[j].r_in - rho[j], hole = j;
+  double inv[2] = {rho[0] > 0 ? 1 / rho[0] : 0, rho[1] > 0 ? 1 / rho[1] : 0};
+  if (hole >= 0) {
+    *gx = rho[hole] > 0 ? -dx[hole] * inv[hole] : -1, *gy = -dy[hole] * inv[hole];
+    return d;
+  }
+  double ulx = rho[lo] > 0 ? dx[lo] * inv[lo] : 1, uhx = rho[hi] > 0 ? dx[hi] * inv[hi] : 1;
+  *gx = (1 - w / 2) * ulx + (w / 2) * uhx;
+  *gy = (1 - w / 2) * dy[lo] * inv[lo] + (w / 2) * dy[hi] * inv[hi];
   return d;
 }
 

@@ -1,12 +1,26 @@
 /* Helpers shared by the programs. */
 #include "cli/common.h"
 
+#include "config.h"
+
 #include <errno.h>
+#include <getopt.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+int lr_cli_standard_option(const char *prog, int c, char **argv, void (*usage)(FILE *))
+{
+  switch (c) {
+  case 'h':
+  case LR_CLI_O_HELP: usage(stdout); return LR_EXIT_OK;
+  case LR_CLI_O_VERSION: puts(PACKAGE_STRING); return LR_EXIT_OK;
+  case ':': return lr_cli_fail(prog, LR_EXIT_USAGE, "option %s needs a value", argv[optind - 1]);
+  default: return lr_cli_fail(prog, LR_EXIT_USAGE, "unknown option '%s'", argv[optind - 1]);
+  }
+}
 
 int lr_cli_exit_code(int status)
 {

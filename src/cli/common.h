@@ -5,6 +5,8 @@
 #include "base/error.h"
 #include "stats/ttest.h"
 
+#include <stdio.h>
+
 /* Exit codes of every program (documented in each --help). */
 enum {
   LR_EXIT_OK = 0,
@@ -12,6 +14,15 @@ enum {
   LR_EXIT_USAGE = 2, /* unknown option, missing or malformed argument */
   LR_EXIT_IO = 3     /* a file could not be read or written */
 };
+
+/* getopt values of the long options every program takes (--help, --version). */
+enum { LR_CLI_O_HELP = 1000, LR_CLI_O_VERSION };
+#define LR_CLI_STANDARD_OPTIONS {"help", no_argument, 0, LR_CLI_O_HELP}, {"version", no_argument, 0, LR_CLI_O_VERSION}
+
+/* The end of every program's option switch: -h and --help print usage on stdout, --version the
+   package name and version; getopt's ':' (a missing value) and anything else are usage
+   errors naming the option. Returns the exit code to end with. */
+int lr_cli_standard_option(const char *prog, int c, char **argv, void (*usage)(FILE *));
 
 /* Prints "PROGRAM: message" on stderr and returns the exit code for status. */
 int lr_cli_fail(const char *prog, int status, const char *fmt, ...)

@@ -309,7 +309,7 @@ static int cmd_synth(int npos, const opts *o, lr_error *err)
 int main(int argc, char **argv)
 {
   enum { O_R = 256, O_RIN, O_ROUT, O_V, O_SIGMA, O_BY, O_LEVEL, O_CI, O_REPS, O_SEED, O_BAND,
-         O_DIAG, O_VA, O_MUA, O_JOINT, O_RADII, O_PER, O_NOISE, O_HELP, O_VERSION };
+         O_DIAG, O_VA, O_MUA, O_JOINT, O_RADII, O_PER, O_NOISE };
   static const struct option longopts[] = {
       {"r", required_argument, 0, O_R},         {"r-in", required_argument, 0, O_RIN},
       {"r-out", required_argument, 0, O_ROUT},  {"v", required_argument, 0, O_V},
@@ -320,7 +320,7 @@ int main(int argc, char **argv)
       {"va", required_argument, 0, O_VA},       {"mua", required_argument, 0, O_MUA},
       {"joint", required_argument, 0, O_JOINT}, {"radii", required_argument, 0, O_RADII},
       {"per-radius", required_argument, 0, O_PER}, {"noise", required_argument, 0, O_NOISE},
-      {"help", no_argument, 0, O_HELP},         {"version", no_argument, 0, O_VERSION},
+      LR_CLI_STANDARD_OPTIONS,
       {0, 0, 0, 0}};
   opts o = {.level = 0.80, .ci = LR_CI_PROFILE, .reps = 2000, .seed = 1, .per_radius = 1};
   lr_error err = {""};
@@ -363,11 +363,7 @@ int main(int argc, char **argv)
       else if (!strcmp(optarg, "bootstrap")) o.ci = LR_CI_BOOTSTRAP;
       else st = lr_error_set(&err, LR_EINVAL, "option --ci: unknown method '%s'", optarg);
       break;
-    case 'h':
-    case O_HELP: usage(stdout); return LR_EXIT_OK;
-    case O_VERSION: puts(PACKAGE_STRING); return LR_EXIT_OK;
-    case ':': return lr_cli_fail(prog, LR_EXIT_USAGE, "option %s needs a value", argv[optind - 1]);
-    default: return lr_cli_fail(prog, LR_EXIT_USAGE, "unknown option '%s'", argv[optind - 1]);
+    default: return lr_cli_standard_option(prog, c, argv, usage);
     }
   }
   if (st)

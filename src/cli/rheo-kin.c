@@ -159,14 +159,14 @@ static int analyse_tracks(const char *cells, const char *links, double dt_min, d
 
 int main(int argc, char **argv)
 {
-  enum { O_FROM = 256, O_TO, O_SIGMA, O_CUT, O_ICEPT, O_AT, O_FIELDS, O_HELP, O_VERSION, O_CELLS,
+  enum { O_FROM = 256, O_TO, O_SIGMA, O_CUT, O_ICEPT, O_AT, O_FIELDS, O_CELLS,
          O_LINKS, O_DT, O_PX, O_M0, O_WRITE };
   static const struct option longopts[] = {
       {"from", required_argument, 0, O_FROM},   {"to", required_argument, 0, O_TO},
       {"sigma", required_argument, 0, O_SIGMA}, {"cutoff", required_argument, 0, O_CUT},
       {"intercept", no_argument, 0, O_ICEPT},   {"at", required_argument, 0, O_AT},
       {"output", required_argument, 0, 'o'},    {"fields", required_argument, 0, O_FIELDS},
-      {"help", no_argument, 0, O_HELP},         {"version", no_argument, 0, O_VERSION},
+      LR_CLI_STANDARD_OPTIONS,
       {"cells", required_argument, 0, O_CELLS}, {"links", required_argument, 0, O_LINKS},
       {"dt-min", required_argument, 0, O_DT},   {"um-per-px", required_argument, 0, O_PX},
       {"m0-um", required_argument, 0, O_M0},    {"write-h5", no_argument, 0, O_WRITE},
@@ -215,11 +215,7 @@ int main(int argc, char **argv)
     case O_M0: st = lr_cli_double("--m0-um", optarg, &m0_um, &err); break;
     case 'o': out = optarg; break;
     case O_FIELDS: fields = optarg; break;
-    case 'h':
-    case O_HELP: usage(stdout); return LR_EXIT_OK;
-    case O_VERSION: puts(PACKAGE_STRING); return LR_EXIT_OK;
-    case ':': return lr_cli_fail(prog, LR_EXIT_USAGE, "option %s needs a value", argv[optind - 1]);
-    default: return lr_cli_fail(prog, LR_EXIT_USAGE, "unknown option '%s'", argv[optind - 1]);
+    default: return lr_cli_standard_option(prog, c, argv, usage);
     }
     if (st)
       return lr_cli_fail(prog, LR_EXIT_USAGE, "%s", err.msg);

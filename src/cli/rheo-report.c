@@ -54,8 +54,7 @@ int main(int argc, char **argv)
 {
   static const struct option longopts[] = {{"data", required_argument, 0, 'd'},
                                            {"out", required_argument, 0, 'o'},
-                                           {"help", no_argument, 0, 'h'},
-                                           {"version", no_argument, 0, 'V'},
+                                           LR_CLI_STANDARD_OPTIONS,
                                            {0, 0, 0, 0}};
   const char *data = DATADIR_DEFAULT, *out = "reports";
   if (argc >= 2 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0))
@@ -73,10 +72,7 @@ int main(int argc, char **argv)
     switch (c) {
     case 'd': data = optarg; break;
     case 'o': out = optarg; break;
-    case 'h': usage(stdout); return LR_EXIT_OK;
-    case 'V': puts(PACKAGE_STRING); return LR_EXIT_OK;
-    case ':': return lr_cli_fail(prog, LR_EXIT_USAGE, "option %s needs a value", argv[optind - 1]);
-    default: return lr_cli_fail(prog, LR_EXIT_USAGE, "unknown option '%s'", argv[optind - 1]);
+    default: return lr_cli_standard_option(prog, c, argv, usage);
     }
   }
   if (optind != argc)

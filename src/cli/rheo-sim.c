@@ -59,12 +59,12 @@ static double now(void)
 
 int main(int argc, char **argv)
 {
-  enum { O_SET = 256, O_SEED, O_QUIET, O_LIST, O_KILL, O_HELP, O_VERSION };
+  enum { O_SET = 256, O_SEED, O_QUIET, O_LIST, O_KILL };
   static const struct option longopts[] = {
       {"set", required_argument, 0, O_SET},        {"seed", required_argument, 0, O_SEED},
       {"quiet", no_argument, 0, O_QUIET},          {"output", required_argument, 0, 'o'},
       {"list-keys", no_argument, 0, O_LIST},       {"kill-at-frame", required_argument, 0, O_KILL},
-      {"help", no_argument, 0, O_HELP},            {"version", no_argument, 0, O_VERSION},
+      LR_CLI_STANDARD_OPTIONS,
       {0, 0, 0, 0}};
   const char *out = NULL, *sets[256];
   int nsets = 0, quiet = 0, c;
@@ -89,11 +89,7 @@ int main(int argc, char **argv)
     case O_QUIET: quiet = 1; break;
     case 'o': out = optarg; break;
     case O_LIST: list_keys(); return LR_EXIT_OK;
-    case 'h':
-    case O_HELP: usage(stdout); return LR_EXIT_OK;
-    case O_VERSION: puts(PACKAGE_STRING); return LR_EXIT_OK;
-    case ':': return lr_cli_fail(prog, LR_EXIT_USAGE, "option %s needs a value", argv[optind - 1]);
-    default: return lr_cli_fail(prog, LR_EXIT_USAGE, "unknown option '%s'", argv[optind - 1]);
+    default: return lr_cli_standard_option(prog, c, argv, usage);
     }
   }
   if (argc - optind > 1)

@@ -357,7 +357,7 @@ static int cmd_adjust(const opts *o, lr_error *err)
 int main(int argc, char **argv)
 {
   enum { O_VALUE = 256, O_BY, O_GROUPS, O_WELCH, O_STUDENT, O_PAIRED, O_SUMMARY, O_STAT, O_METHOD,
-         O_LEVEL, O_REPS, O_SEED, O_P, O_P0, O_HELP, O_VERSION };
+         O_LEVEL, O_REPS, O_SEED, O_P, O_P0 };
   static const struct option longopts[] = {
       {"value", required_argument, 0, O_VALUE},   {"by", required_argument, 0, O_BY},
       {"groups", required_argument, 0, O_GROUPS}, {"welch", no_argument, 0, O_WELCH},
@@ -366,7 +366,7 @@ int main(int argc, char **argv)
       {"method", required_argument, 0, O_METHOD}, {"level", required_argument, 0, O_LEVEL},
       {"reps", required_argument, 0, O_REPS},     {"seed", required_argument, 0, O_SEED},
       {"p", required_argument, 0, O_P},           {"p0", required_argument, 0, O_P0},
-      {"help", no_argument, 0, O_HELP},           {"version", no_argument, 0, O_VERSION},
+      LR_CLI_STANDARD_OPTIONS,
       {0, 0, 0, 0}};
   opts o = {.kind = LR_TTEST_WELCH, .level = 0.95, .p0 = 0.5, .reps = 10000, .seed = 1};
   lr_error err = {""};
@@ -408,11 +408,7 @@ int main(int argc, char **argv)
       if (lr_cli_ulong("--seed", optarg, &o.seed, &err))
         return lr_cli_fail(prog, LR_EXIT_USAGE, "%s", err.msg);
       break;
-    case 'h':
-    case O_HELP: usage(stdout); return LR_EXIT_OK;
-    case O_VERSION: puts(PACKAGE_STRING); return LR_EXIT_OK;
-    case ':': return lr_cli_fail(prog, LR_EXIT_USAGE, "option %s needs a value", argv[optind - 1]);
-    default: return lr_cli_fail(prog, LR_EXIT_USAGE, "unknown option '%s'", argv[optind - 1]);
+    default: return lr_cli_standard_option(prog, c, argv, usage);
     }
   }
   if (kinds > 1)

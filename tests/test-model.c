@@ -336,18 +336,24 @@ static void test_contact(void)
   lr_mesh_free(m);
 }
 
+/* The pattern of the default parameters with geometry g. */
+static lr_pattern default_pattern(lr_geometry g)
+{
+  lr_params p;
+  lr_params_default(&p);
+  p.geometry = g;
+  lr_pattern pat;
+  lr_params_pattern(&p, &pat);
+  return pat;
+}
+
 /* lr_pattern_inside never claims a point outside, and spares the distance for most inner points. */
 static void test_inside(void)
 {
   gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
   int wrong = 0, spared = 0, deep = 0;
-  lr_geometry g[4] = {LR_GEOM_SINGLE, LR_GEOM_CONCENTRIC, LR_GEOM_DOUBLE, LR_GEOM_DISK};
   for (int k = 0; k < 4; k++) {
-    lr_params p;
-    lr_params_default(&p);
-    p.geometry = g[k];
-    lr_pattern pat;
-    lr_params_pattern(&p, &pat);
+    lr_pattern pat = default_pattern((lr_geometry)k);
     for (int i = 0; i < 100000; i++) {
       int ring = (int)gsl_rng_uniform_int(r, (unsigned long)pat.nrings);
       double x = gsl_ran_flat(r, -400, 400), y = gsl_ran_flat(r, -400, 400), gx, gy;
@@ -374,13 +380,8 @@ static void test_pattern_gradient(void)
   gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(r, 5);
   double worst = 0;
-  lr_geometry g[4] = {LR_GEOM_SINGLE, LR_GEOM_CONCENTRIC, LR_GEOM_DOUBLE, LR_GEOM_DISK};
   for (int k = 0; k < 4; k++) {
-    lr_params p;
-    lr_params_default(&p);
-    p.geometry = g[k];
-    lr_pattern pat;
-    lr_params_pattern(&p, &pat);
+    lr_pattern pat = default_pattern((lr_geometry)k);
     for (int i = 0; i < 20000; i++) {
       int ring = (int)gsl_rng_uniform_int(r, (unsigned long)pat.nrings);
       double x = gsl_ran_flat(r, -300, 300), y = gsl_ran_flat(r, -300, 300), h = 1e-6, gx, gy, t;

@@ -82,7 +82,7 @@ int main(void)
       st = lr_sim_velocities(s, &err) || lr_runfile_frame(f, s, &err);
   }
   if (f)
-    lr_runfile_close(f, !st, NULL);
+    lr_runfile_close(f, s, !st, NULL);
   remove(path);
   if (st)
     printf("48 h double ring: %s\n", err.msg);

@@ -198,7 +198,7 @@ lr_runfile *lr_runfile_create(const char *path, const lr_sim *s, const char *ver
     st |= (f->ds[k] = create_ext(root, growing[k].name, growing[k].type, growing[k].rank, growing[k].dims)) < 0;
   if (st || H5Fflush(f->file, H5F_SCOPE_GLOBAL) < 0) {
     lr_error_set(err, LR_EIO, "%s: cannot write the HDF5 layout", path);
-    lr_runfile_close(f, 0, NULL);
+    lr_runfile_close(f, NULL, 0, NULL);
     return NULL;
   }
   return f;
@@ -268,9 +268,18 @@ int lr_runfile_frame(lr_runfile *f, lr_sim *s, lr_error *err)
   return LR_OK;
 }
 
-int lr_runfile_close(lr_runfile *f, int complete, lr_error *err)
+int lr_runfile_close(lr_runfile *f, const lr_sim *s, int complete, lr_error *err)
 {
   int st = LR_OK;
+  if (s) {
+    hid_t g = H5Gcreate2(f->file, "numerics", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    long long counts[6] = {s->step, s->substeps, s->capped_moves, s->held_moves, s->refused_t1, s->cg_iterations};
+    const char *names[6] = {"steps", "substeps", "capped_moves", "held_moves", "refused_t1", "cg_iterations"};
+    for (int k = 0; k < 6 && g >= 0; k++)
+      attr_num(g, names[k], H5T_NATIVE_LLONG, &counts[k]);
+    if (g < 0 || H5Gclose(g) < 0)
+      st = lr_error_set(err, LR_EIO, "%s: cannot write /numerics", f->path);
+  }
   if (complete) {
     int one = 1;
     hid_t a = H5Aopen(f->file, "complete", H5P_DEFAULT);

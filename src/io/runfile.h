@@ -16,7 +16,8 @@ lr_runfile *lr_runfile_create(const char *path, const lr_sim *s, const char *ver
 /* Appends the current frame and the events logged since the last call (then clears them). */
 int lr_runfile_frame(lr_runfile *f, lr_sim *s, lr_error *err);
 
-/* Marks the file complete (when complete != 0) and closes it; f is freed either way. */
-int lr_runfile_close(lr_runfile *f, int complete, lr_error *err);
+/* Writes the integration counts of s (when s is not NULL) to /numerics, marks the file complete
+   (when complete != 0) and closes it; f is freed either way. */
+int lr_runfile_close(lr_runfile *f, const lr_sim *s, int complete, lr_error *err);
 
 #endif

@@ -80,10 +80,10 @@ static void polarity_vectors(lr_sim *s)
    sin(th_K^vel - th_J) = p_J x v_K / |v_K|; a resting neighbour (|v_K| ~ 0) does not pull.
    p_J is turned by the same angle, by Taylor series for the small angles of a step (below
    1e-3 rad the first terms left out, x^6 / 720 and x^7 / 5040, are under 1e-20). */
-static void update_polarity(lr_sim *s)
+static void update_polarity(lr_sim *s, double dt)
 {
   const lr_mesh *m = s->mesh;
-  double dt = s->p.dt_h, mu = s->p.mu_a_per_h, vmin = 1e-9 * (s->p.v_a_um_per_h + 1);
+  double mu = s->p.mu_a_per_h, vmin = 1e-9 * (s->p.v_a_um_per_h + 1);
   double noise = s->p.noise_rot_per_h > 0 ? sqrt(2 * s->p.noise_rot_per_h * dt) : 0;
   double *dir = s->scratch, *turn = s->scratch + 2 * m->nc; /* unit cell velocities (0: at rest) */
   for (int c = 0; c < m->nc; c++) {
@@ -401,18 +401,17 @@ static int guard_folds(lr_sim *s, lr_error *err)
   return LR_OK;
 }
 
-int lr_sim_step(lr_sim *s, lr_error *err)
+/* Moves every vertex by h times its velocity (capped), then the fold guard and the topological
+   changes. */
+static int advance(lr_sim *s, double h, lr_error *err)
 {
   lr_mesh *m = s->mesh;
-  int st = lr_sim_velocities(s, err);
-  if (st)
-    return st;
   if (s->active)
-    update_polarity(s);
-  double dt = s->p.dt_h, cap = s->p.max_move_um;
+    update_polarity(s, h);
+  double cap = s->p.max_move_um;
   memcpy(s->x_old, m->x, (size_t)m->nv * 2 * sizeof *m->x);
   for (int i = 0; i < m->nv; i++) {
-    double dx = s->v[2 * i] * dt, dy = s->v[2 * i + 1] * dt, d2 = dx * dx + dy * dy;
+    double dx = s->v[2 * i] * h, dy = s->v[2 * i + 1] * h, d2 = dx * dx + dy * dy;
     if (!isfinite(d2))
       return lr_error_set(err, LR_ENUM, "step %ld (t = %.4f h): vertex %d (of cell %d) moved to NaN",
                           s->step, s->t, i, m->vf[3 * i] >= 0 ? m->vf[3 * i] : m->vf[3 * i + 1]);
@@ -425,12 +424,39 @@ int lr_sim_step(lr_sim *s, lr_error *err)
     m->x[2 * i] += dx;
     m->x[2 * i + 1] += dy;
   }
-  if ((st = guard_folds(s, err)))
+  int st = guard_folds(s, err);
+  if (st)
     return st;
-  if (do_t1s(s))
-    return lr_error_set(err, LR_ENOMEM, "out of memory");
+  return do_t1s(s) ? lr_error_set(err, LR_ENOMEM, "out of memory") : LR_OK;
+}
+
+int lr_sim_step(lr_sim *s, lr_error *err)
+{
+  lr_mesh *m = s->mesh;
+  int st = lr_sim_velocities(s, err);
+  if (st)
+    return st;
+  /* explicit Euler oscillates in the stiffest elastic modes once dt exceeds about 2 xi / K (the
+     dry model's narrow trains at dt = 0.0005 h); the oscillation shows as moves beyond the
+     cap, and such a step is taken in substeps in which no vertex moves more than half of it */
+  double dt = s->p.dt_h, cap = s->p.max_move_um, fastest = 0, t0 = s->t;
+  for (int i = 0; i < m->nv; i++) {
+    double v2 = s->v[2 * i] * s->v[2 * i] + s->v[2 * i + 1] * s->v[2 * i + 1];
+    fastest = v2 > fastest ? v2 : fastest;
+  }
+  fastest = sqrt(fastest) * dt;
+  int n = fastest > cap ? (int)fmin(ceil(2 * fastest / cap), LR_MAX_SUBSTEPS) : 1;
+  for (int j = 0; j < n; j++) {
+    if (j > 0 && (st = lr_sim_velocities(s, err)))
+      return st;
+    s->t = t0 + j * (dt / n);
+    if ((st = advance(s, dt / n, err)))
+      return st;
+  }
+  if (s->active)
+    s->substeps += n - 1;
   s->step++;
-  s->t = s->active ? s->step * dt : s->t + dt;
+  s->t = s->active ? s->step * dt : t0 + dt;
   return LR_OK;
 }
 
@@ -553,6 +579,7 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
   s->t = 0;
   s->step = 0;
   s->capped_moves = 0;
+  s->substeps = 0;
   s->held_moves = 0;
   s->refused_t1 = 0;
   memset(s->refused_by, 0, sizeof s->refused_by);

@@ -23,6 +23,8 @@ typedef struct {
   double center[8]; /* lost_a, lost_b, gained_a, gained_b: x, y each */
 } lr_event;
 
+#define LR_MAX_SUBSTEPS 64 /* most substeps one step is split into */
+
 typedef struct {
   lr_params p;
   unsigned long seed;
@@ -60,6 +62,7 @@ typedef struct {
   long refused_t1;
   long refused_by[6]; /* by lr_t1_refusal; [0]: detachments that would wound the tissue */
   long capped_moves;
+  long substeps;    /* extra substeps taken where a step would have moved a vertex beyond the cap */
   long held_moves;  /* vertices held back because their move would fold a cell */
   long cg_iterations;
 } lr_sim;

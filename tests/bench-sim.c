@@ -34,7 +34,7 @@ static void rate(const char *name, lr_geometry g, double r_out, double eta, int 
   /* three rounds of `steps` steps; the fastest one is reported (the others show the noise of a
      shared machine) */
   double best = INFINITY;
-  long it0 = s->cg_iterations;
+  long it0 = s->cg_iterations, sub0 = s->substeps;
   for (int round = 0; round < 3; round++) {
     double t0 = now();
     for (int k = 0; k < steps; k++)
@@ -46,9 +46,9 @@ static void rate(const char *name, lr_geometry g, double r_out, double eta, int 
     double dt = now() - t0;
     best = dt < best ? dt : best;
   }
-  printf("%-28s %-4s %6d cells %6d steps %7.3f s  %.3g cell-steps/s  %.1f CG it/step\n", name,
-         eta > 0 ? "wet" : "dry", s->mesh->nc, steps, best, (double)s->mesh->nc * steps / best,
-         (double)(s->cg_iterations - it0) / (3.0 * steps));
+  printf("%-28s %-4s %6d cells %6d steps %7.3f s  %.3g cell-steps/s  %.1f CG it/step  %.2f substeps/step\n",
+         name, eta > 0 ? "wet" : "dry", s->mesh->nc, steps, best, (double)s->mesh->nc * steps / best,
+         (double)(s->cg_iterations - it0) / (3.0 * steps), (double)(s->substeps - sub0) / (3.0 * steps));
   lr_sim_free(s);
 }
 

@@ -438,11 +438,13 @@ int lr_sim_step(lr_sim *s, lr_error *err)
     return st;
   /* explicit Euler oscillates in the stiffest elastic modes once dt exceeds about 2 xi / K (the
      dry model's narrow trains at dt = 0.0005 h); the oscillation shows as moves beyond the
-     cap, and such a step is taken in substeps in which no vertex moves more than half of it */
+     cap, and such a step is taken in substeps in which no vertex moves more than half of it.
+     A vertex the fold guard held last step is fast because it was held, not from an
+     oscillation (and substeps would not free it): it does not count. */
   double dt = s->p.dt_h, cap = s->p.max_move_um, fastest = 0, t0 = s->t;
   for (int i = 0; i < m->nv; i++) {
     double v2 = s->v[2 * i] * s->v[2 * i] + s->v[2 * i + 1] * s->v[2 * i + 1];
-    fastest = v2 > fastest ? v2 : fastest;
+    fastest = v2 > fastest && !s->held[i] ? v2 : fastest;
   }
   fastest = sqrt(fastest) * dt;
   int n = fastest > cap ? (int)fmin(ceil(2 * fastest / cap), LR_MAX_SUBSTEPS) : 1;

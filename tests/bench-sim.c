@@ -18,11 +18,13 @@ static double now(void)
   return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-static void rate(const char *name, lr_geometry g, double r_out, double eta, int steps)
+static void rate(const char *name, lr_geometry g, double r_out, double eta, double p0, int steps)
 {
   lr_params p;
   lr_params_default(&p);
   p.geometry = g, p.eta = eta, p.t_relax_h = 0.2;
+  if (p0 > 0)
+    p.shape_index = p0;
   if (g == LR_GEOM_DISK)
     p.r_out_um = r_out;
   lr_error err;
@@ -34,7 +36,7 @@ static void rate(const char *name, lr_geometry g, double r_out, double eta, int 
   /* three rounds of `steps` steps; the fastest one is reported (the others show the noise of a
      shared machine) */
   double best = INFINITY;
-  long it0 = s->cg_iterations, sub0 = s->substeps;
+  long it0 = s->cg_iterations, sub0 = s->substeps, held0 = s->held_moves;
   for (int round = 0; round < 3; round++) {
     double t0 = now();
     for (int k = 0; k < steps; k++)
@@ -46,20 +48,26 @@ static void rate(const char *name, lr_geometry g, double r_out, double eta, int 
     double dt = now() - t0;
     best = dt < best ? dt : best;
   }
-  printf("%-28s %-4s %6d cells %6d steps %7.3f s  %.3g cell-steps/s  %.1f CG it/step  %.2f substeps/step\n",
+  printf("%-24s %-3s %6d cells %6d steps %6.3f s %9.3g cell-steps/s %5.1f CG it/step %5.2f substeps/step "
+         "%6.3f held/cell-step\n",
          name, eta > 0 ? "wet" : "dry", s->mesh->nc, steps, best, (double)s->mesh->nc * steps / best,
-         (double)(s->cg_iterations - it0) / (3.0 * steps), (double)(s->substeps - sub0) / (3.0 * steps));
+         (double)(s->cg_iterations - it0) / (3.0 * steps), (double)(s->substeps - sub0) / (3.0 * steps),
+         (double)(s->held_moves - held0) / (3.0 * steps * s->mesh->nc));
   lr_sim_free(s);
 }
 
 int main(void)
 {
-  rate("double ring", LR_GEOM_DOUBLE, 0, 0, 10000);
-  rate("double ring", LR_GEOM_DOUBLE, 0, 0.2, 10000);
-  rate("disk ~1e3 cells", LR_GEOM_DISK, 170, 0, 1000);
-  rate("disk ~1e3 cells", LR_GEOM_DISK, 170, 0.2, 1000);
-  rate("disk ~1e4 cells", LR_GEOM_DISK, 538, 0, 100);
-  rate("disk ~1e4 cells", LR_GEOM_DISK, 538, 0.2, 100);
+  rate("double ring", LR_GEOM_DOUBLE, 0, 0, 0, 10000);
+  rate("double ring", LR_GEOM_DOUBLE, 0, 0.2, 0, 10000);
+  rate("disk ~1e3 cells", LR_GEOM_DISK, 170, 0, 0, 1000);
+  rate("disk ~1e3 cells", LR_GEOM_DISK, 170, 0.2, 0, 1000);
+  rate("disk ~1e4 cells", LR_GEOM_DISK, 538, 0, 0, 100);
+  rate("disk ~1e4 cells", LR_GEOM_DISK, 538, 0.2, 0, 100);
+  /* p0 = 3.7 (solid-like cells): the bulk of an active disk then folds rarely, which separates
+     the cost of the machinery from that of the fold guard at the default p0 = 3.9 */
+  rate("disk ~1e3 cells, p0 3.7", LR_GEOM_DISK, 170, 0, 3.7, 1000);
+  rate("disk ~1e4 cells, p0 3.7", LR_GEOM_DISK, 538, 0, 3.7, 100);
 
   /* one 48 h WT double-ring run with frames every t_out, as rheo-sim does it */
   lr_params p;

@@ -64,6 +64,7 @@ int lr_sim_velocities(lr_sim *s, lr_error *err)
                           s->step, s->t, st == LR_ENOMEM ? "ran out of memory" : "did not converge",
                           s->wet.residual);
   } else {
+    memcpy(s->v_prev, s->v, (size_t)m->nv * 2 * sizeof *s->v);
     lr_velocity_dry(m, s->w, s->p.xi, s->f, s->v);
   }
   cell_velocities(s);
@@ -438,16 +439,20 @@ int lr_sim_step(lr_sim *s, lr_error *err)
     return st;
   /* explicit Euler oscillates in the stiffest elastic modes once dt exceeds about 2 xi / K (the
      dry model's narrow trains at dt = 0.0005 h); the oscillation shows as moves beyond the
-     cap, and such a step is taken in substeps in which no vertex moves more than half of it.
-     A vertex the fold guard held last step is fast because it was held, not from an
-     oscillation (and substeps would not free it): it does not count. */
-  double dt = s->p.dt_h, cap = s->p.max_move_um, fastest = 0, t0 = s->t;
+     cap by a vertex whose velocity turned back since the last step (period 2); such a step is
+     taken in substeps in which no vertex moves more than half the cap. A vertex that is fast
+     without turning back (after a T1) or that the fold guard held last step (it turns back
+     because it was held) is only capped, as in Chaste. */
+  double dt = s->p.dt_h, cap = s->p.max_move_um, fastest = 0, t0 = s->t, lim = cap * cap / (dt * dt);
+  int oscillates = 0;
   for (int i = 0; i < m->nv; i++) {
-    double v2 = s->v[2 * i] * s->v[2 * i] + s->v[2 * i + 1] * s->v[2 * i + 1];
-    fastest = v2 > fastest && !s->held[i] ? v2 : fastest;
+    const double *v = s->v + 2 * i, *u = s->v_prev + 2 * i;
+    double v2 = v[0] * v[0] + v[1] * v[1];
+    fastest = v2 > fastest ? v2 : fastest;
+    oscillates |= v2 > lim && v[0] * u[0] + v[1] * u[1] < 0 && !s->held[i];
   }
   fastest = sqrt(fastest) * dt;
-  int n = fastest > cap ? (int)fmin(ceil(2 * fastest / cap), LR_MAX_SUBSTEPS) : 1;
+  int n = oscillates ? (int)fmin(ceil(2 * fastest / cap), LR_MAX_SUBSTEPS) : 1;
   for (int j = 0; j < n; j++) {
     if (j > 0 && (st = lr_sim_velocities(s, err)))
       return st;

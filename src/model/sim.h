@@ -35,7 +35,8 @@ typedef struct {
   double *theta;    /* nc polarity angles */
   double *pol;      /* 2nc: (cos, sin) of theta, turned with it */
   double *f, *v, *w; /* 2nv forces, 2nv velocities, nv friction weights */
-  double *v_prev;   /* 2nv velocities of the solve before the last (wet initial guess) */
+  double *v_prev;   /* 2nv velocities of the evaluation before the last (wet initial guess,
+                       oscillation test) */
   int weights_stale; /* w must be recomputed (the topology changed) */
   double *area;     /* nc areas of the last force evaluation */
   double *cvel;     /* 2nc cell velocities (mean of their vertices') */

@@ -49,7 +49,12 @@ void lr_forces(const lr_mesh *m, const lr_mechanics *k, double *f, double *area)
     const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
     int n = m->cn[c];
     /* local copies, 1-based with both neighbours of the ends: vertex j has j - 1 and j + 1 */
-    double X[LR_MESH_MAXV + 2] = {0}, Y[LR_MESH_MAXV + 2] = {0}, ux[LR_MESH_MAXV + 1], uy[LR_MESH_MAXV + 1];
+    double X[LR_MESH_MAXV + 2], Y[LR_MESH_MAXV + 2], ux[LR_MESH_MAXV + 1], uy[LR_MESH_MAXV + 1];
+    if (n < 3) { /* not a polygon: reported as a zero-area cell */
+      if (area)
+        area[c] = 0;
+      continue;
+    }
     for (int j = 0; j < n; j++)
       X[j + 1] = x[2 * l[j]], Y[j + 1] = x[2 * l[j] + 1];
     X[0] = X[n], Y[0] = Y[n], X[n + 1] = X[1], Y[n + 1] = Y[1];

@@ -334,10 +334,6 @@ static int cell_ok(const lr_mesh *m, int c)
   return convex || lr_mesh_cell_valid(m, c);
 }
 
-/* The fold guard: an edge vertex that passed through an edge-edge is held, with that edge, at
-   its previous position, and so are the vertices of a cell that the move made non-simple.
-   Holding only moves back towards the previous, valid positions, so the checks end with every
-   cell simple and the tissue edge planar; short edges are then left to the T1 pass. */
 /* Queues the cells of vertex v for the next pass of the fold guard. */
 static void requeue(lr_sim *s, int v, int *next, int *nnext)
 {
@@ -348,6 +344,11 @@ static void requeue(lr_sim *s, int v, int *next, int *nnext)
   }
 }
 
+/* The fold guard: an edge vertex that passed through an edge-edge is held, with that edge, at
+   its previous position, and so are the vertices of a cell that the move made non-simple once
+   halving their move four times did not help. Holding only moves back towards the previous,
+   valid positions, so the checks end with every cell simple and the tissue edge planar; short
+   edges are then left to the T1 pass. */
 static int guard_folds(lr_sim *s, lr_error *err)
 {
   lr_mesh *m = s->mesh;

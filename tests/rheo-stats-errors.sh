@@ -26,4 +26,19 @@ fails "k > n" "larger than n" "$bin/rheo-stats" fraction 11 10
 fails "ragged row" "bad2.csv:3" sh -c "printf 'a,b\n1,2\n3\n' > '$tmp/bad2.csv'; '$bin/rheo-stats' describe '$tmp/bad2.csv' --value a"
 fails "p out of range" "not a p-value" sh -c "printf 'p\n1.5\n' > '$tmp/p.csv'; '$bin/rheo-stats' adjust '$tmp/p.csv' --p p"
 fails "three groups for a t-test" "3 group(s)" "$bin/rheo-stats" ttest "$data/plantgrowth.tsv" --value weight --by group
+# exit status: 1 bad data, 2 a usage error, 3 an unreadable file (README, --help)
+status() { # status NAME WANT COMMAND...
+  name=$1 want=$2; shift 2
+  set +e; "$@" >/dev/null 2>&1; got=$?; set -e
+  if [ "$got" -eq "$want" ]; then ok "$name"; else not_ok "$name (exit $got, want $want)"; fi
+}
+status "a missing FILE is a usage error" 2 "$bin/rheo-stats" ttest
+status "a malformed K is a usage error" 2 "$bin/rheo-stats" fraction a 10
+status "a malformed summary is a usage error" 2 "$bin/rheo-stats" ttest --summary 1,2 3,4,5
+status "an unknown --stat is a usage error" 2 "$bin/rheo-stats" bootstrap "$data/sleep.csv" --value extra --stat mode
+status "a missing --value is a usage error" 2 "$bin/rheo-stats" describe "$data/sleep.csv"
+status "k > n is bad data" 1 "$bin/rheo-stats" fraction 11 10
+status "a non-numeric cell is bad data" 1 "$bin/rheo-stats" ttest "$tmp/bad.csv" --value v --by g
+status "a missing file is an I/O error" 3 "$bin/rheo-stats" describe "$tmp/nope.csv" --value v
+status "rheo-fit without FILE is a usage error" 2 "$bin/rheo-fit" v1
 done_testing

@@ -7,10 +7,11 @@
 /* Status codes returned by library functions: 0 is success, every failure is positive. */
 enum lr_status {
   LR_OK = 0,
-  LR_EINVAL = 1, /* bad input: a value, a column, an option */
+  LR_EINVAL = 1, /* bad input: a value, a column */
   LR_ENOMEM = 2, /* allocation failed */
   LR_EIO = 3,    /* a file could not be read or written */
-  LR_ENUM = 4    /* a numerical failure: no convergence, a blow-up */
+  LR_ENUM = 4,   /* a numerical failure: no convergence, a blow-up */
+  LR_EUSAGE = 5  /* the command line: a missing or malformed argument or option */
 };
 
 #define LR_ERRLEN 512

@@ -27,6 +27,7 @@ int lr_cli_exit_code(int status)
   switch (status) {
   case LR_OK: return LR_EXIT_OK;
   case LR_EIO: return LR_EXIT_IO;
+  case LR_EUSAGE: return LR_EXIT_USAGE;
   default: return LR_EXIT_DATA;
   }
 }
@@ -48,7 +49,7 @@ int lr_cli_double(const char *opt, const char *s, double *out, lr_error *err)
   errno = 0;
   double v = strtod(s, &end);
   if (s[0] == '\0' || *end != '\0' || !isfinite(v) || errno == ERANGE)
-    return lr_error_set(err, LR_EINVAL, "option %s: '%s' is not a finite number", opt, s);
+    return lr_error_set(err, LR_EUSAGE, "option %s: '%s' is not a finite number", opt, s);
   *out = v;
   return LR_OK;
 }
@@ -59,7 +60,7 @@ int lr_cli_ulong(const char *opt, const char *s, unsigned long *out, lr_error *e
   errno = 0;
   unsigned long v = strtoul(s, &end, 10);
   if (s[0] == '\0' || s[0] == '-' || *end != '\0' || errno == ERANGE)
-    return lr_error_set(err, LR_EINVAL, "option %s: '%s' is not a non-negative integer", opt, s);
+    return lr_error_set(err, LR_EUSAGE, "option %s: '%s' is not a non-negative integer", opt, s);
   *out = v;
   return LR_OK;
 }
@@ -73,11 +74,11 @@ int lr_cli_summary(const char *s, lr_summary *out, lr_error *err)
     errno = 0;
     v[i] = strtod(p, &end);
     if (end == p || !isfinite(v[i]) || (i < 2 ? *end != ',' : *end != '\0'))
-      return lr_error_set(err, LR_EINVAL, "summary '%s' is not MEAN,SD,N", s);
+      return lr_error_set(err, LR_EUSAGE, "summary '%s' is not MEAN,SD,N", s);
     p = end + 1;
   }
   if (v[1] < 0 || v[2] < 1 || v[2] != floor(v[2]))
-    return lr_error_set(err, LR_EINVAL, "summary '%s': SD must be >= 0 and N an integer >= 1", s);
+    return lr_error_set(err, LR_EUSAGE, "summary '%s': SD must be >= 0 and N an integer >= 1", s);
   out->mean = v[0];
   out->sd = v[1];
   out->n = v[2];

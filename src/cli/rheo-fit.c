@@ -228,7 +228,7 @@ static lr_ringfit_options fit_options(const opts *o)
 static int cmd_v1(int npos, char **pos, const opts *o, lr_error *err)
 {
   if (npos != 1)
-    return lr_error_set(err, LR_EINVAL, "v1 needs one FILE");
+    return lr_error_set(err, LR_EUSAGE, "v1 needs one FILE");
   points p;
   lr_ringfit f;
   lr_ringfit_options fo = fit_options(o);
@@ -244,11 +244,11 @@ static int cmd_v1(int npos, char **pos, const opts *o, lr_error *err)
 static int cmd_v2(int npos, char **pos, const opts *o, lr_error *err)
 {
   if (npos != 1)
-    return lr_error_set(err, LR_EINVAL, "v2 needs one FILE");
+    return lr_error_set(err, LR_EUSAGE, "v2 needs one FILE");
   if (!o->by)
-    return lr_error_set(err, LR_EINVAL, "v2 needs --by MODE_COL");
+    return lr_error_set(err, LR_EUSAGE, "v2 needs --by MODE_COL");
   if (!o->joint == !(o->have_va && o->have_mua) || (o->joint && (o->have_va || o->have_mua)))
-    return lr_error_set(err, LR_EINVAL, "v2 needs either --va X --mua Y or --joint SINGLE_RING_FILE");
+    return lr_error_set(err, LR_EUSAGE, "v2 needs either --va X --mua Y or --joint SINGLE_RING_FILE");
   points p, s = {0};
   lr_ringfit f;
   lr_ringfit_options fo = fit_options(o);
@@ -270,7 +270,7 @@ static int cmd_synth(int npos, const opts *o, lr_error *err)
   if (npos != 0)
     return lr_error_set(err, LR_EINVAL, "synth takes no FILE");
   if (!o->have_va || !o->have_mua || !o->radii || !o->have_noise)
-    return lr_error_set(err, LR_EINVAL, "synth needs --va, --mua, --radii, --noise (and --per-radius, --seed)");
+    return lr_error_set(err, LR_EUSAGE, "synth needs --va, --mua, --radii, --noise (and --per-radius, --seed)");
   double radii[256];
   size_t nr = 0;
   char *buf = strdup(o->radii);
@@ -287,7 +287,7 @@ static int cmd_synth(int npos, const opts *o, lr_error *err)
   if (st)
     return st;
   if (nr == 0 || o->per_radius == 0)
-    return lr_error_set(err, LR_EINVAL, "synth needs at least one radius and --per-radius >= 1");
+    return lr_error_set(err, LR_EUSAGE, "synth needs at least one radius and --per-radius >= 1");
   size_t n = nr * o->per_radius;
   double *r = malloc(2 * n * sizeof *r);
   if (!r)

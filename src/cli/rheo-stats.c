@@ -72,7 +72,7 @@ typedef struct {
 static int load_groups(const char *file, const opts *o, lr_table **t, lr_groups *gs, lr_error *err)
 {
   if (!o->value)
-    return lr_error_set(err, LR_EINVAL, "option --value COL is required");
+    return lr_error_set(err, LR_EUSAGE, "option --value COL is required");
   *t = lr_table_read(file, err);
   if (!*t)
     return LR_EIO;
@@ -129,7 +129,7 @@ static void print_ttest(const lr_ttest_result *r)
 static int cmd_describe(const opts *o, lr_error *err)
 {
   if (o->npos != 1)
-    return lr_error_set(err, LR_EINVAL, "describe needs one FILE");
+    return lr_error_set(err, LR_EUSAGE, "describe needs one FILE");
   lr_table *t = NULL;
   lr_groups gs = {0};
   int st = load_groups(o->pos[0], o, &t, &gs, err);
@@ -154,17 +154,21 @@ static int cmd_ttest(const opts *o, lr_error *err)
   if (o->summary) {
     lr_summary a, b;
     if (o->npos != 2)
-      return lr_error_set(err, LR_EINVAL, "ttest --summary needs two MEAN,SD,N arguments");
-    if (lr_cli_summary(o->pos[0], &a, err) || lr_cli_summary(o->pos[1], &b, err) ||
-        lr_ttest_summary(&a, &b, o->kind, o->level, &r, err))
-      return LR_EINVAL;
+      return lr_error_set(err, LR_EUSAGE, "ttest --summary needs two MEAN,SD,N arguments");
+    int st = lr_cli_summary(o->pos[0], &a, err);
+    if (!st)
+      st = lr_cli_summary(o->pos[1], &b, err);
+    if (!st)
+      st = lr_ttest_summary(&a, &b, o->kind, o->level, &r, err);
+    if (st)
+      return st;
     print_ttest(&r);
     return LR_OK;
   }
   if (o->npos != 1)
-    return lr_error_set(err, LR_EINVAL, "ttest needs one FILE (or --summary A B)");
+    return lr_error_set(err, LR_EUSAGE, "ttest needs one FILE (or --summary A B)");
   if (!o->by)
-    return lr_error_set(err, LR_EINVAL, "option --by COL is required");
+    return lr_error_set(err, LR_EUSAGE, "option --by COL is required");
   lr_table *t = NULL;
   lr_groups gs = {0};
   const lr_group *g[2];
@@ -184,9 +188,9 @@ static int cmd_ttest(const opts *o, lr_error *err)
 static int cmd_anova(const opts *o, lr_error *err)
 {
   if (o->npos != 1)
-    return lr_error_set(err, LR_EINVAL, "anova needs one FILE");
+    return lr_error_set(err, LR_EUSAGE, "anova needs one FILE");
   if (!o->by)
-    return lr_error_set(err, LR_EINVAL, "option --by COL is required");
+    return lr_error_set(err, LR_EUSAGE, "option --by COL is required");
   lr_table *t = NULL;
   lr_groups gs = {0};
   int st = load_groups(o->pos[0], o, &t, &gs, err);
@@ -228,7 +232,7 @@ static int parse_enum(const char *opt, const char *s, const char *const *names, 
       *out = i;
       return LR_OK;
     }
-  return lr_error_set(err, LR_EINVAL, "option %s: unknown value '%s'", opt, s);
+  return lr_error_set(err, LR_EUSAGE, "option %s: unknown value '%s'", opt, s);
 }
 
 static int cmd_bootstrap(const opts *o, lr_error *err)
@@ -237,17 +241,17 @@ static int cmd_bootstrap(const opts *o, lr_error *err)
   static const char *const methods[] = {"percentile", "basic", "bca"};
   int stat = LR_BOOT_MEAN, method = LR_BOOT_PERCENTILE;
   if (o->npos != 1)
-    return lr_error_set(err, LR_EINVAL, "bootstrap needs one FILE");
+    return lr_error_set(err, LR_EUSAGE, "bootstrap needs one FILE");
   if (!o->stat)
-    return lr_error_set(err, LR_EINVAL, "option --stat mean|median|sd|diff is required");
+    return lr_error_set(err, LR_EUSAGE, "option --stat mean|median|sd|diff is required");
   if (parse_enum("--stat", o->stat, stats, 4, &stat, err) ||
       (o->method && parse_enum("--method", o->method, methods, 3, &method, err)))
-    return LR_EINVAL;
+    return LR_EUSAGE;
   if ((o->by != NULL) != (o->groups != NULL))
     return lr_error_set(err, LR_EINVAL, "options --by and --groups go together");
   int need = stat == LR_BOOT_DIFF ? 2 : 1;
   if (stat == LR_BOOT_DIFF && !o->by)
-    return lr_error_set(err, LR_EINVAL, "--stat diff needs --by COL --groups A,B");
+    return lr_error_set(err, LR_EUSAGE, "--stat diff needs --by COL --groups A,B");
   lr_table *t = NULL;
   lr_groups gs = {0};
   const lr_group *g[2];
@@ -280,10 +284,14 @@ static int cmd_fraction(const opts *o, lr_error *err)
   unsigned long k, n;
   lr_fraction_result r;
   if (o->npos != 2)
-    return lr_error_set(err, LR_EINVAL, "fraction needs K N");
-  if (lr_cli_ulong("K", o->pos[0], &k, err) || lr_cli_ulong("N", o->pos[1], &n, err) ||
-      lr_fraction(k, n, o->level, o->p0, &r, err))
-    return LR_EINVAL;
+    return lr_error_set(err, LR_EUSAGE, "fraction needs K N");
+  int st = lr_cli_ulong("K", o->pos[0], &k, err);
+  if (!st)
+    st = lr_cli_ulong("N", o->pos[1], &n, err);
+  if (!st)
+    st = lr_fraction(k, n, o->level, o->p0, &r, err);
+  if (st)
+    return st;
   puts("k\tn\tfraction\tsd\twilson_low\twilson_high\tcp_low\tcp_high\tp_binom");
   printf("%lu\t%lu", k, n);
   double v[] = {r.fraction, r.sd, r.wilson_low, r.wilson_high, r.cp_low, r.cp_high, r.p_binom};
@@ -298,7 +306,7 @@ static int cmd_fraction(const opts *o, lr_error *err)
 static int cmd_pool(const opts *o, lr_error *err)
 {
   if (o->npos < 1)
-    return lr_error_set(err, LR_EINVAL, "pool needs at least one MEAN,SD,N");
+    return lr_error_set(err, LR_EUSAGE, "pool needs at least one MEAN,SD,N");
   lr_summary *s = malloc((size_t)o->npos * sizeof *s), out;
   if (!s)
     return lr_error_set(err, LR_ENOMEM, "out of memory");
@@ -321,11 +329,11 @@ static int cmd_adjust(const opts *o, lr_error *err)
   static const char *const methods[] = {"holm", "bh"};
   int method = LR_ADJUST_HOLM;
   if (o->npos != 1)
-    return lr_error_set(err, LR_EINVAL, "adjust needs one FILE");
+    return lr_error_set(err, LR_EUSAGE, "adjust needs one FILE");
   if (!o->pcol)
-    return lr_error_set(err, LR_EINVAL, "option --p COL is required");
+    return lr_error_set(err, LR_EUSAGE, "option --p COL is required");
   if (o->method && parse_enum("--method", o->method, methods, 2, &method, err))
-    return LR_EINVAL;
+    return LR_EUSAGE;
   lr_table *t = lr_table_read(o->pos[0], err);
   if (!t)
     return LR_EIO;

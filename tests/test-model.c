@@ -34,21 +34,31 @@ static void shake(lr_sim *s, double amp)
   gsl_rng_free(r);
 }
 
-static void test_forces(void)
+/* Forces against central differences of the energy on a shaken tissue: vertices outside the
+   pattern (confinement), edge vertices inside it (spreading), a line tension on the edge. */
+static void test_forces(lr_geometry g, double r_in, double r_out, const char *what)
 {
-  lr_sim *s = make(LR_GEOM_SINGLE, 70, 100, 1, 0.2);
+  lr_sim *s = make(g, r_in, r_out, 1, 0.2);
   shake(s, 2.0);
   s->mech.edge_tension = 3; /* line tension on the tissue edge too */
   lr_mesh *m = s->mesh;
   double *f = malloc((size_t)m->nv * 2 * sizeof *f), worst = 0;
   lr_forces(m, &s->mech, f, NULL);
-  int outside = 0;
+  int outside = 0, spread = 0;
   for (int v = 0; v < m->nv; v++) {
-    double gx, gy;
-    outside += lr_pattern_distance(&s->pattern, lr_vertex_ring(m, v), m->x[2 * v], m->x[2 * v + 1], &gx, &gy) > 0;
+    if (lr_mesh_vertex_free(m, v))
+      continue;
+    double gx, gy, d = lr_pattern_distance(&s->pattern, lr_vertex_ring(m, v), m->x[2 * v], m->x[2 * v + 1], &gx, &gy);
+    outside += d > 0;
+    spread += d < 0 && lr_vertex_on_edge(m, v);
   }
-  tap_ok(outside > 10, "some vertices sit outside the pattern (confinement acts)");
+  char name[160];
+  snprintf(name, sizeof name, "%s: vertices outside the pattern (%d) and edge vertices inside it (%d)", what,
+           outside, spread);
+  tap_ok(outside > 10 && spread > 10, name);
   for (int i = 0; i < 2 * m->nv; i++) {
+    if (lr_mesh_vertex_free(m, i / 2))
+      continue;
     double x = m->x[i], h = 1e-5;
     m->x[i] = x + h;
     double ep = lr_energy(m, &s->mech);
@@ -58,7 +68,8 @@ static void test_forces(void)
     double fd = -(ep - em) / (2 * h), err = fabs(fd - f[i]) / (fabs(fd) + 1);
     worst = err > worst ? err : worst;
   }
-  tap_close(worst, 0, 1e-5, "forces = -grad E by central differences (area, perimeter, confinement, tension)");
+  snprintf(name, sizeof name, "%s: forces = -grad E by central differences (area, perimeter, confinement, spreading, tension)", what);
+  tap_close(worst, 0, 1e-5, name);
   free(f);
   lr_sim_free(s);
 }
@@ -408,7 +419,8 @@ static void test_determinism(void)
 
 int main(void)
 {
-  test_forces();
+  test_forces(LR_GEOM_SINGLE, 70, 100, "single ring");
+  test_forces(LR_GEOM_DOUBLE, 90, 100, "double ring");
   test_contact();
   test_inside();
   test_pattern_gradient();

@@ -406,6 +406,29 @@ static void test_pattern_gradient(void)
   tap_close(worst, 0, 1e-6, "pattern distance gradient = central differences (four patterns, the double ring's smooth neck)");
 }
 
+/* The double ring's distance against its definition, max(smin(o0, o1), h0, h1) with
+   o_k = |r - c_k| - R_out, h_k = R_in - |r - c_k| and the polynomial smooth minimum
+   smin(a, b) = min(a, b) - k w^2 / 4, w = max(k - |a - b|, 0) / k (Quilez, "smooth minimum"). */
+static void test_double_distance(void)
+{
+  lr_pattern pat = default_pattern(LR_GEOM_DOUBLE);
+  gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(r, 9);
+  double worst = 0, k = pat.fillet;
+  for (int i = 0; i < 200000; i++) {
+    double x = gsl_ran_flat(r, -250, 250), y = gsl_ran_flat(r, -150, 150), gx, gy, o[2], h[2];
+    for (int j = 0; j < 2; j++) {
+      double rho = hypot(x - pat.ring[j].cx, y - pat.ring[j].cy);
+      o[j] = rho - pat.ring[j].r_out, h[j] = pat.ring[j].r_in - rho;
+    }
+    double w = fmax(k - fabs(o[0] - o[1]), 0) / k, sm = fmin(o[0], o[1]) - k * w * w / 4;
+    double want = fmax(sm, fmax(h[0], h[1]));
+    worst = fmax(worst, fabs(lr_pattern_distance(&pat, (int)(i % 2), x, y, &gx, &gy) - want));
+  }
+  gsl_rng_free(r);
+  tap_close(worst, 0, 1e-12, "double-ring distance = max(smin(o0, o1), h0, h1) at 200000 random points");
+}
+
 static void test_determinism(void)
 {
   lr_sim *a = make(LR_GEOM_DOUBLE, 90, 100, 5, 0.2), *b = make(LR_GEOM_DOUBLE, 90, 100, 5, 0.2);
@@ -424,6 +447,7 @@ int main(void)
   test_contact();
   test_inside();
   test_pattern_gradient();
+  test_double_distance();
   test_viscous();
   test_relaxation();
   test_determinism();

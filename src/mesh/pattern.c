@@ -31,17 +31,31 @@ double lr_pattern_distance(const lr_pattern *p, int ring, double x, double y, do
     return annulus_distance(&p->ring[ring], x, y, gx, gy);
   /* the two disks merged by a smooth minimum (it rounds the notches where the outer edges
      cross), minus the two holes: d = max(smin(o0, o1), h0, h1) */
-  double dx[2], dy[2], rho[2];
+  double dx[2], dy[2], d2[2], rho[2];
   for (int k = 0; k < 2; k++) {
     dx[k] = x - p->ring[k].cx, dy[k] = y - p->ring[k].cy;
-    rho[k] = sqrt(dx[k] * dx[k] + dy[k] * dy[k]);
+    d2[k] = dx[k] * dx[k] + dy[k] * dy[k];
+  }
+  /* away from the neck one ring decides: when the other's outer distance exceeds this one's by
+     the fillet (no smoothing) and its hole is no nearer, squared radii tell, without the other
+     square root */
+  for (int j = 0; j < 2; j++) {
+    const lr_ring *r = &p->ring[j], *o = &p->ring[1 - j];
+    double rj = sqrt(d2[j]), oj = rj - r->r_out, hj = r->r_in - rj, d = hj > oj ? hj : oj;
+    double t = o->r_out + oj + p->fillet, u = o->r_in - d;
+    if ((t <= 0 || d2[1 - j] >= t * t) && (u <= 0 || d2[1 - j] >= u * u) && rj > 0) {
+      double inv = 1 / rj, sgn = hj > oj ? -1 : 1;
+      *gx = sgn * dx[j] * inv, *gy = sgn * dy[j] * inv;
+      return d;
+    }
+    rho[j] = rj;
   }
   /* smin(a, b) = min(a, b) - k w^2 / 4, w = max(k - |a - b|, 0) / k; gradient weights
      1 - w/2 for the smaller, w/2 for the other; the gradient of rho_k is the unit vector
      (dx_k, dy_k) / rho_k */
   double o0 = rho[0] - p->ring[0].r_out, o1 = rho[1] - p->ring[1].r_out;
   int lo = o0 <= o1 ? 0 : 1, hi = 1 - lo;
-  double k = p->fillet, w = k > 0 ? fmax(k - fabs(o0 - o1), 0) / k : 0;
+  double k = p->fillet, gap = k - fabs(o0 - o1), w = k > 0 && gap > 0 ? gap / k : 0;
   double d = (lo ? o1 : o0) - k * w * w / 4;
   int hole = -1;
   for (int j = 0; j < 2; j++)

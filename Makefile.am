@@ -1,7 +1,7 @@
 # liverheo: one non-recursive build. The library holds everything; programs are thin mains.
 ACLOCAL_AMFLAGS = -I m4
 AM_CPPFLAGS = -I$(top_srcdir)/src -I$(top_builddir) -DDATADIR_DEFAULT='"$(pkgdatadir)/paper"' $(GSL_CFLAGS) $(NLOPT_CFLAGS) $(HDF5_CFLAGS) $(QHULL_CFLAGS) $(INIH_CFLAGS)
-AM_CFLAGS = -std=c11 -D_DEFAULT_SOURCE -Wall -Wextra -Wshadow -Wno-unused-parameter $(SANITIZER_FLAGS)
+AM_CFLAGS = -std=c11 -D_DEFAULT_SOURCE -fno-math-errno -Wall -Wextra -Wshadow -Wno-unused-parameter $(SANITIZER_FLAGS)
 AM_LDFLAGS = $(SANITIZER_FLAGS)
 LDADD = src/libliverheo.a $(NLOPT_LIBS) $(HDF5_LIBS) $(QHULL_LIBS) $(INIH_LIBS) $(GSL_LIBS) -lm
 

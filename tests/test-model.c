@@ -43,7 +43,7 @@ static void test_forces(lr_geometry g, double r_in, double r_out, const char *wh
   s->mech.edge_tension = 3; /* line tension on the tissue edge too */
   lr_mesh *m = s->mesh;
   double *f = malloc((size_t)m->nv * 2 * sizeof *f), worst = 0;
-  lr_forces(m, &s->mech, f, NULL);
+  lr_forces(m, &s->mech, f, NULL, NULL);
   int outside = 0, spread = 0;
   for (int v = 0; v < m->nv; v++) {
     if (lr_mesh_vertex_free(m, v))
@@ -98,7 +98,7 @@ static void test_viscous(void)
   double *f = malloc((size_t)n2 * sizeof *f), *w = malloc((size_t)m->nv * sizeof *w);
   double *vd = malloc((size_t)n2 * sizeof *vd), *r = malloc((size_t)n2 * sizeof *r);
   shake(s, 1.0);
-  lr_forces(m, &s->mech, f, NULL);
+  lr_forces(m, &s->mech, f, NULL, NULL);
   lr_active_forces(m, s->pol, 32.9, f);
   lr_friction_weights(m, w);
   memset(v, 0, (size_t)n2 * sizeof *v);

@@ -41,7 +41,7 @@ double lr_energy(const lr_mesh *m, const lr_mechanics *k)
   return e;
 }
 
-void lr_forces(const lr_mesh *m, const lr_mechanics *k, double *f, double *area)
+void lr_forces(const lr_mesh *m, const lr_mechanics *k, double *f, double *area, double *margin)
 {
   memset(f, 0, (size_t)m->nv * 2 * sizeof *f);
   const double *x = m->x;
@@ -50,9 +50,12 @@ void lr_forces(const lr_mesh *m, const lr_mechanics *k, double *f, double *area)
     int n = m->cn[c];
     /* local copies, 1-based with both neighbours of the ends: vertex j has j - 1 and j + 1 */
     double X[LR_MESH_MAXV + 2], Y[LR_MESH_MAXV + 2], ux[LR_MESH_MAXV + 1], uy[LR_MESH_MAXV + 1];
+    double len[LR_MESH_MAXV + 1];
     if (n < 3) { /* not a polygon: reported as a zero-area cell */
       if (area)
         area[c] = 0;
+      if (margin)
+        margin[2 * c] = -1, margin[2 * c + 1] = 0;
       continue;
     }
     for (int j = 0; j < n; j++)
@@ -60,24 +63,31 @@ void lr_forces(const lr_mesh *m, const lr_mechanics *k, double *f, double *area)
     X[0] = X[n], Y[0] = Y[n], X[n + 1] = X[1], Y[n + 1] = Y[1];
     double a = 0, p = 0;
     for (int j = 1; j <= n; j++) { /* unit vector u_j of edge j -> j+1 */
-      double dx = X[j + 1] - X[j], dy = Y[j + 1] - Y[j], len = sqrt(dx * dx + dy * dy);
+      double dx = X[j + 1] - X[j], dy = Y[j + 1] - Y[j], lj = sqrt(dx * dx + dy * dy);
       a += X[j] * Y[j + 1] - X[j + 1] * Y[j];
-      p += len;
-      ux[j] = len > 0 ? dx / len : 0;
-      uy[j] = len > 0 ? dy / len : 0;
+      p += lj;
+      len[j] = lj;
+      ux[j] = lj > 0 ? dx / lj : 0;
+      uy[j] = lj > 0 ? dy / lj : 0;
     }
-    ux[0] = ux[n], uy[0] = uy[n];
+    ux[0] = ux[n], uy[0] = uy[n], len[0] = len[n];
     a *= 0.5;
     if (area)
       area[c] = a;
     double ta = k->k_area * (a - k->a0[c]), tp = k->k_perimeter * (p - k->p0);
+    double turn_min = INFINITY, len_max = 0;
     for (int j = 1; j <= n; j++) {
       /* dA/dr_j = 1/2 (y_{j+1} - y_{j-1}, x_{j-1} - x_{j+1}); dP/dr_j = u_{j-1} - u_j */
       double gax = 0.5 * (Y[j + 1] - Y[j - 1]), gay = 0.5 * (X[j - 1] - X[j + 1]);
       double gpx = ux[j - 1] - ux[j], gpy = uy[j - 1] - uy[j];
       f[2 * l[j - 1]] -= ta * gax + tp * gpx;
       f[2 * l[j - 1] + 1] -= ta * gay + tp * gpy;
+      double turn = len[j - 1] * len[j] * (ux[j - 1] * uy[j] - uy[j - 1] * ux[j]);
+      turn_min = turn < turn_min ? turn : turn_min;
+      len_max = len[j] > len_max ? len[j] : len_max;
     }
+    if (margin)
+      margin[2 * c] = turn_min, margin[2 * c + 1] = len_max;
   }
   if (k->edge_tension != 0)
     for (int i = 0; i < m->ne; i++) {

@@ -25,8 +25,11 @@ int lr_vertex_on_edge(const lr_mesh *m, int v);
 /* Total energy. */
 double lr_energy(const lr_mesh *m, const lr_mechanics *k);
 
-/* Writes -grad E to f (2 nv). If area is not NULL it receives every cell's area. */
-void lr_forces(const lr_mesh *m, const lr_mechanics *k, double *f, double *area);
+/* Writes -grad E to f (2 nv). If area is not NULL it receives every cell's area; if margin is
+   not NULL, margin[2c] the smallest turn (a_j x a_{j+1} over consecutive edge vectors; < 0 for a
+   concave corner) and margin[2c+1] the longest edge of cell c: a convex cell stays convex, hence
+   simple, while no vertex moves more than d with 4 d longest + 4 d^2 < smallest turn. */
+void lr_forces(const lr_mesh *m, const lr_mechanics *k, double *f, double *area, double *margin);
 
 /* Adds the active forces: cell J pulls with F_a p_J, p_J = (cos th_J, sin th_J) given in pol
    (2 nc), shared equally among its n_J vertices (F_a / n_J each). */

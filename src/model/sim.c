@@ -12,7 +12,7 @@ void lr_sim_free(lr_sim *s)
     return;
   lr_mesh_free(s->mesh);
   free(s->a0), free(s->theta), free(s->pol), free(s->f), free(s->v), free(s->v_prev), free(s->w), free(s->area), free(s->cvel);
-  free(s->scratch), free(s->touched), free(s->held), free(s->queued), free(s->guard_list), free(s->events), free(s->x_old), free(s->born), free(s->partner);
+  free(s->scratch), free(s->touched), free(s->held), free(s->queued), free(s->guard_list), free(s->margin), free(s->events), free(s->x_old), free(s->born), free(s->partner);
   free(s->edge_next);
   lr_wet_solver_free(&s->wet);
   lr_contact_free(&s->contact);
@@ -36,7 +36,7 @@ static void cell_velocities(lr_sim *s)
 int lr_sim_velocities(lr_sim *s, lr_error *err)
 {
   lr_mesh *m = s->mesh;
-  lr_forces(m, &s->mech, s->f, s->area);
+  lr_forces(m, &s->mech, s->f, s->area, s->margin);
   for (int c = 0; c < m->nc; c++)
     if (!(s->area[c] > 0))
       return lr_error_set(err, LR_ENUM, "step %ld (t = %.4f h): cell %d is %s (area %g)", s->step,
@@ -349,16 +349,19 @@ static void requeue(lr_sim *s, int v, int *next, int *nnext)
    halving their move four times did not help. Holding only moves back towards the previous,
    valid positions, so the checks end with every cell simple and the tissue edge planar; short
    edges are then left to the T1 pass. */
-static int guard_folds(lr_sim *s, lr_error *err)
+static int guard_folds(lr_sim *s, double moved, lr_error *err)
 {
   lr_mesh *m = s->mesh;
   memset(s->held, 0, (size_t)m->nv);
   memset(s->queued, 0, (size_t)m->nc);
-  /* the first pass checks every cell, later ones the cells whose vertices the last pass moved */
-  int *list = s->guard_list, *next = s->guard_list + m->nc, nlist = m->nc, nnext = 0;
+  /* the first pass checks every cell but those convex enough, before the move, to stay convex
+     after a move of at most `moved` per vertex (lr_forces' margins); later passes the cells
+     whose vertices the last pass moved */
+  int *list = s->guard_list, *next = s->guard_list + m->nc, nlist = 0, nnext = 0;
   for (int c = 0; c < m->nc; c++)
-    list[c] = c;
-  for (int pass = 0; nlist > 0; pass++) { /* restores only move towards the valid old state */
+    if (!(s->margin[2 * c] > 4 * moved * s->margin[2 * c + 1] + 4 * moved * moved))
+      list[nlist++] = c;
+  for (int pass = 0; nlist > 0 || pass == 0; pass++) { /* restores only move towards the valid old state */
     if (pass == 1000)
       return lr_error_set(err, LR_ENUM, "step %ld (t = %.4f h): the mesh could not be kept planar",
                           s->step, s->t);
@@ -410,7 +413,7 @@ static int advance(lr_sim *s, double h, lr_error *err)
   lr_mesh *m = s->mesh;
   if (s->active)
     update_polarity(s, h);
-  double cap = s->p.max_move_um;
+  double cap = s->p.max_move_um, moved2 = 0;
   memcpy(s->x_old, m->x, (size_t)m->nv * 2 * sizeof *m->x);
   for (int i = 0; i < m->nv; i++) {
     double dx = s->v[2 * i] * h, dy = s->v[2 * i + 1] * h, d2 = dx * dx + dy * dy;
@@ -419,14 +422,15 @@ static int advance(lr_sim *s, double h, lr_error *err)
                           s->step, s->t, i, m->vf[3 * i] >= 0 ? m->vf[3 * i] : m->vf[3 * i + 1]);
     if (d2 > cap * cap) { /* Chaste's rule: no vertex moves more than half the T1 length per step */
       double d = sqrt(d2);
-      dx *= cap / d, dy *= cap / d;
+      dx *= cap / d, dy *= cap / d, d2 = cap * cap;
       if (s->active)
         s->capped_moves++;
     }
+    moved2 = d2 > moved2 ? d2 : moved2;
     m->x[2 * i] += dx;
     m->x[2 * i + 1] += dy;
   }
-  int st = guard_folds(s, err);
+  int st = guard_folds(s, sqrt(moved2), err);
   if (st)
     return st;
   return do_t1s(s) ? lr_error_set(err, LR_ENOMEM, "out of memory") : LR_OK;
@@ -539,6 +543,7 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
   s->held = calloc((size_t)m->nv, 1);
   s->queued = calloc((size_t)m->nc, 1);
   s->guard_list = malloc((size_t)m->nc * 2 * sizeof *s->guard_list);
+  s->margin = malloc((size_t)m->nc * 2 * sizeof *s->margin);
   s->x_old = malloc((size_t)m->nv * 2 * sizeof *s->x_old);
   s->born = malloc((size_t)m->nv * sizeof *s->born);
   s->partner = malloc((size_t)m->nv * sizeof *s->partner);
@@ -546,7 +551,7 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
   s->v = calloc((size_t)m->nv * 2, sizeof *s->v);
   s->v_prev = calloc((size_t)m->nv * 2, sizeof *s->v_prev);
   s->w = malloc((size_t)m->nv * sizeof *s->w);
-  if (!s->a0 || !s->theta || !s->pol || !s->area || !s->cvel || !s->scratch || !s->touched || !s->held || !s->queued || !s->guard_list || !s->x_old || !s->born || !s->partner || !s->edge_next || !s->f || !s->v || !s->v_prev || !s->w) {
+  if (!s->a0 || !s->theta || !s->pol || !s->area || !s->cvel || !s->scratch || !s->touched || !s->held || !s->queued || !s->guard_list || !s->margin || !s->x_old || !s->born || !s->partner || !s->edge_next || !s->f || !s->v || !s->v_prev || !s->w) {
     lr_error_set(err, LR_ENOMEM, "out of memory");
     lr_sim_free(s);
     return NULL;

@@ -39,6 +39,7 @@ typedef struct {
                        oscillation test) */
   int weights_stale; /* w must be recomputed (the topology changed) */
   double *area;     /* nc areas of the last force evaluation */
+  double *margin;   /* 2nc convexity margins of the last force evaluation (see lr_forces) */
   double *cvel;     /* 2nc cell velocities (mean of their vertices') */
   double *scratch;  /* 3nc */
   double *x_old;    /* 2nv positions before the last move */

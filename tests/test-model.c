@@ -429,6 +429,51 @@ static void test_double_distance(void)
   tap_close(worst, 0, 1e-12, "double-ring distance = max(smin(o0, o1), h0, h1) at 200000 random points");
 }
 
+/* The fold guard skips a cell whose convexity margin (lr_forces) outlasts the step's largest
+   move: random convex polygons, every vertex moved in a random direction by just under the
+   allowed d (4 d L + 4 d^2 = smallest turn), must all stay simple. */
+static void test_margin(void)
+{
+  gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(r, 21);
+  lr_pattern pat = default_pattern(LR_GEOM_DISK);
+  double a0 = 100, f[2 * 12], margin[2];
+  lr_mechanics mech = {&pat, &a0, 39, 3, 20, 0, 100, 100};
+  int bad = 0, checked = 0;
+  for (int trial = 0; trial < 20000; trial++) {
+    int n = 3 + (int)gsl_rng_uniform_int(r, 10);
+    lr_mesh *m = lr_mesh_alloc(n, 1);
+    double ang[12];
+    for (int j = 0; j < n; j++)
+      ang[j] = gsl_rng_uniform(r) * 2 * M_PI;
+    for (int j = 1; j < n; j++) /* sorted angles on an ellipse: a convex polygon */
+      for (int k = j; k > 0 && ang[k - 1] > ang[k]; k--) {
+        double t = ang[k];
+        ang[k] = ang[k - 1], ang[k - 1] = t;
+      }
+    double ax = gsl_ran_flat(r, 1, 10), by = gsl_ran_flat(r, 1, 10);
+    for (int j = 0; j < n; j++) {
+      m->x[2 * j] = ax * cos(ang[j]), m->x[2 * j + 1] = by * sin(ang[j]);
+      m->cv[j] = j, m->vf[3 * j] = 0, m->vf[3 * j + 1] = m->vf[3 * j + 2] = LR_OUT;
+    }
+    m->cn[0] = n;
+    lr_forces(m, &mech, f, NULL, margin);
+    if (margin[0] > 0) {
+      double L = margin[1], d = (-4 * L + sqrt(16 * L * L + 16 * margin[0])) / 8 * (1 - 1e-9);
+      for (int j = 0; j < n; j++) {
+        double phi = gsl_rng_uniform(r) * 2 * M_PI;
+        m->x[2 * j] += d * cos(phi), m->x[2 * j + 1] += d * sin(phi);
+      }
+      checked++;
+      bad += !lr_mesh_cell_valid(m, 0);
+    }
+    lr_mesh_free(m);
+  }
+  gsl_rng_free(r);
+  printf("# %d convex polygons moved by their allowed margin\n", checked);
+  tap_ok(checked > 10000 && bad == 0, "a cell within its convexity margin stays simple (fold guard's skip)");
+}
+
 static void test_determinism(void)
 {
   lr_sim *a = make(LR_GEOM_DOUBLE, 90, 100, 5, 0.2), *b = make(LR_GEOM_DOUBLE, 90, 100, 5, 0.2);
@@ -448,6 +493,7 @@ int main(void)
   test_inside();
   test_pattern_gradient();
   test_double_distance();
+  test_margin();
   test_viscous();
   test_relaxation();
   test_determinism();

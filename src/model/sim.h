@@ -37,6 +37,7 @@ typedef struct {
   double *f, *v, *w; /* 2nv forces, 2nv velocities, nv friction weights */
   double *v_prev;   /* 2nv velocities of the evaluation before the last (wet initial guess,
                        oscillation test) */
+  double *v_prev2;  /* 2nv those of the one before (wet initial guess) */
   int weights_stale; /* w must be recomputed (the topology changed) */
   double *area;     /* nc areas of the last force evaluation */
   double *margin;   /* 2nc convexity margins of the last force evaluation (see lr_forces) */

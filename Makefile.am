@@ -31,6 +31,8 @@ src_libliverheo_a_SOURCES = \
 	src/model/contact.c src/model/contact.h \
 	src/model/dissipation.c src/model/dissipation.h \
 	src/model/sim.c src/model/sim.h \
+	src/model/guard.c src/model/guard.h \
+	src/model/remodel.c src/model/remodel.h \
 	src/kin/tensor.c src/kin/tensor.h \
 	src/kin/kinematics.c src/kin/kinematics.h \
 	src/kin/fields.c src/kin/fields.h \

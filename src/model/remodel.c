@@ -1,0 +1,205 @@
+/* Topological changes of the simulated tissue: T1s in the bulk and on the tissue edge, splits,
+   zips and closing holes, without flip-flops, logged as events. */
+#include "model/remodel.h"
+
+#include "model/contact.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* 1 when edge (a, b) was born in a T1 less than the cooldown ago: flipping it back now would
+   be a flip-flop. */
+static int young(const lr_sim *s, int a, int b)
+{
+  return s->partner[a] == b && s->partner[b] == a && s->t - s->born[a] < s->p.t1_cooldown_h;
+}
+
+/* A detachment opens the exterior between two cells; inside the pattern, away from its edge,
+   that would be a wound in a tissue that adheres everywhere on the pattern, so it is refused
+   when the edge's midpoint lies deeper than a quarter of a cell length inside the pattern. */
+static int wound(const lr_sim *s, int left, int a, int b)
+{
+  const lr_mesh *m = s->mesh;
+  int right, pa, pb;
+  lr_topo_faces(m, left, a, b, &right, &pa, &pb);
+  if (pa != LR_OUT && pb != LR_OUT)
+    return 0;
+  double mx = 0.5 * (m->x[2 * a] + m->x[2 * b]), my = 0.5 * (m->x[2 * a + 1] + m->x[2 * b + 1]), gx, gy;
+  double d = lr_pattern_distance(&s->pattern, m->ring[left], mx, my, &gx, &gy);
+  return d < -0.25 * sqrt(s->p.cell_area_um2);
+}
+
+/* Records the edge a T1 made. */
+static void birth(lr_sim *s, const lr_t1 *t1)
+{
+  if (t1->va < 0)
+    return; /* a split makes no edge */
+  s->partner[t1->va] = t1->vb, s->partner[t1->vb] = t1->va;
+  s->born[t1->va] = s->born[t1->vb] = s->t;
+}
+
+static int log_event(lr_sim *s, const lr_t1 *t1)
+{
+  if (s->nevents == s->cap_events) {
+    int cap = s->cap_events ? 2 * s->cap_events : 256;
+    lr_event *e = realloc(s->events, (size_t)cap * sizeof *e);
+    if (!e)
+      return LR_ENOMEM;
+    s->events = e;
+    s->cap_events = cap;
+  }
+  lr_event *e = &s->events[s->nevents++];
+  e->t = s->t;
+  e->kind = t1->kind;
+  int cells[4] = {t1->lost_a, t1->lost_b, t1->gained_a, t1->gained_b};
+  e->lost_a = cells[0], e->lost_b = cells[1], e->gained_a = cells[2], e->gained_b = cells[3];
+  for (int k = 0; k < 4; k++) {
+    if (cells[k] == LR_OUT)
+      e->center[2 * k] = e->center[2 * k + 1] = NAN;
+    else
+      lr_mesh_center(s->mesh, cells[k], &e->center[2 * k], &e->center[2 * k + 1]);
+  }
+  return LR_OK;
+}
+
+static int touched_any(const lr_sim *s, const int *cells, int n)
+{
+  for (int k = 0; k < n; k++)
+    if (cells[k] != LR_OUT && s->touched[cells[k]])
+      return 1;
+  return 0;
+}
+
+/* Two parts of the tissue edge that meet (an edge vertex within the contact range of an
+   edge-edge, on its exterior side) zip together: the tissue adheres wherever it touches. The
+   candidates are the contact pairs found before the move; skipped after a T1 changed the edge
+   list this step. */
+static int do_zips(lr_sim *s, int *changed)
+{
+  lr_mesh *m = s->mesh;
+  const lr_contact *c = &s->contact;
+  double reach = s->p.contact_range_um, h = s->p.t1_length_um * s->p.t1_new_factor;
+  for (int i = 0; i < c->npairs; i++) {
+    int v = c->pairs[2 * i], k = c->pairs[2 * i + 1];
+    const lr_edge e = m->e[k];
+    if (e.right != LR_OUT || e.a == v || e.b == v || !lr_vertex_on_edge(m, v))
+      continue;
+    double t, dx, dy;
+    if (lr_point_segment(m->x + 2 * v, m->x + 2 * e.a, m->x + 2 * e.b, &t, &dx, &dy) >= reach)
+      continue;
+    int cells[4] = {m->vf[3 * v], m->vf[3 * v + 1], m->vf[3 * v + 2], e.left};
+    if (touched_any(s, cells, 4))
+      continue;
+    lr_t1 z[2];
+    if (lr_topo_zip(m, v, e.a, e.b, h, z) != LR_T1_OK)
+      continue;
+    for (int j = 0; j < 4; j++)
+      if (cells[j] != LR_OUT)
+        s->touched[cells[j]] = 1;
+    if (s->active) {
+      s->n_t1[LR_T1_ZIP]++;
+      if (log_event(s, &z[0]) || log_event(s, &z[1]))
+        return LR_ENOMEM;
+    }
+    *changed = 1;
+  }
+  return LR_OK;
+}
+
+/* A hole of three edges (exterior enclosed by three cells, left by a zip) whose perimeter is
+   below six new-edge lengths closes into one vertex. Counts the three-edge holes it saw. */
+static void close_holes(lr_sim *s, int *changed)
+{
+  lr_mesh *m = s->mesh;
+  s->holes_seen = 0;
+  for (int v = 0; v < m->nv; v++)
+    s->edge_next[v] = -1;
+  for (int k = 0; k < m->ne; k++)
+    if (m->e[k].right == LR_OUT)
+      s->edge_next[m->e[k].a] = m->e[k].b;
+  double most = 6 * s->p.t1_length_um * s->p.t1_new_factor;
+  for (int a = 0; a < m->nv; a++) {
+    int b = s->edge_next[a], c = b >= 0 ? s->edge_next[b] : -1;
+    if (c < 0 || s->edge_next[c] != a || a > b || a > c)
+      continue; /* not a three-edge loop, or not its smallest vertex */
+    s->holes_seen++;
+    const double *xa = m->x + 2 * a, *xb = m->x + 2 * b, *xc = m->x + 2 * c;
+    double per = hypot(xb[0] - xa[0], xb[1] - xa[1]) + hypot(xc[0] - xb[0], xc[1] - xb[1]) +
+                 hypot(xa[0] - xc[0], xa[1] - xc[1]);
+    if (per >= most)
+      continue;
+    int cells[3] = {lr_mesh_edge_face(m, a, b), lr_mesh_edge_face(m, b, c), lr_mesh_edge_face(m, c, a)};
+    if (touched_any(s, cells, 3) || lr_topo_close_hole(m, a, b, c) != LR_T1_OK)
+      continue;
+    for (int j = 0; j < 3; j++)
+      s->touched[cells[j]] = 1;
+    s->edge_next[a] = s->edge_next[b] = s->edge_next[c] = -1;
+    s->holes_closed++;
+    *changed = 1;
+  }
+}
+
+int lr_remodel(lr_sim *s)
+{
+  lr_mesh *m = s->mesh;
+  double l1 = s->p.t1_length_um, l2 = l1 * l1, ln2 = l2 * s->p.t1_new_factor * s->p.t1_new_factor;
+  int changed = 0;
+  memset(s->touched, 0, (size_t)m->nc);
+  for (int k = 0; k < m->ne; k++) {
+    const lr_edge e = m->e[k];
+    if (lr_mesh_vertex_free(m, e.a) || lr_mesh_vertex_free(m, e.b))
+      continue; /* removed by a split earlier in this pass */
+    const double *a = m->x + 2 * e.a, *b = m->x + 2 * e.b;
+    double dx = b[0] - a[0], dy = b[1] - a[1];
+    /* an edge the fold guard holds cannot shrink further (a needle-shaped corner that would
+       fold): it flips from three new-edge lengths; a young edge flips back only when it has
+       collapsed (below a quarter of the T1 length): that flip did not take */
+    int held = s->held[e.a] || s->held[e.b];
+    double len2 = dx * dx + dy * dy;
+    if (len2 >= (held ? 9 * ln2 : l2) || (young(s, e.a, e.b) && len2 >= l2 / 16))
+      continue;
+    int right, pa, pb;
+    lr_topo_faces(m, e.left, e.a, e.b, &right, &pa, &pb);
+    int faces[4] = {e.left, right, pa, pb}, busy = 0;
+    for (int f = 0; f < 4; f++)
+      busy |= faces[f] != LR_OUT && s->touched[faces[f]];
+    if (busy)
+      continue;
+    if (wound(s, e.left, e.a, e.b)) {
+      s->refused_t1++;
+      s->refused_by[0]++;
+      continue;
+    }
+    lr_t1 t1;
+    lr_t1_refusal why = lr_topo_t1(m, e.a, e.b, l1 * s->p.t1_new_factor, &t1);
+    if (why == LR_T1_SPLITS_TISSUE) /* a junction between two parts of the edge: cut it */
+      why = lr_topo_split(m, e.a, e.b, &t1);
+    if (why != LR_T1_OK) {
+      s->refused_t1++;
+      s->refused_by[why]++;
+      continue;
+    }
+    for (int f = 0; f < 4; f++)
+      if (faces[f] != LR_OUT)
+        s->touched[faces[f]] = 1;
+    birth(s, &t1);
+    changed = 1;
+    if (s->active) {
+      s->n_t1[t1.kind]++;
+      if (log_event(s, &t1))
+        return LR_ENOMEM;
+    }
+  }
+  if (!changed && do_zips(s, &changed))
+    return LR_ENOMEM;
+  if (changed && lr_mesh_update_cells(m, s->touched))
+    return LR_ENOMEM;
+  int closed = 0;
+  if (changed || s->holes_seen) /* only a topological change makes a new hole */
+    close_holes(s, &closed);
+  s->contact.stale |= changed | closed; /* edge indices and positions changed */
+  s->weights_stale |= changed | closed;
+  return closed ? lr_mesh_update_cells(m, s->touched) : LR_OK;
+}
+

@@ -1,0 +1,15 @@
+/* Topological changes of the simulated tissue after a move. */
+#ifndef LR_REMODEL_H
+#define LR_REMODEL_H
+
+#include "model/sim.h"
+
+/* Flips every edge shorter than the T1 length (three new-edge lengths where the fold guard held
+   a vertex; a young edge only once it has collapsed), at most one change per cell per step; a
+   T1 that would split the tissue cuts the junction instead (unless it would wound it); without
+   a T1, parts of the tissue edge that meet zip; small three-edge holes close. Updates the edge
+   lists, logs the events (after t = 0) and marks the contact list and the friction weights
+   stale. LR_ENOMEM when out of memory. */
+int lr_remodel(lr_sim *s);
+
+#endif

@@ -1,7 +1,7 @@
 /* Benchmark of the simulator: cell-steps per second (cells x steps / wall second, one core, the
-   best of three rounds) for the dry and the wet model on the double ring and on disks of about
-   10^3 and 10^4 cells, and the wall time of a 48-hour double-ring run with output every t_out.
-   Prints numbers only. */
+   best of three rounds, after 1.5 h of settling) for the dry and the wet model on the double
+   ring and on disks of about 10^3 and 10^4 cells, and the wall time of a 48-hour double-ring run
+   with output every t_out. Prints numbers only. */
 #include "io/runfile.h"
 #include "model/sim.h"
 
@@ -33,6 +33,14 @@ static void rate(const char *name, lr_geometry g, double r_out, double eta, doub
     printf("%s: %s\n", name, err.msg);
     return;
   }
+  /* 1.5 h first, untimed: random initial polarities make an active tissue fold often at first
+     (a 1e4-cell disk: 0.07 held moves per cell-step at 0.3 h, 0.001 at 1.8 h) */
+  for (long k = lrint(1.5 / p.dt_h); k > 0; k--)
+    if (lr_sim_step(s, &err)) {
+      printf("%s: %s\n", name, err.msg);
+      lr_sim_free(s);
+      return;
+    }
   /* three rounds of `steps` steps; the fastest one is reported (the others show the noise of a
      shared machine) */
   double best = INFINITY;

@@ -65,7 +65,7 @@ typedef struct {
   long refused_t1;
   long refused_by[6]; /* by lr_t1_refusal; [0]: detachments that would wound the tissue */
   long capped_moves;
-  long substeps;    /* extra substeps taken where a step would have moved a vertex beyond the cap */
+  long substeps;    /* extra substeps, taken where a vertex oscillated beyond the cap */
   long held_moves;  /* vertices held back because their move would fold a cell */
   long cg_iterations;
 } lr_sim;

@@ -171,11 +171,83 @@ static void test_random_t1s(void)
   lr_mesh_free(m);
 }
 
+/* Zips between two patches brought 1 um apart and jittered (ten times), for every pair of an edge vertex
+   of one and an edge-edge of the other within 6 um: an accepted zip leaves a valid mesh with
+   two more vertices, a refused one leaves every array (free slots included) as it was. */
+static void test_random_zips(void)
+{
+  int accepted = 0, refused = 0, broken = 0, changed = 0, valid = 1;
+  gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+  for (int seed = 0; seed < 10; seed++) {
+    gsl_rng_set(r, 23 + (unsigned long)seed);
+    lr_mesh *m = two_patches();
+    lr_error err;
+    double left = -INFINITY, right = INFINITY;
+    for (int v = 0; v < m->nv; v++) {
+      int c = m->vf[3 * v] >= 0 ? m->vf[3 * v] : m->vf[3 * v + 1];
+      if (m->ring[c])
+        right = fmin(right, m->x[2 * v]);
+      else
+        left = fmax(left, m->x[2 * v]);
+    }
+    for (int v = 0; v < m->nv; v++) {
+      int c = m->vf[3 * v] >= 0 ? m->vf[3 * v] : m->vf[3 * v + 1];
+      if (m->ring[c])
+        m->x[2 * v] -= right - left - 1;
+    }
+    for (int v = 0; v < m->nv; v++) { /* jitter, kept where the cells stay simple and apart */
+      double ox = m->x[2 * v], oy = m->x[2 * v + 1];
+      m->x[2 * v] += gsl_ran_flat(r, -0.6, 0.6), m->x[2 * v + 1] += gsl_ran_flat(r, -0.6, 0.6);
+      int ok = 1;
+      for (int k = 0; k < 3; k++)
+        ok &= m->vf[3 * v + k] < 0 || lr_mesh_cell_valid(m, m->vf[3 * v + k]);
+      if (!ok || lr_mesh_overlap(m, &(int){0}, &(int){0}))
+        m->x[2 * v] = ox, m->x[2 * v + 1] = oy;
+    }
+    lr_mesh_reserve(m, 2);
+    valid &= lr_mesh_check(m, &err) == 0;
+    size_t sx = (size_t)m->nv * 2 * sizeof *m->x, scv = (size_t)m->nc * LR_MESH_MAXV * sizeof *m->cv;
+    size_t scn = (size_t)m->nc * sizeof *m->cn, svf = (size_t)m->nv * 3 * sizeof *m->vf;
+    double *x0 = malloc(sx);
+    int *cv0 = malloc(scv), *cn0 = malloc(scn), *vf0 = malloc(svf), live0 = live_vertices(m);
+    memcpy(x0, m->x, sx), memcpy(cv0, m->cv, scv), memcpy(cn0, m->cn, scn), memcpy(vf0, m->vf, svf);
+    for (int i = 0; i < m->ne && valid; i++) /* every (edge vertex, other part's edge-edge) pair within 6 um */
+      for (int j = 0; j < m->ne; j++) {
+        const lr_edge a = m->e[i], b = m->e[j];
+        if (a.right != LR_OUT || b.right != LR_OUT || m->ring[a.left] == m->ring[b.left])
+          continue;
+        const double *p = m->x + 2 * a.a, *q0 = m->x + 2 * b.a, *q1 = m->x + 2 * b.b;
+        double ex = q1[0] - q0[0], ey = q1[1] - q0[1], l2 = ex * ex + ey * ey;
+        double t = ((p[0] - q0[0]) * ex + (p[1] - q0[1]) * ey) / l2;
+        t = t < 0 ? 0 : t > 1 ? 1 : t;
+        if (hypot(p[0] - q0[0] - t * ex, p[1] - q0[1] - t * ey) > 6)
+          continue;
+        if (lr_topo_zip(m, a.a, b.a, b.b, 0.75, NULL) == LR_T1_OK) {
+          accepted++;
+          broken += lr_mesh_update_topology(m) || lr_mesh_check(m, &err) || live_vertices(m) != live0 + 2;
+        } else {
+          refused++;
+          changed += memcmp(x0, m->x, sx) || memcmp(cv0, m->cv, scv) || memcmp(cn0, m->cn, scn) ||
+                     memcmp(vf0, m->vf, svf);
+        }
+        memcpy(m->x, x0, sx), memcpy(m->cv, cv0, scv), memcpy(m->cn, cn0, scn), memcpy(m->vf, vf0, svf);
+        lr_mesh_update_topology(m);
+      }
+    free(x0), free(cv0), free(cn0), free(vf0);
+    lr_mesh_free(m);
+  }
+  gsl_rng_free(r);
+  printf("# zips: %d accepted (%d broken), %d refused (%d changed)\n", accepted, broken, refused, changed);
+  tap_ok(valid && accepted > 20 && broken == 0, "zips between two jittered patches leave a valid mesh, two vertices more");
+  tap_ok(refused > 20 && changed == 0, "a refused zip leaves the mesh exactly as it was");
+}
+
 int main(void)
 {
   lr_error err;
   test_polygons();
   test_random_t1s();
+  test_random_zips();
   lr_mesh *m = build(LR_GEOM_DISK, 0, 60);
   TAP_OK(m != NULL);
   TAP_OK(lr_mesh_check(m, &err) == 0);

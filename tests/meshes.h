@@ -4,7 +4,11 @@
 
 #include "mesh/mesh.h"
 
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
 #include <math.h>
+#include <stdlib.h>
+#include <string.h>
 
 /* Two patches of hexagonally packed cells (10 um apart), side by side, with a column of ghosts
    between them: two tissues whose edges face each other across about one cell width of
@@ -32,6 +36,61 @@ __attribute__((unused)) static int live_vertices(const lr_mesh *m)
   for (int v = 0; v < m->nv; v++)
     n += !lr_mesh_vertex_free(m, v);
   return n;
+}
+
+/* A copy of the mesh's primary arrays (positions, vertex lists, faces), to restore it or to
+   see whether anything changed. */
+typedef struct {
+  double *x;
+  int *cv, *cn, *vf;
+  size_t sx, scv, scn, svf;
+} mesh_copy;
+
+__attribute__((unused)) static void copy_take(mesh_copy *c, const lr_mesh *m)
+{
+  c->sx = (size_t)m->nv * 2 * sizeof *m->x, c->scv = (size_t)m->nc * LR_MESH_MAXV * sizeof *m->cv;
+  c->scn = (size_t)m->nc * sizeof *m->cn, c->svf = (size_t)m->nv * 3 * sizeof *m->vf;
+  if (!c->x)
+    c->x = malloc(c->sx), c->cv = malloc(c->scv), c->cn = malloc(c->scn), c->vf = malloc(c->svf);
+  memcpy(c->x, m->x, c->sx), memcpy(c->cv, m->cv, c->scv), memcpy(c->cn, m->cn, c->scn),
+      memcpy(c->vf, m->vf, c->svf);
+}
+
+__attribute__((unused)) static int copy_differs(const mesh_copy *c, const lr_mesh *m)
+{
+  return memcmp(c->x, m->x, c->sx) || memcmp(c->cv, m->cv, c->scv) || memcmp(c->cn, m->cn, c->scn) ||
+         memcmp(c->vf, m->vf, c->svf);
+}
+
+/* Puts the arrays back and derives the edges again. */
+__attribute__((unused)) static void copy_restore(const mesh_copy *c, lr_mesh *m)
+{
+  memcpy(m->x, c->x, c->sx), memcpy(m->cv, c->cv, c->scv), memcpy(m->cn, c->cn, c->scn),
+      memcpy(m->vf, c->vf, c->svf);
+  lr_mesh_update_topology(m);
+}
+
+__attribute__((unused)) static void copy_free(mesh_copy *c)
+{
+  free(c->x), free(c->cv), free(c->cn), free(c->vf);
+}
+
+/* Sweeps of random vertex moves of up to amp in x and y, each kept only if the vertex's cells
+   stay simple and no cells overlap: a deformed, still valid tissue. */
+__attribute__((unused)) static void jitter(lr_mesh *m, gsl_rng *r, double amp, int sweeps)
+{
+  for (int sweep = 0; sweep < sweeps; sweep++)
+    for (int v = 0; v < m->nv; v++) {
+      if (lr_mesh_vertex_free(m, v))
+        continue;
+      double ox = m->x[2 * v], oy = m->x[2 * v + 1];
+      m->x[2 * v] += gsl_ran_flat(r, -amp, amp), m->x[2 * v + 1] += gsl_ran_flat(r, -amp, amp);
+      int ok = 1, ov, oc;
+      for (int k = 0; k < 3; k++)
+        ok &= m->vf[3 * v + k] < 0 || lr_mesh_cell_valid(m, m->vf[3 * v + k]);
+      if (!ok || lr_mesh_overlap(m, &ov, &oc))
+        m->x[2 * v] = ox, m->x[2 * v + 1] = oy;
+    }
 }
 
 #endif

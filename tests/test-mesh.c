@@ -119,54 +119,36 @@ static void test_random_t1s(void)
   lr_mesh *m = build(LR_GEOM_DISK, 0, 60);
   gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(r, 17);
-  /* shaken hard, one vertex at a time, each move kept only if its cells stay simple:
-     squeezed, concave cells */
-  for (int sweep = 0; sweep < 20; sweep++)
-    for (int v = 0; v < m->nv; v++) {
-      double ox = m->x[2 * v], oy = m->x[2 * v + 1];
-      m->x[2 * v] += gsl_ran_flat(r, -1, 1), m->x[2 * v + 1] += gsl_ran_flat(r, -1, 1);
-      int ok = 1;
-      for (int k = 0; k < 3; k++)
-        ok &= m->vf[3 * v + k] < 0 || lr_mesh_cell_valid(m, m->vf[3 * v + k]);
-      if (!ok || lr_mesh_overlap(m, &(int){0}, &(int){0}))
-        m->x[2 * v] = ox, m->x[2 * v + 1] = oy;
-    }
+  jitter(m, r, 1, 20); /* shaken hard: squeezed, concave cells */
   lr_error err;
   int accepted = 0, refused = 0, broken = 0, changed = 0, fallback = 0, tried = 0;
-  size_t sx = (size_t)m->nv * 2 * sizeof *m->x, scv = (size_t)m->nc * LR_MESH_MAXV * sizeof *m->cv;
-  size_t scn = (size_t)m->nc * sizeof *m->cn, svf = (size_t)m->nv * 3 * sizeof *m->vf;
-  double *x0 = malloc(sx), *x1 = malloc(sx);
-  int *cv0 = malloc(scv), *cn0 = malloc(scn), *vf0 = malloc(svf);
-  if (lr_mesh_check(m, &err) == 0) {
-    memcpy(x0, m->x, sx), memcpy(cv0, m->cv, scv), memcpy(cn0, m->cn, scn), memcpy(vf0, m->vf, svf);
-    for (int trial = 0; trial < 2000; trial++) {
-      const lr_edge e = m->e[gsl_rng_uniform_int(r, (unsigned long)m->ne)];
-      double ex = m->x[2 * e.b] - m->x[2 * e.a], ey = m->x[2 * e.b + 1] - m->x[2 * e.a + 1];
-      shrink(m, e.a, e.b);
-      if (lr_mesh_check(m, &err) == 0) { /* the shrunk mesh is valid: try the T1 */
-        tried++;
-        memcpy(x1, m->x, sx);
-        lr_t1 t1;
-        if (lr_topo_t1(m, e.a, e.b, 0.75, &t1) == LR_T1_OK) {
-          accepted++;
-          broken += lr_mesh_update_topology(m) || lr_mesh_check(m, &err);
-          double nx = m->x[2 * t1.vb] - m->x[2 * t1.va], ny = m->x[2 * t1.vb + 1] - m->x[2 * t1.va + 1];
-          fallback += fabs(nx * ex + ny * ey) > 1e-9 * hypot(ex, ey) || fabs(hypot(nx, ny) - 0.75) > 1e-9;
-        } else {
-          refused++;
-          changed += memcmp(x1, m->x, sx) || memcmp(cv0, m->cv, scv) || memcmp(cn0, m->cn, scn) ||
-                     memcmp(vf0, m->vf, svf);
-        }
+  mesh_copy start = {0}, shrunk = {0};
+  copy_take(&start, m);
+  for (int trial = 0; trial < 2000 && lr_mesh_check(m, &err) == 0; trial++) {
+    const lr_edge e = m->e[gsl_rng_uniform_int(r, (unsigned long)m->ne)];
+    double ex = m->x[2 * e.b] - m->x[2 * e.a], ey = m->x[2 * e.b + 1] - m->x[2 * e.a + 1];
+    shrink(m, e.a, e.b);
+    if (lr_mesh_check(m, &err) == 0) { /* the shrunk mesh is valid: try the T1 */
+      tried++;
+      copy_take(&shrunk, m);
+      lr_t1 t1;
+      if (lr_topo_t1(m, e.a, e.b, 0.75, &t1) == LR_T1_OK) {
+        accepted++;
+        broken += lr_mesh_update_topology(m) || lr_mesh_check(m, &err);
+        double nx = m->x[2 * t1.vb] - m->x[2 * t1.va], ny = m->x[2 * t1.vb + 1] - m->x[2 * t1.va + 1];
+        fallback += fabs(nx * ex + ny * ey) > 1e-9 * hypot(ex, ey) || fabs(hypot(nx, ny) - 0.75) > 1e-9;
+      } else {
+        refused++;
+        changed += copy_differs(&shrunk, m);
       }
-      memcpy(m->x, x0, sx), memcpy(m->cv, cv0, scv), memcpy(m->cn, cn0, scn), memcpy(m->vf, vf0, svf);
-      lr_mesh_update_topology(m);
     }
+    copy_restore(&start, m);
   }
   printf("# %d T1s tried: %d accepted (%d placed by the fallback), %d refused\n", tried, accepted, fallback, refused);
   tap_ok(accepted > 100 && broken == 0, "random T1s on a shaken disk leave a valid mesh");
   tap_ok(refused > 0 && changed == 0, "a refused T1 leaves the mesh exactly as it was");
   tap_ok(fallback > 0, "the fallback placements are among them");
-  free(x0), free(x1), free(cv0), free(cn0), free(vf0);
+  copy_free(&start), copy_free(&shrunk);
   gsl_rng_free(r);
   lr_mesh_free(m);
 }
@@ -195,22 +177,12 @@ static void test_random_zips(void)
       if (m->ring[c])
         m->x[2 * v] -= right - left - 1;
     }
-    for (int v = 0; v < m->nv; v++) { /* jitter, kept where the cells stay simple and apart */
-      double ox = m->x[2 * v], oy = m->x[2 * v + 1];
-      m->x[2 * v] += gsl_ran_flat(r, -0.6, 0.6), m->x[2 * v + 1] += gsl_ran_flat(r, -0.6, 0.6);
-      int ok = 1;
-      for (int k = 0; k < 3; k++)
-        ok &= m->vf[3 * v + k] < 0 || lr_mesh_cell_valid(m, m->vf[3 * v + k]);
-      if (!ok || lr_mesh_overlap(m, &(int){0}, &(int){0}))
-        m->x[2 * v] = ox, m->x[2 * v + 1] = oy;
-    }
+    jitter(m, r, 0.6, 1);
     lr_mesh_reserve(m, 2);
     valid &= lr_mesh_check(m, &err) == 0;
-    size_t sx = (size_t)m->nv * 2 * sizeof *m->x, scv = (size_t)m->nc * LR_MESH_MAXV * sizeof *m->cv;
-    size_t scn = (size_t)m->nc * sizeof *m->cn, svf = (size_t)m->nv * 3 * sizeof *m->vf;
-    double *x0 = malloc(sx);
-    int *cv0 = malloc(scv), *cn0 = malloc(scn), *vf0 = malloc(svf), live0 = live_vertices(m);
-    memcpy(x0, m->x, sx), memcpy(cv0, m->cv, scv), memcpy(cn0, m->cn, scn), memcpy(vf0, m->vf, svf);
+    int live0 = live_vertices(m);
+    mesh_copy start = {0};
+    copy_take(&start, m);
     for (int i = 0; i < m->ne && valid; i++) /* every (edge vertex, other part's edge-edge) pair within 6 um */
       for (int j = 0; j < m->ne; j++) {
         const lr_edge a = m->e[i], b = m->e[j];
@@ -227,13 +199,11 @@ static void test_random_zips(void)
           broken += lr_mesh_update_topology(m) || lr_mesh_check(m, &err) || live_vertices(m) != live0 + 2;
         } else {
           refused++;
-          changed += memcmp(x0, m->x, sx) || memcmp(cv0, m->cv, scv) || memcmp(cn0, m->cn, scn) ||
-                     memcmp(vf0, m->vf, svf);
+          changed += copy_differs(&start, m);
         }
-        memcpy(m->x, x0, sx), memcpy(m->cv, cv0, scv), memcpy(m->cn, cn0, scn), memcpy(m->vf, vf0, svf);
-        lr_mesh_update_topology(m);
+        copy_restore(&start, m);
       }
-    free(x0), free(cv0), free(cn0), free(vf0);
+    copy_free(&start);
     lr_mesh_free(m);
   }
   gsl_rng_free(r);

@@ -2,7 +2,8 @@
    counter-clockwise polygon, three faces a vertex, consistent incidence, degree 3, planarity)
    on constructed cases: bulk T1, edge detachment, edge joining, zips across the exterior, splits,
    a hole closing, and the refusals; on random T1s in a shaken tissue (with the fallback
-   placements of the new edge and the rollback of refused ones); and the polygon check. */
+   placements of the new edge and the rollback of refused ones); on random zips and one whose
+   geometry fails after the change (its rollback); and the polygon check. */
 #include "mesh/mesh.h"
 #include "mesh/pattern.h"
 #include "mesh/topo.h"
@@ -212,10 +213,48 @@ static void test_random_zips(void)
   tap_ok(refused > 20 && changed == 0, "a refused zip leaves the mesh exactly as it was");
 }
 
+/* A zip whose geometry fails after the change (the strip C gains would cover a vertex of the
+   other patch) is rolled back: every array, free slots included, as it was. */
+static void test_zip_rollback(void)
+{
+  lr_mesh *m = two_patches();
+  lr_error err;
+  lr_mesh_reserve(m, 2);
+  int v = -1, p = -1, q = -1, u = -1;
+  double best = 1e9;
+  for (int k = 0; k < m->ne; k++) /* the closest (edge vertex, facing edge-edge) pair */
+    for (int j = 0; j < m->ne; j++) {
+      if (m->e[k].right != LR_OUT || m->ring[m->e[k].left] != 0 || m->e[j].right != LR_OUT ||
+          m->ring[m->e[j].left] != 1)
+        continue;
+      const double *xv = m->x + 2 * m->e[k].b, *xa = m->x + 2 * m->e[j].a, *xb = m->x + 2 * m->e[j].b;
+      double d = hypot(0.5 * (xa[0] + xb[0]) - xv[0], 0.5 * (xa[1] + xb[1]) - xv[1]);
+      if (d < best) /* v ends an edge-edge u -> v of its cell */
+        best = d, u = m->e[k].a, v = m->e[k].b, p = m->e[j].a, q = m->e[j].b;
+    }
+  const double *xp = m->x + 2 * p, *xq = m->x + 2 * q;
+  double tx = xq[0] - xp[0], ty = xq[1] - xp[1], len = hypot(tx, ty), mx = 0.5 * (xp[0] + xq[0]), my = 0.5 * (xp[1] + xq[1]);
+  tx /= len, ty /= len; /* (ty, -tx) points into the exterior */
+  m->x[2 * v] = mx + 0.2 * ty, m->x[2 * v + 1] = my - 0.2 * tx;
+  /* u in the strip the zip gives C: 0.05 um off its edge, 0.4 um from the foot along it */
+  m->x[2 * u] = mx + 0.4 * tx + 0.05 * ty, m->x[2 * u + 1] = my + 0.4 * ty - 0.05 * tx;
+  int valid = lr_mesh_update_topology(m) == 0 && lr_mesh_check(m, &err) == 0;
+  if (!valid)
+    printf("# %s\n", err.msg);
+  mesh_copy before = {0};
+  copy_take(&before, m);
+  lr_t1_refusal why = lr_topo_zip(m, v, p, q, 0.75, NULL);
+  tap_ok(valid && why == LR_T1_INVALID, "a zip that would make its edge's cell cover a vertex is refused");
+  tap_ok(!copy_differs(&before, m), "and rolled back: every array (free slots included) as it was");
+  copy_free(&before);
+  lr_mesh_free(m);
+}
+
 int main(void)
 {
   lr_error err;
   test_polygons();
+  test_zip_rollback();
   test_random_t1s();
   test_random_zips();
   lr_mesh *m = build(LR_GEOM_DISK, 0, 60);

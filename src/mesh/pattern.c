@@ -1,6 +1,8 @@
 /* Adhesive patterns: signed distance, and seed points for the initial tissue. */
 #include "mesh/pattern.h"
 
+#include "base/grow.h"
+
 #include <gsl/gsl_randist.h>
 #include <math.h>
 #include <stdlib.h>
@@ -82,16 +84,9 @@ static int push(seeds *s, double x, double y, int real, int ring)
 {
   if (s->n == s->cap) {
     int cap = s->cap ? 2 * s->cap : 1024;
-    double *nx = realloc(s->x, (size_t)cap * 2 * sizeof *nx);
-    if (nx)
-      s->x = nx;
-    int *nr = nx ? realloc(s->real, (size_t)cap * sizeof *nr) : NULL;
-    if (nr)
-      s->real = nr;
-    int *ng = nr ? realloc(s->ring, (size_t)cap * sizeof *ng) : NULL;
-    if (!ng)
+    if (lr_grow_double(&s->x, (size_t)cap * 2) || lr_grow_int(&s->real, (size_t)cap) ||
+        lr_grow_int(&s->ring, (size_t)cap))
       return LR_ENOMEM;
-    s->ring = ng;
     s->cap = cap;
   }
   s->x[2 * s->n] = x, s->x[2 * s->n + 1] = y;

@@ -2,6 +2,7 @@
 #include "model/contact.h"
 
 #include "base/error.h"
+#include "base/grow.h"
 #include "model/forces.h"
 
 #include <math.h>
@@ -29,10 +30,9 @@ static int push_pair(lr_contact *c, int v, int k)
 {
   if (c->npairs == c->cap_pairs) {
     int cap = c->cap_pairs ? 2 * c->cap_pairs : 256;
-    int *pr = realloc(c->pairs, (size_t)cap * 2 * sizeof *pr);
-    if (!pr)
+    if (lr_grow_int(&c->pairs, (size_t)cap * 2))
       return LR_ENOMEM;
-    c->pairs = pr, c->cap_pairs = cap;
+    c->cap_pairs = cap;
   }
   c->pairs[2 * c->npairs] = v, c->pairs[2 * c->npairs + 1] = k;
   c->npairs++;
@@ -70,10 +70,9 @@ static int build(lr_contact *c, const lr_mesh *m, double cut)
   }
   int nbins = c->nx * c->ny;
   if (nbins > c->cap_bins) {
-    int *h = realloc(c->head, (size_t)nbins * sizeof *h);
-    if (!h)
+    if (lr_grow_int(&c->head, (size_t)nbins))
       return LR_ENOMEM;
-    c->head = h, c->cap_bins = nbins;
+    c->cap_bins = nbins;
   }
   for (int i = 0; i < nbins; i++)
     c->head[i] = -1;
@@ -89,13 +88,9 @@ static int build(lr_contact *c, const lr_mesh *m, double cut)
       for (int ix = ax; ix <= bx; ix++) {
         if (used == c->cap_items) {
           int cap = c->cap_items ? 2 * c->cap_items : 1024;
-          int *nx = realloc(c->next, (size_t)cap * sizeof *nx);
-          if (nx)
-            c->next = nx;
-          int *it = nx ? realloc(c->item, (size_t)cap * sizeof *it) : NULL;
-          if (!it)
+          if (lr_grow_int(&c->next, (size_t)cap) || lr_grow_int(&c->item, (size_t)cap))
             return LR_ENOMEM;
-          c->item = it, c->cap_items = cap;
+          c->cap_items = cap;
         }
         int bin = iy * c->nx + ix;
         c->item[used] = k;
@@ -141,10 +136,9 @@ double lr_contact_forces(lr_contact *c, const lr_mesh *m, double *f)
     return 0;
   if (needs_build(c, m)) {
     if (m->nv > c->cap_ref) {
-      double *x = realloc(c->x_ref, (size_t)m->nv * 2 * sizeof *x);
-      if (!x)
+      if (lr_grow_double(&c->x_ref, (size_t)m->nv * 2))
         return NAN;
-      c->x_ref = x, c->cap_ref = m->nv;
+      c->cap_ref = m->nv;
     }
     if (build(c, m, c->delta + 2 * c->max_move + c->skin))
       return NAN;

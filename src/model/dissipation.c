@@ -2,6 +2,7 @@
 #include "model/dissipation.h"
 
 #include "base/error.h"
+#include "base/grow.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -55,30 +56,16 @@ void lr_viscous_force(const lr_mesh *m, double eta, const double *v, double *out
 
 static int reserve(lr_wet_solver *s, const lr_mesh *m)
 {
+  size_t n2 = (size_t)m->nv * 2;
   if (m->nv > s->cap_v) {
-    double *r = realloc(s->r, (size_t)m->nv * 2 * sizeof *r);
-    if (r)
-      s->r = r;
-    double *z = r ? realloc(s->z, (size_t)m->nv * 2 * sizeof *z) : NULL;
-    if (z)
-      s->z = z;
-    double *p = z ? realloc(s->p, (size_t)m->nv * 2 * sizeof *p) : NULL;
-    if (p)
-      s->p = p;
-    double *q = p ? realloc(s->q, (size_t)m->nv * 2 * sizeof *q) : NULL;
-    if (q)
-      s->q = q;
-    double *pi = q ? realloc(s->pinv, (size_t)m->nv * 4 * sizeof *pi) : NULL;
-    if (!pi)
+    if (lr_grow_double(&s->r, n2) || lr_grow_double(&s->z, n2) || lr_grow_double(&s->p, n2) ||
+        lr_grow_double(&s->q, n2) || lr_grow_double(&s->pinv, 2 * n2))
       return LR_ENOMEM;
-    s->pinv = pi;
     s->cap_v = m->nv;
   }
   if (m->ne > s->cap_e) {
-    double *t = realloc(s->t, (size_t)m->ne * 2 * sizeof *t);
-    if (!t)
+    if (lr_grow_double(&s->t, (size_t)m->ne * 2))
       return LR_ENOMEM;
-    s->t = t;
     s->cap_e = m->ne;
   }
   return LR_OK;

@@ -29,6 +29,50 @@ static lr_mesh *two_patches(void)
   return lr_mesh_voronoi(pts, real, ring, n, &err);
 }
 
+/* The patch (0 left, 1 right) of vertex v: its first cell's ring. */
+static int patch_of(const lr_mesh *m, int v)
+{
+  for (int k = 0; k < 3; k++)
+    if (m->vf[3 * v + k] >= 0)
+      return m->ring[m->vf[3 * v + k]];
+  return 0;
+}
+
+/* The two patches with the right one moved left until gap um separate their extreme x. */
+__attribute__((unused)) static lr_mesh *two_patches_apart(double gap)
+{
+  lr_mesh *m = two_patches();
+  double left = -INFINITY, right = INFINITY;
+  for (int v = 0; v < m->nv; v++)
+    if (patch_of(m, v))
+      right = fmin(right, m->x[2 * v]);
+    else
+      left = fmax(left, m->x[2 * v]);
+  for (int v = 0; v < m->nv; v++)
+    if (patch_of(m, v))
+      m->x[2 * v] -= right - left - gap;
+  return m;
+}
+
+/* The facing pair closest across the gap: an edge-edge k of the left patch, whose vertex
+   e[k].a (end 0) or e[k].b (end 1) is nearest to the midpoint of an edge-edge j of the right
+   patch. */
+__attribute__((unused)) static void facing_edges(const lr_mesh *m, int end, int *k_out, int *j_out)
+{
+  double best = INFINITY;
+  for (int k = 0; k < m->ne; k++)
+    for (int j = 0; j < m->ne; j++) {
+      if (m->e[k].right != LR_OUT || m->ring[m->e[k].left] != 0 || m->e[j].right != LR_OUT ||
+          m->ring[m->e[j].left] != 1)
+        continue;
+      const double *xv = m->x + 2 * (end ? m->e[k].b : m->e[k].a), *xa = m->x + 2 * m->e[j].a,
+                   *xb = m->x + 2 * m->e[j].b;
+      double d = hypot(0.5 * (xa[0] + xb[0]) - xv[0], 0.5 * (xa[1] + xb[1]) - xv[1]);
+      if (d < best)
+        best = d, *k_out = k, *j_out = j;
+    }
+}
+
 /* Vertex slots in use. */
 __attribute__((unused)) static int live_vertices(const lr_mesh *m)
 {

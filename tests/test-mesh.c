@@ -163,21 +163,8 @@ static void test_random_zips(void)
   gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
   for (int seed = 0; seed < 10; seed++) {
     gsl_rng_set(r, 23 + (unsigned long)seed);
-    lr_mesh *m = two_patches();
+    lr_mesh *m = two_patches_apart(1);
     lr_error err;
-    double left = -INFINITY, right = INFINITY;
-    for (int v = 0; v < m->nv; v++) {
-      int c = m->vf[3 * v] >= 0 ? m->vf[3 * v] : m->vf[3 * v + 1];
-      if (m->ring[c])
-        right = fmin(right, m->x[2 * v]);
-      else
-        left = fmax(left, m->x[2 * v]);
-    }
-    for (int v = 0; v < m->nv; v++) {
-      int c = m->vf[3 * v] >= 0 ? m->vf[3 * v] : m->vf[3 * v + 1];
-      if (m->ring[c])
-        m->x[2 * v] -= right - left - 1;
-    }
     jitter(m, r, 0.6, 1);
     lr_mesh_reserve(m, 2);
     valid &= lr_mesh_check(m, &err) == 0;
@@ -220,18 +207,9 @@ static void test_zip_rollback(void)
   lr_mesh *m = two_patches();
   lr_error err;
   lr_mesh_reserve(m, 2);
-  int v = -1, p = -1, q = -1, u = -1;
-  double best = 1e9;
-  for (int k = 0; k < m->ne; k++) /* the closest (edge vertex, facing edge-edge) pair */
-    for (int j = 0; j < m->ne; j++) {
-      if (m->e[k].right != LR_OUT || m->ring[m->e[k].left] != 0 || m->e[j].right != LR_OUT ||
-          m->ring[m->e[j].left] != 1)
-        continue;
-      const double *xv = m->x + 2 * m->e[k].b, *xa = m->x + 2 * m->e[j].a, *xb = m->x + 2 * m->e[j].b;
-      double d = hypot(0.5 * (xa[0] + xb[0]) - xv[0], 0.5 * (xa[1] + xb[1]) - xv[1]);
-      if (d < best) /* v ends an edge-edge u -> v of its cell */
-        best = d, u = m->e[k].a, v = m->e[k].b, p = m->e[j].a, q = m->e[j].b;
-    }
+  int k, j;
+  facing_edges(m, 1, &k, &j); /* v ends an edge-edge u -> v of its cell */
+  int u = m->e[k].a, v = m->e[k].b, p = m->e[j].a, q = m->e[j].b;
   const double *xp = m->x + 2 * p, *xq = m->x + 2 * q;
   double tx = xq[0] - xp[0], ty = xq[1] - xp[1], len = hypot(tx, ty), mx = 0.5 * (xp[0] + xq[0]), my = 0.5 * (xp[1] + xq[1]);
   tx /= len, ty /= len; /* (ty, -tx) points into the exterior */
@@ -310,18 +288,9 @@ int main(void)
   m = two_patches();
   TAP_OK(m && lr_mesh_check(m, &err) == 0 && lr_mesh_reserve(m, 4) == 0);
   {
-    int v = -1, p = -1, q = -1;
-    double best = 1e9;
-    for (int k = 0; k < m->ne; k++) /* the closest (edge vertex, facing edge-edge) pair */
-      for (int j = 0; j < m->ne; j++) {
-        if (m->e[k].right != LR_OUT || m->ring[m->e[k].left] != 0 || m->e[j].right != LR_OUT ||
-            m->ring[m->e[j].left] != 1)
-          continue;
-        const double *xv = m->x + 2 * m->e[k].a, *xa = m->x + 2 * m->e[j].a, *xb = m->x + 2 * m->e[j].b;
-        double d = hypot(0.5 * (xa[0] + xb[0]) - xv[0], 0.5 * (xa[1] + xb[1]) - xv[1]);
-        if (d < best)
-          best = d, v = m->e[k].a, p = m->e[j].a, q = m->e[j].b;
-      }
+    int ek, ej;
+    facing_edges(m, 0, &ek, &ej);
+    int v = m->e[ek].a, p = m->e[ej].a, q = m->e[ej].b;
     const double *xp = m->x + 2 * p, *xq = m->x + 2 * q;
     double tx = xq[0] - xp[0], ty = xq[1] - xp[1], len = hypot(tx, ty);
     tx /= len, ty /= len;

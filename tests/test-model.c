@@ -282,16 +282,7 @@ static void test_modes(void)
 /* Two hexagonal patches pushed to within a fraction of the contact range of each other. */
 static lr_mesh *touching_patches(void)
 {
-  lr_mesh *m = two_patches();
-  double left = -INFINITY, right = INFINITY;
-  for (int v = 0; v < m->nv; v++)
-    if (lr_vertex_ring(m, v))
-      right = fmin(right, m->x[2 * v]);
-    else
-      left = fmax(left, m->x[2 * v]);
-  for (int v = 0; v < m->nv; v++)
-    if (lr_vertex_ring(m, v))
-      m->x[2 * v] -= right - left - 0.2;
+  lr_mesh *m = two_patches_apart(0.2);
   gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(r, 11);
   for (int i = 0; i < 2 * m->nv; i++)

@@ -112,20 +112,20 @@ static void test_polygons(void)
   tap_ok(!polygon_valid(square_cw, 4), "a clockwise square is not");
 }
 
-/* T1s on random short edges of a shaken disk: an accepted one leaves a mesh that passes every
-   invariant, a refused one leaves the mesh exactly as it was. Counts the T1s whose new edge is
-   not the perpendicular of full length (the fallback placements). */
+/* T1s on random short edges of a shaken disk, reborn 0.75 or 3 um long: an accepted one leaves a
+   mesh that passes every invariant, a refused one leaves the mesh exactly as it was. Counts the
+   T1s whose new edge is not the perpendicular of full length (the fallback placements). */
 static void test_random_t1s(void)
 {
   lr_mesh *m = build(LR_GEOM_DISK, 0, 60);
   gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(r, 17);
-  jitter(m, r, 1, 20); /* shaken hard: squeezed, concave cells */
+  jitter(m, r, 1.5, 20); /* shaken hard: squeezed, concave cells */
   lr_error err;
   int accepted = 0, refused = 0, broken = 0, changed = 0, fallback = 0, tried = 0;
   mesh_copy start = {0}, shrunk = {0};
   copy_take(&start, m);
-  for (int trial = 0; trial < 2000 && lr_mesh_check(m, &err) == 0; trial++) {
+  for (int trial = 0; trial < 6000 && lr_mesh_check(m, &err) == 0; trial++) {
     const lr_edge e = m->e[gsl_rng_uniform_int(r, (unsigned long)m->ne)];
     double ex = m->x[2 * e.b] - m->x[2 * e.a], ey = m->x[2 * e.b + 1] - m->x[2 * e.a + 1];
     shrink(m, e.a, e.b);
@@ -133,11 +133,12 @@ static void test_random_t1s(void)
       tried++;
       copy_take(&shrunk, m);
       lr_t1 t1;
-      if (lr_topo_t1(m, e.a, e.b, 0.75, &t1) == LR_T1_OK) {
+      double len = trial % 2 ? 0.75 : 3; /* the long new edges are the ones often refused */
+      if (lr_topo_t1(m, e.a, e.b, len, &t1) == LR_T1_OK) {
         accepted++;
         broken += lr_mesh_update_topology(m) || lr_mesh_check(m, &err);
         double nx = m->x[2 * t1.vb] - m->x[2 * t1.va], ny = m->x[2 * t1.vb + 1] - m->x[2 * t1.va + 1];
-        fallback += fabs(nx * ex + ny * ey) > 1e-9 * hypot(ex, ey) || fabs(hypot(nx, ny) - 0.75) > 1e-9;
+        fallback += fabs(nx * ex + ny * ey) > 1e-9 * hypot(ex, ey) || fabs(hypot(nx, ny) - len) > 1e-9;
       } else {
         refused++;
         changed += copy_differs(&shrunk, m);

@@ -619,6 +619,28 @@ lr_mesh *lr_mesh_voronoi(const double *pts, const int *real, const int *ring, in
     pi++;
   }
   free(start);
+  /* number the vertices in the order the cells (seed order: lattice rows) first name them, so
+     that neighbouring cells' vertices lie close in memory (qhull's facet order is scattered;
+     a 1e4-cell disk spent its steps in cache misses) */
+  int *renum = vid; /* reused: the triangle ids are no longer needed */
+  double *xs = cc;
+  for (int v = 0; v < nv; v++)
+    renum[v] = -1;
+  int next = 0;
+  for (int c = 0; c < nc; c++)
+    for (int k = 0; k < m->cn[c]; k++) {
+      int *id = &m->cv[(size_t)c * LR_MESH_MAXV + k];
+      if (renum[*id] < 0)
+        renum[*id] = next++;
+      *id = renum[*id];
+    }
+  int *vfs = fan_items; /* 3 ntri >= 3 nv ints */
+  memcpy(xs, m->x, (size_t)nv * 2 * sizeof *xs);
+  memcpy(vfs, m->vf, (size_t)nv * 3 * sizeof *vfs);
+  for (int v = 0; v < nv; v++) {
+    memcpy(m->x + 2 * renum[v], xs + 2 * v, 2 * sizeof *xs);
+    memcpy(m->vf + 3 * renum[v], vfs + 3 * v, 3 * sizeof *vfs);
+  }
   if (lr_mesh_update_topology(m)) {
     lr_error_set(err, LR_ENOMEM, "out of memory");
     lr_mesh_free(m);

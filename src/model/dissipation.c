@@ -59,7 +59,7 @@ static int reserve(lr_wet_solver *s, const lr_mesh *m)
   size_t n2 = (size_t)m->nv * 2;
   if (m->nv > s->cap_v) {
     if (lr_grow_double(&s->r, n2) || lr_grow_double(&s->z, n2) || lr_grow_double(&s->p, n2) ||
-        lr_grow_double(&s->q, n2) || lr_grow_double(&s->pinv, 2 * n2))
+        lr_grow_double(&s->q, n2) || lr_grow_double(&s->pinv, 3 * (size_t)m->nv))
       return LR_ENOMEM;
     s->cap_v = m->nv;
   }
@@ -71,18 +71,33 @@ static int reserve(lr_wet_solver *s, const lr_mesh *m)
   return LR_OK;
 }
 
+/* q += eta sum_edges t (t . (x_a - x_b)) (e_a - e_b); returns eta sum_edges (t . (x_a - x_b))^2 */
+static double add_edges(const lr_wet_solver *s, const lr_mesh *m, double eta, const double *x, double *q)
+{
+  double sum = 0;
+  for (int k = 0; k < m->ne; k++) {
+    int a = m->e[k].a, b = m->e[k].b;
+    double tx = s->t[2 * k], ty = s->t[2 * k + 1];
+    double dx = tx * (x[2 * a] - x[2 * b]) + ty * (x[2 * a + 1] - x[2 * b + 1]), d = eta * dx;
+    q[2 * a] += d * tx, q[2 * a + 1] += d * ty;
+    q[2 * b] -= d * tx, q[2 * b + 1] -= d * ty;
+    sum += d * dx;
+  }
+  return sum;
+}
+
 int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *w, double xi, double eta,
                     const double *f, double tol, double *v)
 {
   if (reserve(s, m))
     return LR_ENOMEM;
   int n2 = 2 * m->nv;
-  double *r = s->r, *z = s->z, *p = s->p, *q = s->q, fnorm = 0;
-  /* one pass over the vertices and one over the edges assemble the 2x2 diagonal blocks
-     xi w_i I + eta sum t t^T (the preconditioner), the edge units and q = A v */
+  double *r = s->r, *z = s->z, *p = s->p, *q = s->q, *pb = s->pinv, fnorm = 0;
+  /* the symmetric 2x2 diagonal blocks xi w_i I + eta sum t t^T (the preconditioner, stored as
+     xx, xy, yy), the edge units and q = A v */
   for (int i = 0; i < m->nv; i++) {
-    double d = xi * w[i], *b = s->pinv + 4 * i;
-    b[0] = b[3] = d, b[1] = b[2] = 0;
+    double d = xi * w[i];
+    pb[3 * i] = pb[3 * i + 2] = d, pb[3 * i + 1] = 0;
     q[2 * i] = d * v[2 * i], q[2 * i + 1] = d * v[2 * i + 1];
     fnorm += f[2 * i] * f[2 * i] + f[2 * i + 1] * f[2 * i + 1];
   }
@@ -93,13 +108,10 @@ int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *w, double 
     double inv = len > 0 ? 1 / len : 0, tx = dx * inv, ty = dy * inv;
     s->t[2 * k] = tx, s->t[2 * k + 1] = ty;
     double txx = eta * tx * tx, txy = eta * tx * ty, tyy = eta * ty * ty;
-    double *ba = s->pinv + 4 * a, *bb = s->pinv + 4 * b;
-    ba[0] += txx, ba[1] += txy, ba[2] += txy, ba[3] += tyy;
-    bb[0] += txx, bb[1] += txy, bb[2] += txy, bb[3] += tyy;
-    double d = eta * (tx * (v[2 * a] - v[2 * b]) + ty * (v[2 * a + 1] - v[2 * b + 1]));
-    q[2 * a] += d * tx, q[2 * a + 1] += d * ty;
-    q[2 * b] -= d * tx, q[2 * b + 1] -= d * ty;
+    pb[3 * a] += txx, pb[3 * a + 1] += txy, pb[3 * a + 2] += tyy;
+    pb[3 * b] += txx, pb[3 * b + 1] += txy, pb[3 * b + 2] += tyy;
   }
+  add_edges(s, m, eta, v, q);
   fnorm = sqrt(fnorm);
   if (fnorm == 0) {
     memset(v, 0, (size_t)n2 * sizeof *v);
@@ -109,45 +121,39 @@ int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *w, double 
   }
   double rz = 0, rr = 0;
   for (int i = 0; i < m->nv; i++) {
-    double *b = s->pinv + 4 * i, inv = 1 / (b[0] * b[3] - b[1] * b[2]), b0 = b[0];
-    b[0] = b[3] * inv, b[3] = b0 * inv, b[1] = -b[1] * inv, b[2] = -b[2] * inv;
+    double *b = pb + 3 * i, inv = 1 / (b[0] * b[2] - b[1] * b[1]), b0 = b[0];
+    b[0] = b[2] * inv, b[2] = b0 * inv, b[1] = -b[1] * inv;
     double rx = f[2 * i] - q[2 * i], ry = f[2 * i + 1] - q[2 * i + 1];
-    double zx = b[0] * rx + b[1] * ry, zy = b[2] * rx + b[3] * ry;
-    r[2 * i] = rx, r[2 * i + 1] = ry, p[2 * i] = zx, p[2 * i + 1] = zy;
+    double zx = b[0] * rx + b[1] * ry, zy = b[1] * rx + b[2] * ry;
+    r[2 * i] = rx, r[2 * i + 1] = ry, z[2 * i] = zx, z[2 * i + 1] = zy;
+    p[2 * i] = 0, p[2 * i + 1] = 0; /* the first direction is z + 0 p: p must be finite */
     rz += rx * zx + ry * zy, rr += rx * rx + ry * ry;
   }
   int it = 0, maxit = 10 * m->nv + 20;
-  double goal = tol * fnorm;
+  double goal = tol * fnorm, beta = 0;
   while (sqrt(rr) > goal && it < maxit) {
-    /* q = A p, with p . A p = sum_i xi w_i |p_i|^2 + eta sum_edges (t . (p_a - p_b))^2 */
+    /* p = z + beta p (beta = 0 at first), q = A p, with
+       p . A p = sum_i xi w_i |p_i|^2 + eta sum_edges (t . (p_a - p_b))^2 */
     double pq = 0;
     for (int i = 0; i < m->nv; i++) {
-      double d = xi * w[i];
-      q[2 * i] = d * p[2 * i], q[2 * i + 1] = d * p[2 * i + 1];
-      pq += d * (p[2 * i] * p[2 * i] + p[2 * i + 1] * p[2 * i + 1]);
+      double d = xi * w[i], px = z[2 * i] + beta * p[2 * i], py = z[2 * i + 1] + beta * p[2 * i + 1];
+      p[2 * i] = px, p[2 * i + 1] = py;
+      q[2 * i] = d * px, q[2 * i + 1] = d * py;
+      pq += d * (px * px + py * py);
     }
-    for (int k = 0; k < m->ne; k++) {
-      int a = m->e[k].a, b = m->e[k].b;
-      double tx = s->t[2 * k], ty = s->t[2 * k + 1];
-      double dp = tx * (p[2 * a] - p[2 * b]) + ty * (p[2 * a + 1] - p[2 * b + 1]), d = eta * dp;
-      q[2 * a] += d * tx, q[2 * a + 1] += d * ty;
-      q[2 * b] -= d * tx, q[2 * b + 1] -= d * ty;
-      pq += d * dp;
-    }
+    pq += add_edges(s, m, eta, p, q);
     double alpha = rz / pq, rz_new = 0;
     rr = 0;
     for (int i = 0; i < m->nv; i++) {
-      const double *b = s->pinv + 4 * i;
+      const double *b = pb + 3 * i;
       v[2 * i] += alpha * p[2 * i], v[2 * i + 1] += alpha * p[2 * i + 1];
       double rx = r[2 * i] - alpha * q[2 * i], ry = r[2 * i + 1] - alpha * q[2 * i + 1];
-      double zx = b[0] * rx + b[1] * ry, zy = b[2] * rx + b[3] * ry;
+      double zx = b[0] * rx + b[1] * ry, zy = b[1] * rx + b[2] * ry;
       r[2 * i] = rx, r[2 * i + 1] = ry, z[2 * i] = zx, z[2 * i + 1] = zy;
       rz_new += rx * zx + ry * zy, rr += rx * rx + ry * ry;
     }
-    double beta = rz_new / rz;
+    beta = rz_new / rz;
     rz = rz_new;
-    for (int i = 0; i < n2; i++)
-      p[i] = z[i] + beta * p[i];
     it++;
   }
   s->iterations = it;

@@ -12,7 +12,7 @@ typedef struct {
   int cap_v, cap_e;
   double *t;              /* 2 ne edge unit vectors */
   double *r, *z, *p, *q;  /* 2 nv CG work vectors */
-  double *pinv;           /* 4 nv inverted preconditioner blocks */
+  double *pinv;           /* 3 nv inverted preconditioner blocks (xx, xy, yy) */
   int iterations;         /* of the last solve */
   double residual;        /* relative residual |F - A v| / |F| of the last solve */
 } lr_wet_solver;

@@ -4,19 +4,6 @@
 #include <math.h>
 #include <string.h>
 
-int lr_vertex_ring(const lr_mesh *m, int v)
-{
-  for (int k = 0; k < 3; k++)
-    if (m->vf[3 * v + k] >= 0) /* a cell, not the exterior or an unused slot */
-      return m->ring[m->vf[3 * v + k]];
-  return 0;
-}
-
-int lr_vertex_on_edge(const lr_mesh *m, int v)
-{
-  return m->vf[3 * v] == LR_OUT || m->vf[3 * v + 1] == LR_OUT || m->vf[3 * v + 2] == LR_OUT;
-}
-
 double lr_energy(const lr_mesh *m, const lr_mechanics *k)
 {
   double e = 0;
@@ -66,9 +53,10 @@ void lr_forces(const lr_mesh *m, const lr_mechanics *k, double *f, double *area,
       double dx = X[j + 1] - X[j], dy = Y[j + 1] - Y[j], lj = sqrt(dx * dx + dy * dy);
       a += X[j] * Y[j + 1] - X[j + 1] * Y[j];
       p += lj;
+      double inv = lj > 0 ? 1 / lj : 0;
       len[j] = lj;
-      ux[j] = lj > 0 ? dx / lj : 0;
-      uy[j] = lj > 0 ? dy / lj : 0;
+      ux[j] = dx * inv;
+      uy[j] = dy * inv;
     }
     ux[0] = ux[n], uy[0] = uy[n], len[0] = len[n];
     a *= 0.5;

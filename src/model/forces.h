@@ -17,10 +17,20 @@ typedef struct {
 } lr_mechanics;
 
 /* The ring (component) whose confinement applies to vertex v: that of its first cell. */
-int lr_vertex_ring(const lr_mesh *m, int v);
+static inline int lr_vertex_ring(const lr_mesh *m, int v)
+{
+  for (int k = 0; k < 3; k++)
+    if (m->vf[3 * v + k] >= 0) /* a cell, not the exterior or an unused slot */
+      return m->ring[m->vf[3 * v + k]];
+  return 0;
+}
 
 /* 1 when vertex v lies on the tissue edge (one of its faces is the exterior). */
-int lr_vertex_on_edge(const lr_mesh *m, int v);
+static inline int lr_vertex_on_edge(const lr_mesh *m, int v)
+{
+  const int *f = m->vf + 3 * v;
+  return (f[0] == LR_OUT) | (f[1] == LR_OUT) | (f[2] == LR_OUT);
+}
 
 /* Total energy. */
 double lr_energy(const lr_mesh *m, const lr_mechanics *k);

@@ -244,8 +244,10 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
     return NULL;
   }
   lr_mesh *m = s->mesh;
-  /* spare vertex slots: a zip adds two vertices, a split or a closing hole removes two */
-  if (lr_mesh_reserve(m, m->nv / 4 + 16)) {
+  /* spare vertex slots: a zip takes two, a split or a closing hole frees two (0 to 10 zips per
+     48 h double-ring run; with no slot left a zip is refused and contact keeps the edges
+     apart). Every vertex loop runs over the spares too: few of them. */
+  if (lr_mesh_reserve(m, m->nv / 16 + 16)) {
     lr_error_set(err, LR_ENOMEM, "out of memory");
     lr_sim_free(s);
     return NULL;

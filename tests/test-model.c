@@ -43,7 +43,9 @@ static void test_forces(lr_geometry g, double r_in, double r_out, const char *wh
   s->mech.edge_tension = 3; /* line tension on the tissue edge too */
   lr_mesh *m = s->mesh;
   double *f = malloc((size_t)m->nv * 2 * sizeof *f), worst = 0;
-  lr_forces(m, &s->mech, f, NULL, NULL);
+  lr_force_work fw = {0};
+  lr_forces(m, &s->mech, &fw, f, NULL);
+  lr_force_work_free(&fw);
   int outside = 0, spread = 0;
   for (int v = 0; v < m->nv; v++) {
     if (lr_mesh_vertex_free(m, v))
@@ -98,13 +100,14 @@ static void test_viscous(void)
   double *f = malloc((size_t)n2 * sizeof *f), *w = malloc((size_t)m->nv * sizeof *w);
   double *vd = malloc((size_t)n2 * sizeof *vd), *r = malloc((size_t)n2 * sizeof *r);
   shake(s, 1.0);
-  lr_forces(m, &s->mech, f, NULL, NULL);
+  lr_force_work fw = {0};
+  lr_forces(m, &s->mech, &fw, f, NULL);
   lr_active_forces(m, s->pol, 32.9, f);
   lr_friction_weights(m, w);
   memset(v, 0, (size_t)n2 * sizeof *v);
   lr_wet_solver ws = {0};
-  TAP_OK(lr_velocity_wet(&ws, m, w, 1, 0.7, f, 1e-10, v) == 0);
-  lr_wet_apply(&ws, m, w, 1, 0.7, v, r);
+  TAP_OK(lr_velocity_wet(&ws, m, fw.edge_u, w, 1, 0.7, f, 1e-10, v) == 0);
+  lr_wet_apply(m, fw.edge_u, w, 1, 0.7, v, r);
   double rn = 0, fn = 0;
   for (int i = 0; i < n2; i++)
     rn += (f[i] - r[i]) * (f[i] - r[i]), fn += f[i] * f[i];
@@ -112,7 +115,7 @@ static void test_viscous(void)
   printf("# CG iterations from rest: %d\n", ws.iterations);
   lr_velocity_dry(m, w, 1, f, vd);
   memset(v, 0, (size_t)n2 * sizeof *v);
-  TAP_OK(lr_velocity_wet(&ws, m, w, 1, 0, f, 1e-13, v) == 0);
+  TAP_OK(lr_velocity_wet(&ws, m, fw.edge_u, w, 1, 0, f, 1e-13, v) == 0);
   worst = 0;
   for (int i = 0; i < n2; i++)
     worst = fmax(worst, fabs(v[i] - vd[i]) / (fabs(vd[i]) + 1));
@@ -129,6 +132,7 @@ static void test_viscous(void)
     last--;
   tap_close(vd[2 * last + 1], 32.9 * sin(0.3), 1e-12, "free speed of a polarised tissue is v_a (y)");
   lr_wet_solver_free(&ws);
+  lr_force_work_free(&fw);
   free(v), free(out), free(f), free(w), free(vd), free(r);
   lr_sim_free(s);
 }
@@ -430,6 +434,7 @@ static void test_margin(void)
   lr_pattern pat = default_pattern(LR_GEOM_DISK);
   double a0 = 100, f[2 * 12], margin[2];
   lr_mechanics mech = {&pat, &a0, 39, 3, 20, 0, 100, 100};
+  lr_force_work fw = {0};
   int bad = 0, checked = 0;
   for (int trial = 0; trial < 20000; trial++) {
     int n = 3 + (int)gsl_rng_uniform_int(r, 10);
@@ -448,7 +453,8 @@ static void test_margin(void)
       m->cv[j] = j, m->vf[3 * j] = 0, m->vf[3 * j + 1] = m->vf[3 * j + 2] = LR_OUT;
     }
     m->cn[0] = n;
-    lr_forces(m, &mech, f, NULL, margin);
+    lr_mesh_update_topology(m);
+    lr_forces(m, &mech, &fw, f, margin);
     if (margin[0] > 0) {
       double L = margin[1], d = (-4 * L + sqrt(16 * L * L + 16 * margin[0])) / 8 * (1 - 1e-9);
       for (int j = 0; j < n; j++) {
@@ -461,6 +467,7 @@ static void test_margin(void)
     lr_mesh_free(m);
   }
   gsl_rng_free(r);
+  lr_force_work_free(&fw);
   printf("# %d convex polygons moved by their allowed margin\n", checked);
   tap_ok(checked > 10000 && bad == 0, "a cell within its convexity margin stays simple (fold guard's skip)");
 }

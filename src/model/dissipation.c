@@ -10,8 +10,23 @@
 
 void lr_wet_solver_free(lr_wet_solver *s)
 {
-  free(s->t), free(s->r), free(s->z), free(s->p), free(s->q), free(s->pinv);
+  free(s->r), free(s->z), free(s->p), free(s->q), free(s->pinv);
   memset(s, 0, sizeof *s);
+}
+
+/* q += eta sum_edges t (t . (x_a - x_b)) (e_a - e_b); returns eta sum_edges (t . (x_a - x_b))^2 */
+static double add_edges(const lr_mesh *m, const double *t, double eta, const double *x, double *q)
+{
+  double sum = 0;
+  for (int k = 0; k < m->ne; k++) {
+    int a = m->e[k].a, b = m->e[k].b;
+    double tx = t[2 * k], ty = t[2 * k + 1];
+    double dx = tx * (x[2 * a] - x[2 * b]) + ty * (x[2 * a + 1] - x[2 * b + 1]), d = eta * dx;
+    q[2 * a] += d * tx, q[2 * a + 1] += d * ty;
+    q[2 * b] -= d * tx, q[2 * b + 1] -= d * ty;
+    sum += d * dx;
+  }
+  return sum;
 }
 
 void lr_velocity_dry(const lr_mesh *m, const double *w, double xi, const double *f, double *v)
@@ -23,20 +38,14 @@ void lr_velocity_dry(const lr_mesh *m, const double *w, double xi, const double 
   }
 }
 
-void lr_wet_apply(const lr_wet_solver *s, const lr_mesh *m, const double *w, double xi, double eta,
+void lr_wet_apply(const lr_mesh *m, const double *t, const double *w, double xi, double eta,
                   const double *v, double *y)
 {
   for (int i = 0; i < m->nv; i++) {
     y[2 * i] = xi * w[i] * v[2 * i];
     y[2 * i + 1] = xi * w[i] * v[2 * i + 1];
   }
-  for (int k = 0; k < m->ne; k++) {
-    int a = m->e[k].a, b = m->e[k].b;
-    double tx = s->t[2 * k], ty = s->t[2 * k + 1];
-    double d = eta * (tx * (v[2 * a] - v[2 * b]) + ty * (v[2 * a + 1] - v[2 * b + 1]));
-    y[2 * a] += d * tx, y[2 * a + 1] += d * ty;
-    y[2 * b] -= d * tx, y[2 * b + 1] -= d * ty;
-  }
+  add_edges(m, t, eta, v, y);
 }
 
 void lr_viscous_force(const lr_mesh *m, double eta, const double *v, double *out)
@@ -63,38 +72,18 @@ static int reserve(lr_wet_solver *s, const lr_mesh *m)
       return LR_ENOMEM;
     s->cap_v = m->nv;
   }
-  if (m->ne > s->cap_e) {
-    if (lr_grow_double(&s->t, (size_t)m->ne * 2))
-      return LR_ENOMEM;
-    s->cap_e = m->ne;
-  }
   return LR_OK;
 }
 
-/* q += eta sum_edges t (t . (x_a - x_b)) (e_a - e_b); returns eta sum_edges (t . (x_a - x_b))^2 */
-static double add_edges(const lr_wet_solver *s, const lr_mesh *m, double eta, const double *x, double *q)
-{
-  double sum = 0;
-  for (int k = 0; k < m->ne; k++) {
-    int a = m->e[k].a, b = m->e[k].b;
-    double tx = s->t[2 * k], ty = s->t[2 * k + 1];
-    double dx = tx * (x[2 * a] - x[2 * b]) + ty * (x[2 * a + 1] - x[2 * b + 1]), d = eta * dx;
-    q[2 * a] += d * tx, q[2 * a + 1] += d * ty;
-    q[2 * b] -= d * tx, q[2 * b + 1] -= d * ty;
-    sum += d * dx;
-  }
-  return sum;
-}
-
-int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *w, double xi, double eta,
-                    const double *f, double tol, double *v)
+int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const double *w, double xi,
+                    double eta, const double *f, double tol, double *v)
 {
   if (reserve(s, m))
     return LR_ENOMEM;
   int n2 = 2 * m->nv;
   double *r = s->r, *z = s->z, *p = s->p, *q = s->q, *pb = s->pinv, fnorm = 0;
   /* the symmetric 2x2 diagonal blocks xi w_i I + eta sum t t^T (the preconditioner, stored as
-     xx, xy, yy), the edge units and q = A v */
+     xx, xy, yy) and q = A v */
   for (int i = 0; i < m->nv; i++) {
     double d = xi * w[i];
     pb[3 * i] = pb[3 * i + 2] = d, pb[3 * i + 1] = 0;
@@ -103,15 +92,14 @@ int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *w, double 
   }
   for (int k = 0; k < m->ne; k++) {
     int a = m->e[k].a, b = m->e[k].b;
-    const double *xa = m->x + 2 * a, *xb = m->x + 2 * b;
-    double dx = xb[0] - xa[0], dy = xb[1] - xa[1], len = sqrt(dx * dx + dy * dy);
-    double inv = len > 0 ? 1 / len : 0, tx = dx * inv, ty = dy * inv;
-    s->t[2 * k] = tx, s->t[2 * k + 1] = ty;
+    double tx = t[2 * k], ty = t[2 * k + 1];
     double txx = eta * tx * tx, txy = eta * tx * ty, tyy = eta * ty * ty;
     pb[3 * a] += txx, pb[3 * a + 1] += txy, pb[3 * a + 2] += tyy;
     pb[3 * b] += txx, pb[3 * b + 1] += txy, pb[3 * b + 2] += tyy;
+    double d = eta * (tx * (v[2 * a] - v[2 * b]) + ty * (v[2 * a + 1] - v[2 * b + 1]));
+    q[2 * a] += d * tx, q[2 * a + 1] += d * ty;
+    q[2 * b] -= d * tx, q[2 * b + 1] -= d * ty;
   }
-  add_edges(s, m, eta, v, q);
   fnorm = sqrt(fnorm);
   if (fnorm == 0) {
     memset(v, 0, (size_t)n2 * sizeof *v);
@@ -141,7 +129,7 @@ int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *w, double 
       q[2 * i] = d * px, q[2 * i + 1] = d * py;
       pq += d * (px * px + py * py);
     }
-    pq += add_edges(s, m, eta, p, q);
+    pq += add_edges(m, t, eta, p, q);
     double alpha = rz / pq, rz_new = 0;
     rr = 0;
     for (int i = 0; i < m->nv; i++) {

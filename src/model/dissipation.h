@@ -9,8 +9,7 @@
 #include "mesh/mesh.h"
 
 typedef struct {
-  int cap_v, cap_e;
-  double *t;              /* 2 ne edge unit vectors */
+  int cap_v;
   double *r, *z, *p, *q;  /* 2 nv CG work vectors */
   double *pinv;           /* 3 nv inverted preconditioner blocks (xx, xy, yy) */
   int iterations;         /* of the last solve */
@@ -22,14 +21,14 @@ void lr_wet_solver_free(lr_wet_solver *s);
 /* Dry: v_i = F_i / (xi w_i). */
 void lr_velocity_dry(const lr_mesh *m, const double *w, double xi, const double *f, double *v);
 
-/* Wet: solves A v = f with A = diag(xi w_i) + eta L_t to relative residual tol, v holding the
-   initial guess on entry. Returns 0, LR_ENOMEM, or LR_ENUM when CG does not converge in 10 nv
-   iterations. */
-int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *w, double xi, double eta,
-                    const double *f, double tol, double *v);
+/* Wet: solves A v = f with A = diag(xi w_i) + eta L_t to relative residual tol, t (2 ne) the
+   unit vectors of the edges m->e (as lr_forces leaves them), v holding the initial guess on
+   entry. Returns 0, LR_ENOMEM, or LR_ENUM when CG does not converge in 10 nv iterations. */
+int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const double *w, double xi,
+                    double eta, const double *f, double tol, double *v);
 
-/* y = A v for the wet operator (for tests and residuals); s->t must be current. */
-void lr_wet_apply(const lr_wet_solver *s, const lr_mesh *m, const double *w, double xi, double eta,
+/* y = A v for the wet operator (for tests and residuals), t as for lr_velocity_wet. */
+void lr_wet_apply(const lr_mesh *m, const double *t, const double *w, double xi, double eta,
                   const double *v, double *y);
 
 /* The viscous force on each vertex, eta sum_j t_ij (t_ij . (v_j - v_i)) (for tests). */

@@ -1,7 +1,11 @@
 /* Forces of the vertex model: area and perimeter elasticity, edge tension, confinement, traction. */
 #include "model/forces.h"
 
+#include "base/error.h"
+#include "base/grow.h"
+
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 double lr_energy(const lr_mesh *m, const lr_mechanics *k)
@@ -28,66 +32,86 @@ double lr_energy(const lr_mesh *m, const lr_mechanics *k)
   return e;
 }
 
-void lr_forces(const lr_mesh *m, const lr_mechanics *k, double *f, double *area, double *margin)
+void lr_force_work_free(lr_force_work *w)
 {
+  free(w->area), free(w->perim), free(w->coef), free(w->edge_u), free(w->edge_len);
+  memset(w, 0, sizeof *w);
+}
+
+static int reserve(lr_force_work *w, const lr_mesh *m)
+{
+  if (m->nc > w->cap_c) {
+    if (lr_grow_double(&w->area, (size_t)m->nc) || lr_grow_double(&w->perim, (size_t)m->nc) ||
+        lr_grow_double(&w->coef, 2 * (size_t)m->nc))
+      return LR_ENOMEM;
+    w->cap_c = m->nc;
+  }
+  if (m->ne > w->cap_e) {
+    if (lr_grow_double(&w->edge_u, 2 * (size_t)m->ne) || lr_grow_double(&w->edge_len, (size_t)m->ne))
+      return LR_ENOMEM;
+    w->cap_e = m->ne;
+  }
+  return LR_OK;
+}
+
+/* Edge by edge, so each edge's length and unit vector is computed once: an edge a -> b
+   (counter-clockwise in `left`, clockwise in `right`) adds r_a x r_b / 2 to the area of left and
+   takes it from right, and its length to both perimeters; dA_left/dr = (d_y, -d_x) / 2 at both
+   ends (d = r_b - r_a; the sum over a vertex's two edges is the usual (r_{j+1} - r_{j-1})^perp / 2),
+   dl/dr_a = -u, dl/dr_b = u. */
+int lr_forces(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w, double *f, double *margin)
+{
+  if (reserve(w, m))
+    return LR_ENOMEM;
   memset(f, 0, (size_t)m->nv * 2 * sizeof *f);
   const double *x = m->x;
-  for (int c = 0; c < m->nc; c++) {
-    const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
-    int n = m->cn[c];
-    /* local copies, 1-based with both neighbours of the ends: vertex j has j - 1 and j + 1 */
-    double X[LR_MESH_MAXV + 2], Y[LR_MESH_MAXV + 2], ux[LR_MESH_MAXV + 1], uy[LR_MESH_MAXV + 1];
-    double len[LR_MESH_MAXV + 1];
-    if (n < 3) { /* not a polygon: reported as a zero-area cell */
-      if (area)
-        area[c] = 0;
-      if (margin)
-        margin[2 * c] = -1, margin[2 * c + 1] = 0;
-      continue;
-    }
-    for (int j = 0; j < n; j++)
-      X[j + 1] = x[2 * l[j]], Y[j + 1] = x[2 * l[j] + 1];
-    X[0] = X[n], Y[0] = Y[n], X[n + 1] = X[1], Y[n + 1] = Y[1];
-    double a = 0, p = 0;
-    for (int j = 1; j <= n; j++) { /* unit vector u_j of edge j -> j+1 */
-      double dx = X[j + 1] - X[j], dy = Y[j + 1] - Y[j], lj = sqrt(dx * dx + dy * dy);
-      a += X[j] * Y[j + 1] - X[j + 1] * Y[j];
-      p += lj;
-      double inv = lj > 0 ? 1 / lj : 0;
-      len[j] = lj;
-      ux[j] = dx * inv;
-      uy[j] = dy * inv;
-    }
-    ux[0] = ux[n], uy[0] = uy[n], len[0] = len[n];
-    a *= 0.5;
-    if (area)
-      area[c] = a;
-    double ta = k->k_area * (a - k->a0[c]), tp = k->k_perimeter * (p - k->p0);
-    double turn_min = INFINITY, len_max = 0;
-    for (int j = 1; j <= n; j++) {
-      /* dA/dr_j = 1/2 (y_{j+1} - y_{j-1}, x_{j-1} - x_{j+1}); dP/dr_j = u_{j-1} - u_j */
-      double gax = 0.5 * (Y[j + 1] - Y[j - 1]), gay = 0.5 * (X[j - 1] - X[j + 1]);
-      double gpx = ux[j - 1] - ux[j], gpy = uy[j - 1] - uy[j];
-      f[2 * l[j - 1]] -= ta * gax + tp * gpx;
-      f[2 * l[j - 1] + 1] -= ta * gay + tp * gpy;
-      double turn = len[j - 1] * len[j] * (ux[j - 1] * uy[j] - uy[j - 1] * ux[j]);
-      turn_min = turn < turn_min ? turn : turn_min;
-      len_max = len[j] > len_max ? len[j] : len_max;
-    }
-    if (margin)
-      margin[2 * c] = turn_min, margin[2 * c + 1] = len_max;
+  double *area = w->area, *perim = w->perim, *coef = w->coef, *u = w->edge_u, *len = w->edge_len;
+  memset(area, 0, (size_t)m->nc * sizeof *area);
+  memset(perim, 0, (size_t)m->nc * sizeof *perim);
+  for (int e = 0; e < m->ne; e++) {
+    int a = m->e[e].a, b = m->e[e].b, left = m->e[e].left, right = m->e[e].right;
+    double xa = x[2 * a], ya = x[2 * a + 1], xb = x[2 * b], yb = x[2 * b + 1];
+    double dx = xb - xa, dy = yb - ya, l = sqrt(dx * dx + dy * dy), inv = l > 0 ? 1 / l : 0;
+    double cross = xa * yb - xb * ya;
+    u[2 * e] = dx * inv, u[2 * e + 1] = dy * inv, len[e] = l;
+    area[left] += cross, perim[left] += l;
+    if (right >= 0)
+      area[right] -= cross, perim[right] += l;
   }
-  if (k->edge_tension != 0)
-    for (int i = 0; i < m->ne; i++) {
-      if (m->e[i].right != LR_OUT)
+  for (int c = 0; c < m->nc; c++) {
+    area[c] = m->cn[c] >= 3 ? 0.5 * area[c] : 0; /* not a polygon: reported as a zero-area cell */
+    coef[2 * c] = m->cn[c] >= 3 ? 0.5 * k->k_area * (area[c] - k->a0[c]) : 0;
+    coef[2 * c + 1] = m->cn[c] >= 3 ? k->k_perimeter * (perim[c] - k->p0) : 0;
+  }
+  for (int e = 0; e < m->ne; e++) {
+    int a = m->e[e].a, b = m->e[e].b, left = m->e[e].left, right = m->e[e].right;
+    double dx = x[2 * b] - x[2 * a], dy = x[2 * b + 1] - x[2 * a + 1];
+    /* area pressure difference across the edge, and the pull along it (line tension on the
+       tissue edge) */
+    double g = coef[2 * left] - (right >= 0 ? coef[2 * right] : 0);
+    double t = coef[2 * left + 1] + (right >= 0 ? coef[2 * right + 1] : k->edge_tension);
+    double gx = -g * dy, gy = g * dx, tx = t * u[2 * e], ty = t * u[2 * e + 1];
+    f[2 * a] += gx + tx, f[2 * a + 1] += gy + ty;
+    f[2 * b] += gx - tx, f[2 * b + 1] += gy - ty;
+  }
+  if (margin)
+    for (int c = 0; c < m->nc; c++) {
+      const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
+      int n = m->cn[c];
+      if (n < 3) {
+        margin[2 * c] = -1, margin[2 * c + 1] = 0;
         continue;
-      int a = m->e[i].a, b = m->e[i].b;
-      double dx = x[2 * b] - x[2 * a], dy = x[2 * b + 1] - x[2 * a + 1], len = hypot(dx, dy);
-      if (len == 0)
-        continue;
-      double fx = k->edge_tension * dx / len, fy = k->edge_tension * dy / len;
-      f[2 * a] += fx, f[2 * a + 1] += fy;
-      f[2 * b] -= fx, f[2 * b + 1] -= fy;
+      }
+      const double *p = x + 2 * l[n - 1], *q = x + 2 * l[0];
+      double ax = q[0] - p[0], ay = q[1] - p[1], turn_min = INFINITY, len2_max = 0;
+      for (int j = 0; j < n; j++) { /* a: edge into vertex j, b: edge out of it */
+        const double *r = x + 2 * l[j + 1 < n ? j + 1 : 0];
+        double bx = r[0] - q[0], by = r[1] - q[1], turn = ax * by - ay * bx, l2 = bx * bx + by * by;
+        turn_min = turn < turn_min ? turn : turn_min;
+        len2_max = l2 > len2_max ? l2 : len2_max;
+        ax = bx, ay = by, q = r;
+      }
+      margin[2 * c] = turn_min, margin[2 * c + 1] = sqrt(len2_max);
     }
   for (int v = 0; v < m->nv; v++) {
     if (lr_mesh_vertex_free(m, v))
@@ -100,6 +124,7 @@ void lr_forces(const lr_mesh *m, const lr_mechanics *k, double *f, double *area,
     f[2 * v] -= kd * gx;
     f[2 * v + 1] -= kd * gy;
   }
+  return LR_OK;
 }
 
 void lr_active_forces(const lr_mesh *m, const double *pol, double f_a, double *f)

@@ -35,11 +35,25 @@ static inline int lr_vertex_on_edge(const lr_mesh *m, int v)
 /* Total energy. */
 double lr_energy(const lr_mesh *m, const lr_mechanics *k);
 
-/* Writes -grad E to f (2 nv). If area is not NULL it receives every cell's area; if margin is
-   not NULL, margin[2c] the smallest turn (a_j x a_{j+1} over consecutive edge vectors; < 0 for a
-   concave corner) and margin[2c+1] the longest edge of cell c: a convex cell stays convex, hence
-   simple, while no vertex moves more than d with 4 d longest + 4 d^2 < smallest turn. */
-void lr_forces(const lr_mesh *m, const lr_mechanics *k, double *f, double *area, double *margin);
+/* Per-cell and per-edge results of the last force evaluation, kept for the wet solve (edge
+   units), the fold guard and the blow-up check (areas); grown as the mesh needs. */
+typedef struct {
+  int cap_c, cap_e;
+  double *area;     /* nc cell areas */
+  double *perim;    /* nc cell perimeters */
+  double *coef;     /* 2 nc: K_A (A - A0) / 2 and K_P (P - P0) */
+  double *edge_u;   /* 2 ne unit vectors of the edges, a -> b */
+  double *edge_len; /* ne edge lengths */
+} lr_force_work;
+
+void lr_force_work_free(lr_force_work *w);
+
+/* Writes -grad E to f (2 nv), the areas, perimeters and edge units to w; if margin is not NULL,
+   margin[2c] the smallest turn (a_j x a_{j+1} over consecutive edge vectors; < 0 for a concave
+   corner) and margin[2c+1] the longest edge of cell c: a convex cell stays convex, hence simple,
+   while no vertex moves more than d with 4 d longest + 4 d^2 < smallest turn. The edges of
+   m->e must be current. Returns 0 or LR_ENOMEM. */
+int lr_forces(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w, double *f, double *margin);
 
 /* Adds the active forces: cell J pulls with F_a p_J, p_J = (cos th_J, sin th_J) given in pol
    (2 nc), shared equally among its n_J vertices (F_a / n_J each). */

@@ -15,10 +15,11 @@ void lr_sim_free(lr_sim *s)
   if (!s)
     return;
   lr_mesh_free(s->mesh);
-  free(s->a0), free(s->theta), free(s->pol), free(s->f), free(s->v), free(s->v_prev), free(s->v_prev2), free(s->w), free(s->area), free(s->cvel);
+  free(s->a0), free(s->theta), free(s->pol), free(s->f), free(s->v), free(s->v_prev), free(s->v_prev2), free(s->w), free(s->cvel);
   free(s->scratch), free(s->touched), free(s->held), free(s->queued), free(s->guard_list), free(s->margin), free(s->events), free(s->x_old), free(s->born), free(s->partner);
   free(s->edge_next);
   lr_wet_solver_free(&s->wet);
+  lr_force_work_free(&s->fw);
   lr_contact_free(&s->contact);
   gsl_rng_free(s->rng);
   free(s);
@@ -40,12 +41,14 @@ static void cell_velocities(lr_sim *s)
 int lr_sim_velocities(lr_sim *s, lr_error *err)
 {
   lr_mesh *m = s->mesh;
-  lr_forces(m, &s->mech, s->f, s->area, s->margin);
+  if (lr_forces(m, &s->mech, &s->fw, s->f, s->margin))
+    return lr_error_set(err, LR_ENOMEM, "out of memory");
+  const double *area = s->fw.area;
   for (int c = 0; c < m->nc; c++)
-    if (!(s->area[c] > 0))
+    if (!(area[c] > 0))
       return lr_error_set(err, LR_ENUM, "step %ld (t = %.4f h): cell %d is %s (area %g)", s->step,
-                          s->t, c, isnan(s->area[c]) ? "not a number" : "inverted or of zero area",
-                          s->area[c]);
+                          s->t, c, isnan(area[c]) ? "not a number" : "inverted or of zero area",
+                          area[c]);
   if (isnan(lr_contact_forces(&s->contact, m, s->f)))
     return lr_error_set(err, LR_ENOMEM, "out of memory");
   if (s->active)
@@ -63,7 +66,7 @@ int lr_sim_velocities(lr_sim *s, lr_error *err)
       s->v_prev2[i] = s->v_prev[i];
       s->v_prev[i] = v;
     }
-    int st = lr_velocity_wet(&s->wet, m, s->w, s->p.xi, s->p.eta, s->f, s->p.cg_tol, s->v);
+    int st = lr_velocity_wet(&s->wet, m, s->fw.edge_u, s->w, s->p.xi, s->p.eta, s->f, s->p.cg_tol, s->v);
     s->cg_iterations += s->wet.iterations;
     if (st)
       return lr_error_set(err, LR_ENUM, "step %ld (t = %.4f h): the wet solve %s (residual %g)",
@@ -256,7 +259,6 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
   s->a0 = malloc((size_t)m->nc * sizeof *s->a0);
   s->theta = malloc((size_t)m->nc * sizeof *s->theta);
   s->pol = malloc((size_t)m->nc * 2 * sizeof *s->pol);
-  s->area = malloc((size_t)m->nc * sizeof *s->area);
   s->cvel = calloc((size_t)m->nc * 2, sizeof *s->cvel);
   s->scratch = malloc((size_t)m->nc * 3 * sizeof *s->scratch);
   s->touched = malloc((size_t)m->nc);
@@ -272,7 +274,7 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
   s->v_prev = calloc((size_t)m->nv * 2, sizeof *s->v_prev);
   s->v_prev2 = calloc((size_t)m->nv * 2, sizeof *s->v_prev2);
   s->w = malloc((size_t)m->nv * sizeof *s->w);
-  if (!s->a0 || !s->theta || !s->pol || !s->area || !s->cvel || !s->scratch || !s->touched || !s->held || !s->queued || !s->guard_list || !s->margin || !s->x_old || !s->born || !s->partner || !s->edge_next || !s->f || !s->v || !s->v_prev || !s->v_prev2 || !s->w) {
+  if (!s->a0 || !s->theta || !s->pol || !s->cvel || !s->scratch || !s->touched || !s->held || !s->queued || !s->guard_list || !s->margin || !s->x_old || !s->born || !s->partner || !s->edge_next || !s->f || !s->v || !s->v_prev || !s->v_prev2 || !s->w) {
     lr_error_set(err, LR_ENOMEM, "out of memory");
     lr_sim_free(s);
     return NULL;

@@ -39,7 +39,7 @@ typedef struct {
                        oscillation test) */
   double *v_prev2;  /* 2nv those of the one before (wet initial guess) */
   int weights_stale; /* w must be recomputed (the topology changed) */
-  double *area;     /* nc areas of the last force evaluation */
+  lr_force_work fw; /* areas, perimeters, edge units of the last force evaluation */
   double *margin;   /* 2nc convexity margins of the last force evaluation (see lr_forces) */
   double *cvel;     /* 2nc cell velocities (mean of their vertices') */
   double *scratch;  /* 3nc */

@@ -140,13 +140,18 @@ static void close_holes(lr_sim *s, int *changed)
   }
 }
 
-int lr_remodel(lr_sim *s)
+int lr_remodel(lr_sim *s, double moved)
 {
   lr_mesh *m = s->mesh;
   double l1 = s->p.t1_length_um, l2 = l1 * l1, ln2 = l2 * s->p.t1_new_factor * s->p.t1_new_factor;
+  /* an edge at least this long before the move (the force pass's lengths) cannot have come
+     below the longest flip length, three new-edge lengths, in a move of `moved` per vertex */
+  double surely_long = 3 * l1 * s->p.t1_new_factor + 2 * moved;
   int changed = 0;
   memset(s->touched, 0, (size_t)m->nc);
   for (int k = 0; k < m->ne; k++) {
+    if (s->fw.edge_len[k] > surely_long)
+      continue;
     const lr_edge e = m->e[k];
     if (lr_mesh_vertex_free(m, e.a) || lr_mesh_vertex_free(m, e.b))
       continue; /* removed by a split earlier in this pass */

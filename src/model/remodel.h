@@ -9,7 +9,8 @@
    T1 that would split the tissue cuts the junction instead (unless it would wound it); without
    a T1, parts of the tissue edge that meet zip; small three-edge holes close. Updates the edge
    lists, logs the events (after t = 0) and marks the contact list and the friction weights
-   stale. LR_ENOMEM when out of memory. */
-int lr_remodel(lr_sim *s);
+   stale. `moved` bounds how far any vertex moved since the last force evaluation (whose edge
+   lengths rule out the long edges). LR_ENOMEM when out of memory. */
+int lr_remodel(lr_sim *s, double moved);
 
 #endif

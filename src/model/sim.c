@@ -151,10 +151,11 @@ static int advance(lr_sim *s, double h, lr_error *err)
     m->x[2 * i] += dx;
     m->x[2 * i + 1] += dy;
   }
-  int st = lr_guard_folds(s, sqrt(moved2), err);
+  double moved = sqrt(moved2);
+  int st = lr_guard_folds(s, moved, err);
   if (st)
     return st;
-  return lr_remodel(s) ? lr_error_set(err, LR_ENOMEM, "out of memory") : LR_OK;
+  return lr_remodel(s, moved) ? lr_error_set(err, LR_ENOMEM, "out of memory") : LR_OK;
 }
 
 int lr_sim_step(lr_sim *s, lr_error *err)

@@ -3,6 +3,8 @@
    monotone passive relaxation, invariants over a long run, the single-ring law
    V1(r) = v_a mu_a r / sqrt(mu_a^2 r^2 + v_a^2) (paper Eq. vfinal) and both flow modes on
    double rings. */
+#include "model/guard.h"
+#include "model/remodel.h"
 #include "model/sim.h"
 #include "meshes.h"
 #include "tap.h"
@@ -483,6 +485,68 @@ static void test_determinism(void)
   lr_sim_free(a), lr_sim_free(b);
 }
 
+/* The fold guard skips cells by convexity margins taken every few steps, valid for the moves
+   made since. A vertex pushed across its cell in moves each within the one-move margin, the
+   margins never retaken, must still be stopped before the cell stops being simple: the guard
+   has to count all the moves since the margins were taken. */
+static void test_stale_margins(void)
+{
+  lr_sim *s = make(LR_GEOM_DOUBLE, 90, 100, 1, 0.2);
+  lr_mesh *m = s->mesh;
+  lr_error err;
+  s->margin_moved = INFINITY; /* take the margins now */
+  lr_sim_velocities(s, &err);
+  int c = m->nc / 2, v = m->cv[(size_t)c * LR_MESH_MAXV];
+  double turn = s->margin[2 * c], L = s->margin[2 * c + 1];
+  double step = 0.9 * (-4 * L + sqrt(16 * L * L + 16 * turn)) / 8; /* 4 step L + 4 step^2 < turn */
+  double cx, cy;
+  lr_mesh_center(m, c, &cx, &cy);
+  double dx = cx - m->x[2 * v], dy = cy - m->x[2 * v + 1], dist = hypot(dx, dy);
+  int moves = 0, simple = 1;
+  double x0 = m->x[2 * v], y0 = m->x[2 * v + 1], done = 0;
+  for (; done < 2.5 * dist; done += step, moves++) {
+    memcpy(s->x_old, m->x, (size_t)m->nv * 2 * sizeof *m->x);
+    m->x[2 * v] += step * dx / dist, m->x[2 * v + 1] += step * dy / dist;
+    if (lr_guard_folds(s, step, &err))
+      simple = 0;
+    for (int k = 0; k < 3; k++)
+      simple &= m->vf[3 * v + k] < 0 || lr_mesh_cell_valid(m, m->vf[3 * v + k]);
+  }
+  printf("# cell %d: margin %.3g um^2, longest edge %.3g um; %d moves of %.3g um across %.3g um\n", c, turn, L,
+         moves, step, dist);
+  double got = hypot(m->x[2 * v] - x0, m->x[2 * v + 1] - y0);
+  printf("# the vertex got %.3g um of the %.3g um it was pushed; cells simple: %d\n", got, done, simple);
+  tap_ok(turn > 0 && moves > 3 && simple && got < done - step / 2,
+         "margins taken moves ago: a vertex pushed across its cell is held before the cell folds");
+  lr_sim_free(s);
+}
+
+/* A T1 changes four cells: their margins no longer hold, so the next fold guard checks them. */
+static void test_margins_after_t1(void)
+{
+  lr_sim *s = make(LR_GEOM_DOUBLE, 90, 100, 1, 0.2);
+  lr_mesh *m = s->mesh;
+  lr_error err;
+  int k = 0;
+  while (m->e[k].right < 0 || lr_vertex_on_edge(m, m->e[k].a) || lr_vertex_on_edge(m, m->e[k].b))
+    k++; /* a bulk edge */
+  int a = m->e[k].a, b = m->e[k].b, cells[2] = {m->e[k].left, m->e[k].right};
+  double mx = 0.5 * (m->x[2 * a] + m->x[2 * b]), my = 0.5 * (m->x[2 * a + 1] + m->x[2 * b + 1]);
+  for (int j = 0; j < 2; j++) { /* shrink it to 5% */
+    int v = j ? b : a;
+    m->x[2 * v] = mx + 0.05 * (m->x[2 * v] - mx), m->x[2 * v + 1] = my + 0.05 * (m->x[2 * v + 1] - my);
+  }
+  s->margin_moved = INFINITY;
+  lr_sim_velocities(s, &err); /* margins and edge lengths of the shrunk mesh */
+  int valid_before = s->margin[2 * cells[0]] > -INFINITY && s->margin[2 * cells[1]] > -INFINITY;
+  long t1s = s->n_t1[0];
+  lr_remodel(s, 0);
+  tap_ok(valid_before && s->n_t1[0] == t1s + 1 && s->margin[2 * cells[0]] == -INFINITY &&
+             s->margin[2 * cells[1]] == -INFINITY,
+         "after a T1 the changed cells' margins are void (the fold guard checks them)");
+  lr_sim_free(s);
+}
+
 int main(void)
 {
   test_forces(LR_GEOM_SINGLE, 70, 100, "single ring");
@@ -495,6 +559,8 @@ int main(void)
   test_viscous();
   test_relaxation();
   test_determinism();
+  test_stale_margins();
+  test_margins_after_t1();
   test_long_run(0);
   test_long_run(1);
   test_v1();

@@ -39,12 +39,13 @@ int lr_guard_folds(lr_sim *s, double moved, lr_error *err)
   lr_mesh *m = s->mesh;
   memset(s->held, 0, (size_t)m->nv);
   memset(s->queued, 0, (size_t)m->nc);
-  /* the first pass checks every cell but those convex enough, before the move, to stay convex
-     after a move of at most `moved` per vertex (lr_forces' margins); later passes the cells
+  /* the first pass checks every cell but those convex enough, where lr_forces last took the
+     margins, to stay convex after every vertex moved at most d since; later passes the cells
      whose vertices the last pass moved */
   int *list = s->guard_list, *next = s->guard_list + m->nc, nlist = 0, nnext = 0;
+  double d = s->margin_moved + moved;
   for (int c = 0; c < m->nc; c++)
-    if (!(s->margin[2 * c] > 4 * moved * s->margin[2 * c + 1] + 4 * moved * moved))
+    if (!(s->margin[2 * c] > 4 * d * s->margin[2 * c + 1] + 4 * d * d))
       list[nlist++] = c;
   for (int pass = 0; nlist > 0 || pass == 0; pass++) { /* restores only move towards the valid old state */
     if (pass == 1000)
@@ -88,6 +89,7 @@ int lr_guard_folds(lr_sim *s, double moved, lr_error *err)
     for (int i = 0; i < nlist; i++)
       s->queued[list[i]] = 0;
   }
+  s->margin_moved += moved; /* held and halved moves are shorter */
   return LR_OK;
 }
 

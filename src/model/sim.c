@@ -41,7 +41,13 @@ static void cell_velocities(lr_sim *s)
 int lr_sim_velocities(lr_sim *s, lr_error *err)
 {
   lr_mesh *m = s->mesh;
-  if (lr_forces(m, &s->mech, &s->fw, s->f, s->margin))
+  /* the margins are retaken once the vertices may have moved half a step cap since: a cell
+     convex enough then is still surely convex (the fold guard's skip), and a corner loop over
+     every cell each step was 7% of a double-ring step */
+  int fresh = s->margin_moved > 0.5 * s->p.max_move_um;
+  if (fresh)
+    s->margin_moved = 0;
+  if (lr_forces(m, &s->mech, &s->fw, s->f, fresh ? s->margin : NULL))
     return lr_error_set(err, LR_ENOMEM, "out of memory");
   const double *area = s->fw.area;
   for (int c = 0; c < m->nc; c++)
@@ -283,6 +289,7 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
   for (int v = 0; v < m->nv; v++)
     s->partner[v] = -1, s->born[v] = -INFINITY;
   s->weights_stale = 1;
+  s->margin_moved = INFINITY; /* no margins yet */
   s->holes_seen = 1; /* look once */
   for (int c = 0; c < m->nc; c++) {
     s->a0[c] = p->cell_area_um2 * (1 + gsl_ran_gaussian_ziggurat(s->rng, p->area_noise));

@@ -40,7 +40,8 @@ typedef struct {
   double *v_prev2;  /* 2nv those of the one before (wet initial guess) */
   int weights_stale; /* w must be recomputed (the topology changed) */
   lr_force_work fw; /* areas, perimeters, edge units of the last force evaluation */
-  double *margin;   /* 2nc convexity margins of the last force evaluation (see lr_forces) */
+  double *margin;   /* 2nc convexity margins (see lr_forces), taken every few steps */
+  double margin_moved; /* bound on any vertex's displacement since the margins were taken */
   double *cvel;     /* 2nc cell velocities (mean of their vertices') */
   double *scratch;  /* 3nc */
   double *x_old;    /* 2nv positions before the last move */

@@ -482,6 +482,14 @@ static void test_determinism(void)
     lr_sim_step(a, &err), lr_sim_step(b, &err);
   TAP_OK(memcmp(a->mesh->x, b->mesh->x, (size_t)a->mesh->nv * 2 * sizeof(double)) == 0);
   TAP_OK(memcmp(a->theta, b->theta, (size_t)a->mesh->nc * sizeof(double)) == 0);
+  /* frames evaluate the velocities between steps: the output rate must not change the run */
+  for (int k = 0; k < 500; k++) {
+    if (k % 7 == 0)
+      lr_sim_velocities(b, &err);
+    lr_sim_step(a, &err), lr_sim_step(b, &err);
+  }
+  tap_ok(memcmp(a->mesh->x, b->mesh->x, (size_t)a->mesh->nv * 2 * sizeof(double)) == 0,
+         "velocities evaluated between steps (frames) leave the run bit for bit as it was");
   lr_sim_free(a), lr_sim_free(b);
 }
 

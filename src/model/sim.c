@@ -83,6 +83,7 @@ int lr_sim_velocities(lr_sim *s, lr_error *err)
     lr_velocity_dry(m, s->w, s->p.xi, s->f, s->v);
   }
   cell_velocities(s);
+  s->evaluated = 1;
   return LR_OK;
 }
 
@@ -138,6 +139,7 @@ static void update_polarity(lr_sim *s, double dt)
 static int advance(lr_sim *s, double h, lr_error *err)
 {
   lr_mesh *m = s->mesh;
+  s->evaluated = 0;
   if (s->active)
     update_polarity(s, h);
   double cap = s->p.max_move_um, moved2 = 0;
@@ -167,7 +169,9 @@ static int advance(lr_sim *s, double h, lr_error *err)
 int lr_sim_step(lr_sim *s, lr_error *err)
 {
   lr_mesh *m = s->mesh;
-  int st = lr_sim_velocities(s, err);
+  /* a frame's evaluation at these positions is this step's (evaluating twice would also spoil
+     the wet solve's extrapolated guess, and the output rate would change the run) */
+  int st = s->evaluated ? LR_OK : lr_sim_velocities(s, err);
   if (st)
     return st;
   /* explicit Euler oscillates in the stiffest elastic modes once dt exceeds about 2 xi / K (the

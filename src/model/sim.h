@@ -39,6 +39,7 @@ typedef struct {
                        oscillation test) */
   double *v_prev2;  /* 2nv those of the one before (wet initial guess) */
   int weights_stale; /* w must be recomputed (the topology changed) */
+  int evaluated;    /* f, v, cvel, margins are those of the current positions */
   lr_force_work fw; /* areas, perimeters, edge units of the last force evaluation */
   double *margin;   /* 2nc convexity margins (see lr_forces), taken every few steps */
   double margin_moved; /* bound on any vertex's displacement since the margins were taken */
@@ -80,7 +81,8 @@ void lr_sim_free(lr_sim *s);
    zero-area cell) or a wet solve that does not converge. */
 int lr_sim_step(lr_sim *s, lr_error *err);
 
-/* Evaluates forces and velocities at the current positions without moving (fills f, v, cvel). */
+/* Evaluates forces and velocities at the current positions without moving (fills f, v, cvel);
+   the next lr_sim_step uses this evaluation, so the positions must not change in between. */
 int lr_sim_velocities(lr_sim *s, lr_error *err);
 
 /* Angular velocity (rad/h) of ring k about its centre: mean over its cells of

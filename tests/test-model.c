@@ -46,7 +46,7 @@ static void test_forces(lr_geometry g, double r_in, double r_out, const char *wh
   lr_mesh *m = s->mesh;
   double *f = malloc((size_t)m->nv * 2 * sizeof *f), worst = 0;
   lr_force_work fw = {0};
-  lr_forces(m, &s->mech, &fw, f, NULL);
+  lr_forces(m, &s->mech, &fw, f);
   lr_force_work_free(&fw);
   int outside = 0, spread = 0;
   for (int v = 0; v < m->nv; v++) {
@@ -103,7 +103,7 @@ static void test_viscous(void)
   double *vd = malloc((size_t)n2 * sizeof *vd), *r = malloc((size_t)n2 * sizeof *r);
   shake(s, 1.0);
   lr_force_work fw = {0};
-  lr_forces(m, &s->mech, &fw, f, NULL);
+  lr_forces(m, &s->mech, &fw, f);
   lr_active_forces(m, s->pol, 32.9, f);
   lr_friction_weights(m, w);
   memset(v, 0, (size_t)n2 * sizeof *v);
@@ -426,18 +426,14 @@ static void test_double_distance(void)
   tap_close(worst, 0, 1e-12, "double-ring distance = max(smin(o0, o1), h0, h1) at 200000 random points");
 }
 
-/* The fold guard skips a cell whose convexity margin (lr_forces) outlasts the step's largest
-   move: random convex polygons, every vertex moved in a random direction by just under the
-   allowed d (4 d L + 4 d^2 = smallest turn), must all stay simple. */
+/* The fold guard skips a cell whose vertices moved less than its margin: random convex
+   polygons, every vertex moved in a random direction by just under the margin (d with
+   4 d L + 4 d^2 = smallest turn), must all stay simple. */
 static void test_margin(void)
 {
   gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(r, 21);
-  lr_pattern pat = default_pattern(LR_GEOM_DISK);
-  double a0 = 100, f[2 * 12], margin[2];
-  lr_mechanics mech = {&pat, &a0, 39, 3, 20, 0, 100, 100};
-  lr_force_work fw = {0};
-  int bad = 0, checked = 0;
+  int bad = 0, checked = 0, wrong = 0;
   for (int trial = 0; trial < 20000; trial++) {
     int n = 3 + (int)gsl_rng_uniform_int(r, 10);
     lr_mesh *m = lr_mesh_alloc(n, 1);
@@ -455,10 +451,10 @@ static void test_margin(void)
       m->cv[j] = j, m->vf[3 * j] = 0, m->vf[3 * j + 1] = m->vf[3 * j + 2] = LR_OUT;
     }
     m->cn[0] = n;
-    lr_mesh_update_topology(m);
-    lr_forces(m, &mech, &fw, f, margin);
-    if (margin[0] > 0) {
-      double L = margin[1], d = (-4 * L + sqrt(16 * L * L + 16 * margin[0])) / 8 * (1 - 1e-9);
+    double margin;
+    wrong += !lr_cell_margin(m, 0, &margin);
+    if (margin > 0) {
+      double d = margin * (1 - 1e-9);
       for (int j = 0; j < n; j++) {
         double phi = gsl_rng_uniform(r) * 2 * M_PI;
         m->x[2 * j] += d * cos(phi), m->x[2 * j + 1] += d * sin(phi);
@@ -469,9 +465,8 @@ static void test_margin(void)
     lr_mesh_free(m);
   }
   gsl_rng_free(r);
-  lr_force_work_free(&fw);
-  printf("# %d convex polygons moved by their allowed margin\n", checked);
-  tap_ok(checked > 10000 && bad == 0, "a cell within its convexity margin stays simple (fold guard's skip)");
+  printf("# %d convex polygons moved by their margin\n", checked);
+  tap_ok(checked > 10000 && bad == 0 && wrong == 0, "a cell within its convexity margin stays simple (fold guard's skip)");
 }
 
 static void test_determinism(void)
@@ -493,21 +488,19 @@ static void test_determinism(void)
   lr_sim_free(a), lr_sim_free(b);
 }
 
-/* The fold guard skips cells by convexity margins taken every few steps, valid for the moves
-   made since. A vertex pushed across its cell in moves each within the one-move margin, the
-   margins never retaken, must still be stopped before the cell stops being simple: the guard
-   has to count all the moves since the margins were taken. */
+/* A cell's margin counts every move since it was taken. A vertex pushed across its cell in
+   moves each within the margin, the margin not retaken meanwhile, must still be stopped before
+   the cell stops being simple. */
 static void test_stale_margins(void)
 {
   lr_sim *s = make(LR_GEOM_DOUBLE, 90, 100, 1, 0.2);
   lr_mesh *m = s->mesh;
   lr_error err;
-  s->margin_moved = INFINITY; /* take the margins now */
-  lr_sim_velocities(s, &err);
   int c = m->nc / 2, v = m->cv[(size_t)c * LR_MESH_MAXV];
-  double turn = s->margin[2 * c], L = s->margin[2 * c + 1];
-  double step = 0.9 * (-4 * L + sqrt(16 * L * L + 16 * turn)) / 8; /* 4 step L + 4 step^2 < turn */
-  double cx, cy;
+  double margin;
+  lr_cell_margin(m, c, &margin);
+  s->margin[c] = margin, s->margin_at[c] = s->moved_total; /* taken now, kept unless checked */
+  double step = 0.9 * margin, cx, cy;
   lr_mesh_center(m, c, &cx, &cy);
   double dx = cx - m->x[2 * v], dy = cy - m->x[2 * v + 1], dist = hypot(dx, dy);
   int moves = 0, simple = 1;
@@ -520,12 +513,11 @@ static void test_stale_margins(void)
     for (int k = 0; k < 3; k++)
       simple &= m->vf[3 * v + k] < 0 || lr_mesh_cell_valid(m, m->vf[3 * v + k]);
   }
-  printf("# cell %d: margin %.3g um^2, longest edge %.3g um; %d moves of %.3g um across %.3g um\n", c, turn, L,
-         moves, step, dist);
   double got = hypot(m->x[2 * v] - x0, m->x[2 * v + 1] - y0);
-  printf("# the vertex got %.3g um of the %.3g um it was pushed; cells simple: %d\n", got, done, simple);
-  tap_ok(turn > 0 && moves > 3 && simple && got < done - step / 2,
-         "margins taken moves ago: a vertex pushed across its cell is held before the cell folds");
+  printf("# cell %d: margin %.3g um; %d moves across %.3g um: the vertex got %.3g of the %.3g um it "
+         "was pushed, cells simple: %d\n", c, margin, moves, dist, got, done, simple);
+  tap_ok(margin > 0 && moves > 3 && simple && got < done - step / 2,
+         "margins count every move since: a vertex pushed across its cell is stopped before it folds");
   lr_sim_free(s);
 }
 
@@ -544,13 +536,14 @@ static void test_margins_after_t1(void)
     int v = j ? b : a;
     m->x[2 * v] = mx + 0.05 * (m->x[2 * v] - mx), m->x[2 * v + 1] = my + 0.05 * (m->x[2 * v + 1] - my);
   }
-  s->margin_moved = INFINITY;
-  lr_sim_velocities(s, &err); /* margins and edge lengths of the shrunk mesh */
-  int valid_before = s->margin[2 * cells[0]] > -INFINITY && s->margin[2 * cells[1]] > -INFINITY;
+  lr_sim_velocities(s, &err); /* edge lengths of the shrunk mesh */
+  for (int j = 0; j < 2; j++)
+    lr_cell_margin(m, cells[j], &s->margin[cells[j]]);
+  int valid_before = s->margin[cells[0]] > 0 && s->margin[cells[1]] > 0;
   long t1s = s->n_t1[0];
   lr_remodel(s, 0);
-  tap_ok(valid_before && s->n_t1[0] == t1s + 1 && s->margin[2 * cells[0]] == -INFINITY &&
-             s->margin[2 * cells[1]] == -INFINITY,
+  tap_ok(valid_before && s->n_t1[0] == t1s + 1 && s->margin[cells[0]] == -INFINITY &&
+             s->margin[cells[1]] == -INFINITY,
          "after a T1 the changed cells' margins are void (the fold guard checks them)");
   lr_sim_free(s);
 }

@@ -59,7 +59,7 @@ static int reserve(lr_force_work *w, const lr_mesh *m)
    takes it from right, and its length to both perimeters; dA_left/dr = (d_y, -d_x) / 2 at both
    ends (d = r_b - r_a; the sum over a vertex's two edges is the usual (r_{j+1} - r_{j-1})^perp / 2),
    dl/dr_a = -u, dl/dr_b = u. */
-int lr_forces(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w, double *f, double *margin)
+int lr_forces(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w, double *f)
 {
   if (reserve(w, m))
     return LR_ENOMEM;
@@ -94,25 +94,6 @@ int lr_forces(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w, double 
     f[2 * a] += gx + tx, f[2 * a + 1] += gy + ty;
     f[2 * b] += gx - tx, f[2 * b + 1] += gy - ty;
   }
-  if (margin)
-    for (int c = 0; c < m->nc; c++) {
-      const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
-      int n = m->cn[c];
-      if (n < 3) {
-        margin[2 * c] = -1, margin[2 * c + 1] = 0;
-        continue;
-      }
-      const double *p = x + 2 * l[n - 1], *q = x + 2 * l[0];
-      double ax = q[0] - p[0], ay = q[1] - p[1], turn_min = INFINITY, len2_max = 0;
-      for (int j = 0; j < n; j++) { /* a: edge into vertex j, b: edge out of it */
-        const double *r = x + 2 * l[j + 1 < n ? j + 1 : 0];
-        double bx = r[0] - q[0], by = r[1] - q[1], turn = ax * by - ay * bx, l2 = bx * bx + by * by;
-        turn_min = turn < turn_min ? turn : turn_min;
-        len2_max = l2 > len2_max ? l2 : len2_max;
-        ax = bx, ay = by, q = r;
-      }
-      margin[2 * c] = turn_min, margin[2 * c + 1] = sqrt(len2_max);
-    }
   for (int v = 0; v < m->nv; v++) {
     if (lr_mesh_vertex_free(m, v))
       continue;

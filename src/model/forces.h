@@ -48,12 +48,9 @@ typedef struct {
 
 void lr_force_work_free(lr_force_work *w);
 
-/* Writes -grad E to f (2 nv), the areas, perimeters and edge units to w; if margin is not NULL,
-   margin[2c] the smallest turn (a_j x a_{j+1} over consecutive edge vectors; < 0 for a concave
-   corner) and margin[2c+1] the longest edge of cell c: a convex cell stays convex, hence simple,
-   while no vertex moves more than d with 4 d longest + 4 d^2 < smallest turn. The edges of
-   m->e must be current. Returns 0 or LR_ENOMEM. */
-int lr_forces(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w, double *f, double *margin);
+/* Writes -grad E to f (2 nv), the areas, perimeters and edge units to w. The edges of m->e
+   must be current. Returns 0 or LR_ENOMEM. */
+int lr_forces(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w, double *f);
 
 /* Adds the active forces: cell J pulls with F_a p_J, p_J = (cos th_J, sin th_J) given in pol
    (2 nc), shared equally among its n_J vertices (F_a / n_J each). */

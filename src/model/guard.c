@@ -4,24 +4,31 @@
 
 #include <string.h>
 
-/* Fast test: positive area and only left turns (convex) implies simple, for a cell that was
-   simple a step ago; anything else gets the full test. */
-static int cell_ok(const lr_mesh *m, int c)
+int lr_cell_margin(const lr_mesh *m, int c, double *margin)
 {
   const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
-  int n = m->cn[c], convex = 1;
-  double X[LR_MESH_MAXV + 2], Y[LR_MESH_MAXV + 2], a = 0;
-  for (int j = 0; j < n; j++)
-    X[j + 1] = m->x[2 * l[j]], Y[j + 1] = m->x[2 * l[j] + 1];
-  X[0] = X[n], Y[0] = Y[n], X[n + 1] = X[1], Y[n + 1] = Y[1];
-  for (int j = 1; j <= n; j++) {
-    double turn = (X[j] - X[j - 1]) * (Y[j + 1] - Y[j]) - (Y[j] - Y[j - 1]) * (X[j + 1] - X[j]);
-    convex &= turn > 0;
-    a += X[j] * Y[j + 1] - X[j + 1] * Y[j];
+  int n = m->cn[c];
+  *margin = 0;
+  if (n < 3)
+    return 0;
+  const double *p = m->x + 2 * l[n - 1], *q = m->x + 2 * l[0];
+  double ax = q[0] - p[0], ay = q[1] - p[1], turn_min = INFINITY, len2_max = 0, a = 0;
+  for (int j = 0; j < n; j++) { /* a: the edge into vertex j, b: the edge out of it */
+    const double *r = m->x + 2 * l[j + 1 < n ? j + 1 : 0];
+    double bx = r[0] - q[0], by = r[1] - q[1], turn = ax * by - ay * bx, l2 = bx * bx + by * by;
+    turn_min = turn < turn_min ? turn : turn_min;
+    len2_max = l2 > len2_max ? l2 : len2_max;
+    a += q[0] * r[1] - r[0] * q[1];
+    ax = bx, ay = by, q = r;
   }
   if (!(a > 0))
     return 0;
-  return convex || lr_mesh_cell_valid(m, c);
+  if (!(turn_min > 0)) /* concave: the full test, and no margin */
+    return lr_mesh_cell_valid(m, c);
+  /* a_j x a_{j+1} stays > 0 while every vertex moves less than d with 4 d L + 4 d^2 < turn */
+  double L = sqrt(len2_max);
+  *margin = 0.5 * (sqrt(L * L + turn_min) - L);
+  return 1;
 }
 
 /* Queues the cells of vertex v for the next pass of the fold guard. */
@@ -39,13 +46,14 @@ int lr_guard_folds(lr_sim *s, double moved, lr_error *err)
   lr_mesh *m = s->mesh;
   memset(s->held, 0, (size_t)m->nv);
   memset(s->queued, 0, (size_t)m->nc);
-  /* the first pass checks every cell but those convex enough, where lr_forces last took the
-     margins, to stay convex after every vertex moved at most d since; later passes the cells
-     whose vertices the last pass moved */
+  /* the first pass checks every cell but those whose vertices moved less than its margin since
+     it was taken (the sum of each step's largest move bounds that); later passes the cells
+     whose vertices the last pass moved. A checked cell's margin is retaken, counted from
+     before this step's move: the later passes move vertices back by at most `moved`. */
   int *list = s->guard_list, *next = s->guard_list + m->nc, nlist = 0, nnext = 0;
-  double d = s->margin_moved + moved;
+  double since = s->moved_total + moved;
   for (int c = 0; c < m->nc; c++)
-    if (!(s->margin[2 * c] > 4 * d * s->margin[2 * c + 1] + 4 * d * d))
+    if (!(since - s->margin_at[c] < s->margin[c]))
       list[nlist++] = c;
   for (int pass = 0; nlist > 0 || pass == 0; pass++) { /* restores only move towards the valid old state */
     if (pass == 1000)
@@ -66,8 +74,10 @@ int lr_guard_folds(lr_sim *s, double moved, lr_error *err)
     }
     for (int i = 0; i < nlist; i++) {
       int c = list[i];
-      if (cell_ok(m, c))
+      if (lr_cell_margin(m, c, &s->margin[c])) {
+        s->margin_at[c] = s->moved_total;
         continue;
+      }
       /* the first passes halve the move of the cell's vertices (a short step may be valid and
          lets a squeezed cell go on deforming); then they are held */
       double keep = pass < 4 ? 0.5 : 0;
@@ -89,7 +99,7 @@ int lr_guard_folds(lr_sim *s, double moved, lr_error *err)
     for (int i = 0; i < nlist; i++)
       s->queued[list[i]] = 0;
   }
-  s->margin_moved += moved; /* held and halved moves are shorter */
+  s->moved_total += moved; /* held and halved moves are shorter */
   return LR_OK;
 }
 

@@ -10,10 +10,16 @@
    halving their move four times did not help. Holding only moves back towards the previous,
    valid positions, so the checks end with every cell simple and the tissue edge planar; short
    edges are then left to the T1 pass. s->x_old holds the positions before the move and
-   `moved` bounds every vertex's move (um); the held vertices are marked in s->held. Cells
-   convex enough where lr_forces took the margins (s->margin) to stay convex after moves of
-   s->margin_moved + moved are not checked; the guard adds `moved` to s->margin_moved. Fails
+   `moved` bounds every vertex's move (um); the held vertices are marked in s->held. A cell
+   whose vertices moved less than its margin (s->margin) since it was taken is not checked:
+   the guard keeps the margins and adds `moved` to s->moved_total, the clock they count on. Fails
    (LR_ENUM, with the step in err) only if the mesh could not be kept planar. */
 int lr_guard_folds(lr_sim *s, double moved, lr_error *err);
+
+/* 1 when cell c is a simple counter-clockwise polygon (one that was simple a step ago: convex
+   with positive area, or the full test), with *margin how far every vertex may move with the
+   cell surely staying simple: for a convex cell, d with 4 d L + 4 d^2 = the smallest turn
+   a_j x a_{j+1} over consecutive edge vectors, L the longest edge; 0 for a concave one. */
+int lr_cell_margin(const lr_mesh *m, int c, double *margin);
 
 #endif

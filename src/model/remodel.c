@@ -205,10 +205,10 @@ int lr_remodel(lr_sim *s, double moved)
     close_holes(s, &closed);
   s->contact.stale |= changed | closed; /* edge indices and positions changed */
   s->weights_stale |= changed | closed;
-  if (changed | closed) /* a changed cell's convexity margin no longer holds */
+  if (changed | closed) /* a changed cell's margin no longer holds */
     for (int c = 0; c < m->nc; c++)
       if (s->touched[c])
-        s->margin[2 * c] = -INFINITY;
+        s->margin[c] = -INFINITY;
   return closed ? lr_mesh_update_cells(m, s->touched) : LR_OK;
 }
 

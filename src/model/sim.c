@@ -16,7 +16,7 @@ void lr_sim_free(lr_sim *s)
     return;
   lr_mesh_free(s->mesh);
   free(s->a0), free(s->theta), free(s->pol), free(s->f), free(s->v), free(s->v_prev), free(s->v_prev2), free(s->w), free(s->cvel);
-  free(s->scratch), free(s->touched), free(s->held), free(s->queued), free(s->guard_list), free(s->margin), free(s->events), free(s->x_old), free(s->born), free(s->partner);
+  free(s->scratch), free(s->touched), free(s->held), free(s->queued), free(s->guard_list), free(s->margin), free(s->margin_at), free(s->events), free(s->x_old), free(s->born), free(s->partner);
   free(s->edge_next);
   lr_wet_solver_free(&s->wet);
   lr_force_work_free(&s->fw);
@@ -41,13 +41,7 @@ static void cell_velocities(lr_sim *s)
 int lr_sim_velocities(lr_sim *s, lr_error *err)
 {
   lr_mesh *m = s->mesh;
-  /* the margins are retaken once the vertices may have moved half a step cap since: a cell
-     convex enough then is still surely convex (the fold guard's skip), and a corner loop over
-     every cell each step was 7% of a double-ring step */
-  int fresh = s->margin_moved > 0.5 * s->p.max_move_um;
-  if (fresh)
-    s->margin_moved = 0;
-  if (lr_forces(m, &s->mech, &s->fw, s->f, fresh ? s->margin : NULL))
+  if (lr_forces(m, &s->mech, &s->fw, s->f))
     return lr_error_set(err, LR_ENOMEM, "out of memory");
   const double *area = s->fw.area;
   for (int c = 0; c < m->nc; c++)
@@ -276,7 +270,8 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
   s->held = calloc((size_t)m->nv, 1);
   s->queued = calloc((size_t)m->nc, 1);
   s->guard_list = malloc((size_t)m->nc * 2 * sizeof *s->guard_list);
-  s->margin = malloc((size_t)m->nc * 2 * sizeof *s->margin);
+  s->margin = calloc((size_t)m->nc, sizeof *s->margin); /* 0: checked at the first step */
+  s->margin_at = calloc((size_t)m->nc, sizeof *s->margin_at);
   s->x_old = malloc((size_t)m->nv * 2 * sizeof *s->x_old);
   s->born = malloc((size_t)m->nv * sizeof *s->born);
   s->partner = malloc((size_t)m->nv * sizeof *s->partner);
@@ -285,7 +280,7 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
   s->v_prev = calloc((size_t)m->nv * 2, sizeof *s->v_prev);
   s->v_prev2 = calloc((size_t)m->nv * 2, sizeof *s->v_prev2);
   s->w = malloc((size_t)m->nv * sizeof *s->w);
-  if (!s->a0 || !s->theta || !s->pol || !s->cvel || !s->scratch || !s->touched || !s->held || !s->queued || !s->guard_list || !s->margin || !s->x_old || !s->born || !s->partner || !s->edge_next || !s->f || !s->v || !s->v_prev || !s->v_prev2 || !s->w) {
+  if (!s->a0 || !s->theta || !s->pol || !s->cvel || !s->scratch || !s->touched || !s->held || !s->queued || !s->guard_list || !s->margin || !s->margin_at || !s->x_old || !s->born || !s->partner || !s->edge_next || !s->f || !s->v || !s->v_prev || !s->v_prev2 || !s->w) {
     lr_error_set(err, LR_ENOMEM, "out of memory");
     lr_sim_free(s);
     return NULL;
@@ -293,7 +288,6 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
   for (int v = 0; v < m->nv; v++)
     s->partner[v] = -1, s->born[v] = -INFINITY;
   s->weights_stale = 1;
-  s->margin_moved = INFINITY; /* no margins yet */
   s->holes_seen = 1; /* look once */
   for (int c = 0; c < m->nc; c++) {
     s->a0[c] = p->cell_area_um2 * (1 + gsl_ran_gaussian_ziggurat(s->rng, p->area_noise));

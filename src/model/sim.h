@@ -39,10 +39,11 @@ typedef struct {
                        oscillation test) */
   double *v_prev2;  /* 2nv those of the one before (wet initial guess) */
   int weights_stale; /* w must be recomputed (the topology changed) */
-  int evaluated;    /* f, v, cvel, margins are those of the current positions */
+  int evaluated;    /* f, v, cvel are those of the current positions */
   lr_force_work fw; /* areas, perimeters, edge units of the last force evaluation */
-  double *margin;   /* 2nc convexity margins (see lr_forces), taken every few steps */
-  double margin_moved; /* bound on any vertex's displacement since the margins were taken */
+  double *margin;   /* nc: how far each cell's vertices may move before it could fold (fold guard) */
+  double *margin_at; /* nc: moved_total when the margin was taken */
+  double moved_total; /* sum of every step's largest move: the margins' clock */
   double *cvel;     /* 2nc cell velocities (mean of their vertices') */
   double *scratch;  /* 3nc */
   double *x_old;    /* 2nv positions before the last move */

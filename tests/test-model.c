@@ -183,8 +183,9 @@ static void test_long_run(int rough)
   const char *what = rough ? " (soft, no spreading)" : "";
   lr_error err;
   lr_sim *s = lr_sim_alloc(&p, 7, &err);
-  int nc = s->mesh->nc, ok = 1, checks = 0, live0 = live_vertices(s->mesh);
+  int nc = s->mesh->nc, ok = 1, checks = 0, live0 = live_vertices(s->mesh), weights_ok = 1;
   long steps = lrint(8 / p.dt_h), every = lrint(0.2 / p.dt_h);
+  double *w = malloc((size_t)s->mesh->nv * sizeof *w);
   for (long k = 0; k < steps && ok; k++) {
     if (lr_sim_step(s, &err)) {
       printf("# %s\n", err.msg);
@@ -196,8 +197,12 @@ static void test_long_run(int rough)
         printf("# t = %g: %s\n", s->t, err.msg);
         ok = 0;
       }
+      lr_friction_weights(s->mesh, w); /* the updated weights against a fresh computation */
+      for (int v = 0; v < s->mesh->nv; v++)
+        weights_ok &= lr_mesh_vertex_free(s->mesh, v) || w[v] == s->w[v];
     }
   }
+  free(w);
   long n = s->n_t1[0] + s->n_t1[1] + s->n_t1[2];
   printf("# 8 h double ring%s: T1 bulk %ld, detach %ld, join %ld; zips %ld, splits %ld, holes closed %ld; "
          "%ld held moves\n", what, s->n_t1[0], s->n_t1[1], s->n_t1[2], s->n_t1[LR_T1_ZIP],
@@ -207,6 +212,8 @@ static void test_long_run(int rough)
   tap_ok(live_vertices(s->mesh) == live0 + 2 * (s->n_t1[LR_T1_ZIP] - s->n_t1[LR_T1_SPLIT] - s->holes_closed), name);
   snprintf(name, sizeof name, "mesh invariants hold every 0.2 h over 8 h of a double ring%s", what);
   tap_ok(ok && checks == 40, name);
+  snprintf(name, sizeof name, "friction weights updated after each change equal fresh ones%s", what);
+  tap_ok(weights_ok, name);
   snprintf(name, sizeof name, "cell count conserved%s", what);
   tap_ok(s->mesh->nc == nc, name);
   if (rough) {

@@ -120,13 +120,30 @@ void lr_active_forces(const lr_mesh *m, const double *pol, double f_a, double *f
   }
 }
 
+static double vertex_weight(const lr_mesh *m, int v)
+{
+  if (lr_mesh_vertex_free(m, v))
+    return 1; /* an unused slot: no force, so it stays at rest in both solvers */
+  double w = 0;
+  for (int k = 0; k < 3; k++) {
+    int c = m->vf[3 * v + k];
+    w += c >= 0 ? 1.0 / m->cn[c] : 0;
+  }
+  return w;
+}
+
 void lr_friction_weights(const lr_mesh *m, double *w)
 {
-  memset(w, 0, (size_t)m->nv * sizeof *w);
-  for (int c = 0; c < m->nc; c++)
-    for (int j = 0; j < m->cn[c]; j++)
-      w[m->cv[(size_t)c * LR_MESH_MAXV + j]] += 1.0 / m->cn[c];
   for (int v = 0; v < m->nv; v++)
-    if (lr_mesh_vertex_free(m, v))
-      w[v] = 1; /* an unused slot: no force, so it stays at rest in both solvers */
+    w[v] = vertex_weight(m, v);
+}
+
+void lr_friction_weights_update(const lr_mesh *m, const char *changed, double *w)
+{
+  for (int c = 0; c < m->nc; c++)
+    if (changed[c])
+      for (int j = 0; j < m->cn[c]; j++) {
+        int v = m->cv[(size_t)c * LR_MESH_MAXV + j];
+        w[v] = vertex_weight(m, v);
+      }
 }

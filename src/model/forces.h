@@ -61,4 +61,9 @@ void lr_active_forces(const lr_mesh *m, const double *pol, double f_a, double *f
    v_a = F_a / xi. */
 void lr_friction_weights(const lr_mesh *m, double *w);
 
+/* The same for the vertices of the cells marked in changed (nc flags) after a topological
+   change: a vertex that left or joined a cell is a vertex of a changed cell; a freed slot keeps
+   a positive weight and feels no force. */
+void lr_friction_weights_update(const lr_mesh *m, const char *changed, double *w);
+
 #endif

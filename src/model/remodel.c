@@ -113,14 +113,15 @@ static void close_holes(lr_sim *s, int *changed)
 {
   lr_mesh *m = s->mesh;
   s->holes_seen = 0;
-  for (int v = 0; v < m->nv; v++)
-    s->edge_next[v] = -1;
+  /* the tissue edge only: edge_next[a] = b for every edge a -> b with the exterior on its right
+     (-1 elsewhere, restored at the end); `start` lists the a's */
+  int *start = s->edge_start, nstart = 0;
   for (int k = 0; k < m->ne; k++)
     if (m->e[k].right == LR_OUT)
-      s->edge_next[m->e[k].a] = m->e[k].b;
+      s->edge_next[m->e[k].a] = m->e[k].b, start[nstart++] = m->e[k].a;
   double most = 6 * s->p.t1_length_um * s->p.t1_new_factor;
-  for (int a = 0; a < m->nv; a++) {
-    int b = s->edge_next[a], c = b >= 0 ? s->edge_next[b] : -1;
+  for (int i = 0; i < nstart; i++) {
+    int a = start[i], b = s->edge_next[a], c = b >= 0 ? s->edge_next[b] : -1;
     if (c < 0 || s->edge_next[c] != a || a > b || a > c)
       continue; /* not a three-edge loop, or not its smallest vertex */
     s->holes_seen++;
@@ -138,19 +139,22 @@ static void close_holes(lr_sim *s, int *changed)
     s->holes_closed++;
     *changed = 1;
   }
+  for (int i = 0; i < nstart; i++)
+    s->edge_next[start[i]] = -1;
 }
 
 int lr_remodel(lr_sim *s, double moved)
 {
   lr_mesh *m = s->mesh;
   double l1 = s->p.t1_length_um, l2 = l1 * l1, ln2 = l2 * s->p.t1_new_factor * s->p.t1_new_factor;
-  /* an edge at least this long before the move (the force pass's lengths) cannot have come
-     below the longest flip length, three new-edge lengths, in a move of `moved` per vertex */
-  double surely_long = 3 * l1 * s->p.t1_new_factor + 2 * moved;
+  /* an edge this long before the move (the force pass's lengths) cannot have come below the
+     T1 length (three new-edge lengths next to a held vertex) in a move of `moved` per vertex */
+  double long_held = 3 * l1 * s->p.t1_new_factor + 2 * moved, long_free = l1 + 2 * moved;
   int changed = 0;
   memset(s->touched, 0, (size_t)m->nc);
   for (int k = 0; k < m->ne; k++) {
-    if (s->fw.edge_len[k] > surely_long)
+    double before = s->fw.edge_len[k];
+    if (before > long_held || (before > long_free && !s->held[m->e[k].a] && !s->held[m->e[k].b]))
       continue;
     const lr_edge e = m->e[k];
     if (lr_mesh_vertex_free(m, e.a) || lr_mesh_vertex_free(m, e.b))
@@ -204,11 +208,14 @@ int lr_remodel(lr_sim *s, double moved)
   if (changed || s->holes_seen) /* only a topological change makes a new hole */
     close_holes(s, &closed);
   s->contact.stale |= changed | closed; /* edge indices and positions changed */
-  s->weights_stale |= changed | closed;
-  if (changed | closed) /* a changed cell's margin no longer holds */
-    for (int c = 0; c < m->nc; c++)
+  if (closed && lr_mesh_update_cells(m, s->touched))
+    return LR_ENOMEM;
+  if (changed | closed) {
+    lr_friction_weights_update(m, s->touched, s->w);
+    for (int c = 0; c < m->nc; c++) /* a changed cell's margin no longer holds */
       if (s->touched[c])
         s->margin[c] = -INFINITY;
-  return closed ? lr_mesh_update_cells(m, s->touched) : LR_OK;
+  }
+  return LR_OK;
 }
 

@@ -17,7 +17,7 @@ void lr_sim_free(lr_sim *s)
   lr_mesh_free(s->mesh);
   free(s->a0), free(s->theta), free(s->pol), free(s->f), free(s->v), free(s->v_prev), free(s->v_prev2), free(s->w), free(s->cvel);
   free(s->scratch), free(s->touched), free(s->held), free(s->queued), free(s->guard_list), free(s->margin), free(s->margin_at), free(s->events), free(s->x_old), free(s->born), free(s->partner);
-  free(s->edge_next);
+  free(s->edge_next), free(s->edge_start);
   lr_wet_solver_free(&s->wet);
   lr_force_work_free(&s->fw);
   lr_contact_free(&s->contact);
@@ -53,10 +53,6 @@ int lr_sim_velocities(lr_sim *s, lr_error *err)
     return lr_error_set(err, LR_ENOMEM, "out of memory");
   if (s->active)
     lr_active_forces(m, s->pol, s->p.xi * s->p.v_a_um_per_h, s->f);
-  if (s->weights_stale) {
-    lr_friction_weights(m, s->w);
-    s->weights_stale = 0;
-  }
   if (s->p.eta > 0) {
     /* initial guess: the velocities extrapolated quadratically from the last three solves
        (1.3 CG iterations a step against 1.7 for a linear extrapolation on the double ring) */
@@ -261,6 +257,7 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
     return NULL;
   }
   s->edge_next = malloc((size_t)m->nv * sizeof *s->edge_next);
+  s->edge_start = malloc((size_t)m->nv * sizeof *s->edge_start);
   s->a0 = malloc((size_t)m->nc * sizeof *s->a0);
   s->theta = malloc((size_t)m->nc * sizeof *s->theta);
   s->pol = malloc((size_t)m->nc * 2 * sizeof *s->pol);
@@ -280,14 +277,14 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
   s->v_prev = calloc((size_t)m->nv * 2, sizeof *s->v_prev);
   s->v_prev2 = calloc((size_t)m->nv * 2, sizeof *s->v_prev2);
   s->w = malloc((size_t)m->nv * sizeof *s->w);
-  if (!s->a0 || !s->theta || !s->pol || !s->cvel || !s->scratch || !s->touched || !s->held || !s->queued || !s->guard_list || !s->margin || !s->margin_at || !s->x_old || !s->born || !s->partner || !s->edge_next || !s->f || !s->v || !s->v_prev || !s->v_prev2 || !s->w) {
+  if (!s->a0 || !s->theta || !s->pol || !s->cvel || !s->scratch || !s->touched || !s->held || !s->queued || !s->guard_list || !s->margin || !s->margin_at || !s->x_old || !s->born || !s->partner || !s->edge_next || !s->edge_start || !s->f || !s->v || !s->v_prev || !s->v_prev2 || !s->w) {
     lr_error_set(err, LR_ENOMEM, "out of memory");
     lr_sim_free(s);
     return NULL;
   }
   for (int v = 0; v < m->nv; v++)
-    s->partner[v] = -1, s->born[v] = -INFINITY;
-  s->weights_stale = 1;
+    s->partner[v] = -1, s->born[v] = -INFINITY, s->edge_next[v] = -1;
+  lr_friction_weights(m, s->w);
   s->holes_seen = 1; /* look once */
   for (int c = 0; c < m->nc; c++) {
     s->a0[c] = p->cell_area_um2 * (1 + gsl_ran_gaussian_ziggurat(s->rng, p->area_noise));

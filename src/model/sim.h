@@ -38,7 +38,6 @@ typedef struct {
   double *v_prev;   /* 2nv velocities of the evaluation before the last (wet initial guess,
                        oscillation test) */
   double *v_prev2;  /* 2nv those of the one before (wet initial guess) */
-  int weights_stale; /* w must be recomputed (the topology changed) */
   int evaluated;    /* f, v, cvel are those of the current positions */
   lr_force_work fw; /* areas, perimeters, edge units of the last force evaluation */
   double *margin;   /* nc: how far each cell's vertices may move before it could fold (fold guard) */
@@ -53,7 +52,8 @@ typedef struct {
   char *held;       /* nv: vertex held back by the fold guard this step */
   char *queued;     /* nc: cell queued for the fold guard's next pass */
   int *guard_list;  /* 2nc: the fold guard's cells to check, this pass and the next */
-  int *edge_next;   /* nv: the next vertex along the tissue edge (hole search) */
+  int *edge_next;   /* nv: the next vertex along the tissue edge (hole search; -1 between) */
+  int *edge_start;  /* nv: the tissue-edge vertices (hole search) */
   lr_wet_solver wet;
   lr_contact contact;
   gsl_rng *rng;

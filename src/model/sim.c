@@ -56,12 +56,10 @@ int lr_sim_velocities(lr_sim *s, lr_error *err)
   if (s->p.eta > 0) {
     /* initial guess: the velocities extrapolated quadratically from the last three solves
        (1.3 CG iterations a step against 1.7 for a linear extrapolation on the double ring) */
-    for (int i = 0; i < 2 * m->nv; i++) {
-      double v = s->v[i];
-      s->v[i] = 3 * (v - s->v_prev[i]) + s->v_prev2[i];
-      s->v_prev2[i] = s->v_prev[i];
-      s->v_prev[i] = v;
-    }
+    double *guess = s->v_prev2; /* the oldest buffer takes the guess; the others shift */
+    for (int i = 0; i < 2 * m->nv; i++)
+      guess[i] = 3 * (s->v[i] - s->v_prev[i]) + guess[i];
+    s->v_prev2 = s->v_prev, s->v_prev = s->v, s->v = guess;
     int st = lr_velocity_wet(&s->wet, m, s->fw.edge_u, s->w, s->p.xi, s->p.eta, s->f, s->p.cg_tol, s->v);
     s->cg_iterations += s->wet.iterations;
     if (st)
@@ -69,7 +67,8 @@ int lr_sim_velocities(lr_sim *s, lr_error *err)
                           s->step, s->t, st == LR_ENOMEM ? "ran out of memory" : "did not converge",
                           s->wet.residual);
   } else {
-    memcpy(s->v_prev, s->v, (size_t)m->nv * 2 * sizeof *s->v);
+    double *last = s->v;
+    s->v = s->v_prev, s->v_prev = last;
     lr_velocity_dry(m, s->w, s->p.xi, s->f, s->v);
   }
   cell_velocities(s);

@@ -2,6 +2,7 @@
    best of three rounds, after 1.5 h of settling) for the dry and the wet model on the double
    ring and on disks of about 10^3 and 10^4 cells, and the wall time of a 48-hour double-ring run
    with output every t_out. Prints numbers only. */
+#include "base/heap.h"
 #include "io/runfile.h"
 #include "model/sim.h"
 
@@ -66,6 +67,7 @@ static void rate(const char *name, lr_geometry g, double r_out, double eta, doub
 
 int main(void)
 {
+  lr_heap_keep(); /* as rheo-sim */
   rate("double ring", LR_GEOM_DOUBLE, 0, 0, 0, 10000);
   rate("double ring", LR_GEOM_DOUBLE, 0, 0.2, 0, 10000);
   rate("disk ~1e3 cells", LR_GEOM_DISK, 170, 0, 0, 1000);

@@ -1,6 +1,7 @@
 /* rheo-sim: the reference simulator, an active dry/wet vertex model on rings, to HDF5. */
 #include "config.h"
 
+#include "base/heap.h"
 #include "cli/common.h"
 #include "io/paramfile.h"
 #include "io/runfile.h"
@@ -70,6 +71,7 @@ int main(int argc, char **argv)
   int nsets = 0, quiet = 0, c;
   unsigned long seed = 1, kill_at = 0;
   lr_error err = {""};
+  lr_heap_keep();
   opterr = 0;
   while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
     switch (c) {

@@ -149,9 +149,12 @@ static int star_shaped(const lr_mesh *m, int c)
 
 int lr_mesh_cell_valid(const lr_mesh *m, int c)
 {
+  return m->cn[c] >= 3 && lr_mesh_area(m, c) > 0 && lr_mesh_cell_simple(m, c);
+}
+
+int lr_mesh_cell_simple(const lr_mesh *m, int c)
+{
   int n = m->cn[c];
-  if (n < 3 || !(lr_mesh_area(m, c) > 0))
-    return 0;
   if (star_shaped(m, c))
     return 1;
   const int *l = m->cv + (size_t)c * LR_MESH_MAXV;

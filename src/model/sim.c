@@ -132,8 +132,8 @@ static int advance(lr_sim *s, double h, lr_error *err)
   if (s->active)
     update_polarity(s, h);
   double cap = s->p.max_move_um, moved2 = 0;
-  memcpy(s->x_old, m->x, (size_t)m->nv * 2 * sizeof *m->x);
   for (int i = 0; i < m->nv; i++) {
+    s->x_old[2 * i] = m->x[2 * i], s->x_old[2 * i + 1] = m->x[2 * i + 1];
     double dx = s->v[2 * i] * h, dy = s->v[2 * i + 1] * h, d2 = dx * dx + dy * dy;
     if (!isfinite(d2))
       return lr_error_set(err, LR_ENUM, "step %ld (t = %.4f h): vertex %d (of cell %d) moved to NaN",

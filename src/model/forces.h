@@ -36,7 +36,7 @@ static inline int lr_vertex_on_edge(const lr_mesh *m, int v)
 double lr_energy(const lr_mesh *m, const lr_mechanics *k);
 
 /* Per-cell and per-edge results of the last force evaluation, kept for the wet solve (edge
-   units), the fold guard and the blow-up check (areas); grown as the mesh needs. */
+   units), the T1 pass (edge lengths) and the blow-up check (areas); grown as the mesh needs. */
 typedef struct {
   int cap_c, cap_e;
   double *area;     /* nc cell areas */

@@ -2,6 +2,7 @@
    itself are halved, then undone. */
 #include "model/guard.h"
 
+#include <math.h>
 #include <string.h>
 
 int lr_cell_margin(const lr_mesh *m, int c, double *margin)

@@ -8,9 +8,10 @@
    a vertex; a young edge only once it has collapsed), at most one change per cell per step; a
    T1 that would split the tissue cuts the junction instead (unless it would wound it); without
    a T1, parts of the tissue edge that meet zip; small three-edge holes close. Updates the edge
-   lists, logs the events (after t = 0) and marks the contact list and the friction weights
-   stale. `moved` bounds how far any vertex moved since the last force evaluation (whose edge
-   lengths rule out the long edges). LR_ENOMEM when out of memory. */
+   lists and the friction weights, logs the events (after t = 0), marks the contact list stale
+   and voids the changed cells' fold-guard margins. `moved` bounds how far any vertex moved
+   since the last force evaluation (whose edge lengths rule out the long edges). LR_ENOMEM
+   when out of memory. */
 int lr_remodel(lr_sim *s, double moved);
 
 #endif

@@ -55,7 +55,8 @@ int lr_sim_velocities(lr_sim *s, lr_error *err)
     lr_active_forces(m, s->pol, s->p.xi * s->p.v_a_um_per_h, s->f);
   if (s->p.eta > 0) {
     /* initial guess: the velocities extrapolated quadratically from the last three solves
-       (1.3 CG iterations a step against 1.7 for a linear extrapolation on the double ring) */
+       (16 h of the default double ring, seeds 1 and 2: 2.1 and 1.6 CG iterations a step;
+       2.9 and 2.4 extrapolated linearly, 6.2 and 5.7 from the last velocities) */
     double *guess = s->v_prev2; /* the oldest buffer takes the guess; the others shift */
     for (int i = 0; i < 2 * m->nv; i++)
       guess[i] = 3 * (s->v[i] - s->v_prev[i]) + guess[i];

@@ -1,8 +1,8 @@
 /* Vertex velocities from forces. Dry: xi_i v_i = F_i. Wet (Fu et al. 2024, the paper's
    "wet vertex model"): xi_i v_i - eta sum_j t_ij (t_ij . (v_j - v_i)) = F_i over the edges
    (i, j), t_ij their unit vectors: a sparse symmetric positive definite 2N x 2N system, solved
-   by conjugate gradients with a 2x2 block-Jacobi preconditioner, warm-started from the previous
-   velocities (the matrix changes little between steps). */
+   by conjugate gradients with a 2x2 block-Jacobi preconditioner from the caller's guess (the
+   simulation extrapolates its last three solutions: the matrix changes little between steps). */
 #ifndef LR_DISSIPATION_H
 #define LR_DISSIPATION_H
 

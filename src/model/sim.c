@@ -93,11 +93,14 @@ static void update_polarity(lr_sim *s, double dt)
   double mu = s->p.mu_a_per_h, vmin = 1e-9 * (s->p.v_a_um_per_h + 1);
   double noise = s->p.noise_rot_per_h > 0 ? sqrt(2 * s->p.noise_rot_per_h * dt) : 0;
   double *dir = s->scratch, *turn = s->scratch + 2 * m->nc; /* unit cell velocities (0: at rest) */
+  double one_over[LR_MESH_MAXV + 1]; /* 1 / n for the neighbour counts: no division per cell */
+  for (int n = 1; n <= LR_MESH_MAXV; n++)
+    one_over[n] = 1.0 / n;
   for (int c = 0; c < m->nc; c++) {
     const double *vc = s->cvel + 2 * c;
-    double speed = sqrt(vc[0] * vc[0] + vc[1] * vc[1]);
-    dir[2 * c] = speed > vmin ? vc[0] / speed : 0;
-    dir[2 * c + 1] = speed > vmin ? vc[1] / speed : 0;
+    double speed = sqrt(vc[0] * vc[0] + vc[1] * vc[1]), inv = speed > vmin ? 1 / speed : 0;
+    dir[2 * c] = vc[0] * inv;
+    dir[2 * c + 1] = vc[1] * inv;
   }
   for (int c = 0; c < m->nc; c++) {
     double px = s->pol[2 * c], py = s->pol[2 * c + 1], sum = 0;
@@ -106,7 +109,7 @@ static void update_polarity(lr_sim *s, double dt)
       const double *uk = dir + 2 * m->nb[(size_t)c * LR_MESH_MAXV + k];
       sum += px * uk[1] - py * uk[0];
     }
-    turn[c] = n > 0 ? dt * mu * sum / n : 0;
+    turn[c] = n > 0 ? dt * mu * sum * one_over[n] : 0;
   }
   for (int c = 0; c < m->nc; c++) {
     double a = turn[c] + (noise > 0 ? gsl_ran_gaussian_ziggurat(s->rng, noise) : 0);

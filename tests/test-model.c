@@ -434,32 +434,39 @@ static void test_double_distance(void)
 }
 
 /* The fold guard skips a cell whose vertices moved less than its margin: random convex
-   polygons, every vertex moved in a random direction by just under the margin (d with
-   4 d L + 4 d^2 = smallest turn), must all stay simple. */
+   polygons (margin d with 4 d L + 4 d^2 = smallest turn) and random concave star-shaped ones
+   (from their vertex mean k: d^2 + 2 R d = smallest (p - k) x (q - k)), every vertex moved in
+   a random direction by just under the margin, must all stay simple. */
 static void test_margin(void)
 {
   gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(r, 21);
-  int bad = 0, checked = 0, wrong = 0;
-  for (int trial = 0; trial < 20000; trial++) {
-    int n = 3 + (int)gsl_rng_uniform_int(r, 10);
+  int bad = 0, checked = 0, concave = 0, wrong = 0;
+  for (int trial = 0; trial < 40000; trial++) {
+    int n = 3 + (int)gsl_rng_uniform_int(r, 10), star = trial % 2;
     lr_mesh *m = lr_mesh_alloc(n, 1);
     double ang[12];
     for (int j = 0; j < n; j++)
       ang[j] = gsl_rng_uniform(r) * 2 * M_PI;
-    for (int j = 1; j < n; j++) /* sorted angles on an ellipse: a convex polygon */
+    for (int j = 1; j < n; j++) /* sorted angles: on an ellipse a convex polygon, with random radii a star */
       for (int k = j; k > 0 && ang[k - 1] > ang[k]; k--) {
         double t = ang[k];
         ang[k] = ang[k - 1], ang[k - 1] = t;
       }
     double ax = gsl_ran_flat(r, 1, 10), by = gsl_ran_flat(r, 1, 10);
     for (int j = 0; j < n; j++) {
-      m->x[2 * j] = ax * cos(ang[j]), m->x[2 * j + 1] = by * sin(ang[j]);
+      double rho = star ? gsl_ran_flat(r, 0.3, 1) : 1;
+      m->x[2 * j] = rho * ax * cos(ang[j]), m->x[2 * j + 1] = rho * by * sin(ang[j]);
       m->cv[j] = j, m->vf[3 * j] = 0, m->vf[3 * j + 1] = m->vf[3 * j + 2] = LR_OUT;
     }
     m->cn[0] = n;
     double margin;
-    wrong += !lr_cell_margin(m, 0, &margin);
+    int simple = lr_mesh_cell_valid(m, 0), convex = 1;
+    wrong += lr_cell_margin(m, 0, &margin) != simple;
+    for (int j = 0; j < n; j++) {
+      const double *p = m->x + 2 * j, *q = m->x + 2 * ((j + 1) % n), *o = m->x + 2 * ((j + 2) % n);
+      convex &= (q[0] - p[0]) * (o[1] - q[1]) - (q[1] - p[1]) * (o[0] - q[0]) > 0;
+    }
     if (margin > 0) {
       double d = margin * (1 - 1e-9);
       for (int j = 0; j < n; j++) {
@@ -467,13 +474,15 @@ static void test_margin(void)
         m->x[2 * j] += d * cos(phi), m->x[2 * j + 1] += d * sin(phi);
       }
       checked++;
+      concave += !convex;
       bad += !lr_mesh_cell_valid(m, 0);
     }
     lr_mesh_free(m);
   }
   gsl_rng_free(r);
-  printf("# %d convex polygons moved by their margin\n", checked);
-  tap_ok(checked > 10000 && bad == 0 && wrong == 0, "a cell within its convexity margin stays simple (fold guard's skip)");
+  printf("# %d polygons (%d concave) moved by their margin\n", checked, concave);
+  tap_ok(checked > 20000 && concave > 5000 && bad == 0 && wrong == 0,
+         "a cell within its margin (convex, or concave and star-shaped) stays simple (fold guard's skip)");
 }
 
 static void test_determinism(void)

@@ -24,8 +24,8 @@ int lr_cell_margin(const lr_mesh *m, int c, double *margin)
   }
   if (!(a > 0))
     return 0;
-  if (!(turn_min > 0)) /* concave: the full test, and no margin */
-    return lr_mesh_cell_simple(m, c);
+  if (!(turn_min > 0)) /* concave: star-shaped from its vertex mean (with a margin), or the full test */
+    return lr_mesh_cell_simple(m, c, margin);
   /* a_j x a_{j+1} stays > 0 while every vertex moves less than d with 4 d L + 4 d^2 < turn */
   double L = sqrt(len2_max);
   *margin = 0.5 * (sqrt(L * L + turn_min) - L);

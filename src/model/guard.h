@@ -19,7 +19,8 @@ int lr_guard_folds(lr_sim *s, double moved, lr_error *err);
 /* 1 when cell c is a simple counter-clockwise polygon (one that was simple a step ago: convex
    with positive area, or the full test), with *margin how far every vertex may move with the
    cell surely staying simple: for a convex cell, d with 4 d L + 4 d^2 = the smallest turn
-   a_j x a_{j+1} over consecutive edge vectors, L the longest edge; 0 for a concave one. */
+   a_j x a_{j+1} over consecutive edge vectors, L the longest edge; for a concave one, the
+   margin of lr_mesh_cell_simple (star-shaped from the vertex mean, else 0). */
 int lr_cell_margin(const lr_mesh *m, int c, double *margin);
 
 #endif

@@ -229,11 +229,37 @@ static void test_zip_rollback(void)
   lr_mesh_free(m);
 }
 
+/* A zip needs two spare vertex slots: with none it is refused (LR_T1_FULL) and changes nothing;
+   given two, the same zip goes through. */
+static void test_zip_without_slots(void)
+{
+  lr_mesh *m = two_patches();
+  int k, j;
+  facing_edges(m, 1, &k, &j);
+  int v = m->e[k].b, p = m->e[j].a, q = m->e[j].b;
+  const double *xp = m->x + 2 * p, *xq = m->x + 2 * q;
+  double tx = xq[0] - xp[0], ty = xq[1] - xp[1], len = hypot(tx, ty);
+  tx /= len, ty /= len; /* v 0.2 um off the middle of p -> q, on the exterior side, as in a zip */
+  m->x[2 * v] = 0.5 * (xp[0] + xq[0]) + 0.2 * ty, m->x[2 * v + 1] = 0.5 * (xp[1] + xq[1]) - 0.2 * tx;
+  mesh_copy before = {0};
+  copy_take(&before, m);
+  lr_t1_refusal why = lr_topo_zip(m, v, p, q, 0.75, NULL);
+  tap_ok(why == LR_T1_FULL && !copy_differs(&before, m), "a zip with no spare vertex slot is refused and changes nothing");
+  lr_mesh_reserve(m, 2);
+  lr_error err;
+  tap_ok(lr_topo_zip(m, v, p, q, 0.75, NULL) == LR_T1_OK && lr_mesh_update_topology(m) == 0 &&
+             lr_mesh_check(m, &err) == 0,
+         "with two spare slots the same zip goes through");
+  copy_free(&before);
+  lr_mesh_free(m);
+}
+
 int main(void)
 {
   lr_error err;
   test_polygons();
   test_zip_rollback();
+  test_zip_without_slots();
   test_random_t1s();
   test_random_zips();
   lr_mesh *m = build(LR_GEOM_DISK, 0, 60);

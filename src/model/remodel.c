@@ -92,7 +92,10 @@ static int do_zips(lr_sim *s, int *changed)
     if (touched_any(s, cells, 4))
       continue;
     lr_t1 z[2];
-    if (lr_topo_zip(m, v, e.a, e.b, h, z) != LR_T1_OK)
+    lr_t1_refusal why = lr_topo_zip(m, v, e.a, e.b, h, z);
+    if (why == LR_T1_FULL && s->active) /* no spare vertex slot, or a cell would be too long */
+      s->refused_t1++, s->refused_by[LR_T1_FULL]++;
+    if (why != LR_T1_OK)
       continue;
     for (int j = 0; j < 4; j++)
       if (cells[j] != LR_OUT)

@@ -40,8 +40,10 @@ double lr_pattern_distance(const lr_pattern *p, int ring, double x, double y, do
   }
   /* away from the neck one ring decides: when the other's outer distance exceeds this one's by
      the fillet (no smoothing) and its hole is no nearer, squared radii tell, without the other
-     square root */
-  for (int j = 0; j < 2; j++) {
+     square root. The vertex's own ring is the likely one: it is tried first (with a fillet
+     the two tests exclude each other, so the order does not change the result). */
+  for (int jj = 0; jj < 2; jj++) {
+    int j = jj ? 1 - ring : ring;
     const lr_ring *r = &p->ring[j], *o = &p->ring[1 - j];
     double rj = sqrt(d2[j]), oj = rj - r->r_out, hj = r->r_in - rj, d = hj > oj ? hj : oj;
     double t = o->r_out + oj + p->fillet, u = o->r_in - d;

@@ -28,8 +28,9 @@ const char *lr_geometry_name(lr_geometry g);
 /* The domain a vertex of ring `ring` is confined to: the union of both rings for the double
    ring (one tissue; its distance is the polynomial smooth minimum of the two rings' distances
    with radius `fillet`, which rounds the notches where the outer edges cross, so that no spike
-   of exterior thinner than a cell reaches into the contact), its own ring otherwise. Returns the signed distance to its edge (> 0
-   outside, um) and its gradient in (gx, gy). */
+   of exterior thinner than a cell reaches into the contact; `ring` only says which ring to try
+   first), its own ring otherwise. Returns the signed distance to its edge (> 0 outside, um)
+   and its gradient in (gx, gy). */
 double lr_pattern_distance(const lr_pattern *p, int ring, double x, double y, double *gx, double *gy);
 
 /* 1 when (x, y) is certainly not outside the domain of lr_pattern_distance (distance <= 0),

@@ -1,7 +1,7 @@
 /* Benchmark of the simulator: cell-steps per second (cells x steps / wall second, one core, the
    best of three rounds, after 1.5 h of settling) for the dry and the wet model on the double
    ring and on disks of about 10^3 and 10^4 cells, and the wall time of a 48-hour double-ring run
-   with output every t_out. Prints numbers only. */
+   with output every t_out; with each, the process's peak memory so far. Prints numbers only. */
 #include "base/heap.h"
 #include "io/runfile.h"
 #include "model/sim.h"
@@ -9,8 +9,16 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <sys/resource.h>
 #include <time.h>
 #include <unistd.h>
+
+/* The process's peak resident memory so far, MB (Linux reports KiB). */
+static double peak_mb(void)
+{
+  struct rusage u;
+  return getrusage(RUSAGE_SELF, &u) == 0 ? u.ru_maxrss / 1024.0 : NAN;
+}
 
 static double now(void)
 {
@@ -58,10 +66,10 @@ static void rate(const char *name, lr_geometry g, double r_out, double eta, doub
     best = dt < best ? dt : best;
   }
   printf("%-24s %-3s %6d cells %6d steps %6.3f s %9.3g cell-steps/s %5.1f CG it/step %5.2f substeps/step "
-         "%6.3f held/cell-step\n",
+         "%6.3f held/cell-step  peak RSS %.0f MB\n",
          name, eta > 0 ? "wet" : "dry", s->mesh->nc, steps, best, (double)s->mesh->nc * steps / best,
          (double)(s->cg_iterations - it0) / (3.0 * steps), (double)(s->substeps - sub0) / (3.0 * steps),
-         (double)(s->held_moves - held0) / (3.0 * steps * s->mesh->nc));
+         (double)(s->held_moves - held0) / (3.0 * steps * s->mesh->nc), peak_mb());
   lr_sim_free(s);
 }
 

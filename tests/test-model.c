@@ -434,9 +434,10 @@ static void test_double_distance(void)
 }
 
 /* The fold guard skips a cell whose vertices moved less than its margin: random convex
-   polygons (margin d with 4 d L + 4 d^2 = smallest turn) and random concave star-shaped ones
-   (from their vertex mean k: d^2 + 2 R d = smallest (p - k) x (q - k)), every vertex moved in
-   a random direction by just under the margin, must all stay simple. */
+   polygons and random concave star-shaped ones (the larger of d with 4 d L + 4 d^2 = smallest
+   turn, if convex, and d with d^2 + 2 R d = smallest (p - k) x (q - k), if star-shaped from the
+   vertex mean k), every vertex moved in a random direction by just under the margin, must all
+   stay simple. */
 static void test_margin(void)
 {
   gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
@@ -506,8 +507,10 @@ static void test_determinism(void)
 
 /* A cell's margin counts every move since it was taken. A vertex pushed across its cell in
    moves each within the margin, the margin not retaken meanwhile, must still be stopped before
-   the cell stops being simple. */
-static void test_stale_margins(void)
+   the cell stops being simple: with the vertex unlisted the clock counts each whole move. Listed
+   as fast, the clock counts only fast_move and the vertex's cells are checked instead: then one
+   push across the whole cell must be stopped. */
+static void test_stale_margins(int listed)
 {
   lr_sim *s = make(LR_GEOM_DOUBLE, 90, 100, 1, 0.2);
   lr_mesh *m = s->mesh;
@@ -516,14 +519,16 @@ static void test_stale_margins(void)
   double margin;
   lr_cell_margin(m, c, &margin);
   s->margin[c] = margin, s->margin_at[c] = s->moved_total; /* taken now, kept unless checked */
-  double step = 0.9 * margin, cx, cy;
+  double cx, cy;
   lr_mesh_center(m, c, &cx, &cy);
   double dx = cx - m->x[2 * v], dy = cy - m->x[2 * v + 1], dist = hypot(dx, dy);
+  double step = listed ? 2.5 * dist : 0.9 * margin;
   int moves = 0, simple = 1;
   double x0 = m->x[2 * v], y0 = m->x[2 * v + 1], done = 0;
   for (; done < 2.5 * dist; done += step, moves++) {
     memcpy(s->x_old, m->x, (size_t)m->nv * 2 * sizeof *m->x);
     m->x[2 * v] += step * dx / dist, m->x[2 * v + 1] += step * dy / dist;
+    s->nfast = listed, s->fast[0] = v;
     if (lr_guard_folds(s, step, &err))
       simple = 0;
     for (int k = 0; k < 3; k++)
@@ -532,8 +537,9 @@ static void test_stale_margins(void)
   double got = hypot(m->x[2 * v] - x0, m->x[2 * v + 1] - y0);
   printf("# cell %d: margin %.3g um; %d moves across %.3g um: the vertex got %.3g of the %.3g um it "
          "was pushed, cells simple: %d\n", c, margin, moves, dist, got, done, simple);
-  tap_ok(margin > 0 && moves > 3 && simple && got < done - step / 2,
-         "margins count every move since: a vertex pushed across its cell is stopped before it folds");
+  tap_ok(margin > 0 && step > s->fast_move && moves >= (listed ? 1 : 4) && simple && got < done - 0.45 * step,
+         listed ? "a fast vertex pushed across its cell is stopped before it folds (its cells are checked)"
+                : "margins count every move since: a vertex pushed across its cell is stopped before it folds");
   lr_sim_free(s);
 }
 
@@ -576,7 +582,8 @@ int main(void)
   test_viscous();
   test_relaxation();
   test_determinism();
-  test_stale_margins();
+  test_stale_margins(0);
+  test_stale_margins(1);
   test_margins_after_t1();
   test_long_run(0);
   test_long_run(1);

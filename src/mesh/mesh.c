@@ -129,44 +129,33 @@ static int segments_cross(const double *p, const double *q, const double *r, con
 }
 
 /* 1 when cell c is star-shaped from its vertex mean k (hence simple): every edge turns
-   counter-clockwise about k, and the ray from k along +x meets the boundary once (winding 1).
-   *margin: with every vertex moved less than d, (p - k) x (q - k) loses less than 2 R d + d^2
-   (R the farthest vertex from k, k held fixed), so the cell stays star-shaped from k while
-   d^2 + 2 R d < the smallest cross product. */
-static int star_shaped(const lr_mesh *m, int c, double *margin)
+   counter-clockwise about k, and the ray from k along +x meets the boundary once (winding 1). */
+static int star_shaped(const lr_mesh *m, int c)
 {
   const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
   int n = m->cn[c], crossings = 0;
-  double kx, ky, cross_min = INFINITY, r2_max = 0;
+  double kx, ky;
   lr_mesh_center(m, c, &kx, &ky);
-  *margin = 0;
   for (int j = 0; j < n; j++) {
     const double *p = m->x + 2 * l[j], *q = m->x + 2 * l[j + 1 < n ? j + 1 : 0];
     double px = p[0] - kx, py = p[1] - ky, qx = q[0] - kx, qy = q[1] - ky;
-    double cross = px * qy - py * qx, r2 = px * px + py * py;
-    if (!(cross > 0))
+    if (!(px * qy - py * qx > 0))
       return 0;
     if (py < 0 && qy >= 0) /* a counter-clockwise edge crosses y = 0 upwards at x > 0 */
       crossings++;
-    cross_min = cross < cross_min ? cross : cross_min;
-    r2_max = r2 > r2_max ? r2 : r2_max;
   }
-  if (crossings != 1)
-    return 0;
-  *margin = sqrt(r2_max + cross_min) - sqrt(r2_max);
-  return 1;
+  return crossings == 1;
 }
 
 int lr_mesh_cell_valid(const lr_mesh *m, int c)
 {
-  double margin;
-  return m->cn[c] >= 3 && lr_mesh_area(m, c) > 0 && lr_mesh_cell_simple(m, c, &margin);
+  return m->cn[c] >= 3 && lr_mesh_area(m, c) > 0 && lr_mesh_cell_simple(m, c);
 }
 
-int lr_mesh_cell_simple(const lr_mesh *m, int c, double *margin)
+int lr_mesh_cell_simple(const lr_mesh *m, int c)
 {
   int n = m->cn[c];
-  if (star_shaped(m, c, margin))
+  if (star_shaped(m, c))
     return 1;
   const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
   for (int i = 0; i < n; i++)

@@ -93,10 +93,8 @@ int lr_mesh_cell_covers(const lr_mesh *m, int c);
 /* 1 when cell c's polygon is simple (no two non-adjacent edges cross) and counter-clockwise. */
 int lr_mesh_cell_valid(const lr_mesh *m, int c);
 
-/* The same for a cell of at least three vertices already known to have positive area, with
-   *margin how far every vertex may move with the cell surely staying simple (> 0 when it is
-   star-shaped from its vertex mean, else 0). */
-int lr_mesh_cell_simple(const lr_mesh *m, int c, double *margin);
+/* The same for a cell of at least three vertices already known to have positive area. */
+int lr_mesh_cell_simple(const lr_mesh *m, int c);
 
 /* The cell whose counter-clockwise list has the edge a -> b, or LR_OUT. */
 int lr_mesh_edge_face(const lr_mesh *m, int a, int b);

@@ -8,28 +8,50 @@
 int lr_cell_margin(const lr_mesh *m, int c, double *margin)
 {
   const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
-  int n = m->cn[c];
+  int n = m->cn[c], crossings = 0;
   *margin = 0;
   if (n < 3)
     return 0;
+  double kx, ky;
+  lr_mesh_center(m, c, &kx, &ky);
   const double *p = m->x + 2 * l[n - 1], *q = m->x + 2 * l[0];
   double ax = q[0] - p[0], ay = q[1] - p[1], turn_min = INFINITY, len2_max = 0, a = 0;
+  double cross_min = INFINITY, r2_max = 0;
   for (int j = 0; j < n; j++) { /* a: the edge into vertex j, b: the edge out of it */
     const double *r = m->x + 2 * l[j + 1 < n ? j + 1 : 0];
     double bx = r[0] - q[0], by = r[1] - q[1], turn = ax * by - ay * bx, l2 = bx * bx + by * by;
     turn_min = turn < turn_min ? turn : turn_min;
     len2_max = l2 > len2_max ? l2 : len2_max;
     a += q[0] * r[1] - r[0] * q[1];
+    /* seen from k: the edge q -> r turns counter-clockwise, and crosses y = 0 upwards at x > 0 */
+    double qx = q[0] - kx, qy = q[1] - ky, rx = r[0] - kx, ry = r[1] - ky, cross = qx * ry - qy * rx;
+    cross_min = cross < cross_min ? cross : cross_min;
+    r2_max = qx * qx + qy * qy > r2_max ? qx * qx + qy * qy : r2_max;
+    crossings += qy < 0 && ry >= 0;
     ax = bx, ay = by, q = r;
   }
   if (!(a > 0))
     return 0;
-  if (!(turn_min > 0)) /* concave: star-shaped from its vertex mean (with a margin), or the full test */
-    return lr_mesh_cell_simple(m, c, margin);
-  /* a_j x a_{j+1} stays > 0 while every vertex moves less than d with 4 d L + 4 d^2 < turn */
-  double L = sqrt(len2_max);
-  *margin = 0.5 * (sqrt(L * L + turn_min) - L);
-  return 1;
+  /* convex: a_j x a_{j+1} stays > 0 while every vertex moves less than d with
+     4 d L + 4 d^2 < turn; star-shaped from k (hence simple): (p - k) x (q - k), k held fixed,
+     loses less than 2 R d + d^2 */
+  double L = sqrt(len2_max), convex = turn_min > 0 ? 0.5 * (sqrt(L * L + turn_min) - L) : 0;
+  double star = cross_min > 0 && crossings == 1 ? sqrt(r2_max + cross_min) - sqrt(r2_max) : 0;
+  *margin = convex > star ? convex : star;
+  if (turn_min > 0 || star > 0)
+    return 1;
+  return lr_mesh_cell_simple(m, c); /* concave, not star-shaped from k: the full test */
+}
+
+/* The cells of this move's fast vertices lose their margins. */
+static void void_fast(lr_sim *s)
+{
+  for (int i = 0; i < s->nfast; i++)
+    for (int k = 0; k < 3; k++) {
+      int c = s->mesh->vf[3 * s->fast[i] + k];
+      if (c >= 0)
+        s->margin[c] = -INFINITY;
+    }
 }
 
 /* Queues the cells of vertex v for the next pass of the fold guard. */
@@ -52,7 +74,11 @@ int lr_guard_folds(lr_sim *s, double moved, lr_error *err)
      whose vertices the last pass moved. A checked cell's margin is retaken, counted from
      before this step's move: the later passes move vertices back by at most `moved`. */
   int *list = s->guard_list, *next = s->guard_list + m->nc, nlist = 0, nnext = 0;
-  double since = s->moved_total + moved;
+  /* a few fast vertices (after a T1, say) would use up every margin at once: their cells are
+     checked (and checked again next move: they may move back further than the clock counts),
+     and the clock counts the others' moves, at most s->fast_move */
+  double tick = s->nfast > 0 && moved > s->fast_move ? s->fast_move : moved, since = s->moved_total + tick;
+  void_fast(s);
   for (int c = 0; c < m->nc; c++)
     if (!(since - s->margin_at[c] < s->margin[c]))
       list[nlist++] = c;
@@ -100,7 +126,8 @@ int lr_guard_folds(lr_sim *s, double moved, lr_error *err)
     for (int i = 0; i < nlist; i++)
       s->queued[list[i]] = 0;
   }
-  s->moved_total += moved; /* held and halved moves are shorter */
+  void_fast(s);
+  s->moved_total += tick; /* held and halved moves are shorter */
   return LR_OK;
 }
 

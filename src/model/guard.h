@@ -12,15 +12,18 @@
    edges are then left to the T1 pass. s->x_old holds the positions before the move and
    `moved` bounds every vertex's move (um); the held vertices are marked in s->held. A cell
    whose vertices moved less than its margin (s->margin) since it was taken is not checked:
-   the guard keeps the margins and adds `moved` to s->moved_total, the clock they count on. Fails
+   the guard keeps the margins and advances s->moved_total, the clock they count on, by `moved`,
+   or only by s->fast_move when s->fast lists the s->nfast vertices that moved further (the
+   move fills it): their cells are checked this move and the next. Fails
    (LR_ENUM, with the step in err) only if the mesh could not be kept planar. */
 int lr_guard_folds(lr_sim *s, double moved, lr_error *err);
 
 /* 1 when cell c is a simple counter-clockwise polygon (one that was simple a step ago: convex
-   with positive area, or the full test), with *margin how far every vertex may move with the
-   cell surely staying simple: for a convex cell, d with 4 d L + 4 d^2 = the smallest turn
-   a_j x a_{j+1} over consecutive edge vectors, L the longest edge; for a concave one, the
-   margin of lr_mesh_cell_simple (star-shaped from the vertex mean, else 0). */
+   or star-shaped from its vertex mean k, with positive area; else the full test), with *margin
+   how far every vertex may move with the cell surely staying simple: the larger of d with
+   4 d L + 4 d^2 = the smallest turn a_j x a_{j+1} over consecutive edge vectors (convex; L the
+   longest edge) and d with d^2 + 2 R d = the smallest (p - k) x (q - k) over its edges
+   (star-shaped; R the farthest vertex from k); 0 for any other cell. */
 int lr_cell_margin(const lr_mesh *m, int c, double *margin);
 
 #endif

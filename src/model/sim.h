@@ -43,6 +43,9 @@ typedef struct {
   double *margin;   /* nc: how far each cell's vertices may move before it could fold (fold guard) */
   double *margin_at; /* nc: moved_total when the margin was taken */
   double moved_total; /* sum of every step's largest move: the margins' clock */
+  double fast_move; /* a vertex moving more than this in one move is fast (a quarter of the cap) */
+  int *fast;        /* nv: the fast vertices of the last move (filled by the move, for the guard) */
+  int nfast;
   double *cvel;     /* 2nc cell velocities (mean of their vertices') */
   double *scratch;  /* 3nc */
   double *x_old;    /* 2nv positions before the last move */

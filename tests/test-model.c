@@ -46,7 +46,7 @@ static void test_forces(lr_geometry g, double r_in, double r_out, const char *wh
   lr_mesh *m = s->mesh;
   double *f = malloc((size_t)m->nv * 2 * sizeof *f), worst = 0;
   lr_force_work fw = {0};
-  lr_forces(m, &s->mech, &fw, f);
+  lr_forces(m, &s->mech, &fw, f, NULL, 0);
   lr_force_work_free(&fw);
   int outside = 0, spread = 0;
   for (int v = 0; v < m->nv; v++) {
@@ -103,8 +103,7 @@ static void test_viscous(void)
   double *vd = malloc((size_t)n2 * sizeof *vd), *r = malloc((size_t)n2 * sizeof *r);
   shake(s, 1.0);
   lr_force_work fw = {0};
-  lr_forces(m, &s->mech, &fw, f);
-  lr_active_forces(m, s->pol, 32.9, f);
+  lr_forces(m, &s->mech, &fw, f, s->pol, 32.9);
   lr_friction_weights(m, w);
   memset(v, 0, (size_t)n2 * sizeof *v);
   lr_wet_solver ws = {0};
@@ -122,11 +121,28 @@ static void test_viscous(void)
   for (int i = 0; i < n2; i++)
     worst = fmax(worst, fabs(v[i] - vd[i]) / (fabs(vd[i]) + 1));
   tap_close(worst, 0, 1e-11, "eta = 0 gives exactly the dry velocities");
-  /* a uniformly polarised free tissue moves at v_a = F_a / xi */
+  /* the traction (forces with traction minus without): F_a p_J / n_J from each cell J of a
+     vertex, summed here over the cells' vertex lists */
+  double *g = calloc((size_t)n2, sizeof *g), *want = calloc((size_t)n2, sizeof *want);
+  lr_forces(m, &s->mech, &fw, f, s->pol, 32.9);
+  lr_forces(m, &s->mech, &fw, g, NULL, 0);
+  for (int c = 0; c < m->nc; c++)
+    for (int j = 0; j < m->cn[c]; j++) {
+      int u = m->cv[(size_t)c * LR_MESH_MAXV + j];
+      want[2 * u] += 32.9 * s->pol[2 * c] / m->cn[c], want[2 * u + 1] += 32.9 * s->pol[2 * c + 1] / m->cn[c];
+    }
+  worst = 0;
+  for (int i = 0; i < n2; i++)
+    worst = fmax(worst, fabs(f[i] - g[i] - want[i]));
+  tap_close(worst, 0, 1e-9, "traction: F_a p_J / n_J on each vertex of each cell J");
+  free(g), free(want);
+  /* a uniformly polarised free tissue (no stiffness, no confinement) moves at v_a = F_a / xi */
   for (int c = 0; c < m->nc; c++)
     s->pol[2 * c] = cos(0.3), s->pol[2 * c + 1] = sin(0.3);
-  memset(f, 0, (size_t)n2 * sizeof *f);
-  lr_active_forces(m, s->pol, 32.9, f);
+  lr_mechanics free_tissue = s->mech;
+  free_tissue.k_area = free_tissue.k_perimeter = free_tissue.edge_tension = 0;
+  free_tissue.k_confine = free_tissue.k_spread = 0;
+  lr_forces(m, &free_tissue, &fw, f, s->pol, 32.9);
   lr_velocity_dry(m, w, 1, f, vd);
   tap_close(vd[0], 32.9 * cos(0.3), 1e-12, "free speed of a polarised tissue is v_a (x)");
   int last = m->nv - 1;

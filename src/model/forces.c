@@ -42,7 +42,7 @@ static int reserve(lr_force_work *w, const lr_mesh *m)
 {
   if (m->nc > w->cap_c) {
     if (lr_grow_double(&w->area, (size_t)m->nc) || lr_grow_double(&w->perim, (size_t)m->nc) ||
-        lr_grow_double(&w->coef, 2 * (size_t)m->nc))
+        lr_grow_double(&w->coef, 4 * (size_t)m->nc))
       return LR_ENOMEM;
     w->cap_c = m->nc;
   }
@@ -58,8 +58,10 @@ static int reserve(lr_force_work *w, const lr_mesh *m)
    (counter-clockwise in `left`, clockwise in `right`) adds r_a x r_b / 2 to the area of left and
    takes it from right, and its length to both perimeters; dA_left/dr = (d_y, -d_x) / 2 at both
    ends (d = r_b - r_a; the sum over a vertex's two edges is the usual (r_{j+1} - r_{j-1})^perp / 2),
-   dl/dr_a = -u, dl/dr_b = u. */
-int lr_forces(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w, double *f)
+   dl/dr_a = -u, dl/dr_b = u. Each vertex of a cell starts exactly one of its counter-clockwise
+   edges (a for left, b for right): it takes the cell's traction share there. */
+int lr_forces(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w, double *f,
+              const double *pol, double f_a)
 {
   if (reserve(w, m))
     return LR_ENOMEM;
@@ -79,20 +81,24 @@ int lr_forces(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w, double 
       area[right] -= cross, perim[right] += l;
   }
   for (int c = 0; c < m->nc; c++) {
-    area[c] = m->cn[c] >= 3 ? 0.5 * area[c] : 0; /* not a polygon: reported as a zero-area cell */
-    coef[2 * c] = m->cn[c] >= 3 ? 0.5 * k->k_area * (area[c] - k->a0[c]) : 0;
-    coef[2 * c + 1] = m->cn[c] >= 3 ? k->k_perimeter * (perim[c] - k->p0) : 0;
+    int n = m->cn[c];
+    double *cc = coef + 4 * c, share = pol && n > 0 ? f_a / n : 0;
+    area[c] = n >= 3 ? 0.5 * area[c] : 0; /* not a polygon: reported as a zero-area cell */
+    cc[0] = n >= 3 ? 0.5 * k->k_area * (area[c] - k->a0[c]) : 0;
+    cc[1] = n >= 3 ? k->k_perimeter * (perim[c] - k->p0) : 0;
+    cc[2] = pol ? share * pol[2 * c] : 0, cc[3] = pol ? share * pol[2 * c + 1] : 0;
   }
   for (int e = 0; e < m->ne; e++) {
     int a = m->e[e].a, b = m->e[e].b, left = m->e[e].left, right = m->e[e].right;
     double dx = x[2 * b] - x[2 * a], dy = x[2 * b + 1] - x[2 * a + 1];
+    const double *cl = coef + 4 * left, *cr = coef + 4 * (right >= 0 ? right : 0);
     /* area pressure difference across the edge, and the pull along it (line tension on the
        tissue edge) */
-    double g = coef[2 * left] - (right >= 0 ? coef[2 * right] : 0);
-    double t = coef[2 * left + 1] + (right >= 0 ? coef[2 * right + 1] : k->edge_tension);
+    double g = cl[0] - (right >= 0 ? cr[0] : 0);
+    double t = cl[1] + (right >= 0 ? cr[1] : k->edge_tension);
     double gx = -g * dy, gy = g * dx, tx = t * u[2 * e], ty = t * u[2 * e + 1];
-    f[2 * a] += gx + tx, f[2 * a + 1] += gy + ty;
-    f[2 * b] += gx - tx, f[2 * b + 1] += gy - ty;
+    f[2 * a] += gx + tx + cl[2], f[2 * a + 1] += gy + ty + cl[3];
+    f[2 * b] += gx - tx + (right >= 0 ? cr[2] : 0), f[2 * b + 1] += gy - ty + (right >= 0 ? cr[3] : 0);
   }
   for (int v = 0; v < m->nv; v++) {
     if (lr_mesh_vertex_free(m, v))
@@ -106,18 +112,6 @@ int lr_forces(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w, double 
     f[2 * v + 1] -= kd * gy;
   }
   return LR_OK;
-}
-
-void lr_active_forces(const lr_mesh *m, const double *pol, double f_a, double *f)
-{
-  for (int c = 0; c < m->nc; c++) {
-    const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
-    double fx = f_a * pol[2 * c] / m->cn[c], fy = f_a * pol[2 * c + 1] / m->cn[c];
-    for (int j = 0; j < m->cn[c]; j++) {
-      f[2 * l[j]] += fx;
-      f[2 * l[j] + 1] += fy;
-    }
-  }
 }
 
 static double vertex_weight(const lr_mesh *m, int v)

@@ -41,20 +41,19 @@ typedef struct {
   int cap_c, cap_e;
   double *area;     /* nc cell areas */
   double *perim;    /* nc cell perimeters */
-  double *coef;     /* 2 nc: K_A (A - A0) / 2 and K_P (P - P0) */
+  double *coef;     /* 4 nc: K_A (A - A0) / 2, K_P (P - P0), and the traction F_a p_J / n_J */
   double *edge_u;   /* 2 ne unit vectors of the edges, a -> b */
   double *edge_len; /* ne edge lengths */
 } lr_force_work;
 
 void lr_force_work_free(lr_force_work *w);
 
-/* Writes -grad E to f (2 nv), the areas, perimeters and edge units to w. The edges of m->e
-   must be current. Returns 0 or LR_ENOMEM. */
-int lr_forces(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w, double *f);
-
-/* Adds the active forces: cell J pulls with F_a p_J, p_J = (cos th_J, sin th_J) given in pol
-   (2 nc), shared equally among its n_J vertices (F_a / n_J each). */
-void lr_active_forces(const lr_mesh *m, const double *pol, double f_a, double *f);
+/* Writes -grad E to f (2 nv), the areas, perimeters and edge units to w, plus, unless pol is
+   NULL, the active forces: cell J pulls with F_a p_J, p_J = (cos th_J, sin th_J) given in pol
+   (2 nc), shared equally among its n_J vertices (F_a / n_J each). The edges of m->e must be
+   current. Returns 0 or LR_ENOMEM. */
+int lr_forces(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w, double *f,
+              const double *pol, double f_a);
 
 /* Friction weight of each vertex, w_i = sum_{J ni i} 1 / n_J: a cell's friction xi is shared
    among its vertices like its traction, so a uniformly polarised free tissue moves at exactly

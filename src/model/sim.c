@@ -41,7 +41,7 @@ static void cell_velocities(lr_sim *s)
 int lr_sim_velocities(lr_sim *s, lr_error *err)
 {
   lr_mesh *m = s->mesh;
-  if (lr_forces(m, &s->mech, &s->fw, s->f))
+  if (lr_forces(m, &s->mech, &s->fw, s->f, s->active ? s->pol : NULL, s->p.xi * s->p.v_a_um_per_h))
     return lr_error_set(err, LR_ENOMEM, "out of memory");
   const double *area = s->fw.area;
   for (int c = 0; c < m->nc; c++)
@@ -51,8 +51,6 @@ int lr_sim_velocities(lr_sim *s, lr_error *err)
                           area[c]);
   if (isnan(lr_contact_forces(&s->contact, m, s->f)))
     return lr_error_set(err, LR_ENOMEM, "out of memory");
-  if (s->active)
-    lr_active_forces(m, s->pol, s->p.xi * s->p.v_a_um_per_h, s->f);
   if (s->p.eta > 0) {
     /* initial guess: the velocities extrapolated quadratically from the last three solves
        (16 h of the default double ring, seeds 1 and 2: 2.1 and 1.6 CG iterations a step;

@@ -153,7 +153,7 @@ int lr_remodel(lr_sim *s, double moved)
   /* an edge this long before the move (the force pass's lengths) cannot have come below the
      T1 length (three new-edge lengths next to a held vertex) in a move of `moved` per vertex */
   double long_held = 3 * l1 * s->p.t1_new_factor + 2 * moved, long_free = l1 + 2 * moved;
-  int changed = 0;
+  int changed = 0, edge_changed = 0;
   memset(s->touched, 0, (size_t)m->nc);
   for (int k = 0; k < m->ne; k++) {
     double before = s->fw.edge_len[k];
@@ -197,18 +197,22 @@ int lr_remodel(lr_sim *s, double moved)
         s->touched[faces[f]] = 1;
     birth(s, &t1);
     changed = 1;
+    edge_changed |= t1.kind != LR_T1_BULK;
     if (s->active) {
       s->n_t1[t1.kind]++;
       if (log_event(s, &t1))
         return LR_ENOMEM;
     }
   }
-  if (!changed && do_zips(s, &changed))
-    return LR_ENOMEM;
+  if (!changed) {
+    if (do_zips(s, &changed))
+      return LR_ENOMEM;
+    edge_changed |= changed; /* a zip */
+  }
   if (changed && lr_mesh_update_cells(m, s->touched))
     return LR_ENOMEM;
   int closed = 0;
-  if (changed || s->holes_seen) /* only a topological change makes a new hole */
+  if (edge_changed || s->holes_seen) /* only a change of the tissue edge makes a new hole */
     close_holes(s, &closed);
   s->contact.stale |= changed | closed; /* edge indices and positions changed */
   if (closed && lr_mesh_update_cells(m, s->touched))

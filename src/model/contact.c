@@ -11,9 +11,10 @@
 
 void lr_contact_free(lr_contact *c)
 {
-  free(c->head), free(c->next), free(c->item), free(c->pairs), free(c->x_ref);
-  c->head = c->next = c->item = c->pairs = NULL;
+  free(c->head), free(c->next), free(c->item), free(c->pairs), free(c->x_ref), free(c->verts);
+  c->head = c->next = c->item = c->pairs = c->verts = NULL;
   c->x_ref = NULL;
+  c->nverts = 0;
   c->cap_items = c->cap_bins = c->cap_pairs = c->npairs = c->cap_ref = 0;
 }
 
@@ -45,10 +46,12 @@ static int build(lr_contact *c, const lr_mesh *m, double cut)
 {
   double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY, total_len = 0;
   int nb = 0;
+  c->nverts = 0;
   for (int k = 0; k < m->ne; k++) {
     if (m->e[k].right != LR_OUT)
       continue;
     nb++;
+    c->verts[c->nverts++] = m->e[k].a; /* each edge vertex starts one edge-edge */
     const double *a = m->x + 2 * m->e[k].a, *b = m->x + 2 * m->e[k].b;
     x0 = a[0] < x0 ? a[0] : x0, x1 = a[0] > x1 ? a[0] : x1;
     y0 = a[1] < y0 ? a[1] : y0, y1 = a[1] > y1 ? a[1] : y1;
@@ -98,9 +101,8 @@ static int build(lr_contact *c, const lr_mesh *m, double cut)
         c->head[bin] = used++;
       }
   }
-  for (int v = 0; v < m->nv; v++) {
-    if (!lr_vertex_on_edge(m, v))
-      continue;
+  for (int i = 0; i < c->nverts; i++) {
+    int v = c->verts[i];
     const double *p = m->x + 2 * v;
     int ix, iy, bin = bin_of(c, p[0], p[1], &ix, &iy);
     for (int it = c->head[bin]; it >= 0; it = c->next[it]) {
@@ -122,7 +124,8 @@ static int needs_build(const lr_contact *c, const lr_mesh *m)
   if (c->stale || c->skin <= 0 || c->built_nv != m->nv || c->built_ne != m->ne)
     return 1;
   double lim = 0.25 * c->skin * c->skin;
-  for (int v = 0; v < m->nv; v++) {
+  for (int i = 0; i < c->nverts; i++) { /* only edge vertices are in pairs */
+    int v = c->verts[i];
     double dx = m->x[2 * v] - c->x_ref[2 * v], dy = m->x[2 * v + 1] - c->x_ref[2 * v + 1];
     if (dx * dx + dy * dy > lim)
       return 1;
@@ -136,13 +139,16 @@ double lr_contact_forces(lr_contact *c, const lr_mesh *m, double *f)
     return 0;
   if (needs_build(c, m)) {
     if (m->nv > c->cap_ref) {
-      if (lr_grow_double(&c->x_ref, (size_t)m->nv * 2))
+      if (lr_grow_double(&c->x_ref, (size_t)m->nv * 2) || lr_grow_int(&c->verts, (size_t)m->nv))
         return NAN;
       c->cap_ref = m->nv;
     }
     if (build(c, m, c->delta + 2 * c->max_move + c->skin))
       return NAN;
-    memcpy(c->x_ref, m->x, (size_t)m->nv * 2 * sizeof *m->x); /* free slots: NaN, never "moved" */
+    for (int i = 0; i < c->nverts; i++) {
+      int v = c->verts[i];
+      c->x_ref[2 * v] = m->x[2 * v], c->x_ref[2 * v + 1] = m->x[2 * v + 1];
+    }
     c->built_nv = m->nv, c->built_ne = m->ne, c->stale = 0;
     c->builds++;
   }

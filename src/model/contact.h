@@ -20,7 +20,8 @@ typedef struct {
   int cap_items, cap_bins;
   int *pairs, npairs, cap_pairs; /* (vertex, edge) pairs within delta + 2 max_move + skin at x_ref */
   double skin;       /* um; 0 rebuilds the list at every call */
-  double *x_ref;     /* 2 nv positions at the last build */
+  double *x_ref;     /* 2 nv positions at the last build (of the edge vertices) */
+  int *verts, nverts; /* the tissue-edge vertices at the last build */
   int cap_ref, built_nv, built_ne;
   int stale;         /* set by the caller when the topology changed */
   long builds;       /* number of list builds */

@@ -114,6 +114,24 @@ static void test_viscous(void)
     rn += (f[i] - r[i]) * (f[i] - r[i]), fn += f[i] * f[i];
   tap_ok(sqrt(rn / fn) <= 1e-10, "wet solve residual |F - A v| / |F| below its tolerance");
   printf("# CG iterations from rest: %d\n", ws.iterations);
+  /* the preconditioner kept from that geometry (it is refreshed every LR_WET_REFRESH solves)
+     on a shaken one: still to tolerance */
+  double *keep = malloc((size_t)n2 * sizeof *keep);
+  memcpy(keep, m->x, (size_t)n2 * sizeof *keep);
+  shake(s, 1.0);
+  lr_forces(m, &s->mech, &fw, f, s->pol, 32.9);
+  int age = ws.age;
+  memset(v, 0, (size_t)n2 * sizeof *v);
+  TAP_OK(lr_velocity_wet(&ws, m, fw.edge_u, w, 1, 0.7, f, 1e-10, v) == 0);
+  lr_wet_apply(m, fw.edge_u, w, 1, 0.7, v, r);
+  rn = 0, fn = 0;
+  for (int i = 0; i < n2; i++)
+    rn += (f[i] - r[i]) * (f[i] - r[i]), fn += f[i] * f[i];
+  tap_ok(age == 1 && ws.age == 2 && sqrt(rn / fn) <= 1e-10,
+         "with the preconditioner of another geometry the residual is still below its tolerance");
+  memcpy(m->x, keep, (size_t)n2 * sizeof *keep);
+  free(keep);
+  lr_forces(m, &s->mech, &fw, f, s->pol, 32.9);
   lr_velocity_dry(m, w, 1, f, vd);
   memset(v, 0, (size_t)n2 * sizeof *v);
   TAP_OK(lr_velocity_wet(&ws, m, fw.edge_u, w, 1, 0, f, 1e-13, v) == 0);

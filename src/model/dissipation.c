@@ -71,6 +71,7 @@ static int reserve(lr_wet_solver *s, const lr_mesh *m)
         lr_grow_double(&s->q, n2) || lr_grow_double(&s->pinv, 3 * (size_t)m->nv))
       return LR_ENOMEM;
     s->cap_v = m->nv;
+    s->stale = 1; /* new blocks */
   }
   return LR_OK;
 }
@@ -82,24 +83,36 @@ int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const d
     return LR_ENOMEM;
   int n2 = 2 * m->nv;
   double *r = s->r, *z = s->z, *p = s->p, *q = s->q, *pb = s->pinv, fnorm = 0;
-  /* the symmetric 2x2 diagonal blocks xi w_i I + eta sum t t^T (the preconditioner, stored as
-     xx, xy, yy) and q = A v */
+  /* the preconditioner, the inverted symmetric 2x2 diagonal blocks xi w_i I + eta sum t t^T
+     (stored as xx, xy, yy), is recomputed every LR_WET_REFRESH solves or when asked (any fixed
+     SPD preconditioner gives the same tolerance; these blocks change slowly) */
+  int fresh = s->stale || s->age >= LR_WET_REFRESH;
+  if (fresh) {
+    for (int i = 0; i < m->nv; i++) {
+      double d = xi * w[i];
+      pb[3 * i] = pb[3 * i + 2] = d, pb[3 * i + 1] = 0;
+    }
+    for (int k = 0; k < m->ne; k++) {
+      int a = m->e[k].a, b = m->e[k].b;
+      double tx = t[2 * k], ty = t[2 * k + 1];
+      double txx = eta * tx * tx, txy = eta * tx * ty, tyy = eta * ty * ty;
+      pb[3 * a] += txx, pb[3 * a + 1] += txy, pb[3 * a + 2] += tyy;
+      pb[3 * b] += txx, pb[3 * b + 1] += txy, pb[3 * b + 2] += tyy;
+    }
+    for (int i = 0; i < m->nv; i++) {
+      double *b = pb + 3 * i, inv = 1 / (b[0] * b[2] - b[1] * b[1]), b0 = b[0];
+      b[0] = b[2] * inv, b[2] = b0 * inv, b[1] = -b[1] * inv;
+    }
+    s->stale = 0, s->age = 0;
+  }
+  s->age++;
+  /* q = A v */
   for (int i = 0; i < m->nv; i++) {
     double d = xi * w[i];
-    pb[3 * i] = pb[3 * i + 2] = d, pb[3 * i + 1] = 0;
     q[2 * i] = d * v[2 * i], q[2 * i + 1] = d * v[2 * i + 1];
     fnorm += f[2 * i] * f[2 * i] + f[2 * i + 1] * f[2 * i + 1];
   }
-  for (int k = 0; k < m->ne; k++) {
-    int a = m->e[k].a, b = m->e[k].b;
-    double tx = t[2 * k], ty = t[2 * k + 1];
-    double txx = eta * tx * tx, txy = eta * tx * ty, tyy = eta * ty * ty;
-    pb[3 * a] += txx, pb[3 * a + 1] += txy, pb[3 * a + 2] += tyy;
-    pb[3 * b] += txx, pb[3 * b + 1] += txy, pb[3 * b + 2] += tyy;
-    double d = eta * (tx * (v[2 * a] - v[2 * b]) + ty * (v[2 * a + 1] - v[2 * b + 1]));
-    q[2 * a] += d * tx, q[2 * a + 1] += d * ty;
-    q[2 * b] -= d * tx, q[2 * b + 1] -= d * ty;
-  }
+  add_edges(m, t, eta, v, q);
   fnorm = sqrt(fnorm);
   if (fnorm == 0) {
     memset(v, 0, (size_t)n2 * sizeof *v);
@@ -109,8 +122,7 @@ int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const d
   }
   double rz = 0, rr = 0;
   for (int i = 0; i < m->nv; i++) {
-    double *b = pb + 3 * i, inv = 1 / (b[0] * b[2] - b[1] * b[1]), b0 = b[0];
-    b[0] = b[2] * inv, b[2] = b0 * inv, b[1] = -b[1] * inv;
+    const double *b = pb + 3 * i;
     double rx = f[2 * i] - q[2 * i], ry = f[2 * i + 1] - q[2 * i + 1];
     double zx = b[0] * rx + b[1] * ry, zy = b[1] * rx + b[2] * ry;
     r[2 * i] = rx, r[2 * i + 1] = ry, z[2 * i] = zx, z[2 * i + 1] = zy;

@@ -8,8 +8,12 @@
 
 #include "mesh/mesh.h"
 
+#define LR_WET_REFRESH 8 /* solves between preconditioner updates */
+
 typedef struct {
   int cap_v;
+  int stale;              /* set by the caller when the mesh's topology changed: new blocks */
+  int age;                /* solves since the blocks were computed */
   double *r, *z, *p, *q;  /* 2 nv CG work vectors */
   double *pinv;           /* 3 nv inverted preconditioner blocks (xx, xy, yy) */
   int iterations;         /* of the last solve */
@@ -23,7 +27,9 @@ void lr_velocity_dry(const lr_mesh *m, const double *w, double xi, const double 
 
 /* Wet: solves A v = f with A = diag(xi w_i) + eta L_t to relative residual tol, t (2 ne) the
    unit vectors of the edges m->e (as lr_forces leaves them), v holding the initial guess on
-   entry. Returns 0, LR_ENOMEM, or LR_ENUM when CG does not converge in 10 nv iterations. */
+   entry. The block-Jacobi preconditioner is kept for LR_WET_REFRESH solves (s->stale forces a
+   new one; set it after a topological change). Returns 0, LR_ENOMEM, or LR_ENUM when CG does
+   not converge in 10 nv iterations. */
 int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const double *w, double xi,
                     double eta, const double *f, double tol, double *v);
 

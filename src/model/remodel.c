@@ -215,6 +215,7 @@ int lr_remodel(lr_sim *s, double moved)
   if (edge_changed || s->holes_seen) /* only a change of the tissue edge makes a new hole */
     close_holes(s, &closed);
   s->contact.stale |= changed | closed; /* edge indices and positions changed */
+  s->wet.stale |= changed | closed;     /* and the wet solve's preconditioner blocks */
   if (closed && lr_mesh_update_cells(m, s->touched))
     return LR_ENOMEM;
   if (changed | closed) {

@@ -70,9 +70,9 @@ int lr_guard_folds(lr_sim *s, double moved, lr_error *err)
   memset(s->held, 0, (size_t)m->nv);
   memset(s->queued, 0, (size_t)m->nc);
   /* the first pass checks every cell but those whose vertices moved less than its margin since
-     it was taken (the sum of each step's largest move bounds that); later passes the cells
-     whose vertices the last pass moved. A checked cell's margin is retaken, counted from
-     before this step's move: the later passes move vertices back by at most `moved`. */
+     it was taken (the clock, a sum of each move's largest displacement, bounds that); later
+     passes the cells whose vertices the last pass moved. A checked cell's margin is retaken,
+     counted from before this move: the later passes move a vertex back by at most its move. */
   int *list = s->guard_list, *next = s->guard_list + m->nc, nlist = 0, nnext = 0;
   /* a few fast vertices (after a T1, say) would use up every margin at once: their cells are
      checked (and checked again next move: they may move back further than the clock counts),

@@ -71,6 +71,14 @@ static int touched_any(const lr_sim *s, const int *cells, int n)
   return 0;
 }
 
+/* Marks the cells (LR_OUT skipped) changed this step. */
+static void touch(lr_sim *s, const int *cells, int n)
+{
+  for (int k = 0; k < n; k++)
+    if (cells[k] != LR_OUT)
+      s->touched[cells[k]] = 1;
+}
+
 /* Two parts of the tissue edge that meet (an edge vertex within the contact range of an
    edge-edge, on its exterior side) zip together: the tissue adheres wherever it touches. The
    candidates are the contact pairs found before the move; skipped after a T1 changed the edge
@@ -97,9 +105,7 @@ static int do_zips(lr_sim *s, int *changed)
       s->refused_t1++, s->refused_by[LR_T1_FULL]++;
     if (why != LR_T1_OK)
       continue;
-    for (int j = 0; j < 4; j++)
-      if (cells[j] != LR_OUT)
-        s->touched[cells[j]] = 1;
+    touch(s, cells, 4);
     if (s->active) {
       s->n_t1[LR_T1_ZIP]++;
       if (log_event(s, &z[0]) || log_event(s, &z[1]))
@@ -136,8 +142,7 @@ static void close_holes(lr_sim *s, int *changed)
     int cells[3] = {lr_mesh_edge_face(m, a, b), lr_mesh_edge_face(m, b, c), lr_mesh_edge_face(m, c, a)};
     if (touched_any(s, cells, 3) || lr_topo_close_hole(m, a, b, c) != LR_T1_OK)
       continue;
-    for (int j = 0; j < 3; j++)
-      s->touched[cells[j]] = 1;
+    touch(s, cells, 3);
     s->edge_next[a] = s->edge_next[b] = s->edge_next[c] = -1;
     s->holes_closed++;
     *changed = 1;
@@ -157,26 +162,26 @@ int lr_remodel(lr_sim *s, double moved)
   memset(s->touched, 0, (size_t)m->nc);
   for (int k = 0; k < m->ne; k++) {
     double before = s->fw.edge_len[k];
-    if (before > long_held || (before > long_free && !s->held[m->e[k].a] && !s->held[m->e[k].b]))
+    if (before > long_held)
       continue;
     const lr_edge e = m->e[k];
-    if (lr_mesh_vertex_free(m, e.a) || lr_mesh_vertex_free(m, e.b))
-      continue; /* removed by a split earlier in this pass */
-    const double *a = m->x + 2 * e.a, *b = m->x + 2 * e.b;
-    double dx = b[0] - a[0], dy = b[1] - a[1];
     /* an edge the fold guard holds cannot shrink further (a needle-shaped corner that would
        fold): it flips from three new-edge lengths; a young edge flips back only when it has
        collapsed (below a quarter of the T1 length): that flip did not take */
     int held = s->held[e.a] || s->held[e.b];
+    if (!held && before > long_free)
+      continue;
+    if (lr_mesh_vertex_free(m, e.a) || lr_mesh_vertex_free(m, e.b))
+      continue; /* removed by a split earlier in this pass */
+    const double *a = m->x + 2 * e.a, *b = m->x + 2 * e.b;
+    double dx = b[0] - a[0], dy = b[1] - a[1];
     double len2 = dx * dx + dy * dy;
     if (len2 >= (held ? 9 * ln2 : l2) || (young(s, e.a, e.b) && len2 >= l2 / 16))
       continue;
     int right, pa, pb;
     lr_topo_faces(m, e.left, e.a, e.b, &right, &pa, &pb);
-    int faces[4] = {e.left, right, pa, pb}, busy = 0;
-    for (int f = 0; f < 4; f++)
-      busy |= faces[f] != LR_OUT && s->touched[faces[f]];
-    if (busy)
+    int faces[4] = {e.left, right, pa, pb};
+    if (touched_any(s, faces, 4))
       continue;
     if (wound(s, e.left, e.a, e.b)) {
       s->refused_t1++;
@@ -192,9 +197,7 @@ int lr_remodel(lr_sim *s, double moved)
       s->refused_by[why]++;
       continue;
     }
-    for (int f = 0; f < 4; f++)
-      if (faces[f] != LR_OUT)
-        s->touched[faces[f]] = 1;
+    touch(s, faces, 4);
     birth(s, &t1);
     changed = 1;
     edge_changed |= t1.kind != LR_T1_BULK;

@@ -120,10 +120,8 @@ void lr_mesh_center(const lr_mesh *m, int c, double *cx, double *cy)
 /* 1 when segments pq and rs cross at a point interior to both (or touch collinearly). */
 static int segments_cross(const double *p, const double *q, const double *r, const double *s)
 {
-  double d1 = (s[0] - r[0]) * (p[1] - r[1]) - (s[1] - r[1]) * (p[0] - r[0]);
-  double d2 = (s[0] - r[0]) * (q[1] - r[1]) - (s[1] - r[1]) * (q[0] - r[0]);
-  double d3 = (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]);
-  double d4 = (q[0] - p[0]) * (s[1] - p[1]) - (q[1] - p[1]) * (s[0] - p[0]);
+  double d1 = lr_orient(r, s, p), d2 = lr_orient(r, s, q);
+  double d3 = lr_orient(p, q, r), d4 = lr_orient(p, q, s);
   return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0 && d2 != 0 && d3 != 0 &&
          d4 != 0;
 }

@@ -50,6 +50,13 @@ int lr_mesh_reserve(lr_mesh *m, int extra);
 /* 1 when vertex slot v is unused. */
 static inline int lr_mesh_vertex_free(const lr_mesh *m, int v) { return m->vf[3 * v] == LR_FREE; }
 
+/* (b - a) x (p - a), twice the signed area of the triangle a b p: > 0 when p lies left of
+   a -> b. */
+static inline double lr_orient(const double *a, const double *b, const double *p)
+{
+  return (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]);
+}
+
 /* Takes n unused slots into out[]; LR_ENOMEM (nothing taken) when fewer are left. */
 int lr_mesh_take_slots(lr_mesh *m, int n, int *out);
 

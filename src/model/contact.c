@@ -3,7 +3,6 @@
 
 #include "base/error.h"
 #include "base/grow.h"
-#include "model/forces.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -170,11 +169,6 @@ double lr_contact_forces(lr_contact *c, const lr_mesh *m, double *f)
   return energy;
 }
 
-static double orient(const double *a, const double *b, const double *p)
-{
-  return (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]);
-}
-
 int lr_contact_crossing(const lr_contact *c, const lr_mesh *m, const double *x_old, int *vertex,
                         int *edge)
 {
@@ -188,7 +182,7 @@ int lr_contact_crossing(const lr_contact *c, const lr_mesh *m, const double *x_o
     const double *p = m->x + 2 * v, *p0 = x_old + 2 * v;
     const double *a = m->x + 2 * e->a, *b = m->x + 2 * e->b;
     const double *a0 = x_old + 2 * e->a, *b0 = x_old + 2 * e->b;
-    double s0 = orient(a0, b0, p0), s1 = orient(a, b, p);
+    double s0 = lr_orient(a0, b0, p0), s1 = lr_orient(a, b, p);
     if ((s0 > 0) == (s1 > 0))
       continue;
     /* the side changed: a crossing if the vertex lies within the edge's span */

@@ -101,11 +101,11 @@ int main(void)
   long n = lrint(p.t_end_h / p.dt_h), every = lrint(p.t_out_h / p.dt_h);
   int st = !f;
   if (!st)
-    st = lr_sim_velocities(s, &err) || lr_runfile_frame(f, s, &err);
+    st = lr_runfile_frame(f, s, &err);
   for (long k = 1; k <= n && !st; k++) {
     st = lr_sim_step(s, &err);
     if (!st && k % every == 0)
-      st = lr_sim_velocities(s, &err) || lr_runfile_frame(f, s, &err);
+      st = lr_runfile_frame(f, s, &err);
   }
   if (f)
     lr_runfile_close(f, s, !st, NULL);

@@ -123,8 +123,7 @@ int main(int argc, char **argv)
   unsigned long frames = 0;
   if (every < 1)
     every = 1;
-  if (lr_sim_velocities(s, &err) || lr_runfile_frame(f, s, &err))
-    st = LR_ENUM;
+  st = lr_runfile_frame(f, s, &err);
   for (long k = 1; k <= nsteps && !st; k++) {
     if ((st = lr_sim_step(s, &err)))
       break;
@@ -135,7 +134,7 @@ int main(int argc, char **argv)
         lr_error_set(&err, LR_ENUM, "step %ld (t = %.4f h): broken mesh: %s", k, s->t, msg);
         break;
       }
-      if ((st = lr_sim_velocities(s, &err)) || (st = lr_runfile_frame(f, s, &err)))
+      if ((st = lr_runfile_frame(f, s, &err)))
         break;
       if (++frames == kill_at && kill_at)
         raise(SIGKILL);

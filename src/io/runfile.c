@@ -206,8 +206,11 @@ lr_runfile *lr_runfile_create(const char *path, const lr_sim *s, const char *ver
 
 int lr_runfile_frame(lr_runfile *f, lr_sim *s, lr_error *err)
 {
+  /* the frame's velocities are those of its positions; the next step reuses them */
+  int st = s->evaluated ? LR_OK : lr_sim_velocities(s, err);
+  if (st)
+    return st;
   const lr_mesh *m = s->mesh;
-  int st = 0;
   double t = s->t;
   st |= append(f->ds[F_TIME], H5T_NATIVE_DOUBLE, 1, &t);
   st |= append(f->ds[F_VERTEX_POSITION], H5T_NATIVE_DOUBLE, 1, m->x);

@@ -13,7 +13,9 @@ typedef struct lr_runfile lr_runfile;
 /* Creates path (truncating it) and writes the parameters, seed, version, rings and cells. */
 lr_runfile *lr_runfile_create(const char *path, const lr_sim *s, const char *version, lr_error *err);
 
-/* Appends the current frame and the events logged since the last call (then clears them). */
+/* Appends the current frame, with the velocities at its positions (evaluated unless they are,
+   and then reused by the next step), and the events logged since the last call (then clears
+   them). Fails with lr_sim_velocities' error when that evaluation fails. */
 int lr_runfile_frame(lr_runfile *f, lr_sim *s, lr_error *err);
 
 /* Writes the integration counts of s (when s is not NULL) to /numerics, marks the file complete

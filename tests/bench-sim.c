@@ -53,7 +53,7 @@ static void rate(const char *name, lr_geometry g, double r_out, double eta, doub
   /* three rounds of `steps` steps; the fastest one is reported (the others show the noise of a
      shared machine) */
   double best = INFINITY;
-  long it0 = s->cg_iterations, sub0 = s->substeps, held0 = s->held_moves;
+  long it0 = s->cg_iterations, rel0 = s->relaxations, sub0 = s->substeps, held0 = s->held_moves;
   for (int round = 0; round < 3; round++) {
     double t0 = now();
     for (int k = 0; k < steps; k++)
@@ -65,10 +65,11 @@ static void rate(const char *name, lr_geometry g, double r_out, double eta, doub
     double dt = now() - t0;
     best = dt < best ? dt : best;
   }
-  printf("%-24s %-3s %6d cells %6d steps %6.3f s %9.3g cell-steps/s %5.1f CG it/step %5.2f substeps/step "
+  printf("%-24s %-3s %6d cells %6d steps %6.3f s %9.3g cell-steps/s %5.1f CG it/step %6.1f relaxed/step %5.2f substeps/step "
          "%6.3f held/cell-step  peak RSS %.0f MB\n",
          name, eta > 0 ? "wet" : "dry", s->mesh->nc, steps, best, (double)s->mesh->nc * steps / best,
-         (double)(s->cg_iterations - it0) / (3.0 * steps), (double)(s->substeps - sub0) / (3.0 * steps),
+         (double)(s->cg_iterations - it0) / (3.0 * steps), (double)(s->relaxations - rel0) / (3.0 * steps),
+         (double)(s->substeps - sub0) / (3.0 * steps),
          (double)(s->held_moves - held0) / (3.0 * steps * s->mesh->nc), peak_mb());
   lr_sim_free(s);
 }

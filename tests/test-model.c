@@ -129,6 +129,32 @@ static void test_viscous(void)
     rn += (f[i] - r[i]) * (f[i] - r[i]), fn += f[i] * f[i];
   tap_ok(age == 1 && ws.age == 2 && sqrt(rn / fn) <= 1e-10,
          "with the preconditioner of another geometry the residual is still below its tolerance");
+  /* a guess wrong at one vertex only (as after a T1): the local relaxation mends it without
+     iterating over the whole mesh; the same guess without it takes CG iterations */
+  double *exact = malloc((size_t)n2 * sizeof *exact);
+  memcpy(exact, v, (size_t)n2 * sizeof *exact);
+  int bad = m->nv / 2, its[2];
+  long relaxed[2];
+  double res[2];
+  for (int k = 0; k < 2; k++) {
+    memcpy(v, exact, (size_t)n2 * sizeof *v);
+    v[2 * bad] += 0.3, v[2 * bad + 1] -= 0.2;
+    ws.no_relax = k;
+    TAP_OK(lr_velocity_wet(&ws, m, fw.edge_u, w, 1, 0.7, f, 1e-8, v) == 0);
+    its[k] = ws.iterations, relaxed[k] = ws.relaxed;
+    lr_wet_apply(m, fw.edge_u, w, 1, 0.7, v, r);
+    rn = 0;
+    for (int i = 0; i < n2; i++)
+      rn += (f[i] - r[i]) * (f[i] - r[i]);
+    res[k] = sqrt(rn / fn);
+  }
+  ws.no_relax = 0;
+  printf("# one wrong vertex: %d CG iterations after %ld local relaxations; %d without; residuals %g %g\n",
+         its[0], relaxed[0], its[1], res[0], res[1]);
+  tap_ok(res[0] <= 1e-8 && res[1] <= 1e-8, "one wrong vertex: the residual is below tolerance with and without local relaxation");
+  tap_ok(its[0] == 0 && relaxed[0] > 0 && relaxed[0] < 10 && its[1] > 0,
+         "one wrong vertex: mended by a few local relaxations, no CG iteration (CG alone iterates)");
+  free(exact);
   memcpy(m->x, keep, (size_t)n2 * sizeof *keep);
   free(keep);
   lr_forces(m, &s->mech, &fw, f, s->pol, 32.9);

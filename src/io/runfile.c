@@ -276,9 +276,9 @@ int lr_runfile_close(lr_runfile *f, const lr_sim *s, int complete, lr_error *err
   int st = LR_OK;
   if (s) {
     hid_t g = H5Gcreate2(f->file, "numerics", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    long long counts[6] = {s->step, s->substeps, s->capped_moves, s->held_moves, s->refused_t1, s->cg_iterations};
-    const char *names[6] = {"steps", "substeps", "capped_moves", "held_moves", "refused_t1", "cg_iterations"};
-    for (int k = 0; k < 6 && g >= 0; k++)
+    long long counts[7] = {s->step, s->substeps, s->capped_moves, s->held_moves, s->refused_t1, s->cg_iterations, s->relaxations};
+    const char *names[7] = {"steps", "substeps", "capped_moves", "held_moves", "refused_t1", "cg_iterations", "relaxations"};
+    for (int k = 0; k < 7 && g >= 0; k++)
       attr_num(g, names[k], H5T_NATIVE_LLONG, &counts[k]);
     if (g < 0 || H5Gclose(g) < 0)
       st = lr_error_set(err, LR_EIO, "%s: cannot write /numerics", f->path);

@@ -10,7 +10,7 @@
 
 void lr_wet_solver_free(lr_wet_solver *s)
 {
-  free(s->r), free(s->z), free(s->p), free(s->q), free(s->pinv);
+  free(s->r), free(s->z), free(s->p), free(s->q), free(s->pinv), free(s->vedge), free(s->queue);
   memset(s, 0, sizeof *s);
 }
 
@@ -68,12 +68,85 @@ static int reserve(lr_wet_solver *s, const lr_mesh *m)
   size_t n2 = (size_t)m->nv * 2;
   if (m->nv > s->cap_v) {
     if (lr_grow_double(&s->r, n2) || lr_grow_double(&s->z, n2) || lr_grow_double(&s->p, n2) ||
-        lr_grow_double(&s->q, n2) || lr_grow_double(&s->pinv, 3 * (size_t)m->nv))
+        lr_grow_double(&s->q, n2) || lr_grow_double(&s->pinv, 3 * (size_t)m->nv) ||
+        lr_grow_int(&s->vedge, 6 * (size_t)m->nv) || lr_grow_int(&s->queue, 2 * (size_t)m->nv + 1))
       return LR_ENOMEM;
     s->cap_v = m->nv;
     s->stale = 1; /* new blocks */
   }
   return LR_OK;
+}
+
+/* The edges at each vertex and their far ends (a vertex touches three faces, so it has at most
+   three edges; -1 pads). 0, or 1 if some vertex had more (then no local relaxation). */
+static int incidence(lr_wet_solver *s, const lr_mesh *m)
+{
+  int *ve = s->vedge;
+  for (int i = 0; i < 6 * m->nv; i++)
+    ve[i] = -1;
+  for (int k = 0; k < m->ne; k++)
+    for (int end = 0; end < 2; end++) {
+      int a = end ? m->e[k].b : m->e[k].a, b = end ? m->e[k].a : m->e[k].b, j = 0;
+      int *slot = ve + 6 * a;
+      while (j < 3 && slot[j] >= 0)
+        j++;
+      if (j == 3)
+        return 1;
+      slot[j] = k, slot[3 + j] = b;
+    }
+  return 0;
+}
+
+static double r2(const double *r, int i) { return r[2 * i] * r[2 * i] + r[2 * i + 1] * r[2 * i + 1]; }
+
+/* Block Gauss-Seidel at the vertices whose residual exceeds sqrt(lim2), and at the neighbours it
+   pushes above it (Southwell's relaxation): after a topological change the guess is wrong near
+   the new junction only, and this mends it there, where CG would iterate over every vertex.
+   v_i += A_ii^{-1} r_i zeroes r_i and adds eta t (t . dv) to the neighbour's residual over each
+   edge (A_ij = -eta t t^T). The caller queued the first `tail` vertices and flagged them in
+   queue + nv + 1. At most `budget` relaxations; returns how many. */
+static int relax(lr_wet_solver *s, const lr_mesh *m, const double *t, const double *w, double xi,
+                 double eta, double lim2, int tail, int budget, double *v)
+{
+  double *r = s->r;
+  int n = m->nv + 1, *queue = s->queue, *inq = s->queue + n, head = 0, done = 0;
+  /* the largest residuals first (Southwell's order; the newly pushed then in turn): one wrong
+     vertex is mended by itself, where a neighbour taken first would spread its error */
+  for (int k = 1; k < tail && tail <= 64; k++)
+    for (int j = k; j > 0 && r2(r, queue[j]) > r2(r, queue[j - 1]); j--) {
+      int swap = queue[j];
+      queue[j] = queue[j - 1], queue[j - 1] = swap;
+    }
+  while (head != tail && done < budget) { /* a ring of n slots holds the <= nv queued */
+    int i = queue[head], deg = 0;
+    head = head + 1 == n ? 0 : head + 1;
+    inq[i] = 0;
+    if (r2(r, i) <= lim2)
+      continue; /* a relaxed neighbour brought it below */
+    const int *ve = s->vedge + 6 * i;
+    double tk[3][2], bxx = xi * w[i], bxy = 0, byy = bxx;
+    while (deg < 3 && ve[deg] >= 0) {
+      double tx = t[2 * ve[deg]], ty = t[2 * ve[deg] + 1];
+      tk[deg][0] = tx, tk[deg][1] = ty, deg++;
+      bxx += eta * tx * tx, bxy += eta * tx * ty, byy += eta * ty * ty;
+    }
+    double rx = r[2 * i], ry = r[2 * i + 1], inv = 1 / (bxx * byy - bxy * bxy);
+    double dx = (byy * rx - bxy * ry) * inv, dy = (bxx * ry - bxy * rx) * inv;
+    v[2 * i] += dx, v[2 * i + 1] += dy;
+    r[2 * i] = 0, r[2 * i + 1] = 0;
+    for (int k = 0; k < deg; k++) {
+      int j = ve[3 + k];
+      double c = eta * (tk[k][0] * dx + tk[k][1] * dy), *rj = r + 2 * j;
+      rj[0] += c * tk[k][0], rj[1] += c * tk[k][1];
+      if (!inq[j] && r2(r, j) > lim2) {
+        inq[j] = 1;
+        queue[tail] = j;
+        tail = tail + 1 == n ? 0 : tail + 1;
+      }
+    }
+    done++;
+  }
+  return done;
 }
 
 int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const double *w, double xi,
@@ -103,6 +176,8 @@ int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const d
       double *b = pb + 3 * i, inv = 1 / (b[0] * b[2] - b[1] * b[1]), b0 = b[0];
       b[0] = b[2] * inv, b[2] = b0 * inv, b[1] = -b[1] * inv;
     }
+    if (s->stale)
+      s->no_relax = incidence(s, m);
     s->stale = 0, s->age = 0;
   }
   s->age++;
@@ -120,17 +195,32 @@ int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const d
     s->residual = 0;
     return LR_OK;
   }
-  double rz = 0, rr = 0;
+  double rz = 0, rr = 0, goal = tol * fnorm, lim2 = s->no_relax ? INFINITY : LR_WET_RELAX * goal * goal;
+  int *queue = s->queue, *inq = s->queue + m->nv + 1, nq = 0;
   for (int i = 0; i < m->nv; i++) {
     const double *b = pb + 3 * i;
-    double rx = f[2 * i] - q[2 * i], ry = f[2 * i + 1] - q[2 * i + 1];
+    double rx = f[2 * i] - q[2 * i], ry = f[2 * i + 1] - q[2 * i + 1], rsq = rx * rx + ry * ry;
     double zx = b[0] * rx + b[1] * ry, zy = b[1] * rx + b[2] * ry;
     r[2 * i] = rx, r[2 * i + 1] = ry, z[2 * i] = zx, z[2 * i + 1] = zy;
     p[2 * i] = 0, p[2 * i + 1] = 0; /* the first direction is z + 0 p: p must be finite */
-    rz += rx * zx + ry * zy, rr += rx * rx + ry * ry;
+    rz += rx * zx + ry * zy, rr += rsq;
+    inq[i] = rsq > lim2;
+    if (rsq > lim2)
+      queue[nq++] = i;
+  }
+  s->relaxed = 0;
+  if (nq > 0 && sqrt(rr) > goal && (s->relaxed = relax(s, m, t, w, xi, eta, lim2, nq, 2 * m->nv, v))) {
+    rz = 0, rr = 0;
+    for (int i = 0; i < m->nv; i++) {
+      const double *b = pb + 3 * i;
+      double rx = r[2 * i], ry = r[2 * i + 1];
+      double zx = b[0] * rx + b[1] * ry, zy = b[1] * rx + b[2] * ry;
+      z[2 * i] = zx, z[2 * i + 1] = zy;
+      rz += rx * zx + ry * zy, rr += rx * rx + ry * ry;
+    }
   }
   int it = 0, maxit = 10 * m->nv + 20;
-  double goal = tol * fnorm, beta = 0;
+  double beta = 0;
   while (sqrt(rr) > goal && it < maxit) {
     /* p = z + beta p (beta = 0 at first), q = A p, with
        p . A p = sum_i xi w_i |p_i|^2 + eta sum_edges (t . (p_a - p_b))^2 */

@@ -2,13 +2,18 @@
    "wet vertex model"): xi_i v_i - eta sum_j t_ij (t_ij . (v_j - v_i)) = F_i over the edges
    (i, j), t_ij their unit vectors: a sparse symmetric positive definite 2N x 2N system, solved
    by conjugate gradients with a 2x2 block-Jacobi preconditioner from the caller's guess (the
-   simulation extrapolates its last three solutions: the matrix changes little between steps). */
+   simulation extrapolates its last three solutions: the matrix changes little between steps),
+   mended locally first where it is far off. */
 #ifndef LR_DISSIPATION_H
 #define LR_DISSIPATION_H
 
 #include "mesh/mesh.h"
 
 #define LR_WET_REFRESH 8 /* solves between preconditioner updates */
+#define LR_WET_RELAX 0.25 /* relaxed locally first: vertices whose |r_i|^2 exceeds this times
+                             the goal's, at most 2 nv relaxations a solve (16 h of the default
+                             double ring: 1.17 CG iterations and 45 relaxations a step, against
+                             2.08 CG iterations without; 1 and nv: 1.50 and 26) */
 
 typedef struct {
   int cap_v;
@@ -16,6 +21,9 @@ typedef struct {
   int age;                /* solves since the blocks were computed */
   double *r, *z, *p, *q;  /* 2 nv CG work vectors */
   double *pinv;           /* 3 nv inverted preconditioner blocks (xx, xy, yy) */
+  int *vedge, *queue;     /* 6 nv: each vertex's edges, their far ends; 2 nv + 1 relaxation queue, flags */
+  int no_relax;           /* a vertex with more than three edges: no local relaxation */
+  long relaxed;           /* local relaxations of the last solve */
   int iterations;         /* of the last solve */
   double residual;        /* relative residual |F - A v| / |F| of the last solve */
 } lr_wet_solver;
@@ -27,8 +35,10 @@ void lr_velocity_dry(const lr_mesh *m, const double *w, double xi, const double 
 
 /* Wet: solves A v = f with A = diag(xi w_i) + eta L_t to relative residual tol, t (2 ne) the
    unit vectors of the edges m->e (as lr_forces leaves them), v holding the initial guess on
-   entry. The block-Jacobi preconditioner is kept for LR_WET_REFRESH solves (s->stale forces a
-   new one; set it after a topological change). Returns 0, LR_ENOMEM, or LR_ENUM when CG does
+   entry. Where the guess's residual is large at a few vertices (after a topological change),
+   block Gauss-Seidel relaxes them locally before CG. The block-Jacobi preconditioner is kept
+   for LR_WET_REFRESH solves (s->stale forces a new one, and a new vertex-edge incidence; set it
+   after a topological change). Returns 0, LR_ENOMEM, or LR_ENUM when CG does
    not converge in 10 nv iterations. */
 int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const double *w, double xi,
                     double eta, const double *f, double tol, double *v);

@@ -61,6 +61,7 @@ int lr_sim_velocities(lr_sim *s, lr_error *err)
     s->v_prev2 = s->v_prev, s->v_prev = s->v, s->v = guess;
     int st = lr_velocity_wet(&s->wet, m, s->fw.edge_u, s->w, s->p.xi, s->p.eta, s->f, s->p.cg_tol, s->v);
     s->cg_iterations += s->wet.iterations;
+    s->relaxations += s->wet.relaxed;
     if (st)
       return lr_error_set(err, LR_ENUM, "step %ld (t = %.4f h): the wet solve %s (residual %g)",
                           s->step, s->t, st == LR_ENOMEM ? "ran out of memory" : "did not converge",
@@ -329,6 +330,7 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
   s->refused_t1 = 0;
   memset(s->refused_by, 0, sizeof s->refused_by);
   s->cg_iterations = 0;
+  s->relaxations = 0;
   memset(s->n_t1, 0, sizeof s->n_t1);
   s->holes_closed = 0;
   return s;

@@ -74,6 +74,7 @@ typedef struct {
   long substeps;    /* extra substeps, taken where a vertex oscillated beyond the cap */
   long held_moves;  /* vertices held back because their move would fold a cell */
   long cg_iterations;
+  long relaxations;  /* local relaxations of the wet solves (vertices) */
 } lr_sim;
 
 /* Builds the initial tissue (seed points, Voronoi, A0 noise, random polarities) and relaxes it

@@ -149,6 +149,32 @@ static int relax(lr_wet_solver *s, const lr_mesh *m, const double *t, const doub
   return done;
 }
 
+/* The pass that starts CG: with f, r = f - q first (q holding A v on entry) and the vertices
+   with |r_i|^2 > lim2 queued for relax (returns how many); then z = M r, the first direction
+   p = z and the diagonal part of A p, q = xi w p; sum = {r . z, r . r, p . xi w p}. */
+static int first_pass(lr_wet_solver *s, const lr_mesh *m, const double *w, double xi,
+                      const double *f, double lim2, double sum[3])
+{
+  double *r = s->r, *z = s->z, *p = s->p, *q = s->q, *pb = s->pinv, rz = 0, rr = 0, pq = 0;
+  int *queue = s->queue, *inq = s->queue + m->nv + 1, nq = 0;
+  for (int i = 0; i < m->nv; i++) {
+    const double *b = pb + 3 * i;
+    if (f) {
+      r[2 * i] = f[2 * i] - q[2 * i], r[2 * i + 1] = f[2 * i + 1] - q[2 * i + 1];
+      inq[i] = r2(r, i) > lim2;
+      if (inq[i])
+        queue[nq++] = i;
+    }
+    double rx = r[2 * i], ry = r[2 * i + 1], d = xi * w[i];
+    double zx = b[0] * rx + b[1] * ry, zy = b[1] * rx + b[2] * ry;
+    z[2 * i] = p[2 * i] = zx, z[2 * i + 1] = p[2 * i + 1] = zy;
+    q[2 * i] = d * zx, q[2 * i + 1] = d * zy;
+    rz += rx * zx + ry * zy, rr += rx * rx + ry * ry, pq += d * (zx * zx + zy * zy);
+  }
+  sum[0] = rz, sum[1] = rr, sum[2] = pq;
+  return nq;
+}
+
 int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const double *w, double xi,
                     double eta, const double *f, double tol, double *v)
 {
@@ -195,41 +221,27 @@ int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const d
     s->residual = 0;
     return LR_OK;
   }
-  double rz = 0, rr = 0, goal = tol * fnorm, lim2 = s->no_relax ? INFINITY : LR_WET_RELAX * goal * goal;
-  int *queue = s->queue, *inq = s->queue + m->nv + 1, nq = 0;
-  for (int i = 0; i < m->nv; i++) {
-    const double *b = pb + 3 * i;
-    double rx = f[2 * i] - q[2 * i], ry = f[2 * i + 1] - q[2 * i + 1], rsq = rx * rx + ry * ry;
-    double zx = b[0] * rx + b[1] * ry, zy = b[1] * rx + b[2] * ry;
-    r[2 * i] = rx, r[2 * i + 1] = ry, z[2 * i] = zx, z[2 * i + 1] = zy;
-    p[2 * i] = 0, p[2 * i + 1] = 0; /* the first direction is z + 0 p: p must be finite */
-    rz += rx * zx + ry * zy, rr += rsq;
-    inq[i] = rsq > lim2;
-    if (rsq > lim2)
-      queue[nq++] = i;
-  }
+  double goal = tol * fnorm, lim2 = s->no_relax ? INFINITY : LR_WET_RELAX * goal * goal, sum[3];
+  int nq = first_pass(s, m, w, xi, f, lim2, sum);
   s->relaxed = 0;
-  if (nq > 0 && sqrt(rr) > goal && (s->relaxed = relax(s, m, t, w, xi, eta, lim2, nq, 2 * m->nv, v))) {
-    rz = 0, rr = 0;
-    for (int i = 0; i < m->nv; i++) {
-      const double *b = pb + 3 * i;
-      double rx = r[2 * i], ry = r[2 * i + 1];
-      double zx = b[0] * rx + b[1] * ry, zy = b[1] * rx + b[2] * ry;
-      z[2 * i] = zx, z[2 * i + 1] = zy;
-      rz += rx * zx + ry * zy, rr += rx * rx + ry * ry;
-    }
-  }
+  if (nq > 0 && sqrt(sum[1]) > goal && (s->relaxed = relax(s, m, t, w, xi, eta, lim2, nq, 2 * m->nv, v)))
+    first_pass(s, m, w, xi, NULL, lim2, sum);
+  double rz = sum[0], rr = sum[1];
   int it = 0, maxit = 10 * m->nv + 20;
   double beta = 0;
   while (sqrt(rr) > goal && it < maxit) {
-    /* p = z + beta p (beta = 0 at first), q = A p, with
-       p . A p = sum_i xi w_i |p_i|^2 + eta sum_edges (t . (p_a - p_b))^2 */
-    double pq = 0;
-    for (int i = 0; i < m->nv; i++) {
-      double d = xi * w[i], px = z[2 * i] + beta * p[2 * i], py = z[2 * i + 1] + beta * p[2 * i + 1];
-      p[2 * i] = px, p[2 * i + 1] = py;
-      q[2 * i] = d * px, q[2 * i + 1] = d * py;
-      pq += d * (px * px + py * py);
+    /* p = z + beta p, q = A p, with
+       p . A p = sum_i xi w_i |p_i|^2 + eta sum_edges (t . (p_a - p_b))^2 (the first pass did
+       the diagonal part for the first direction, p = z) */
+    double pq = sum[2];
+    if (it > 0) {
+      pq = 0;
+      for (int i = 0; i < m->nv; i++) {
+        double d = xi * w[i], px = z[2 * i] + beta * p[2 * i], py = z[2 * i + 1] + beta * p[2 * i + 1];
+        p[2 * i] = px, p[2 * i + 1] = py;
+        q[2 * i] = d * px, q[2 * i + 1] = d * py;
+        pq += d * (px * px + py * py);
+      }
     }
     pq += add_edges(m, t, eta, p, q);
     double alpha = rz / pq, rz_new = 0;

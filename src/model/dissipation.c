@@ -149,22 +149,13 @@ static int relax(lr_wet_solver *s, const lr_mesh *m, const double *t, const doub
   return done;
 }
 
-/* The pass that starts CG: with f, r = f - q first (q holding A v on entry) and the vertices
-   with |r_i|^2 > lim2 queued for relax (returns how many); then z = M r, the first direction
-   p = z and the diagonal part of A p, q = xi w p; sum = {r . z, r . r, p . xi w p}. */
-static int first_pass(lr_wet_solver *s, const lr_mesh *m, const double *w, double xi,
-                      const double *f, double lim2, double sum[3])
+/* The pass that starts CG: z = M r, the first direction p = z and the diagonal part of A p,
+   q = xi w p; sum = {r . z, r . r, p . xi w p}. */
+static void first_pass(lr_wet_solver *s, const lr_mesh *m, const double *w, double xi, double sum[3])
 {
   double *r = s->r, *z = s->z, *p = s->p, *q = s->q, *pb = s->pinv, rz = 0, rr = 0, pq = 0;
-  int *queue = s->queue, *inq = s->queue + m->nv + 1, nq = 0;
   for (int i = 0; i < m->nv; i++) {
     const double *b = pb + 3 * i;
-    if (f) {
-      r[2 * i] = f[2 * i] - q[2 * i], r[2 * i + 1] = f[2 * i + 1] - q[2 * i + 1];
-      inq[i] = r2(r, i) > lim2;
-      if (inq[i])
-        queue[nq++] = i;
-    }
     double rx = r[2 * i], ry = r[2 * i + 1], d = xi * w[i];
     double zx = b[0] * rx + b[1] * ry, zy = b[1] * rx + b[2] * ry;
     z[2 * i] = p[2 * i] = zx, z[2 * i + 1] = p[2 * i + 1] = zy;
@@ -172,7 +163,6 @@ static int first_pass(lr_wet_solver *s, const lr_mesh *m, const double *w, doubl
     rz += rx * zx + ry * zy, rr += rx * rx + ry * ry, pq += d * (zx * zx + zy * zy);
   }
   sum[0] = rz, sum[1] = rr, sum[2] = pq;
-  return nq;
 }
 
 int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const double *w, double xi,
@@ -207,13 +197,13 @@ int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const d
     s->stale = 0, s->age = 0;
   }
   s->age++;
-  /* q = A v */
+  /* r = f - A v, and the vertices where it exceeds the local relaxation's threshold */
   for (int i = 0; i < m->nv; i++) {
     double d = xi * w[i];
-    q[2 * i] = d * v[2 * i], q[2 * i + 1] = d * v[2 * i + 1];
+    r[2 * i] = f[2 * i] - d * v[2 * i], r[2 * i + 1] = f[2 * i + 1] - d * v[2 * i + 1];
     fnorm += f[2 * i] * f[2 * i] + f[2 * i + 1] * f[2 * i + 1];
   }
-  add_edges(m, t, eta, v, q);
+  add_edges(m, t, -eta, v, r);
   fnorm = sqrt(fnorm);
   if (fnorm == 0) {
     memset(v, 0, (size_t)n2 * sizeof *v);
@@ -221,12 +211,23 @@ int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const d
     s->residual = 0;
     return LR_OK;
   }
-  double goal = tol * fnorm, lim2 = s->no_relax ? INFINITY : LR_WET_RELAX * goal * goal, sum[3];
-  int nq = first_pass(s, m, w, xi, f, lim2, sum);
+  double goal = tol * fnorm, lim2 = s->no_relax ? INFINITY : LR_WET_RELAX * goal * goal, rr = 0, sum[3] = {0, 0, 0};
+  int *queue = s->queue, *inq = s->queue + m->nv + 1, nq = 0;
+  for (int i = 0; i < m->nv; i++) {
+    double rsq = r2(r, i);
+    rr += rsq;
+    inq[i] = rsq > lim2;
+    if (inq[i])
+      queue[nq++] = i;
+  }
   s->relaxed = 0;
-  if (nq > 0 && sqrt(sum[1]) > goal && (s->relaxed = relax(s, m, t, w, xi, eta, lim2, nq, 2 * m->nv, v)))
-    first_pass(s, m, w, xi, NULL, lim2, sum);
-  double rz = sum[0], rr = sum[1];
+  double rz = 0;
+  if (sqrt(rr) > goal) {
+    if (nq > 0)
+      s->relaxed = relax(s, m, t, w, xi, eta, lim2, nq, 2 * m->nv, v);
+    first_pass(s, m, w, xi, sum);
+    rz = sum[0], rr = sum[1];
+  }
   int it = 0, maxit = 10 * m->nv + 20;
   double beta = 0;
   while (sqrt(rr) > goal && it < maxit) {

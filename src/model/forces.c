@@ -40,9 +40,9 @@ void lr_force_work_free(lr_force_work *w)
 
 static int reserve(lr_force_work *w, const lr_mesh *m)
 {
-  if (m->nc > w->cap_c) {
-    if (lr_grow_double(&w->area, (size_t)m->nc) || lr_grow_double(&w->perim, (size_t)m->nc) ||
-        lr_grow_double(&w->coef, 4 * (size_t)m->nc))
+  if (m->nc > w->cap_c) { /* one more: the exterior, so that an edge's two sides need no test */
+    if (lr_grow_double(&w->area, (size_t)m->nc + 1) || lr_grow_double(&w->perim, (size_t)m->nc + 1) ||
+        lr_grow_double(&w->coef, 4 * ((size_t)m->nc + 1)))
       return LR_ENOMEM;
     w->cap_c = m->nc;
   }
@@ -68,17 +68,17 @@ int lr_forces(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w, double 
   memset(f, 0, (size_t)m->nv * 2 * sizeof *f);
   const double *x = m->x;
   double *area = w->area, *perim = w->perim, *coef = w->coef, *u = w->edge_u, *len = w->edge_len;
-  memset(area, 0, (size_t)m->nc * sizeof *area);
-  memset(perim, 0, (size_t)m->nc * sizeof *perim);
+  memset(area, 0, ((size_t)m->nc + 1) * sizeof *area);
+  memset(perim, 0, ((size_t)m->nc + 1) * sizeof *perim);
+  int out = m->nc; /* the exterior's slot */
   for (int e = 0; e < m->ne; e++) {
-    int a = m->e[e].a, b = m->e[e].b, left = m->e[e].left, right = m->e[e].right;
+    int a = m->e[e].a, b = m->e[e].b, left = m->e[e].left, right = m->e[e].right >= 0 ? m->e[e].right : out;
     double xa = x[2 * a], ya = x[2 * a + 1], xb = x[2 * b], yb = x[2 * b + 1];
     double dx = xb - xa, dy = yb - ya, l = sqrt(dx * dx + dy * dy), inv = l > 0 ? 1 / l : 0;
     double cross = xa * yb - xb * ya;
     u[2 * e] = dx * inv, u[2 * e + 1] = dy * inv, len[e] = l;
     area[left] += cross, perim[left] += l;
-    if (right >= 0)
-      area[right] -= cross, perim[right] += l;
+    area[right] -= cross, perim[right] += l;
   }
   for (int c = 0; c < m->nc; c++) {
     int n = m->cn[c];
@@ -88,17 +88,18 @@ int lr_forces(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w, double 
     cc[1] = n >= 3 ? k->k_perimeter * (perim[c] - k->p0) : 0;
     cc[2] = pol ? share * pol[2 * c] : 0, cc[3] = pol ? share * pol[2 * c + 1] : 0;
   }
+  double *co = coef + 4 * out; /* no pressure, no traction; the line tension of the tissue edge */
+  co[0] = 0, co[1] = k->edge_tension, co[2] = 0, co[3] = 0;
   for (int e = 0; e < m->ne; e++) {
-    int a = m->e[e].a, b = m->e[e].b, left = m->e[e].left, right = m->e[e].right;
+    int a = m->e[e].a, b = m->e[e].b, left = m->e[e].left, right = m->e[e].right >= 0 ? m->e[e].right : out;
     double dx = x[2 * b] - x[2 * a], dy = x[2 * b + 1] - x[2 * a + 1];
-    const double *cl = coef + 4 * left, *cr = coef + 4 * (right >= 0 ? right : 0);
+    const double *cl = coef + 4 * left, *cr = coef + 4 * right;
     /* area pressure difference across the edge, and the pull along it (line tension on the
        tissue edge) */
-    double g = cl[0] - (right >= 0 ? cr[0] : 0);
-    double t = cl[1] + (right >= 0 ? cr[1] : k->edge_tension);
+    double g = cl[0] - cr[0], t = cl[1] + cr[1];
     double gx = -g * dy, gy = g * dx, tx = t * u[2 * e], ty = t * u[2 * e + 1];
     f[2 * a] += gx + tx + cl[2], f[2 * a + 1] += gy + ty + cl[3];
-    f[2 * b] += gx - tx + (right >= 0 ? cr[2] : 0), f[2 * b + 1] += gy - ty + (right >= 0 ? cr[3] : 0);
+    f[2 * b] += gx - tx + cr[2], f[2 * b + 1] += gy - ty + cr[3];
   }
   for (int v = 0; v < m->nv; v++) {
     if (lr_mesh_vertex_free(m, v))

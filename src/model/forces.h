@@ -39,9 +39,10 @@ double lr_energy(const lr_mesh *m, const lr_mechanics *k);
    units), the T1 pass (edge lengths) and the blow-up check (areas); grown as the mesh needs. */
 typedef struct {
   int cap_c, cap_e;
-  double *area;     /* nc cell areas */
-  double *perim;    /* nc cell perimeters */
-  double *coef;     /* 4 nc: K_A (A - A0) / 2, K_P (P - P0), and the traction F_a p_J / n_J */
+  double *area;     /* nc cell areas (+ 1: the exterior's slot, scratch) */
+  double *perim;    /* nc cell perimeters (+ 1) */
+  double *coef;     /* 4 (nc + 1): K_A (A - A0) / 2, K_P (P - P0), and the traction F_a p_J / n_J;
+                       the exterior's: 0, the tissue edge's line tension, 0, 0 */
   double *edge_u;   /* 2 ne unit vectors of the edges, a -> b */
   double *edge_len; /* ne edge lengths */
 } lr_force_work;

@@ -23,6 +23,24 @@ check "... and the fields (16 points x 3 components, 7 columns)" sh -c "h5dump -
 a=$(awk -F'\t' 'NR == 2 { print $4 }' "$tmp/g.tsv"); b=$(awk -F'\t' 'NR == 5 { print $4 }' "$tmp/g.tsv")
 close "a kernel wider than the tissue is the plain average" "$a" "$b" 1e-9
 
+# the high-throughput single-ring assay: three concentric rings on both sides of
+# r_c = v_a / mu_a = 124 um; each ring's speed against V1 at its rms radius (closed form, here),
+# and rheo-fit v1 on the per-ring table gives back the v_a = 32.9, mu_a = 0.265 of the run
+"$bin/rheo-sim" --quiet --set geometry=concentric --set n_rings=3 --set eta=0 --set polarity_tangential=1 \
+  --set t_end_h=20 --set t_out_h=0.2 -o "$tmp/conc.h5"
+"$bin/rheo-kin" "$tmp/conc.h5" --rings "$tmp/rings.tsv" > /dev/null 2>&1
+check "concentric: one row per ring" test "$(awk 'NR > 1' "$tmp/rings.tsv" | wc -l)" -eq 3
+for k in 1 2 3; do
+  r=$(field "$tmp/rings.tsv" $k r_um)
+  v1=$(awk -v r="$r" 'BEGIN { va = 32.9; mu = 0.265; print va * mu * r / sqrt(mu * mu * r * r + va * va) }')
+  close "concentric ring $k (r = $r um): speed within 5% of V1 = $v1" "$(field "$tmp/rings.tsv" $k v_um_per_h)" "$v1" 0.05
+done
+"$bin/rheo-fit" v1 "$tmp/rings.tsv" --r-in r_in_um --r-out r_out_um --v v_um_per_h > "$tmp/fit.tsv" 2>/dev/null
+close "rheo-fit v1 on the rings gives back v_a within 5%" "$(field "$tmp/fit.tsv" 1 estimate)" 32.9 0.05
+close "... and mu_a within 5% (0.05 x 0.265 absolute)" "$(field "$tmp/fit.tsv" 2 estimate)" 0.265 0.01325
+fails "--rings with tracked cells" "needs a run file" "$bin/rheo-kin" --cells "$top_srcdir/data/examples/tracked-cells.csv" \
+  --links "$top_srcdir/data/examples/tracked-links.csv" --dt-min 10 --um-per-px 1 --m0-um 30 --rings "$tmp/x.tsv"
+
 # tracked cells (data/examples): one exchange losing a link along x and gaining one along y
 ex="$top_srcdir/data/examples"
 "$bin/rheo-kin" --cells "$ex/tracked-cells.csv" --links "$ex/tracked-links.csv" --dt-min 10 \

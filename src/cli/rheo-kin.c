@@ -22,6 +22,7 @@ static void usage(FILE *fp)
   fprintf(fp,
     "Usage: rheo-kin RUN.h5 [--from HOURS] [--to HOURS] [--sigma CELLS] [--cutoff SIGMAS]\n"
     "                [--intercept] [--at X,Y]... [-o SUMMARY.tsv] [--fields FIELDS.tsv]\n"
+    "                [--rings RINGS.tsv] [--write-h5]\n"
     "       rheo-kin --cells CELLS.csv --links LINKS.csv --dt-min MIN --um-per-px X --m0-um L\n"
     "                [--at X,Y]... [same options]\n"
     "Kinematics of a rheo-sim run (the paper's Methods): mean angular velocity and speed of each\n"
@@ -36,6 +37,9 @@ static void usage(FILE *fp)
     "                   double ring, 16 points on the mid-radius of a single ring)\n"
     "  -o FILE          the summary (default: standard output)\n"
     "  --fields FILE    columns x y component eps_cell_dev epsdot_r_dev ...\n"
+    "  --rings FILE     one row per ring (every ring of a concentric run): ring r_in_um r_out_um\n"
+    "                   r_um (rms radius) omega_rad_per_h v_um_per_h stable_share; rheo-fit v1\n"
+    "                   reads it (--r-in r_in_um --r-out r_out_um --v v_um_per_h)\n"
     "  --write-h5       also store the summary (attributes) and the fields (x, y, component 0/1/2\n"
     "                   for xx/yy/xy, then the four field columns) in RUN.h5 under /analysis\n"
     "Tracked cells (experiments): CELLS has columns frame,cell,x,y (centroids in pixels), LINKS\n"
@@ -92,6 +96,25 @@ static int write_fields(const char *path, const lr_analysis *a, lr_error *err)
       lr_fprint_num(at.fp, a->indirect_dev[3 * p + c]);
       fputc('\n', at.fp);
     }
+  return lr_atomic_commit(&at, err);
+}
+
+/* One row per ring: the table rheo-fit v1 takes (--r-in r_in_um --r-out r_out_um --v v_um_per_h),
+   e.g. for the concentric rings of the high-throughput single-ring assay. */
+static int write_rings(const char *path, const lr_analysis *a, lr_error *err)
+{
+  lr_atomic at;
+  if (lr_atomic_open(&at, path, err))
+    return LR_EIO;
+  fputs("ring\tr_in_um\tr_out_um\tr_um\tomega_rad_per_h\tv_um_per_h\tstable_share\n", at.fp);
+  for (int k = 0; k < a->nrings; k++) {
+    fprintf(at.fp, "%d", k);
+    for (int j = 0; j < 6; j++) {
+      fputc('\t', at.fp);
+      lr_fprint_num(at.fp, a->rings[6 * k + j]);
+    }
+    fputc('\n', at.fp);
+  }
   return lr_atomic_commit(&at, err);
 }
 
@@ -160,7 +183,7 @@ static int analyse_tracks(const char *cells, const char *links, double dt_min, d
 int main(int argc, char **argv)
 {
   enum { O_FROM = 256, O_TO, O_SIGMA, O_CUT, O_ICEPT, O_AT, O_FIELDS, O_CELLS,
-         O_LINKS, O_DT, O_PX, O_M0, O_WRITE };
+         O_LINKS, O_DT, O_PX, O_M0, O_WRITE, O_RINGS };
   static const struct option longopts[] = {
       {"from", required_argument, 0, O_FROM},   {"to", required_argument, 0, O_TO},
       {"sigma", required_argument, 0, O_SIGMA}, {"cutoff", required_argument, 0, O_CUT},
@@ -170,12 +193,13 @@ int main(int argc, char **argv)
       {"cells", required_argument, 0, O_CELLS}, {"links", required_argument, 0, O_LINKS},
       {"dt-min", required_argument, 0, O_DT},   {"um-per-px", required_argument, 0, O_PX},
       {"m0-um", required_argument, 0, O_M0},    {"write-h5", no_argument, 0, O_WRITE},
+      {"rings", required_argument, 0, O_RINGS},
       {0, 0, 0, 0}};
   int write_h5 = 0;
   const char *cells = NULL, *links = NULL;
   double dt_min = NAN, um_px = NAN, m0_um = NAN;
   lr_analysis_options o = {NAN, NAN, 0.75, 3, 0, 0, NULL};
-  const char *out = NULL, *fields = NULL;
+  const char *out = NULL, *fields = NULL, *rings = NULL;
   double pts[2 * 256];
   lr_error err = {""};
   int c;
@@ -215,6 +239,7 @@ int main(int argc, char **argv)
     case O_M0: st = lr_cli_double("--m0-um", optarg, &m0_um, &err); break;
     case 'o': out = optarg; break;
     case O_FIELDS: fields = optarg; break;
+    case O_RINGS: rings = optarg; break;
     default: return lr_cli_standard_option(prog, c, argv, usage);
     }
     if (st)
@@ -229,6 +254,8 @@ int main(int argc, char **argv)
       return lr_cli_fail(prog, LR_EXIT_USAGE, "--dt-min, --um-per-px and --m0-um must be > 0");
     if (argc != optind)
       return lr_cli_fail(prog, LR_EXIT_USAGE, "unexpected argument '%s' with --cells", argv[optind]);
+    if (rings)
+      return lr_cli_fail(prog, LR_EXIT_USAGE, "--rings needs a run file: tracked cells have no rings");
     st = analyse_tracks(cells, links, dt_min, um_px, m0_um, &o, &a, &err);
     if (st)
       return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
@@ -269,6 +296,8 @@ int main(int argc, char **argv)
     }
   }
   if (fields && write_fields(fields, &a, &err))
+    st = LR_EIO;
+  if (!st && rings && write_rings(rings, &a, &err))
     st = LR_EIO;
   if (!st && out) {
     lr_atomic at;

@@ -10,8 +10,8 @@
 
 void lr_analysis_free(lr_analysis *a)
 {
-  free(a->sample), free(a->eps_dev), free(a->rate_dev), free(a->total_dev), free(a->indirect_dev);
-  a->sample = a->eps_dev = a->rate_dev = a->total_dev = a->indirect_dev = NULL;
+  free(a->sample), free(a->eps_dev), free(a->rate_dev), free(a->total_dev), free(a->indirect_dev), free(a->rings);
+  a->sample = a->eps_dev = a->rate_dev = a->total_dev = a->indirect_dev = a->rings = NULL;
 }
 
 /* Neighbour lists of one frame: cells sharing an edge (two consecutive vertices). */
@@ -89,20 +89,27 @@ int lr_analysis_run(const lr_run *r, const lr_analysis_options *o, lr_analysis *
                         out->from_h, out->to_h, tend);
   int nw = f1 - f0 + 1;
   /* ring velocities and mode */
-  double *w = malloc((size_t)nw * 2 * sizeof *w);
-  if (!w)
+  double *w = malloc((size_t)nw * (r->nr > 2 ? r->nr : 2) * sizeof *w);
+  out->rings = malloc((size_t)(r->nr > 0 ? r->nr : 1) * 6 * sizeof *out->rings);
+  if (!w || !out->rings) {
+    free(w);
     return lr_error_set(err, LR_ENOMEM, "out of memory");
+  }
   out->v_mean = 0;
+  out->nrings = r->nr;
   for (int k = 0; k < 2; k++)
     out->omega[k] = out->v[k] = NAN;
-  for (int k = 0; k < r->nr && k < 2; k++) {
-    double s = 0;
+  for (int k = 0; k < r->nr; k++) {
+    double s = 0, *row = out->rings + 6 * k, *wk = w + (size_t)k * nw;
     for (int f = f0; f <= f1; f++)
-      s += (w[(f - f0) + k * nw] = r->omega[(size_t)f * r->nr + k]);
-    out->omega[k] = s / nw;
+      s += (wk[f - f0] = r->omega[(size_t)f * r->nr + k]);
     double rr = sqrt(0.5 * (r->ring_rin[k] * r->ring_rin[k] + r->ring_rout[k] * r->ring_rout[k]));
-    out->v[k] = fabs(out->omega[k]) * rr;
-    out->v_mean += out->v[k] / (r->nr < 2 ? r->nr : 2);
+    row[0] = r->ring_rin[k], row[1] = r->ring_rout[k], row[2] = rr, row[3] = s / nw;
+    row[4] = fabs(row[3]) * rr, row[5] = lr_kin_ring_agreement(wk, (size_t)nw);
+    if (k < 2) {
+      out->omega[k] = row[3], out->v[k] = row[4];
+      out->v_mean += out->v[k] / (r->nr < 2 ? r->nr : 2);
+    }
   }
   out->has_mode = r->nr == 2;
   if (out->has_mode)

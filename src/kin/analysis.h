@@ -22,6 +22,9 @@ typedef struct {
   int has_mode; /* double rings only */
   int no_rings; /* tracked cells: no ring geometry */
   double omega[2], v[2], v_mean;
+  int nrings;
+  double *rings; /* nrings rows: r_in, r_out, rms radius (um), mean omega (rad/h), speed |omega|
+                    r_rms (um/h), share of the window's frames with the sign of the mean */
   double tau_min, tau_r2;
   int n_points;
   double elongation;

@@ -107,6 +107,14 @@ static void ring_signs(const double *w, size_t n, int *sign, double *agree, int 
   *agree = n ? (double)same / n : 0;
 }
 
+double lr_kin_ring_agreement(const double *w, size_t n)
+{
+  int sign, reversals;
+  double agree;
+  ring_signs(w, n, &sign, &agree, &reversals);
+  return agree;
+}
+
 lr_mode lr_kin_mode(const double *w0, const double *w1, size_t n)
 {
   int s0, s1, r0, r1;

@@ -57,4 +57,8 @@ const char *lr_mode_name(lr_mode m);
    at least 3 times, and unstable if not. */
 lr_mode lr_kin_mode(const double *w0, const double *w1, size_t n);
 
+/* The share of the n angular velocities w that have the sign of their mean (the mode rule's
+   stability: >= 0.8). */
+double lr_kin_ring_agreement(const double *w, size_t n);
+
 #endif

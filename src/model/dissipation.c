@@ -211,7 +211,8 @@ int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const d
     s->residual = 0;
     return LR_OK;
   }
-  double goal = tol * fnorm, lim2 = s->no_relax ? INFINITY : LR_WET_RELAX * goal * goal, rr = 0, sum[3] = {0, 0, 0};
+  double goal = tol * fnorm, lim2 = s->no_relax ? INFINITY : LR_WET_RELAX * goal * goal;
+  double rr = 0, rz = 0, sum[3] = {0, 0, 0};
   int *queue = s->queue, *inq = s->queue + m->nv + 1, nq = 0;
   for (int i = 0; i < m->nv; i++) {
     double rsq = r2(r, i);
@@ -221,7 +222,6 @@ int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const d
       queue[nq++] = i;
   }
   s->relaxed = 0;
-  double rz = 0;
   if (sqrt(rr) > goal) {
     if (nq > 0)
       s->relaxed = relax(s, m, t, w, xi, eta, lim2, nq, 2 * m->nv, v);

@@ -13,7 +13,9 @@
 #define LR_WET_RELAX 0.25 /* relaxed locally first: vertices whose |r_i|^2 exceeds this times
                              the goal's, at most 2 nv relaxations a solve (16 h of the default
                              double ring: 1.17 CG iterations and 45 relaxations a step, against
-                             2.08 CG iterations without; 1 and nv: 1.50 and 26) */
+                             2.08 CG iterations without, the same wall time; 1 and nv: 1.50 and
+                             26; wet disks of 1e3 and 1e4 cells: 2.0 and 3.0 CG iterations a
+                             step, against 7.3 and 10.3) */
 
 typedef struct {
   int cap_v;

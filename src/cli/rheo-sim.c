@@ -151,11 +151,11 @@ int main(int argc, char **argv)
   if (!quiet && !st)
     fprintf(stderr, "%s: %d cells, %ld steps in %.2f s; T1s bulk %ld, detach %ld, join %ld "
                     "(%ld refused); zips %ld, splits %ld, holes closed %ld; %ld substeps, %ld capped "
-                    "and %ld held moves; %.1f CG iterations a step\n",
+                    "and %ld held moves; %.1f CG iterations and %.0f local relaxations a step\n",
             prog, s->mesh->nc, nsteps, now() - t0, s->n_t1[0], s->n_t1[1], s->n_t1[2],
             s->refused_t1, s->n_t1[LR_T1_ZIP], s->n_t1[LR_T1_SPLIT], s->holes_closed,
             s->substeps, s->capped_moves, s->held_moves,
-            (double)s->cg_iterations / (nsteps + 1));
+            (double)s->cg_iterations / (nsteps + 1), (double)s->relaxations / (nsteps + 1));
   lr_sim_free(s);
   if (st)
     return lr_cli_fail(prog, st == LR_EIO ? LR_EXIT_IO : LR_EXIT_DATA, "%s", err.msg);

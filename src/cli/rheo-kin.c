@@ -108,12 +108,9 @@ static int write_rings(const char *path, const lr_analysis *a, lr_error *err)
     return LR_EIO;
   fputs("ring\tr_in_um\tr_out_um\tr_um\tomega_rad_per_h\tv_um_per_h\tstable_share\n", at.fp);
   for (int k = 0; k < a->nrings; k++) {
-    fprintf(at.fp, "%d", k);
-    for (int j = 0; j < 6; j++) {
-      fputc('\t', at.fp);
-      lr_fprint_num(at.fp, a->rings[6 * k + j]);
-    }
-    fputc('\n', at.fp);
+    char ring[16];
+    snprintf(ring, sizeof ring, "%d", k);
+    lr_fprint_row(at.fp, ring, a->rings + 6 * k, 6);
   }
   return lr_atomic_commit(&at, err);
 }

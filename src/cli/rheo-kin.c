@@ -265,8 +265,10 @@ int main(int argc, char **argv)
       return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
     st = lr_analysis_run(&run, &o, &a, &err);
     lr_run_free(&run);
-    if (st)
+    if (st) {
+      lr_analysis_free(&a);
       return lr_cli_fail(prog, lr_cli_exit_code(st), "%s: %s", argv[optind], err.msg);
+    }
   }
   if (a.note[0])
     fprintf(stderr, "%s: %s\n", prog, a.note);

@@ -3,6 +3,7 @@
 
 #include "base/error.h"
 #include "base/grow.h"
+#include "base/vec2.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -17,13 +18,15 @@ void lr_wet_solver_free(lr_wet_solver *s)
 /* q += eta sum_edges t (t . (x_a - x_b)) (e_a - e_b); returns eta sum_edges (t . (x_a - x_b))^2 */
 static double add_edges(const lr_mesh *m, const double *t, double eta, const double *x, double *q)
 {
+  const lr_edge *e = m->e; /* local: q's stores could alias the mesh */
   double sum = 0;
-  for (int k = 0; k < m->ne; k++) {
-    int a = m->e[k].a, b = m->e[k].b;
-    double tx = t[2 * k], ty = t[2 * k + 1];
-    double dx = tx * (x[2 * a] - x[2 * b]) + ty * (x[2 * a + 1] - x[2 * b + 1]), d = eta * dx;
-    q[2 * a] += d * tx, q[2 * a + 1] += d * ty;
-    q[2 * b] -= d * tx, q[2 * b + 1] -= d * ty;
+  for (int k = 0, ne = m->ne; k < ne; k++) {
+    int a = e[k].a, b = e[k].b;
+    lr_v2 tk = lr_v2_get(t, k);
+    double dx = lr_v2_dot(tk, lr_v2_get(x, a) - lr_v2_get(x, b)), d = eta * dx;
+    lr_v2 g = d * tk;
+    lr_v2_set(q, a, lr_v2_get(q, a) + g);
+    lr_v2_set(q, b, lr_v2_get(q, b) - g);
     sum += d * dx;
   }
   return sum;

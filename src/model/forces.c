@@ -3,6 +3,7 @@
 
 #include "base/error.h"
 #include "base/grow.h"
+#include "base/vec2.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -34,15 +35,14 @@ double lr_energy(const lr_mesh *m, const lr_mechanics *k)
 
 void lr_force_work_free(lr_force_work *w)
 {
-  free(w->area), free(w->perim), free(w->coef), free(w->edge_u), free(w->edge_len);
+  free(w->shape), free(w->coef), free(w->edge_u), free(w->edge_len);
   memset(w, 0, sizeof *w);
 }
 
 static int reserve(lr_force_work *w, const lr_mesh *m)
 {
   if (m->nc > w->cap_c) { /* one more: the exterior, so that an edge's two sides need no test */
-    if (lr_grow_double(&w->area, (size_t)m->nc + 1) || lr_grow_double(&w->perim, (size_t)m->nc + 1) ||
-        lr_grow_double(&w->coef, 4 * ((size_t)m->nc + 1)))
+    if (lr_grow_double(&w->shape, 2 * ((size_t)m->nc + 1)) || lr_grow_double(&w->coef, 4 * ((size_t)m->nc + 1)))
       return LR_ENOMEM;
     w->cap_c = m->nc;
   }
@@ -67,39 +67,40 @@ int lr_forces(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w, double 
     return LR_ENOMEM;
   memset(f, 0, (size_t)m->nv * 2 * sizeof *f);
   const double *x = m->x;
-  double *area = w->area, *perim = w->perim, *coef = w->coef, *u = w->edge_u, *len = w->edge_len;
-  memset(area, 0, ((size_t)m->nc + 1) * sizeof *area);
-  memset(perim, 0, ((size_t)m->nc + 1) * sizeof *perim);
-  int out = m->nc; /* the exterior's slot */
-  for (int e = 0; e < m->ne; e++) {
-    int a = m->e[e].a, b = m->e[e].b, left = m->e[e].left, right = m->e[e].right >= 0 ? m->e[e].right : out;
-    double xa = x[2 * a], ya = x[2 * a + 1], xb = x[2 * b], yb = x[2 * b + 1];
-    double dx = xb - xa, dy = yb - ya, l = sqrt(dx * dx + dy * dy), inv = l > 0 ? 1 / l : 0;
-    double cross = xa * yb - xb * ya;
-    u[2 * e] = dx * inv, u[2 * e + 1] = dy * inv, len[e] = l;
-    area[left] += cross, perim[left] += l;
-    area[right] -= cross, perim[right] += l;
+  const lr_edge *edges = m->e; /* local: the stores below could alias the mesh */
+  double *shape = w->shape, *coef = w->coef, *u = w->edge_u, *len = w->edge_len;
+  int out = m->nc, ne = m->ne; /* the exterior's slot */
+  memset(shape, 0, 2 * ((size_t)m->nc + 1) * sizeof *shape);
+  for (int e = 0; e < ne; e++) {
+    int a = edges[e].a, b = edges[e].b, left = edges[e].left, right = edges[e].right >= 0 ? edges[e].right : out;
+    lr_v2 pa = lr_v2_get(x, a), pb = lr_v2_get(x, b), d = pb - pa, swapped = {pb[1], pb[0]};
+    double l = sqrt(lr_v2_dot(d, d)), inv = l > 0 ? 1 / l : 0;
+    lr_v2 cross = pa * swapped; /* x_a y_b, y_a x_b */
+    double c = cross[0] - cross[1];
+    lr_v2_set(u, e, d * inv), len[e] = l;
+    lr_v2_set(shape, left, lr_v2_get(shape, left) + (lr_v2){c, l});
+    lr_v2_set(shape, right, lr_v2_get(shape, right) + (lr_v2){-c, l});
   }
   for (int c = 0; c < m->nc; c++) {
     int n = m->cn[c];
-    double *cc = coef + 4 * c, share = pol && n > 0 ? f_a / n : 0;
-    area[c] = n >= 3 ? 0.5 * area[c] : 0; /* not a polygon: reported as a zero-area cell */
-    cc[0] = n >= 3 ? 0.5 * k->k_area * (area[c] - k->a0[c]) : 0;
-    cc[1] = n >= 3 ? k->k_perimeter * (perim[c] - k->p0) : 0;
+    double *cc = coef + 4 * c, share = pol && n > 0 ? f_a / n : 0, *ap = shape + 2 * c;
+    ap[0] = n >= 3 ? 0.5 * ap[0] : 0; /* not a polygon: reported as a zero-area cell */
+    cc[0] = n >= 3 ? 0.5 * k->k_area * (ap[0] - k->a0[c]) : 0;
+    cc[1] = n >= 3 ? k->k_perimeter * (ap[1] - k->p0) : 0;
     cc[2] = pol ? share * pol[2 * c] : 0, cc[3] = pol ? share * pol[2 * c + 1] : 0;
   }
   double *co = coef + 4 * out; /* no pressure, no traction; the line tension of the tissue edge */
   co[0] = 0, co[1] = k->edge_tension, co[2] = 0, co[3] = 0;
-  for (int e = 0; e < m->ne; e++) {
-    int a = m->e[e].a, b = m->e[e].b, left = m->e[e].left, right = m->e[e].right >= 0 ? m->e[e].right : out;
-    double dx = x[2 * b] - x[2 * a], dy = x[2 * b + 1] - x[2 * a + 1];
+  for (int e = 0; e < ne; e++) {
+    int a = edges[e].a, b = edges[e].b, left = edges[e].left, right = edges[e].right >= 0 ? edges[e].right : out;
+    lr_v2 d = lr_v2_get(x, b) - lr_v2_get(x, a);
     const double *cl = coef + 4 * left, *cr = coef + 4 * right;
-    /* area pressure difference across the edge, and the pull along it (line tension on the
-       tissue edge) */
+    /* area pressure difference across the edge (g times d turned by 90 degrees), and the pull
+       along it (line tension on the tissue edge) */
     double g = cl[0] - cr[0], t = cl[1] + cr[1];
-    double gx = -g * dy, gy = g * dx, tx = t * u[2 * e], ty = t * u[2 * e + 1];
-    f[2 * a] += gx + tx + cl[2], f[2 * a + 1] += gy + ty + cl[3];
-    f[2 * b] += gx - tx + cr[2], f[2 * b + 1] += gy - ty + cr[3];
+    lr_v2 pressure = g * (lr_v2){-d[1], d[0]}, pull = t * lr_v2_get(u, e);
+    lr_v2_set(f, a, lr_v2_get(f, a) + (pressure + pull + lr_v2_get(cl, 1)));
+    lr_v2_set(f, b, lr_v2_get(f, b) + (pressure - pull + lr_v2_get(cr, 1)));
   }
   for (int v = 0; v < m->nv; v++) {
     if (lr_mesh_vertex_free(m, v))

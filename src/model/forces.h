@@ -39,8 +39,8 @@ double lr_energy(const lr_mesh *m, const lr_mechanics *k);
    units), the T1 pass (edge lengths) and the blow-up check (areas); grown as the mesh needs. */
 typedef struct {
   int cap_c, cap_e;
-  double *area;     /* nc cell areas (+ 1: the exterior's slot, scratch) */
-  double *perim;    /* nc cell perimeters (+ 1) */
+  double *shape;    /* 2 (nc + 1): area and perimeter of each cell (+ 1: the exterior's slot,
+                       scratch) */
   double *coef;     /* 4 (nc + 1): K_A (A - A0) / 2, K_P (P - P0), and the traction F_a p_J / n_J;
                        the exterior's: 0, the tissue edge's line tension, 0, 0 */
   double *edge_u;   /* 2 ne unit vectors of the edges, a -> b */
@@ -49,7 +49,7 @@ typedef struct {
 
 void lr_force_work_free(lr_force_work *w);
 
-/* Writes -grad E to f (2 nv), the areas, perimeters and edge units to w, plus, unless pol is
+/* Writes -grad E to f (2 nv), the areas and perimeters, the edge units to w, plus, unless pol is
    NULL, the active forces: cell J pulls with F_a p_J, p_J = (cos th_J, sin th_J) given in pol
    (2 nc), shared equally among its n_J vertices (F_a / n_J each). The edges of m->e must be
    current. Returns 0 or LR_ENOMEM. */

@@ -43,12 +43,12 @@ int lr_sim_velocities(lr_sim *s, lr_error *err)
   lr_mesh *m = s->mesh;
   if (lr_forces(m, &s->mech, &s->fw, s->f, s->active ? s->pol : NULL, s->p.xi * s->p.v_a_um_per_h))
     return lr_error_set(err, LR_ENOMEM, "out of memory");
-  const double *area = s->fw.area;
+  const double *shape = s->fw.shape;
   for (int c = 0; c < m->nc; c++)
-    if (!(area[c] > 0))
+    if (!(shape[2 * c] > 0))
       return lr_error_set(err, LR_ENUM, "step %ld (t = %.4f h): cell %d is %s (area %g)", s->step,
-                          s->t, c, isnan(area[c]) ? "not a number" : "inverted or of zero area",
-                          area[c]);
+                          s->t, c, isnan(shape[2 * c]) ? "not a number" : "inverted or of zero area",
+                          shape[2 * c]);
   if (isnan(lr_contact_forces(&s->contact, m, s->f)))
     return lr_error_set(err, LR_ENOMEM, "out of memory");
   if (s->p.eta > 0) {

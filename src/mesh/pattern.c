@@ -13,24 +13,10 @@ const char *lr_geometry_name(lr_geometry g)
   return names[g];
 }
 
-/* Signed distance to one annulus: max(r_in - rho, rho - r_out). */
-static double annulus_distance(const lr_ring *r, double x, double y, double *gx, double *gy)
-{
-  double dx = x - r->cx, dy = y - r->cy, rho = sqrt(dx * dx + dy * dy);
-  double inv = rho > 0 ? 1 / rho : 0, ux = rho > 0 ? dx * inv : 1, uy = dy * inv;
-  double outer = rho - r->r_out, inner = r->r_in - rho;
-  if (r->r_in > 0 && inner > outer) {
-    *gx = -ux, *gy = -uy;
-    return inner;
-  }
-  *gx = ux, *gy = uy;
-  return outer;
-}
-
-double lr_pattern_distance(const lr_pattern *p, int ring, double x, double y, double *gx, double *gy)
+double lr_pattern_distance_full(const lr_pattern *p, int ring, double x, double y, double *gx, double *gy)
 {
   if (p->kind != LR_GEOM_DOUBLE)
-    return annulus_distance(&p->ring[ring], x, y, gx, gy);
+    return lr_pattern_distance(p, ring, x, y, gx, gy);
   /* the two disks merged by a smooth minimum (it rounds the notches where the outer edges
      cross), minus the two holes: d = max(smin(o0, o1), h0, h1) */
   double dx[2], dy[2], d2[2], rho[2];

@@ -7,6 +7,7 @@
 #include "base/error.h"
 
 #include <gsl/gsl_rng.h>
+#include <math.h>
 
 #define LR_MAXRINGS 16
 
@@ -31,7 +32,40 @@ const char *lr_geometry_name(lr_geometry g);
    of exterior thinner than a cell reaches into the contact; `ring` only says which ring to try
    first), its own ring otherwise. Returns the signed distance to its edge (> 0 outside, um)
    and its gradient in (gx, gy). */
-double lr_pattern_distance(const lr_pattern *p, int ring, double x, double y, double *gx, double *gy);
+static inline double lr_pattern_distance(const lr_pattern *p, int ring, double x, double y, double *gx, double *gy);
+
+/* The same, without the shortcut lr_pattern_distance takes first. */
+double lr_pattern_distance_full(const lr_pattern *p, int ring, double x, double y, double *gx, double *gy);
+
+/* Inline, as the confinement asks for it at most vertices every step: the signed distance to an
+   annulus, max(r_in - rho, rho - r_out), and on the double ring the shortcut of
+   lr_pattern_distance_full away from the neck (the other ring's outer distance exceeds this
+   one's by the fillet and its hole is no nearer: squared radii tell, without its square
+   root); the same operations, so the same bits. */
+static inline double lr_pattern_distance(const lr_pattern *p, int ring, double x, double y, double *gx, double *gy)
+{
+  const lr_ring *r = &p->ring[ring];
+  double dx = x - r->cx, dy = y - r->cy, rho = sqrt(dx * dx + dy * dy);
+  double outer = rho - r->r_out, inner = r->r_in - rho;
+  if (p->kind != LR_GEOM_DOUBLE) {
+    double inv = rho > 0 ? 1 / rho : 0, ux = rho > 0 ? dx * inv : 1, uy = dy * inv;
+    if (r->r_in > 0 && inner > outer) {
+      *gx = -ux, *gy = -uy;
+      return inner;
+    }
+    *gx = ux, *gy = uy;
+    return outer;
+  }
+  const lr_ring *o = &p->ring[1 - ring];
+  double ox = x - o->cx, oy = y - o->cy, o2 = ox * ox + oy * oy;
+  double d = inner > outer ? inner : outer, t = o->r_out + outer + p->fillet, u = o->r_in - d;
+  if ((t <= 0 || o2 >= t * t) && (u <= 0 || o2 >= u * u) && rho > 0) {
+    double inv = 1 / rho, sgn = inner > outer ? -1 : 1;
+    *gx = sgn * dx * inv, *gy = sgn * dy * inv;
+    return d;
+  }
+  return lr_pattern_distance_full(p, ring, x, y, gx, gy);
+}
 
 /* 1 when (x, y) is certainly not outside the domain of lr_pattern_distance (distance <= 0),
    decided from squared radii alone: the confinement skips the distance there. On the double

@@ -100,7 +100,20 @@ static int incidence(lr_wet_solver *s, const lr_mesh *m)
   return 0;
 }
 
-static double r2(const double *r, int i) { return r[2 * i] * r[2 * i] + r[2 * i + 1] * r[2 * i + 1]; }
+static double r2(const double *r, int i)
+{
+  lr_v2 ri = lr_v2_get(r, i);
+  return lr_v2_dot(ri, ri);
+}
+
+/* z_i = M_i r_i with the symmetric block b = (xx, xy, yy): (xx rx + xy ry, xy rx + yy ry) */
+static lr_v2 block_times(const double *b, lr_v2 r)
+{
+  lr_v2 c0, c1; /* the block's columns (xx, xy) and (xy, yy) */
+  memcpy(&c0, b, sizeof c0);
+  memcpy(&c1, b + 1, sizeof c1);
+  return c0 * r[0] + c1 * r[1];
+}
 
 /* Block Gauss-Seidel at the vertices whose residual exceeds sqrt(lim2), and at the neighbours it
    pushes above it (Southwell's relaxation): after a topological change the guess is wrong near
@@ -158,12 +171,10 @@ static void first_pass(lr_wet_solver *s, const lr_mesh *m, const double *w, doub
 {
   double *r = s->r, *z = s->z, *p = s->p, *q = s->q, *pb = s->pinv, rz = 0, rr = 0, pq = 0;
   for (int i = 0; i < m->nv; i++) {
-    const double *b = pb + 3 * i;
-    double rx = r[2 * i], ry = r[2 * i + 1], d = xi * w[i];
-    double zx = b[0] * rx + b[1] * ry, zy = b[1] * rx + b[2] * ry;
-    z[2 * i] = p[2 * i] = zx, z[2 * i + 1] = p[2 * i + 1] = zy;
-    q[2 * i] = d * zx, q[2 * i + 1] = d * zy;
-    rz += rx * zx + ry * zy, rr += rx * rx + ry * ry, pq += d * (zx * zx + zy * zy);
+    double d = xi * w[i];
+    lr_v2 ri = lr_v2_get(r, i), zi = block_times(pb + 3 * i, ri);
+    lr_v2_set(z, i, zi), lr_v2_set(p, i, zi), lr_v2_set(q, i, d * zi);
+    rz += lr_v2_dot(ri, zi), rr += lr_v2_dot(ri, ri), pq += d * lr_v2_dot(zi, zi);
   }
   sum[0] = rz, sum[1] = rr, sum[2] = pq;
 }
@@ -202,9 +213,9 @@ int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const d
   s->age++;
   /* r = f - A v, and the vertices where it exceeds the local relaxation's threshold */
   for (int i = 0; i < m->nv; i++) {
-    double d = xi * w[i];
-    r[2 * i] = f[2 * i] - d * v[2 * i], r[2 * i + 1] = f[2 * i + 1] - d * v[2 * i + 1];
-    fnorm += f[2 * i] * f[2 * i] + f[2 * i + 1] * f[2 * i + 1];
+    lr_v2 fi = lr_v2_get(f, i);
+    lr_v2_set(r, i, fi - xi * w[i] * lr_v2_get(v, i));
+    fnorm += lr_v2_dot(fi, fi);
   }
   add_edges(m, t, -eta, v, r);
   fnorm = sqrt(fnorm);
@@ -241,22 +252,20 @@ int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const d
     if (it > 0) {
       pq = 0;
       for (int i = 0; i < m->nv; i++) {
-        double d = xi * w[i], px = z[2 * i] + beta * p[2 * i], py = z[2 * i + 1] + beta * p[2 * i + 1];
-        p[2 * i] = px, p[2 * i + 1] = py;
-        q[2 * i] = d * px, q[2 * i + 1] = d * py;
-        pq += d * (px * px + py * py);
+        double d = xi * w[i];
+        lr_v2 pi = lr_v2_get(z, i) + beta * lr_v2_get(p, i);
+        lr_v2_set(p, i, pi), lr_v2_set(q, i, d * pi);
+        pq += d * lr_v2_dot(pi, pi);
       }
     }
     pq += add_edges(m, t, eta, p, q);
     double alpha = rz / pq, rz_new = 0;
     rr = 0;
     for (int i = 0; i < m->nv; i++) {
-      const double *b = pb + 3 * i;
-      v[2 * i] += alpha * p[2 * i], v[2 * i + 1] += alpha * p[2 * i + 1];
-      double rx = r[2 * i] - alpha * q[2 * i], ry = r[2 * i + 1] - alpha * q[2 * i + 1];
-      double zx = b[0] * rx + b[1] * ry, zy = b[1] * rx + b[2] * ry;
-      r[2 * i] = rx, r[2 * i + 1] = ry, z[2 * i] = zx, z[2 * i + 1] = zy;
-      rz_new += rx * zx + ry * zy, rr += rx * rx + ry * ry;
+      lr_v2_set(v, i, lr_v2_get(v, i) + alpha * lr_v2_get(p, i));
+      lr_v2 ri = lr_v2_get(r, i) - alpha * lr_v2_get(q, i), zi = block_times(pb + 3 * i, ri);
+      lr_v2_set(r, i, ri), lr_v2_set(z, i, zi);
+      rz_new += lr_v2_dot(ri, zi), rr += lr_v2_dot(ri, ri);
     }
     beta = rz_new / rz;
     rz = rz_new;

@@ -2,6 +2,7 @@
    blow-up detection; the fold guard and the topological changes have their own modules. */
 #include "model/sim.h"
 
+#include "base/vec2.h"
 #include "model/guard.h"
 #include "model/remodel.h"
 
@@ -30,11 +31,10 @@ static void cell_velocities(lr_sim *s)
   const lr_mesh *m = s->mesh;
   for (int c = 0; c < m->nc; c++) {
     const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
-    double vx = 0, vy = 0;
+    lr_v2 sum = {0, 0};
     for (int j = 0; j < m->cn[c]; j++)
-      vx += s->v[2 * l[j]], vy += s->v[2 * l[j] + 1];
-    s->cvel[2 * c] = vx / m->cn[c];
-    s->cvel[2 * c + 1] = vy / m->cn[c];
+      sum += lr_v2_get(s->v, l[j]);
+    lr_v2_set(s->cvel, c, sum / (double)m->cn[c]);
   }
 }
 
@@ -56,8 +56,8 @@ int lr_sim_velocities(lr_sim *s, lr_error *err)
        (16 h of the default double ring, seeds 1 and 2: 2.1 and 1.6 CG iterations a step;
        2.9 and 2.4 extrapolated linearly, 6.2 and 5.7 from the last velocities) */
     double *guess = s->v_prev2; /* the oldest buffer takes the guess; the others shift */
-    for (int i = 0; i < 2 * m->nv; i++)
-      guess[i] = 3 * (s->v[i] - s->v_prev[i]) + guess[i];
+    for (int i = 0; i < m->nv; i++)
+      lr_v2_set(guess, i, 3 * (lr_v2_get(s->v, i) - lr_v2_get(s->v_prev, i)) + lr_v2_get(guess, i));
     s->v_prev2 = s->v_prev, s->v_prev = s->v, s->v = guess;
     int st = lr_velocity_wet(&s->wet, m, s->fw.edge_u, s->w, s->p.xi, s->p.eta, s->f, s->p.cg_tol, s->v);
     s->cg_iterations += s->wet.iterations;
@@ -137,22 +137,22 @@ static int advance(lr_sim *s, double h, lr_error *err)
   double cap = s->p.max_move_um, moved2 = 0, fast2 = s->fast_move * s->fast_move;
   s->nfast = 0;
   for (int i = 0; i < m->nv; i++) {
-    s->x_old[2 * i] = m->x[2 * i], s->x_old[2 * i + 1] = m->x[2 * i + 1];
-    double dx = s->v[2 * i] * h, dy = s->v[2 * i + 1] * h, d2 = dx * dx + dy * dy;
+    lr_v2 at = lr_v2_get(m->x, i), dx = lr_v2_get(s->v, i) * h;
+    double d2 = lr_v2_dot(dx, dx);
+    lr_v2_set(s->x_old, i, at);
     if (!isfinite(d2))
       return lr_error_set(err, LR_ENUM, "step %ld (t = %.4f h): vertex %d (of cell %d) moved to NaN",
                           s->step, s->t, i, m->vf[3 * i] >= 0 ? m->vf[3 * i] : m->vf[3 * i + 1]);
     if (d2 > cap * cap) { /* Chaste's rule: no vertex moves more than half the T1 length per step */
       double d = sqrt(d2);
-      dx *= cap / d, dy *= cap / d, d2 = cap * cap;
+      dx *= cap / d, d2 = cap * cap;
       if (s->active)
         s->capped_moves++;
     }
     moved2 = d2 > moved2 ? d2 : moved2;
     if (d2 > fast2)
       s->fast[s->nfast++] = i;
-    m->x[2 * i] += dx;
-    m->x[2 * i + 1] += dy;
+    lr_v2_set(m->x, i, at + dx);
   }
   double moved = sqrt(moved2);
   int st = lr_guard_folds(s, moved, err);
@@ -178,10 +178,10 @@ int lr_sim_step(lr_sim *s, lr_error *err)
   double dt = s->p.dt_h, cap = s->p.max_move_um, fastest = 0, t0 = s->t, lim = cap * cap / (dt * dt);
   int oscillates = 0;
   for (int i = 0; i < m->nv; i++) {
-    const double *v = s->v + 2 * i, *u = s->v_prev + 2 * i;
-    double v2 = v[0] * v[0] + v[1] * v[1];
+    lr_v2 v = lr_v2_get(s->v, i);
+    double v2 = lr_v2_dot(v, v);
     fastest = v2 > fastest ? v2 : fastest;
-    oscillates |= v2 > lim && v[0] * u[0] + v[1] * u[1] < 0 && !s->held[i];
+    oscillates |= v2 > lim && lr_v2_dot(v, lr_v2_get(s->v_prev, i)) < 0 && !s->held[i];
   }
   fastest = sqrt(fastest) * dt;
   int n = oscillates ? (int)fmin(ceil(2 * fastest / cap), LR_MAX_SUBSTEPS) : 1;

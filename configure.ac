@@ -15,6 +15,8 @@ AC_PROG_RANLIB
 AC_REQUIRE_AUX_FILE([tap-driver.sh])
 AC_PROG_AWK
 AC_CHECK_LIB([m], [sqrt])
+AC_SEARCH_LIBS([pthread_create], [pthread], [],
+               [AC_MSG_ERROR([POSIX threads are needed (the run file's writer thread)])])
 
 PKG_PROG_PKG_CONFIG
 LR_REQUIRE_PKG([GSL], [gsl], [libgsl-dev])

@@ -1,10 +1,15 @@
-/* Run files: HDF5 output of the simulator, chunked and compressed, flushed frame by frame. */
+/* Run files: HDF5 output of the simulator, chunked and compressed, flushed frame by frame.
+   The simulation's thread packs each frame and a writer thread compresses and appends it, so
+   the run does not wait for zlib and HDF5 (the other core does it); only the writer calls
+   HDF5 between lr_runfile_create and lr_runfile_close. */
 #include "io/runfile.h"
 
+#include "base/grow.h"
 #include "io/paramfile.h"
 
 #include <hdf5.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -23,16 +28,43 @@ enum { F_TIME, F_VERTEX_POSITION, F_CELL_CENTER, F_CELL_VELOCITY, F_POLARITY, F_
        F_CELL_VERTEX_START, F_CELL_VERTEX_INDEX, F_RING_OMEGA, E_TIME, E_KIND, E_CELLS, E_CENTERS,
        LR_NDATASETS };
 
+/* One frame as the writer appends it. */
+typedef struct {
+  double t;
+  long long start; /* this frame's first row of cell_vertex_index */
+  int nidx;        /* and its number of rows */
+  hsize_t nev;     /* events logged since the last frame */
+  double *d;       /* vertex positions (2 nv), cell centres (2 nc), velocities (2 nc),
+                      polarities (nc), ring angular velocities (nr) */
+  int *i;          /* cell_vertex_ptr (nc + 1), cell_vertex_index (nidx) */
+  double *ev_d;    /* event times (nev), centres (8 nev) */
+  int *ev_i;       /* event kinds (nev), cells (4 nev) */
+  size_t ev_cap;
+} frame;
+
 struct lr_runfile {
   hid_t file;
   double last_flush; /* wall clock of the last flush, s */
   char path[4096];
   int nv, nc, nr;
   long frames, events, index_total;
-  int *ibuf;
-  double *dbuf;
   hid_t ds[LR_NDATASETS]; /* kept open: a closed dataset would recompress its chunk every frame */
+  frame slot[2];          /* the simulation packs one while the writer appends the other */
+  int fill;               /* the slot being packed */
+  pthread_t writer;
+  pthread_mutex_t lock;   /* guards the four below */
+  pthread_cond_t changed;
+  int threaded, queued, stop, failed; /* queued: slot 1 - fill waits for or is in the writer */
+  long failed_frame;
 };
+
+static void *writer_main(void *arg);
+
+static void free_frames(lr_runfile *f)
+{
+  for (int k = 0; k < 2; k++)
+    free(f->slot[k].d), free(f->slot[k].i), free(f->slot[k].ev_d), free(f->slot[k].ev_i);
+}
 
 /* An extendible dataset of rank r whose first dimension grows; dims[1..] fixed. */
 static hid_t create_ext(hid_t loc, const char *name, hid_t type, int rank, const hsize_t *dims)
@@ -119,15 +151,20 @@ lr_runfile *lr_runfile_create(const char *path, const lr_sim *s, const char *ver
   const lr_mesh *m = s->mesh;
   f->nv = m->nv, f->nc = m->nc, f->nr = s->pattern.nrings;
   snprintf(f->path, sizeof f->path, "%s", path);
-  size_t big = (size_t)(m->nc * LR_MESH_MAXV + 2 * m->nv + 4 * m->nc + 16);
-  f->ibuf = malloc(big * sizeof *f->ibuf);
-  f->dbuf = malloc(big * sizeof *f->dbuf);
-  f->file = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (f->file < 0 || !f->ibuf || !f->dbuf) {
-    lr_error_set(err, LR_EIO, "%s: cannot create the HDF5 file", path);
-    if (f->file >= 0)
-      H5Fclose(f->file);
-    free(f->ibuf), free(f->dbuf), free(f);
+  int nomem = 0;
+  for (int k = 0; k < 2; k++) {
+    f->slot[k].d = malloc((2 * (size_t)m->nv + 5 * (size_t)m->nc + LR_MAXRINGS) * sizeof(double));
+    f->slot[k].i = malloc(((size_t)m->nc * (LR_MESH_MAXV + 1) + 1) * sizeof(int));
+    nomem |= !f->slot[k].d || !f->slot[k].i;
+  }
+  f->file = nomem ? -1 : H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (f->file < 0) {
+    if (nomem)
+      lr_error_set(err, LR_ENOMEM, "out of memory");
+    else
+      lr_error_set(err, LR_EIO, "%s: cannot create the HDF5 file", path);
+    free_frames(f);
+    free(f);
     return NULL;
   }
   hid_t root = f->file;
@@ -201,7 +238,112 @@ lr_runfile *lr_runfile_create(const char *path, const lr_sim *s, const char *ver
     lr_runfile_close(f, NULL, 0, NULL);
     return NULL;
   }
+  /* without a writer thread (none could be started) the frames are written in line */
+  if (pthread_mutex_init(&f->lock, NULL) == 0) {
+    if (pthread_cond_init(&f->changed, NULL) == 0) {
+      f->threaded = pthread_create(&f->writer, NULL, writer_main, f) == 0;
+      if (!f->threaded)
+        pthread_cond_destroy(&f->changed);
+    }
+    if (!f->threaded)
+      pthread_mutex_destroy(&f->lock);
+  }
   return f;
+}
+
+/* Appends one frame's rows and flushes now and then: the writer's work. */
+static int write_frame(lr_runfile *f, const frame *fr)
+{
+  const double *x = fr->d, *center = x + 2 * f->nv, *vel = center + 2 * f->nc, *pol = vel + 2 * f->nc,
+               *om = pol + f->nc;
+  int st = append(f->ds[F_TIME], H5T_NATIVE_DOUBLE, 1, &fr->t);
+  st |= append(f->ds[F_VERTEX_POSITION], H5T_NATIVE_DOUBLE, 1, x);
+  st |= append(f->ds[F_CELL_CENTER], H5T_NATIVE_DOUBLE, 1, center);
+  st |= append(f->ds[F_CELL_VELOCITY], H5T_NATIVE_DOUBLE, 1, vel);
+  st |= append(f->ds[F_POLARITY], H5T_NATIVE_DOUBLE, 1, pol);
+  st |= append(f->ds[F_CELL_VERTEX_PTR], H5T_NATIVE_INT, 1, fr->i);
+  st |= append(f->ds[F_CELL_VERTEX_START], H5T_NATIVE_LLONG, 1, &fr->start);
+  st |= append(f->ds[F_CELL_VERTEX_INDEX], H5T_NATIVE_INT, (hsize_t)fr->nidx, fr->i + f->nc + 1);
+  st |= append(f->ds[F_RING_OMEGA], H5T_NATIVE_DOUBLE, 1, om);
+  if (fr->nev > 0) {
+    st |= append(f->ds[E_TIME], H5T_NATIVE_DOUBLE, fr->nev, fr->ev_d);
+    st |= append(f->ds[E_KIND], H5T_NATIVE_INT, fr->nev, fr->ev_i);
+    st |= append(f->ds[E_CELLS], H5T_NATIVE_INT, fr->nev, fr->ev_i + fr->nev);
+    st |= append(f->ds[E_CENTERS], H5T_NATIVE_DOUBLE, fr->nev, fr->ev_d + fr->nev);
+  }
+  /* flushing makes the file readable if the run dies; at most twice a second keeps it cheap */
+  double now = wall();
+  if (!st && (f->frames == 0 || now - f->last_flush >= 0.5)) {
+    st = H5Fflush(f->file, H5F_SCOPE_GLOBAL) < 0;
+    f->last_flush = now;
+  }
+  f->frames++;
+  return st;
+}
+
+static void *writer_main(void *arg)
+{
+  lr_runfile *f = arg;
+  pthread_mutex_lock(&f->lock);
+  for (;;) {
+    while (!f->queued && !f->stop)
+      pthread_cond_wait(&f->changed, &f->lock);
+    if (!f->queued)
+      break;
+    const frame *fr = &f->slot[1 - f->fill];
+    pthread_mutex_unlock(&f->lock);
+    int st = f->failed ? 0 : write_frame(f, fr); /* after a failure only the first is reported */
+    pthread_mutex_lock(&f->lock);
+    if (st && !f->failed)
+      f->failed = 1, f->failed_frame = f->frames;
+    f->queued = 0;
+    pthread_cond_broadcast(&f->changed);
+  }
+  pthread_mutex_unlock(&f->lock);
+  return NULL;
+}
+
+/* Packs the current frame and the events since the last into fr. */
+static int pack(lr_runfile *f, lr_sim *s, frame *fr)
+{
+  const lr_mesh *m = s->mesh;
+  double *x = fr->d, *center = x + 2 * f->nv, *vel = center + 2 * f->nc, *pol = vel + 2 * f->nc,
+         *om = pol + f->nc;
+  fr->t = s->t;
+  memcpy(x, m->x, 2 * (size_t)f->nv * sizeof *x);
+  for (int c = 0; c < m->nc; c++)
+    lr_mesh_center(m, c, &center[2 * c], &center[2 * c + 1]);
+  memcpy(vel, s->cvel, 2 * (size_t)m->nc * sizeof *vel);
+  memcpy(pol, s->theta, (size_t)m->nc * sizeof *pol);
+  for (int k = 0; k < f->nr; k++)
+    om[k] = lr_sim_ring_omega(s, k);
+  /* compressed rows: ptr[c] .. ptr[c+1] index this frame's block of cell_vertex_index */
+  int *ptr = fr->i, *idx = fr->i + m->nc + 1;
+  ptr[0] = 0;
+  for (int c = 0; c < m->nc; c++) {
+    memcpy(idx + ptr[c], m->cv + (size_t)c * LR_MESH_MAXV, (size_t)m->cn[c] * sizeof *idx);
+    ptr[c + 1] = ptr[c] + m->cn[c];
+  }
+  fr->start = f->index_total, fr->nidx = ptr[m->nc];
+  f->index_total += ptr[m->nc];
+  size_t ne = (size_t)s->nevents;
+  if (ne > fr->ev_cap) {
+    if (lr_grow_double(&fr->ev_d, 9 * ne) || lr_grow_int(&fr->ev_i, 5 * ne))
+      return LR_ENOMEM;
+    fr->ev_cap = ne;
+  }
+  for (size_t k = 0; k < ne; k++) {
+    const lr_event *e = &s->events[k];
+    fr->ev_d[k] = e->t;
+    memcpy(fr->ev_d + ne + 8 * k, e->center, 8 * sizeof *fr->ev_d);
+    fr->ev_i[k] = e->kind;
+    int cells[4] = {e->lost_a, e->lost_b, e->gained_a, e->gained_b};
+    memcpy(fr->ev_i + ne + 4 * k, cells, sizeof cells);
+  }
+  fr->nev = ne;
+  f->events += s->nevents;
+  lr_sim_clear_events(s);
+  return LR_OK;
 }
 
 int lr_runfile_frame(lr_runfile *f, lr_sim *s, lr_error *err)
@@ -210,71 +352,51 @@ int lr_runfile_frame(lr_runfile *f, lr_sim *s, lr_error *err)
   int st = s->evaluated ? LR_OK : lr_sim_velocities(s, err);
   if (st)
     return st;
-  const lr_mesh *m = s->mesh;
-  double t = s->t;
-  st |= append(f->ds[F_TIME], H5T_NATIVE_DOUBLE, 1, &t);
-  st |= append(f->ds[F_VERTEX_POSITION], H5T_NATIVE_DOUBLE, 1, m->x);
-  for (int c = 0; c < m->nc; c++)
-    lr_mesh_center(m, c, &f->dbuf[2 * c], &f->dbuf[2 * c + 1]);
-  st |= append(f->ds[F_CELL_CENTER], H5T_NATIVE_DOUBLE, 1, f->dbuf);
-  st |= append(f->ds[F_CELL_VELOCITY], H5T_NATIVE_DOUBLE, 1, s->cvel);
-  st |= append(f->ds[F_POLARITY], H5T_NATIVE_DOUBLE, 1, s->theta);
-  /* compressed rows: ptr[c] .. ptr[c+1] index this frame's block of cell_vertex_index */
-  int *ptr = f->ibuf, *idx = f->ibuf + m->nc + 1;
-  ptr[0] = 0;
-  for (int c = 0; c < m->nc; c++) {
-    memcpy(idx + ptr[c], m->cv + (size_t)c * LR_MESH_MAXV, (size_t)m->cn[c] * sizeof *idx);
-    ptr[c + 1] = ptr[c] + m->cn[c];
+  if (pack(f, s, &f->slot[f->fill]))
+    return lr_error_set(err, LR_ENOMEM, "out of memory");
+  if (!f->threaded) {
+    if (write_frame(f, &f->slot[f->fill]))
+      return lr_error_set(err, LR_EIO, "%s: cannot write frame %ld", f->path, f->frames);
+    return LR_OK;
   }
-  long long start = f->index_total;
-  st |= append(f->ds[F_CELL_VERTEX_PTR], H5T_NATIVE_INT, 1, ptr);
-  st |= append(f->ds[F_CELL_VERTEX_START], H5T_NATIVE_LLONG, 1, &start);
-  st |= append(f->ds[F_CELL_VERTEX_INDEX], H5T_NATIVE_INT, (hsize_t)ptr[m->nc], idx);
-  f->index_total += ptr[m->nc];
-  double om[LR_MAXRINGS];
-  for (int k = 0; k < f->nr; k++)
-    om[k] = lr_sim_ring_omega(s, k);
-  st |= append(f->ds[F_RING_OMEGA], H5T_NATIVE_DOUBLE, 1, om);
-  if (s->nevents > 0) {
-    hsize_t ne = (hsize_t)s->nevents;
-    double *tt = malloc(ne * 9 * sizeof *tt);
-    int *kk = malloc(ne * 5 * sizeof *kk);
-    if (!tt || !kk) {
-      free(tt), free(kk);
-      return lr_error_set(err, LR_ENOMEM, "out of memory");
-    }
-    for (hsize_t i = 0; i < ne; i++) {
-      const lr_event *e = &s->events[i];
-      tt[i] = e->t;
-      memcpy(tt + ne + 8 * i, e->center, 8 * sizeof *tt);
-      kk[i] = e->kind;
-      int cells[4] = {e->lost_a, e->lost_b, e->gained_a, e->gained_b};
-      memcpy(kk + ne + 4 * i, cells, sizeof cells);
-    }
-    st |= append(f->ds[E_TIME], H5T_NATIVE_DOUBLE, ne, tt);
-    st |= append(f->ds[E_KIND], H5T_NATIVE_INT, ne, kk);
-    st |= append(f->ds[E_CELLS], H5T_NATIVE_INT, ne, kk + ne);
-    st |= append(f->ds[E_CENTERS], H5T_NATIVE_DOUBLE, ne, tt + ne);
-    free(tt), free(kk);
-    f->events += s->nevents;
-    lr_sim_clear_events(s);
+  pthread_mutex_lock(&f->lock);
+  while (f->queued) /* the writer is still at the last frame */
+    pthread_cond_wait(&f->changed, &f->lock);
+  if (!f->failed) {
+    f->fill = 1 - f->fill, f->queued = 1;
+    pthread_cond_broadcast(&f->changed);
   }
-  f->frames++;
-  /* flushing makes the file readable if the run dies; at most twice a second keeps it cheap */
-  double now = wall();
-  if (!st && (f->frames == 1 || now - f->last_flush >= 0.5)) {
-    st = H5Fflush(f->file, H5F_SCOPE_GLOBAL) < 0;
-    f->last_flush = now;
-  }
-  if (st)
-    return lr_error_set(err, LR_EIO, "%s: cannot write frame %ld", f->path, f->frames);
+  int failed = f->failed;
+  long which = f->failed_frame;
+  pthread_mutex_unlock(&f->lock);
+  if (failed)
+    return lr_error_set(err, LR_EIO, "%s: cannot write frame %ld", f->path, which);
   return LR_OK;
+}
+
+/* Lets the writer finish the frame it has and stop; LR_EIO (with the frame in err) when one of
+   its frames failed. */
+static int stop_writer(lr_runfile *f, lr_error *err)
+{
+  if (!f->threaded)
+    return LR_OK;
+  pthread_mutex_lock(&f->lock);
+  f->stop = 1;
+  pthread_cond_broadcast(&f->changed);
+  pthread_mutex_unlock(&f->lock);
+  pthread_join(f->writer, NULL);
+  pthread_mutex_destroy(&f->lock);
+  pthread_cond_destroy(&f->changed);
+  f->threaded = 0;
+  return f->failed ? lr_error_set(err, LR_EIO, "%s: cannot write frame %ld", f->path, f->failed_frame) : LR_OK;
 }
 
 int lr_runfile_close(lr_runfile *f, const lr_sim *s, int complete, lr_error *err)
 {
-  int st = LR_OK;
-  if (s) {
+  int st = stop_writer(f, err);
+  if (st)
+    complete = 0;
+  if (s && !st) {
     hid_t g = H5Gcreate2(f->file, "numerics", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     long long counts[7] = {s->step, s->substeps, s->capped_moves, s->held_moves, s->refused_t1, s->cg_iterations, s->relaxations};
     const char *names[7] = {"steps", "substeps", "capped_moves", "held_moves", "refused_t1", "cg_iterations", "relaxations"};
@@ -296,6 +418,7 @@ int lr_runfile_close(lr_runfile *f, const lr_sim *s, int complete, lr_error *err
       H5Dclose(f->ds[k]);
   if (H5Fclose(f->file) < 0 && !st)
     st = lr_error_set(err, LR_EIO, "%s: cannot close the HDF5 file", f->path);
-  free(f->ibuf), free(f->dbuf), free(f);
+  free_frames(f);
+  free(f);
   return st;
 }

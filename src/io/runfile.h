@@ -15,11 +15,14 @@ lr_runfile *lr_runfile_create(const char *path, const lr_sim *s, const char *ver
 
 /* Appends the current frame, with the velocities at its positions (evaluated unless they are,
    and then reused by the next step), and the events logged since the last call (then clears
-   them). Fails with lr_sim_velocities' error when that evaluation fails. */
+   them). Fails with lr_sim_velocities' error when that evaluation fails. The frame is copied
+   and written by a writer thread while the run goes on: a failed write is reported by the next
+   call or by lr_runfile_close, naming the frame. */
 int lr_runfile_frame(lr_runfile *f, lr_sim *s, lr_error *err);
 
-/* Writes the integration counts of s (when s is not NULL) to /numerics, marks the file complete
-   (when complete != 0) and closes it; f is freed either way. */
+/* Waits for the writer's last frame, writes the integration counts of s (when s is not NULL)
+   to /numerics, marks the file complete (when complete != 0 and every frame was written) and
+   closes it; f is freed either way. */
 int lr_runfile_close(lr_runfile *f, const lr_sim *s, int complete, lr_error *err);
 
 #endif

@@ -22,6 +22,7 @@ static double wall(void)
 }
 
 #define SCHEMA_VERSION 1
+#define LR_FRAME_SLOTS 8
 
 /* The growing datasets, in the order of `growing` below. */
 enum { F_TIME, F_VERTEX_POSITION, F_CELL_CENTER, F_CELL_VELOCITY, F_POLARITY, F_CELL_VERTEX_PTR,
@@ -49,12 +50,15 @@ struct lr_runfile {
   int nv, nc, nr;
   long frames, events, index_total;
   hid_t ds[LR_NDATASETS]; /* kept open: a closed dataset would recompress its chunk every frame */
-  frame slot[2];          /* the simulation packs one while the writer appends the other */
-  int fill;               /* the slot being packed */
+  /* a ring of frames: the simulation packs slot (head + queued) % LR_FRAME_SLOTS while the
+     writer appends slot head; several, as a flush (it compresses every open chunk) takes as
+     long as a few frames of a small run (17 ms, a frame every 3 ms on the default ring) */
+  frame slot[LR_FRAME_SLOTS];
+  int head;
   pthread_t writer;
-  pthread_mutex_t lock;   /* guards the four below */
+  pthread_mutex_t lock;   /* guards head, queued, stop, failed and failed_frame */
   pthread_cond_t changed;
-  int threaded, queued, stop, failed; /* queued: slot 1 - fill waits for or is in the writer */
+  int threaded, queued, stop, failed;
   long failed_frame;
 };
 
@@ -62,7 +66,7 @@ static void *writer_main(void *arg);
 
 static void free_frames(lr_runfile *f)
 {
-  for (int k = 0; k < 2; k++)
+  for (int k = 0; k < LR_FRAME_SLOTS; k++)
     free(f->slot[k].d), free(f->slot[k].i), free(f->slot[k].ev_d), free(f->slot[k].ev_i);
 }
 
@@ -151,19 +155,9 @@ lr_runfile *lr_runfile_create(const char *path, const lr_sim *s, const char *ver
   const lr_mesh *m = s->mesh;
   f->nv = m->nv, f->nc = m->nc, f->nr = s->pattern.nrings;
   snprintf(f->path, sizeof f->path, "%s", path);
-  int nomem = 0;
-  for (int k = 0; k < 2; k++) {
-    f->slot[k].d = malloc((2 * (size_t)m->nv + 5 * (size_t)m->nc + LR_MAXRINGS) * sizeof(double));
-    f->slot[k].i = malloc(((size_t)m->nc * (LR_MESH_MAXV + 1) + 1) * sizeof(int));
-    nomem |= !f->slot[k].d || !f->slot[k].i;
-  }
-  f->file = nomem ? -1 : H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  f->file = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (f->file < 0) {
-    if (nomem)
-      lr_error_set(err, LR_ENOMEM, "out of memory");
-    else
-      lr_error_set(err, LR_EIO, "%s: cannot create the HDF5 file", path);
-    free_frames(f);
+    lr_error_set(err, LR_EIO, "%s: cannot create the HDF5 file", path);
     free(f);
     return NULL;
   }
@@ -290,13 +284,13 @@ static void *writer_main(void *arg)
       pthread_cond_wait(&f->changed, &f->lock);
     if (!f->queued)
       break;
-    const frame *fr = &f->slot[1 - f->fill];
+    const frame *fr = &f->slot[f->head];
     pthread_mutex_unlock(&f->lock);
     int st = f->failed ? 0 : write_frame(f, fr); /* after a failure only the first is reported */
     pthread_mutex_lock(&f->lock);
     if (st && !f->failed)
       f->failed = 1, f->failed_frame = f->frames;
-    f->queued = 0;
+    f->head = (f->head + 1) % LR_FRAME_SLOTS, f->queued--;
     pthread_cond_broadcast(&f->changed);
   }
   pthread_mutex_unlock(&f->lock);
@@ -307,6 +301,15 @@ static void *writer_main(void *arg)
 static int pack(lr_runfile *f, lr_sim *s, frame *fr)
 {
   const lr_mesh *m = s->mesh;
+  if (!fr->d) { /* first use */
+    fr->d = malloc((2 * (size_t)f->nv + 5 * (size_t)f->nc + LR_MAXRINGS) * sizeof *fr->d);
+    fr->i = malloc(((size_t)f->nc * (LR_MESH_MAXV + 1) + 1) * sizeof *fr->i);
+    if (!fr->d || !fr->i) {
+      free(fr->d), free(fr->i);
+      fr->d = NULL, fr->i = NULL;
+      return LR_ENOMEM;
+    }
+  }
   double *x = fr->d, *center = x + 2 * f->nv, *vel = center + 2 * f->nc, *pol = vel + 2 * f->nc,
          *om = pol + f->nc;
   fr->t = s->t;
@@ -352,25 +355,27 @@ int lr_runfile_frame(lr_runfile *f, lr_sim *s, lr_error *err)
   int st = s->evaluated ? LR_OK : lr_sim_velocities(s, err);
   if (st)
     return st;
-  if (pack(f, s, &f->slot[f->fill]))
-    return lr_error_set(err, LR_ENOMEM, "out of memory");
   if (!f->threaded) {
-    if (write_frame(f, &f->slot[f->fill]))
+    if (pack(f, s, &f->slot[0]))
+      return lr_error_set(err, LR_ENOMEM, "out of memory");
+    if (write_frame(f, &f->slot[0]))
       return lr_error_set(err, LR_EIO, "%s: cannot write frame %ld", f->path, f->frames);
     return LR_OK;
   }
   pthread_mutex_lock(&f->lock);
-  while (f->queued) /* the writer is still at the last frame */
+  while (f->queued == LR_FRAME_SLOTS && !f->failed) /* the writer is behind by a whole ring */
     pthread_cond_wait(&f->changed, &f->lock);
-  if (!f->failed) {
-    f->fill = 1 - f->fill, f->queued = 1;
-    pthread_cond_broadcast(&f->changed);
-  }
-  int failed = f->failed;
+  int failed = f->failed, tail = (f->head + f->queued) % LR_FRAME_SLOTS;
   long which = f->failed_frame;
   pthread_mutex_unlock(&f->lock);
   if (failed)
     return lr_error_set(err, LR_EIO, "%s: cannot write frame %ld", f->path, which);
+  if (pack(f, s, &f->slot[tail])) /* a free slot: the writer does not touch it */
+    return lr_error_set(err, LR_ENOMEM, "out of memory");
+  pthread_mutex_lock(&f->lock);
+  f->queued++;
+  pthread_cond_broadcast(&f->changed);
+  pthread_mutex_unlock(&f->lock);
   return LR_OK;
 }
 

@@ -81,9 +81,12 @@ int lr_forces(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w, double 
     lr_v2_set(shape, left, lr_v2_get(shape, left) + (lr_v2){c, l});
     lr_v2_set(shape, right, lr_v2_get(shape, right) + (lr_v2){-c, l});
   }
+  double shares[LR_MESH_MAXV + 1] = {0}; /* F_a / n, for the vertex counts: no division per cell */
+  for (int n = 1; pol && n <= LR_MESH_MAXV; n++)
+    shares[n] = f_a / n;
   for (int c = 0; c < m->nc; c++) {
     int n = m->cn[c];
-    double *cc = coef + 4 * c, share = pol && n > 0 ? f_a / n : 0, *ap = shape + 2 * c;
+    double *cc = coef + 4 * c, share = shares[n], *ap = shape + 2 * c;
     ap[0] = n >= 3 ? 0.5 * ap[0] : 0; /* not a polygon: reported as a zero-area cell */
     cc[0] = n >= 3 ? 0.5 * k->k_area * (ap[0] - k->a0[c]) : 0;
     cc[1] = n >= 3 ? k->k_perimeter * (ap[1] - k->p0) : 0;

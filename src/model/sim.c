@@ -117,7 +117,7 @@ static void update_polarity(lr_sim *s, double dt)
       s->theta[c] = remainder(s->theta[c], 2 * M_PI);
     double ca, sa, a2 = a * a;
     if (fabs(a) < 1e-3)
-      ca = 1 - a2 / 2 * (1 - a2 / 12), sa = a * (1 - a2 / 6 * (1 - a2 / 20));
+      ca = 1 - a2 * 0.5 * (1 - a2 * (1.0 / 12)), sa = a * (1 - a2 * (1.0 / 6) * (1 - a2 * 0.05));
     else
       ca = cos(a), sa = sin(a);
     double px = s->pol[2 * c], py = s->pol[2 * c + 1];

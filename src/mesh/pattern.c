@@ -13,7 +13,7 @@ const char *lr_geometry_name(lr_geometry g)
   return names[g];
 }
 
-double lr_pattern_distance_full(const lr_pattern *p, int ring, double x, double y, double *gx, double *gy)
+double lr_pattern_distance_neck(const lr_pattern *p, int ring, double x, double y, double *gx, double *gy)
 {
   if (p->kind != LR_GEOM_DOUBLE)
     return lr_pattern_distance(p, ring, x, y, gx, gy);
@@ -24,22 +24,19 @@ double lr_pattern_distance_full(const lr_pattern *p, int ring, double x, double 
     dx[k] = x - p->ring[k].cx, dy[k] = y - p->ring[k].cy;
     d2[k] = dx[k] * dx[k] + dy[k] * dy[k];
   }
-  /* away from the neck one ring decides: when the other's outer distance exceeds this one's by
-     the fillet (no smoothing) and its hole is no nearer, squared radii tell, without the other
-     square root. The vertex's own ring is the likely one: it is tried first (with a fillet
-     the two tests exclude each other, so the order does not change the result). */
-  for (int jj = 0; jj < 2; jj++) {
-    int j = jj ? 1 - ring : ring;
-    const lr_ring *r = &p->ring[j], *o = &p->ring[1 - j];
-    double rj = sqrt(d2[j]), oj = rj - r->r_out, hj = r->r_in - rj, d = hj > oj ? hj : oj;
-    double t = o->r_out + oj + p->fillet, u = o->r_in - d;
-    if ((t <= 0 || d2[1 - j] >= t * t) && (u <= 0 || d2[1 - j] >= u * u) && rj > 0) {
-      double inv = 1 / rj, sgn = hj > oj ? -1 : 1;
-      *gx = sgn * dx[j] * inv, *gy = sgn * dy[j] * inv;
-      return d;
-    }
-    rho[j] = rj;
+  rho[ring] = sqrt(d2[ring]);
+  /* the other ring may still decide alone, as in lr_pattern_distance (with a fillet the two
+     rings' tests exclude each other, so the order does not change the result) */
+  int other = 1 - ring;
+  const lr_ring *r = &p->ring[other], *o = &p->ring[ring];
+  double rj = sqrt(d2[other]), oj = rj - r->r_out, hj = r->r_in - rj, dj = hj > oj ? hj : oj;
+  double t = o->r_out + oj + p->fillet, u = o->r_in - dj;
+  if ((t <= 0 || d2[ring] >= t * t) && (u <= 0 || d2[ring] >= u * u) && rj > 0) {
+    double inv = 1 / rj, sgn = hj > oj ? -1 : 1;
+    *gx = sgn * dx[other] * inv, *gy = sgn * dy[other] * inv;
+    return dj;
   }
+  rho[other] = rj;
   /* smin(a, b) = min(a, b) - k w^2 / 4, w = max(k - |a - b|, 0) / k; gradient weights
      1 - w/2 for the smaller, w/2 for the other; the gradient of rho_k is the unit vector
      (dx_k, dy_k) / rho_k */

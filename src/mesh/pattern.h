@@ -34,14 +34,15 @@ const char *lr_geometry_name(lr_geometry g);
    and its gradient in (gx, gy). */
 static inline double lr_pattern_distance(const lr_pattern *p, int ring, double x, double y, double *gx, double *gy);
 
-/* The same, without the shortcut lr_pattern_distance takes first. */
-double lr_pattern_distance_full(const lr_pattern *p, int ring, double x, double y, double *gx, double *gy);
+/* The same near the neck of the double ring, where the shortcut lr_pattern_distance tries
+   first (ring `ring` decides alone) does not apply. */
+double lr_pattern_distance_neck(const lr_pattern *p, int ring, double x, double y, double *gx, double *gy);
 
 /* Inline, as the confinement asks for it at most vertices every step: the signed distance to an
-   annulus, max(r_in - rho, rho - r_out), and on the double ring the shortcut of
-   lr_pattern_distance_full away from the neck (the other ring's outer distance exceeds this
-   one's by the fillet and its hole is no nearer: squared radii tell, without its square
-   root); the same operations, so the same bits. */
+   annulus, max(r_in - rho, rho - r_out); on the double ring the same for ring `ring` where it
+   decides alone, away from the neck (the other ring's outer distance exceeds this one's by the
+   fillet and its hole is no nearer: squared radii tell, without the other square root), and
+   lr_pattern_distance_neck elsewhere. */
 static inline double lr_pattern_distance(const lr_pattern *p, int ring, double x, double y, double *gx, double *gy)
 {
   const lr_ring *r = &p->ring[ring];
@@ -64,7 +65,7 @@ static inline double lr_pattern_distance(const lr_pattern *p, int ring, double x
     *gx = sgn * dx * inv, *gy = sgn * dy * inv;
     return d;
   }
-  return lr_pattern_distance_full(p, ring, x, y, gx, gy);
+  return lr_pattern_distance_neck(p, ring, x, y, gx, gy);
 }
 
 /* 1 when (x, y) is certainly not outside the domain of lr_pattern_distance (distance <= 0),

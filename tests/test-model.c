@@ -565,12 +565,10 @@ static void test_determinism(void)
   lr_sim_free(a), lr_sim_free(b);
 }
 
-/* A cell's margin counts every move since it was taken. A vertex pushed across its cell in
-   moves each within the margin, the margin not retaken meanwhile, must still be stopped before
-   the cell stops being simple: with the vertex unlisted the clock counts each whole move. Listed
-   as fast, the clock counts only fast_move and the vertex's cells are checked instead: then one
-   push across the whole cell must be stopped. */
-static void test_stale_margins(int listed)
+/* A cell's margin loses every move of its vertices. A vertex pushed across its cell in moves
+   each within the margin, the margin not retaken meanwhile, must still be stopped before the
+   cell stops being simple, and so must one push across the whole cell. */
+static void test_stale_margins(int one_push)
 {
   lr_sim *s = make(LR_GEOM_DOUBLE, 90, 100, 1, 0.2);
   lr_mesh *m = s->mesh;
@@ -578,18 +576,19 @@ static void test_stale_margins(int listed)
   int c = m->nc / 2, v = m->cv[(size_t)c * LR_MESH_MAXV];
   double margin;
   lr_cell_margin(m, c, &margin);
-  s->margin[c] = margin, s->margin_at[c] = s->moved_total; /* taken now, kept unless checked */
+  s->margin[c] = margin; /* taken now, kept unless checked */
   double cx, cy;
   lr_mesh_center(m, c, &cx, &cy);
   double dx = cx - m->x[2 * v], dy = cy - m->x[2 * v + 1], dist = hypot(dx, dy);
-  double step = listed ? 2.5 * dist : 0.9 * margin;
+  double step = one_push ? 2.5 * dist : 0.9 * margin;
   int moves = 0, simple = 1;
   double x0 = m->x[2 * v], y0 = m->x[2 * v + 1], done = 0;
   for (; done < 2.5 * dist; done += step, moves++) {
     memcpy(s->x_old, m->x, (size_t)m->nv * 2 * sizeof *m->x);
     m->x[2 * v] += step * dx / dist, m->x[2 * v + 1] += step * dy / dist;
-    s->nfast = listed, s->fast[0] = v;
-    if (lr_guard_folds(s, step, &err))
+    for (int i = 0; i < m->nv; i++)
+      s->move2[i] = i == v ? step * step : 0;
+    if (lr_guard_folds(s, &err))
       simple = 0;
     for (int k = 0; k < 3; k++)
       simple &= m->vf[3 * v + k] < 0 || lr_mesh_cell_valid(m, m->vf[3 * v + k]);
@@ -597,9 +596,9 @@ static void test_stale_margins(int listed)
   double got = hypot(m->x[2 * v] - x0, m->x[2 * v + 1] - y0);
   printf("# cell %d: margin %.3g um; %d moves across %.3g um: the vertex got %.3g of the %.3g um it "
          "was pushed, cells simple: %d\n", c, margin, moves, dist, got, done, simple);
-  tap_ok(margin > 0 && step > s->fast_move && moves >= (listed ? 1 : 4) && simple && got < done - 0.45 * step,
-         listed ? "a fast vertex pushed across its cell is stopped before it folds (its cells are checked)"
-                : "margins count every move since: a vertex pushed across its cell is stopped before it folds");
+  tap_ok(margin > 0 && moves >= (one_push ? 1 : 4) && simple && got < done - 0.45 * step,
+         one_push ? "a vertex pushed across its cell in one move is stopped before it folds"
+                  : "margins count every move since: a vertex pushed across its cell is stopped before it folds");
   lr_sim_free(s);
 }
 

@@ -43,17 +43,6 @@ int lr_cell_margin(const lr_mesh *m, int c, double *margin)
   return lr_mesh_cell_simple(m, c); /* concave, not star-shaped from k: the full test */
 }
 
-/* The cells of this move's fast vertices lose their margins. */
-static void void_fast(lr_sim *s)
-{
-  for (int i = 0; i < s->nfast; i++)
-    for (int k = 0; k < 3; k++) {
-      int c = s->mesh->vf[3 * s->fast[i] + k];
-      if (c >= 0)
-        s->margin[c] = -INFINITY;
-    }
-}
-
 /* Queues the cells of vertex v for the next pass of the fold guard. */
 static void requeue(lr_sim *s, int v, int *next, int *nnext)
 {
@@ -64,24 +53,27 @@ static void requeue(lr_sim *s, int v, int *next, int *nnext)
   }
 }
 
-int lr_guard_folds(lr_sim *s, double moved, lr_error *err)
+int lr_guard_folds(lr_sim *s, lr_error *err)
 {
   lr_mesh *m = s->mesh;
   memset(s->held, 0, (size_t)m->nv);
   memset(s->queued, 0, (size_t)m->nc);
-  /* the first pass checks every cell but those whose vertices moved less than its margin since
-     it was taken (the clock, a sum of each move's largest displacement, bounds that); later
-     passes the cells whose vertices the last pass moved. A checked cell's margin is retaken,
-     counted from before this move: the later passes move a vertex back by at most its move. */
+  /* the first pass checks the cells whose largest vertex move (the tick) reaches what is left
+     of their margin; later passes the cells whose vertices the last pass moved. Every cell's
+     margin then loses its tick, a checked cell's too (it was retaken at the positions of its
+     check, and a later pass moves a vertex back by at most its move). Cell by cell, as the
+     largest move of the whole mesh grows with its size. */
   int *list = s->guard_list, *next = s->guard_list + m->nc, nlist = 0, nnext = 0;
-  /* a few fast vertices (after a T1, say) would use up every margin at once: their cells are
-     checked (and checked again next move: they may move back further than the clock counts),
-     and the clock counts the others' moves, at most s->fast_move */
-  double tick = s->nfast > 0 && moved > s->fast_move ? s->fast_move : moved, since = s->moved_total + tick;
-  void_fast(s);
-  for (int c = 0; c < m->nc; c++)
-    if (!(since - s->margin_at[c] < s->margin[c]))
+  double *tick = s->cell_move;
+  for (int c = 0; c < m->nc; c++) {
+    const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
+    double big = 0;
+    for (int j = 0; j < m->cn[c]; j++)
+      big = s->move2[l[j]] > big ? s->move2[l[j]] : big;
+    tick[c] = sqrt(big);
+    if (!(tick[c] < s->margin[c]))
       list[nlist++] = c;
+  }
   for (int pass = 0; nlist > 0 || pass == 0; pass++) { /* restores only move towards the valid old state */
     if (pass == 1000)
       return lr_error_set(err, LR_ENUM, "step %ld (t = %.4f h): the mesh could not be kept planar",
@@ -101,10 +93,8 @@ int lr_guard_folds(lr_sim *s, double moved, lr_error *err)
     }
     for (int i = 0; i < nlist; i++) {
       int c = list[i];
-      if (lr_cell_margin(m, c, &s->margin[c])) {
-        s->margin_at[c] = s->moved_total;
+      if (lr_cell_margin(m, c, &s->margin[c]))
         continue;
-      }
       /* the first passes halve the move of the cell's vertices (a short step may be valid and
          lets a squeezed cell go on deforming); then they are held */
       double keep = pass < 4 ? 0.5 : 0;
@@ -126,8 +116,8 @@ int lr_guard_folds(lr_sim *s, double moved, lr_error *err)
     for (int i = 0; i < nlist; i++)
       s->queued[list[i]] = 0;
   }
-  void_fast(s);
-  s->moved_total += tick; /* held and halved moves are shorter */
+  for (int c = 0; c < m->nc; c++)
+    s->margin[c] -= tick[c]; /* held and halved moves are shorter */
   return LR_OK;
 }
 

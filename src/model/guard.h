@@ -10,13 +10,11 @@
    halving their move four times did not help. Holding only moves back towards the previous,
    valid positions, so the checks end with every cell simple and the tissue edge planar; short
    edges are then left to the T1 pass. s->x_old holds the positions before the move and
-   `moved` bounds every vertex's move (um); the held vertices are marked in s->held. A cell
-   whose vertices moved less than its margin (s->margin) since it was taken is not checked:
-   the guard keeps the margins and advances s->moved_total, the clock they count on, by `moved`,
-   or only by s->fast_move when s->fast lists the s->nfast vertices that moved further (the
-   move fills it): their cells are checked this move and the next. Fails
-   (LR_ENUM, with the step in err) only if the mesh could not be kept planar. */
-int lr_guard_folds(lr_sim *s, double moved, lr_error *err);
+   s->move2 each vertex's squared move (um^2); the held vertices are marked in s->held. A cell
+   whose vertices moved less than what is left of its margin (s->margin, which the guard keeps:
+   each move takes the cell's largest vertex move from it) is not checked. Fails (LR_ENUM, with
+   the step in err) only if the mesh could not be kept planar. */
+int lr_guard_folds(lr_sim *s, lr_error *err);
 
 /* 1 when cell c is a simple counter-clockwise polygon (one that was simple a step ago: convex
    or star-shaped from its vertex mean k, with positive area; else the full test), with *margin

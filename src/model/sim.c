@@ -17,7 +17,7 @@ void lr_sim_free(lr_sim *s)
     return;
   lr_mesh_free(s->mesh);
   free(s->a0), free(s->theta), free(s->pol), free(s->f), free(s->v), free(s->v_prev), free(s->v_prev2), free(s->w), free(s->cvel);
-  free(s->scratch), free(s->touched), free(s->held), free(s->queued), free(s->guard_list), free(s->margin), free(s->margin_at), free(s->fast), free(s->events), free(s->x_old), free(s->born), free(s->partner);
+  free(s->scratch), free(s->touched), free(s->held), free(s->queued), free(s->guard_list), free(s->margin), free(s->move2), free(s->cell_move), free(s->events), free(s->x_old), free(s->born), free(s->partner);
   free(s->edge_next), free(s->edge_start);
   lr_wet_solver_free(&s->wet);
   lr_force_work_free(&s->fw);
@@ -134,8 +134,7 @@ static int advance(lr_sim *s, double h, lr_error *err)
   s->evaluated = 0;
   if (s->active)
     update_polarity(s, h);
-  double cap = s->p.max_move_um, moved2 = 0, fast2 = s->fast_move * s->fast_move;
-  s->nfast = 0;
+  double cap = s->p.max_move_um, moved2 = 0;
   for (int i = 0; i < m->nv; i++) {
     lr_v2 at = lr_v2_get(m->x, i), dx = lr_v2_get(s->v, i) * h;
     double d2 = lr_v2_dot(dx, dx);
@@ -150,15 +149,13 @@ static int advance(lr_sim *s, double h, lr_error *err)
         s->capped_moves++;
     }
     moved2 = d2 > moved2 ? d2 : moved2;
-    if (d2 > fast2)
-      s->fast[s->nfast++] = i;
+    s->move2[i] = d2;
     lr_v2_set(m->x, i, at + dx);
   }
-  double moved = sqrt(moved2);
-  int st = lr_guard_folds(s, moved, err);
+  int st = lr_guard_folds(s, err);
   if (st)
     return st;
-  return lr_remodel(s, moved) ? lr_error_set(err, LR_ENOMEM, "out of memory") : LR_OK;
+  return lr_remodel(s, sqrt(moved2)) ? lr_error_set(err, LR_ENOMEM, "out of memory") : LR_OK;
 }
 
 int lr_sim_step(lr_sim *s, lr_error *err)
@@ -273,9 +270,8 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
   s->queued = calloc((size_t)m->nc, 1);
   s->guard_list = malloc((size_t)m->nc * 2 * sizeof *s->guard_list);
   s->margin = calloc((size_t)m->nc, sizeof *s->margin); /* 0: checked at the first step */
-  s->margin_at = calloc((size_t)m->nc, sizeof *s->margin_at);
-  s->fast = malloc((size_t)m->nv * sizeof *s->fast);
-  s->fast_move = 0.25 * p->max_move_um;
+  s->move2 = malloc((size_t)m->nv * sizeof *s->move2);
+  s->cell_move = malloc((size_t)m->nc * sizeof *s->cell_move);
   s->x_old = malloc((size_t)m->nv * 2 * sizeof *s->x_old);
   s->born = malloc((size_t)m->nv * sizeof *s->born);
   s->partner = malloc((size_t)m->nv * sizeof *s->partner);
@@ -284,7 +280,7 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
   s->v_prev = calloc((size_t)m->nv * 2, sizeof *s->v_prev);
   s->v_prev2 = calloc((size_t)m->nv * 2, sizeof *s->v_prev2);
   s->w = malloc((size_t)m->nv * sizeof *s->w);
-  if (!s->a0 || !s->theta || !s->pol || !s->cvel || !s->scratch || !s->touched || !s->held || !s->queued || !s->guard_list || !s->margin || !s->margin_at || !s->fast || !s->x_old || !s->born || !s->partner || !s->edge_next || !s->edge_start || !s->f || !s->v || !s->v_prev || !s->v_prev2 || !s->w) {
+  if (!s->a0 || !s->theta || !s->pol || !s->cvel || !s->scratch || !s->touched || !s->held || !s->queued || !s->guard_list || !s->margin || !s->move2 || !s->cell_move || !s->x_old || !s->born || !s->partner || !s->edge_next || !s->edge_start || !s->f || !s->v || !s->v_prev || !s->v_prev2 || !s->w) {
     lr_error_set(err, LR_ENOMEM, "out of memory");
     lr_sim_free(s);
     return NULL;

@@ -40,12 +40,10 @@ typedef struct {
   double *v_prev2;  /* 2nv those of the one before (wet initial guess) */
   int evaluated;    /* f, v, cvel are those of the current positions */
   lr_force_work fw; /* areas, perimeters, edge units of the last force evaluation */
-  double *margin;   /* nc: how far each cell's vertices may move before it could fold (fold guard) */
-  double *margin_at; /* nc: moved_total when the margin was taken */
-  double moved_total; /* sum of every step's largest move: the margins' clock */
-  double fast_move; /* a vertex moving more than this in one move is fast (a quarter of the cap) */
-  int *fast;        /* nv: the fast vertices of the last move (filled by the move, for the guard) */
-  int nfast;
+  double *margin;   /* nc: how far each cell's vertices may still move before it could fold
+                       (fold guard) */
+  double *move2;    /* nv: squared move of each vertex in the last move (for the guard) */
+  double *cell_move; /* nc: each cell's largest vertex move in it (the guard's scratch) */
   double *cvel;     /* 2nc cell velocities (mean of their vertices') */
   double *scratch;  /* 3nc */
   double *x_old;    /* 2nv positions before the last move */

@@ -22,6 +22,11 @@ check "and matches the built-in defaults" h5diff "$tmp/d.h5" "$tmp/a.h5" /parame
 "$bin/rheo-sim" --set t_end_h=5 --set t_relax_h=0.1 --quiet --kill-at-frame 3 -o "$tmp/k.h5" 2>/dev/null && not_ok "killed run exits non-zero" || ok "killed run exits non-zero"
 check "a killed run leaves a readable file" h5dump -H "$tmp/k.h5"
 check "marked incomplete" sh -c "h5dump -a /complete '$tmp/k.h5' | grep -q '(0): 0'"
+# a full disk (here a file size limit: writes past it fail with EFBIG) is a one-line error
+# naming the file and the reason, not a crash (HDF5's exit handler used to segfault after the
+# failed close)
+fails "a full disk is a one-line error" "full.h5: cannot .*: File too large" \
+  sh -c "trap '' XFSZ; ulimit -f 300; exec '$bin/rheo-sim' --set t_end_h=12 --quiet -o '$tmp/full.h5'"
 
 printf '[pattern]\nr_in_um = 90\nbogus_key = 3\n' > "$tmp/bad1.ini"
 fails "unknown key names file:line:key" "bad1.ini:3: key 'bogus_key'" "$bin/rheo-sim" "$tmp/bad1.ini" -o "$tmp/x.h5"

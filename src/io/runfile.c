@@ -7,6 +7,7 @@
 #include "base/grow.h"
 #include "io/paramfile.h"
 
+#include <errno.h>
 #include <hdf5.h>
 #include <math.h>
 #include <pthread.h>
@@ -58,7 +59,7 @@ struct lr_runfile {
   pthread_t writer;
   pthread_mutex_t lock;   /* guards head, queued, stop, failed and failed_frame */
   pthread_cond_t changed;
-  int threaded, queued, stop, failed;
+  int threaded, queued, stop, failed, failed_errno;
   long failed_frame;
 };
 
@@ -144,6 +145,9 @@ static int write_fixed(hid_t loc, const char *name, hid_t type, int rank, const 
 
 lr_runfile *lr_runfile_create(const char *path, const lr_sim *s, const char *version, lr_error *err)
 {
+  /* no cleanup at exit: after a failed close (a full disk) HDF5's own would crash the process
+     (HDF5 1.10, H5F__close_cb); every file is closed here anyway */
+  H5dont_atexit();
   H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
   lr_runfile *f = calloc(1, sizeof *f);
   if (!f) {
@@ -245,6 +249,14 @@ lr_runfile *lr_runfile_create(const char *path, const lr_sim *s, const char *ver
   return f;
 }
 
+/* The error of a frame that could not be written, with the system's reason when there is one
+   (a full disk). */
+static int frame_error(const lr_runfile *f, long index, int why, lr_error *err)
+{
+  return lr_error_set(err, LR_EIO, "%s: cannot write frame %ld%s%s", f->path, index, why ? ": " : "",
+                      why ? strerror(why) : "");
+}
+
 /* Appends one frame's rows and flushes now and then: the writer's work. */
 static int write_frame(lr_runfile *f, const frame *fr)
 {
@@ -278,6 +290,7 @@ static int write_frame(lr_runfile *f, const frame *fr)
 static void *writer_main(void *arg)
 {
   lr_runfile *f = arg;
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL); /* per thread in a thread-safe HDF5: errors are ours */
   pthread_mutex_lock(&f->lock);
   for (;;) {
     while (!f->queued && !f->stop)
@@ -286,10 +299,12 @@ static void *writer_main(void *arg)
       break;
     const frame *fr = &f->slot[f->head];
     pthread_mutex_unlock(&f->lock);
+    errno = 0;
     int st = f->failed ? 0 : write_frame(f, fr); /* after a failure only the first is reported */
+    int why = errno;
     pthread_mutex_lock(&f->lock);
     if (st && !f->failed)
-      f->failed = 1, f->failed_frame = f->frames;
+      f->failed = 1, f->failed_frame = f->frames, f->failed_errno = why;
     f->head = (f->head + 1) % LR_FRAME_SLOTS, f->queued--;
     pthread_cond_broadcast(&f->changed);
   }
@@ -358,18 +373,17 @@ int lr_runfile_frame(lr_runfile *f, lr_sim *s, lr_error *err)
   if (!f->threaded) {
     if (pack(f, s, &f->slot[0]))
       return lr_error_set(err, LR_ENOMEM, "out of memory");
-    if (write_frame(f, &f->slot[0]))
-      return lr_error_set(err, LR_EIO, "%s: cannot write frame %ld", f->path, f->frames);
-    return LR_OK;
+    errno = 0;
+    return write_frame(f, &f->slot[0]) ? frame_error(f, f->frames, errno, err) : LR_OK;
   }
   pthread_mutex_lock(&f->lock);
   while (f->queued == LR_FRAME_SLOTS && !f->failed) /* the writer is behind by a whole ring */
     pthread_cond_wait(&f->changed, &f->lock);
-  int failed = f->failed, tail = (f->head + f->queued) % LR_FRAME_SLOTS;
+  int failed = f->failed, why = f->failed_errno, tail = (f->head + f->queued) % LR_FRAME_SLOTS;
   long which = f->failed_frame;
   pthread_mutex_unlock(&f->lock);
   if (failed)
-    return lr_error_set(err, LR_EIO, "%s: cannot write frame %ld", f->path, which);
+    return frame_error(f, which, why, err);
   if (pack(f, s, &f->slot[tail])) /* a free slot: the writer does not touch it */
     return lr_error_set(err, LR_ENOMEM, "out of memory");
   pthread_mutex_lock(&f->lock);
@@ -393,7 +407,7 @@ static int stop_writer(lr_runfile *f, lr_error *err)
   pthread_mutex_destroy(&f->lock);
   pthread_cond_destroy(&f->changed);
   f->threaded = 0;
-  return f->failed ? lr_error_set(err, LR_EIO, "%s: cannot write frame %ld", f->path, f->failed_frame) : LR_OK;
+  return f->failed ? frame_error(f, f->failed_frame, f->failed_errno, err) : LR_OK;
 }
 
 int lr_runfile_close(lr_runfile *f, const lr_sim *s, int complete, lr_error *err)
@@ -421,8 +435,10 @@ int lr_runfile_close(lr_runfile *f, const lr_sim *s, int complete, lr_error *err
   for (int k = 0; k < LR_NDATASETS; k++)
     if (f->ds[k] >= 0)
       H5Dclose(f->ds[k]);
+  errno = 0;
   if (H5Fclose(f->file) < 0 && !st)
-    st = lr_error_set(err, LR_EIO, "%s: cannot close the HDF5 file", f->path);
+    st = lr_error_set(err, LR_EIO, "%s: cannot close the HDF5 file%s%s", f->path, errno ? ": " : "",
+                      errno ? strerror(errno) : "");
   free_frames(f);
   free(f);
   return st;

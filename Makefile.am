@@ -22,7 +22,7 @@ src_libliverheo_a_SOURCES = \
 	src/io/atomic.c src/io/atomic.h \
 	src/io/paramfile.c src/io/paramfile.h \
 	src/io/runfile.c src/io/runfile.h \
-	src/io/runread.c src/io/runread.h \
+	src/io/runread.c src/io/runread.h src/io/h5setup.h \
 	src/mesh/mesh.c src/mesh/mesh.h \
 	src/mesh/topo.c src/mesh/topo.h \
 	src/mesh/pattern.c src/mesh/pattern.h \

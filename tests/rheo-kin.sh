@@ -19,6 +19,16 @@ check "the default window is the last half" test "$(field "$tmp/s.tsv" 1 from_h)
 close "--write-h5 stores the summary in the run file" \
   "$(h5dump -a /analysis/v1 "$tmp/ring.h5" | awk '/\(0\)/ { print $2 }')" "$(field "$tmp/s.tsv" 1 v1)" 1e-5
 check "... and the fields (16 points x 3 components, 7 columns)" sh -c "h5dump -H -d /analysis/fields '$tmp/ring.h5' | grep -q '( 48, 7 )'"
+# a run file that cannot grow (a file size limit, as on a full disk) is a one-line error, not a
+# segfault in HDF5's exit handler
+cp "$tmp/ring.h5" "$tmp/full.h5"
+sh -c "trap '' XFSZ; ulimit -f 1; exec '$bin/rheo-kin' '$tmp/full.h5' --write-h5" > /dev/null 2> "$tmp/ferr"
+rc=$?
+if [ "$rc" -ne 0 ] && [ "$rc" -lt 128 ] && tail -n 1 "$tmp/ferr" | grep -q "full.h5: cannot write the analysis group"; then
+  ok "--write-h5 on a full disk ends with a one-line error"
+else
+  not_ok "--write-h5 on a full disk ends with a one-line error (exit $rc)"
+fi
 "$bin/rheo-kin" "$tmp/ring.h5" --sigma 1e6 --cutoff 10 --at 0,95 --at 95,0 --fields "$tmp/g.tsv" > /dev/null 2>&1
 a=$(awk -F'\t' 'NR == 2 { print $4 }' "$tmp/g.tsv"); b=$(awk -F'\t' 'NR == 5 { print $4 }' "$tmp/g.tsv")
 close "a kernel wider than the tissue is the plain average" "$a" "$b" 1e-9

@@ -5,6 +5,7 @@
 #include "io/runfile.h"
 
 #include "base/grow.h"
+#include "io/h5setup.h"
 #include "io/paramfile.h"
 
 #include <errno.h>
@@ -145,10 +146,7 @@ static int write_fixed(hid_t loc, const char *name, hid_t type, int rank, const 
 
 lr_runfile *lr_runfile_create(const char *path, const lr_sim *s, const char *version, lr_error *err)
 {
-  /* no cleanup at exit: after a failed close (a full disk) HDF5's own would crash the process
-     (HDF5 1.10, H5F__close_cb); every file is closed here anyway */
-  H5dont_atexit();
-  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  lr_h5_setup();
   lr_runfile *f = calloc(1, sizeof *f);
   if (!f) {
     lr_error_set(err, LR_ENOMEM, "out of memory");
@@ -290,7 +288,7 @@ static int write_frame(lr_runfile *f, const frame *fr)
 static void *writer_main(void *arg)
 {
   lr_runfile *f = arg;
-  H5Eset_auto2(H5E_DEFAULT, NULL, NULL); /* per thread in a thread-safe HDF5: errors are ours */
+  lr_h5_setup();
   pthread_mutex_lock(&f->lock);
   for (;;) {
     while (!f->queued && !f->stop)

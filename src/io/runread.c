@@ -1,6 +1,8 @@
 /* Reading run files back. */
 #include "io/runread.h"
 
+#include "io/h5setup.h"
+
 #include <hdf5.h>
 #include <stdlib.h>
 #include <string.h>
@@ -53,7 +55,7 @@ void lr_run_free(lr_run *r)
 int lr_run_read(const char *path, lr_run *r, lr_error *err)
 {
   memset(r, 0, sizeof *r);
-  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  lr_h5_setup();
   hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
   if (f < 0)
     return lr_error_set(err, LR_EIO, "%s: not a readable HDF5 file", path);
@@ -111,7 +113,7 @@ int lr_run_read(const char *path, lr_run *r, lr_error *err)
 int lr_run_write_analysis(const char *path, const char *const *names, const double *values, int n,
                           const double *fields, int rows, int cols, lr_error *err)
 {
-  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  lr_h5_setup();
   hid_t f = H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT);
   if (f < 0)
     return lr_error_set(err, LR_EIO, "%s: cannot open for writing", path);

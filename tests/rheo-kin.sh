@@ -22,8 +22,8 @@ check "... and the fields (16 points x 3 components, 7 columns)" sh -c "h5dump -
 # a run file that cannot grow (a file size limit, as on a full disk) is a one-line error, not a
 # segfault in HDF5's exit handler
 cp "$tmp/ring.h5" "$tmp/full.h5"
-sh -c "trap '' XFSZ; ulimit -f 1; exec '$bin/rheo-kin' '$tmp/full.h5' --write-h5" > /dev/null 2> "$tmp/ferr"
-rc=$?
+rc=0
+sh -c "trap '' XFSZ; ulimit -f 1; exec '$bin/rheo-kin' '$tmp/full.h5' --write-h5" > /dev/null 2> "$tmp/ferr" || rc=$?
 if [ "$rc" -ne 0 ] && [ "$rc" -lt 128 ] && tail -n 1 "$tmp/ferr" | grep -q "full.h5: cannot write the analysis group"; then
   ok "--write-h5 on a full disk ends with a one-line error"
 else

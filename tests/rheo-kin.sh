@@ -38,8 +38,13 @@ close "a kernel wider than the tissue is the plain average" "$a" "$b" 1e-9
 # and rheo-fit v1 on the per-ring table gives back the v_a = 32.9, mu_a = 0.265 of the run
 "$bin/rheo-sim" --quiet --set geometry=concentric --set n_rings=3 --set eta=0 --set polarity_tangential=1 \
   --set t_end_h=20 --set t_out_h=0.2 -o "$tmp/conc.h5"
-"$bin/rheo-kin" "$tmp/conc.h5" --rings "$tmp/rings.tsv" > /dev/null 2>&1
+"$bin/rheo-kin" "$tmp/conc.h5" --rings "$tmp/rings.tsv" -o "$tmp/cs.tsv" > /dev/null 2>&1
 check "concentric: one row per ring" test "$(awk 'NR > 1' "$tmp/rings.tsv" | wc -l)" -eq 3
+check "concentric: mode column says concentric" test "$(field "$tmp/cs.tsv" 1 mode)" = concentric
+# two concentric rings do not touch: no double-ring mode (ODR/SDR) for them
+"$bin/rheo-sim" --quiet --set geometry=concentric --set n_rings=2 --set t_end_h=2 --set t_relax_h=0.1 -o "$tmp/conc2.h5"
+"$bin/rheo-kin" "$tmp/conc2.h5" -o "$tmp/cs2.tsv" > /dev/null 2>&1
+check "two concentric rings: no ODR/SDR mode" test "$(field "$tmp/cs2.tsv" 1 mode)" = concentric
 for k in 1 2 3; do
   r=$(field "$tmp/rings.tsv" $k r_um)
   v1=$(awk -v r="$r" 'BEGIN { va = 32.9; mu = 0.265; print va * mu * r / sqrt(mu * mu * r * r + va * va) }')

@@ -48,6 +48,7 @@ static void usage(FILE *fp)
     "topological events; the window defaults to the whole series; default sample points: a 5 x 5\n"
     "grid over the first frame's cells (--at X,Y in um). No rings: mode and speeds are NaN;\n"
     "no outlines: the elongation is NaN.\n"
+    "Mode: that of a double ring, else the geometry (single, concentric, disk).\n"
     "Mode rule: a ring is stable when >= 80%% of the window's frames share the sign of its mean\n"
     "angular velocity; two stable rings are ODR (opposite signs) or SDR (same); otherwise\n"
     "oscillating when a ring reverses >= 3 times, else unstable.\n"
@@ -63,7 +64,7 @@ static void summary(FILE *fp, const lr_analysis *a)
 {
   fputs("mode\tomega1\tomega2\tv1\tv2\tv_mean\ttau_min\ttau_r2\tn_points\telongation\tn_t1\tfrom_h\tto_h\t"
         "tau_indirect_min\n", fp);
-  fputs(a->has_mode ? lr_mode_name(a->mode) : a->no_rings ? "-" : "single", fp);
+  fputs(a->has_mode ? lr_mode_name(a->mode) : a->no_rings ? "-" : a->geometry, fp);
   double v[] = {a->omega[0], a->omega[1], a->v[0], a->v[1], a->v_mean, a->tau_min, a->tau_r2,
                 (double)a->n_points, a->elongation, (double)a->n_t1, a->from_h, a->to_h,
                 a->tau_indirect_min};

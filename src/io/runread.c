@@ -52,6 +52,24 @@ void lr_run_free(lr_run *r)
   memset(r, 0, sizeof *r);
 }
 
+/* A fixed-length string attribute of the root into out (size bytes, NUL-terminated). */
+static int read_string_attr(hid_t f, const char *name, char *out, size_t size, const char *path,
+                            lr_error *err)
+{
+  hid_t a = H5Aopen(f, name, H5P_DEFAULT), type = a < 0 ? -1 : H5Aget_type(a);
+  hid_t mem = type < 0 || H5Tget_class(type) != H5T_STRING ? -1 : H5Tcopy(H5T_C_S1);
+  int st = mem < 0 || H5Tget_size(type) >= size || H5Tset_size(mem, size) < 0 || H5Aread(a, mem, out) < 0;
+  if (mem >= 0)
+    H5Tclose(mem);
+  if (type >= 0)
+    H5Tclose(type);
+  if (a >= 0)
+    H5Aclose(a);
+  out[size - 1] = 0;
+  return st ? lr_error_set(err, LR_EINVAL, "%s: missing or too long string attribute '%s' of '/'", path, name)
+            : LR_OK;
+}
+
 int lr_run_read(const char *path, lr_run *r, lr_error *err)
 {
   memset(r, 0, sizeof *r);
@@ -59,7 +77,9 @@ int lr_run_read(const char *path, lr_run *r, lr_error *err)
   hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
   if (f < 0)
     return lr_error_set(err, LR_EIO, "%s: not a readable HDF5 file", path);
-  int st = read_attr(f, "/", "n_cells", H5T_NATIVE_INT, &r->nc, path, err);
+  int st = read_string_attr(f, "geometry", r->geometry, sizeof r->geometry, path, err);
+  if (!st)
+    st = read_attr(f, "/", "n_cells", H5T_NATIVE_INT, &r->nc, path, err);
   if (!st)
     st = read_attr(f, "/", "n_vertices", H5T_NATIVE_INT, &r->nv, path, err);
   if (!st)

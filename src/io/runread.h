@@ -7,6 +7,7 @@
 #include <stddef.h>
 
 typedef struct {
+  char geometry[16]; /* root attribute: single, concentric, double or disk ("" for tracked cells) */
   int nv, nc, nr, nf, ne;
   double cell_area;  /* parameters/cell_area_um2 */
   double *ring_center, *ring_rin, *ring_rout; /* nr x 2, nr, nr */

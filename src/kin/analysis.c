@@ -111,7 +111,8 @@ int lr_analysis_run(const lr_run *r, const lr_analysis_options *o, lr_analysis *
       out->v_mean += out->v[k] / (r->nr < 2 ? r->nr : 2);
     }
   }
-  out->has_mode = r->nr == 2;
+  snprintf(out->geometry, sizeof out->geometry, "%s", r->geometry);
+  out->has_mode = r->nr == 2 && !strcmp(r->geometry, "double"); /* concentric rings do not touch */
   if (out->has_mode)
     out->mode = lr_kin_mode(w, w + nw, (size_t)nw);
   free(w);

@@ -21,6 +21,7 @@ typedef struct {
   lr_mode mode;
   int has_mode; /* double rings only */
   int no_rings; /* tracked cells: no ring geometry */
+  char geometry[16]; /* the run's (lr_run.geometry) */
   double omega[2], v[2], v_mean;
   int nrings;
   double *rings; /* nrings rows: r_in, r_out, rms radius (um), mean omega (rad/h), speed |omega|

@@ -22,6 +22,18 @@ check "and matches the built-in defaults" h5diff "$tmp/d.h5" "$tmp/a.h5" /parame
 "$bin/rheo-sim" --set t_end_h=5 --set t_relax_h=0.1 --quiet --kill-at-frame 3 -o "$tmp/k.h5" 2>/dev/null && not_ok "killed run exits non-zero" || ok "killed run exits non-zero"
 check "a killed run leaves a readable file" h5dump -H "$tmp/k.h5"
 check "marked incomplete" sh -c "h5dump -a /complete '$tmp/k.h5' | grep -q '(0): 0'"
+# SIGTERM (a batch system's time limit) stops the run cleanly: every frame so far is written,
+# with /numerics, the file marked incomplete, exit 128 + 15
+"$bin/rheo-sim" --set t_end_h=5000 --set t_relax_h=0.1 --quiet -o "$tmp/term.h5" 2> "$tmp/term.err" &
+pid=$!
+sleep 1
+kill -TERM "$pid"
+rc=0
+wait "$pid" || rc=$?
+check "SIGTERM: exit 143" test "$rc" -eq 143
+check "... a one-line message" sh -c "test \$(wc -l < '$tmp/term.err') -eq 1 && grep -q 'stopped by SIGTERM' '$tmp/term.err'"
+check "... the file marked incomplete" sh -c "h5dump -a /complete '$tmp/term.h5' | grep -q '(0): 0'"
+check "... holding /numerics and the frames so far" sh -c "h5dump -a /numerics/steps '$tmp/term.h5' | grep -q '(0): [1-9]' && h5dump -H -d /frames/time '$tmp/term.h5' | grep -q 'SIMPLE { ( [1-9][0-9]'"
 # a full disk (here a file size limit: writes past it fail with EFBIG) is a one-line error
 # naming the file and the reason, not a crash (HDF5's exit handler used to segfault after the
 # failed close)

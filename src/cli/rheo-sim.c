@@ -36,8 +36,9 @@ static void usage(FILE *fp)
     "  --help, --version\n"
     "\n"
     "Exit status: 0 success, 1 bad parameters or a blow-up (the message names the step and\n"
-    "cell), 2 usage error, 3 file error. A run that stops early leaves RUN.h5 readable, with\n"
-    "its root attribute complete = 0.\n");
+    "cell), 2 usage error, 3 file error, 128 + N after signal N. A run that stops early leaves\n"
+    "RUN.h5 readable, with its root attribute complete = 0; on SIGINT or SIGTERM (Ctrl-C, a\n"
+    "batch system's time limit) it first writes every frame made so far and /numerics.\n");
 }
 
 static void list_keys(void)
@@ -49,6 +50,22 @@ static void list_keys(void)
     lr_paramfile_format(&p, &lr_param_keys[k], buf, sizeof buf);
     printf("%s\t%s\t%s\n", lr_param_keys[k].name, buf, lr_param_keys[k].doc);
   }
+}
+
+/* The signal that asked the run to stop (SIGINT, SIGTERM), 0 while none did. */
+static volatile sig_atomic_t stop_signal = 0;
+
+static void on_stop(int sig) { stop_signal = sig; }
+
+static void catch_stops(void)
+{
+  struct sigaction a;
+  memset(&a, 0, sizeof a);
+  a.sa_handler = on_stop;
+  a.sa_flags = SA_RESETHAND; /* a second signal stops at once */
+  sigemptyset(&a.sa_mask);
+  sigaction(SIGINT, &a, NULL);
+  sigaction(SIGTERM, &a, NULL);
 }
 
 static double now(void)
@@ -123,8 +140,9 @@ int main(int argc, char **argv)
   unsigned long frames = 0;
   if (every < 1)
     every = 1;
+  catch_stops();
   st = lr_runfile_frame(f, s, &err);
-  for (long k = 1; k <= nsteps && !st; k++) {
+  for (long k = 1; k <= nsteps && !st && !stop_signal; k++) {
     if ((st = lr_sim_step(s, &err)))
       break;
     if (k % every == 0 || k == nsteps) {
@@ -147,7 +165,17 @@ int main(int argc, char **argv)
   }
   if (progress)
     fputc('\n', stderr);
-  int cst = lr_runfile_close(f, s, st == LR_OK, st ? NULL : &err);
+  int stopped = stop_signal, complete = st == LR_OK && !stopped;
+  int cst = lr_runfile_close(f, s, complete, st ? NULL : &err);
+  if (stopped && !st) {
+    fprintf(stderr, "%s: stopped by %s at t = %.4f h (step %ld of %ld); %s holds its frames, "
+                    "marked incomplete\n", prog, stopped == SIGINT ? "SIGINT" : "SIGTERM", s->t, s->step,
+            nsteps, out);
+    lr_sim_free(s);
+    if (cst)
+      return lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg);
+    return 128 + stopped;
+  }
   if (!quiet && !st)
     fprintf(stderr, "%s: %d cells, %ld steps in %.2f s; T1s bulk %ld, detach %ld, join %ld "
                     "(%ld refused); zips %ld, splits %ld, holes closed %ld; %ld substeps, %ld capped "

@@ -62,7 +62,7 @@ static void catch_stops(void)
   struct sigaction a;
   memset(&a, 0, sizeof a);
   a.sa_handler = on_stop;
-  a.sa_flags = SA_RESETHAND; /* a second signal stops at once */
+  a.sa_flags = SA_RESETHAND | SA_RESTART; /* a second signal stops at once; writes go on */
   sigemptyset(&a.sa_mask);
   sigaction(SIGINT, &a, NULL);
   sigaction(SIGTERM, &a, NULL);

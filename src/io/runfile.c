@@ -391,8 +391,8 @@ int lr_runfile_frame(lr_runfile *f, lr_sim *s, lr_error *err)
   return LR_OK;
 }
 
-/* Lets the writer finish the frame it has and stop; LR_EIO (with the frame in err) when one of
-   its frames failed. */
+/* Lets the writer write every queued frame and stop; LR_EIO (with the frame in err) when one
+   of its frames failed. */
 static int stop_writer(lr_runfile *f, lr_error *err)
 {
   if (!f->threaded)

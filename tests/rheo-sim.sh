@@ -53,5 +53,7 @@ fails "unknown --set key" "--set nope: unknown key" "$bin/rheo-sim" --set nope=1
 fails "bad geometry" "not one of single" "$bin/rheo-sim" --set geometry=triangle -o "$tmp/x.h5"
 fails "no output" "-o RUN.h5" "$bin/rheo-sim" --quiet
 check "no output file after a parameter error" test ! -e "$tmp/x.h5"
+fails "output in a missing directory: the reason" "nodir/x.h5: cannot create the HDF5 file: No such file or directory" \
+  "$bin/rheo-sim" --quiet --set t_relax_h=0.1 -o "$tmp/nodir/x.h5"
 check "--help" "$bin/rheo-sim" --help
 done_testing

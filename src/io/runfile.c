@@ -157,9 +157,11 @@ lr_runfile *lr_runfile_create(const char *path, const lr_sim *s, const char *ver
   const lr_mesh *m = s->mesh;
   f->nv = m->nv, f->nc = m->nc, f->nr = s->pattern.nrings;
   snprintf(f->path, sizeof f->path, "%s", path);
+  errno = 0;
   f->file = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (f->file < 0) {
-    lr_error_set(err, LR_EIO, "%s: cannot create the HDF5 file", path);
+    lr_error_set(err, LR_EIO, "%s: cannot create the HDF5 file%s%s", path, errno ? ": " : "",
+                 errno ? strerror(errno) : "");
     free(f);
     return NULL;
   }
@@ -300,6 +302,8 @@ static void *writer_main(void *arg)
     errno = 0;
     int st = f->failed ? 0 : write_frame(f, fr); /* after a failure only the first is reported */
     int why = errno;
+    if (st)
+      H5Eclear2(H5E_DEFAULT); /* the library's record of the failure, freed */
     pthread_mutex_lock(&f->lock);
     if (st && !f->failed)
       f->failed = 1, f->failed_frame = f->frames, f->failed_errno = why;
@@ -437,6 +441,7 @@ int lr_runfile_close(lr_runfile *f, const lr_sim *s, int complete, lr_error *err
   if (H5Fclose(f->file) < 0 && !st)
     st = lr_error_set(err, LR_EIO, "%s: cannot close the HDF5 file%s%s", f->path, errno ? ": " : "",
                       errno ? strerror(errno) : "");
+  H5Eclear2(H5E_DEFAULT);
   free_frames(f);
   free(f);
   return st;

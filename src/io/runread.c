@@ -160,5 +160,6 @@ int lr_run_write_analysis(const char *path, const char *const *names, const doub
   if (g >= 0)
     H5Gclose(g);
   st |= H5Fclose(f) < 0;
+  H5Eclear2(H5E_DEFAULT); /* the library's record of a failure, freed */
   return st ? lr_error_set(err, LR_EIO, "%s: cannot write the analysis group", path) : LR_OK;
 }

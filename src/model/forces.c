@@ -35,7 +35,7 @@ double lr_energy(const lr_mesh *m, const lr_mechanics *k)
 
 void lr_force_work_free(lr_force_work *w)
 {
-  free(w->shape), free(w->coef), free(w->edge_u), free(w->edge_len);
+  free(w->shape), free(w->coef), free(w->edge_u), free(w->edge_len), free(w->confined);
   memset(w, 0, sizeof *w);
 }
 
@@ -51,7 +51,25 @@ static int reserve(lr_force_work *w, const lr_mesh *m)
       return LR_ENOMEM;
     w->cap_e = m->ne;
   }
+  if (m->nv > w->cap_v) {
+    if (lr_grow_int(&w->confined, 2 * (size_t)m->nv))
+      return LR_ENOMEM;
+    w->cap_v = m->nv, w->stale = 1;
+  }
   return LR_OK;
+}
+
+/* The confinement's vertex lists (see lr_force_work), from the faces around each vertex. */
+static void list_confined(lr_force_work *w, const lr_mesh *m)
+{
+  int *c = w->confined, ne = 0, nb = 0;
+  for (int pass = 0; pass < 2; pass++)
+    for (int v = 0; v < m->nv; v++)
+      if (!lr_mesh_vertex_free(m, v) && lr_vertex_on_edge(m, v) == !pass) {
+        int *slot = c + 2 * (pass ? ne + nb++ : ne++);
+        slot[0] = v, slot[1] = lr_vertex_ring(m, v);
+      }
+  w->n_edge = ne, w->n_listed = ne + nb, w->listed = m, w->stale = 0;
 }
 
 /* Edge by edge, so each edge's length and unit vector is computed once: an edge a -> b
@@ -105,10 +123,10 @@ int lr_forces(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w, double 
     lr_v2_set(f, a, lr_v2_get(f, a) + (pressure + pull + lr_v2_get(cl, 1)));
     lr_v2_set(f, b, lr_v2_get(f, b) + (pressure - pull + lr_v2_get(cr, 1)));
   }
-  for (int v = 0; v < m->nv; v++) {
-    if (lr_mesh_vertex_free(m, v))
-      continue;
-    int ring = lr_vertex_ring(m, v), edge = k->k_spread > 0 && lr_vertex_on_edge(m, v);
+  if (w->stale || w->listed != m)
+    list_confined(w, m);
+  for (int i = 0; i < w->n_listed; i++) {
+    int v = w->confined[2 * i], ring = w->confined[2 * i + 1], edge = k->k_spread > 0 && i < w->n_edge;
     if (!edge && lr_pattern_inside(k->pattern, ring, x[2 * v], x[2 * v + 1]))
       continue;
     double gx, gy, d = lr_pattern_distance(k->pattern, ring, x[2 * v], x[2 * v + 1], &gx, &gy);

@@ -45,6 +45,11 @@ typedef struct {
                        the exterior's: 0, the tissue edge's line tension, 0, 0 */
   double *edge_u;   /* 2 ne unit vectors of the edges, a -> b */
   double *edge_len; /* ne edge lengths */
+  /* the confinement's vertices, (vertex, ring) pairs: the n_edge tissue-edge ones, then the
+     bulk ones up to n_listed; rebuilt when stale (set by whoever changes the topology) or
+     when another mesh is passed */
+  int *confined, n_edge, n_listed, cap_v, stale;
+  const lr_mesh *listed;
 } lr_force_work;
 
 void lr_force_work_free(lr_force_work *w);

@@ -219,6 +219,7 @@ int lr_remodel(lr_sim *s, double moved)
     close_holes(s, &closed);
   s->contact.stale |= changed | closed; /* edge indices and positions changed */
   s->wet.stale |= changed | closed;     /* and the wet solve's preconditioner blocks */
+  s->fw.stale |= changed | closed;      /* and the confinement's vertex lists */
   if (closed && lr_mesh_update_cells(m, s->touched))
     return LR_ENOMEM;
   if (changed | closed) {

@@ -99,9 +99,12 @@ int lr_forces(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w, double 
     lr_v2_set(shape, left, lr_v2_get(shape, left) + (lr_v2){c, l});
     lr_v2_set(shape, right, lr_v2_get(shape, right) + (lr_v2){-c, l});
   }
-  double shares[LR_MESH_MAXV + 1] = {0}; /* F_a / n, for the vertex counts: no division per cell */
-  for (int n = 1; pol && n <= LR_MESH_MAXV; n++)
-    shares[n] = f_a / n;
+  double fa = pol ? f_a : 0, *shares = w->shares; /* no division per cell */
+  if (!(w->shares_of == fa)) { /* a zeroed work holds those of F_a = 0 */
+    for (int n = 0; n <= LR_MESH_MAXV; n++)
+      shares[n] = n > 0 ? fa / n : 0;
+    w->shares_of = fa;
+  }
   for (int c = 0; c < m->nc; c++) {
     int n = m->cn[c];
     double *cc = coef + 4 * c, share = shares[n], *ap = shape + 2 * c;

@@ -50,6 +50,8 @@ typedef struct {
      when another mesh is passed */
   int *confined, n_edge, n_listed, cap_v, stale;
   const lr_mesh *listed;
+  double shares[LR_MESH_MAXV + 1], shares_of; /* F_a / n for the vertex counts n, of the
+                                                  F_a in shares_of */
 } lr_force_work;
 
 void lr_force_work_free(lr_force_work *w);

@@ -92,9 +92,7 @@ static void update_polarity(lr_sim *s, double dt)
   double mu = s->p.mu_a_per_h, vmin = 1e-9 * (s->p.v_a_um_per_h + 1);
   double noise = s->p.noise_rot_per_h > 0 ? sqrt(2 * s->p.noise_rot_per_h * dt) : 0;
   double *dir = s->scratch, *turn = s->scratch + 2 * m->nc; /* unit cell velocities (0: at rest) */
-  double one_over[LR_MESH_MAXV + 1]; /* 1 / n for the neighbour counts: no division per cell */
-  for (int n = 1; n <= LR_MESH_MAXV; n++)
-    one_over[n] = 1.0 / n;
+  const double *one_over = s->one_over; /* 1 / n for the neighbour counts: no division per cell */
   for (int c = 0; c < m->nc; c++) {
     const double *vc = s->cvel + 2 * c;
     double speed = sqrt(vc[0] * vc[0] + vc[1] * vc[1]), inv = speed > vmin ? 1 / speed : 0;
@@ -270,6 +268,8 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
   s->queued = calloc((size_t)m->nc, 1);
   s->guard_list = malloc((size_t)m->nc * 2 * sizeof *s->guard_list);
   s->margin = calloc((size_t)m->nc, sizeof *s->margin); /* 0: checked at the first step */
+  for (int k = 1; k <= LR_MESH_MAXV; k++)
+    s->one_over[k] = 1.0 / k;
   s->move2 = malloc((size_t)m->nv * sizeof *s->move2);
   s->cell_move = malloc((size_t)m->nc * sizeof *s->cell_move);
   s->x_old = malloc((size_t)m->nv * 2 * sizeof *s->x_old);

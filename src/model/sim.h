@@ -45,6 +45,7 @@ typedef struct {
   double *move2;    /* nv: squared move of each vertex in the last move (for the guard) */
   double *cell_move; /* nc: each cell's largest vertex move in it (the guard's scratch) */
   double *cvel;     /* 2nc cell velocities (mean of their vertices') */
+  double one_over[LR_MESH_MAXV + 1]; /* 1 / n (the polarity's neighbour counts) */
   double *scratch;  /* 3nc */
   double *x_old;    /* 2nv positions before the last move */
   double *born;     /* nv: time of the T1 that made the vertex's newest edge */

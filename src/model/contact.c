@@ -26,16 +26,16 @@ static inline int bin_of(const lr_contact *c, double x, double y, int *ix, int *
   return *iy * c->nx + *ix;
 }
 
-static int push_pair(lr_contact *c, int v, int k)
+static int push_pair(lr_contact *c, int v, int a, int b)
 {
   if (c->npairs == c->cap_pairs) {
     int cap = c->cap_pairs ? 2 * c->cap_pairs : 256;
-    if (lr_grow_int(&c->pairs, (size_t)cap * 2))
+    if (lr_grow_int(&c->pairs, (size_t)cap * 3))
       return LR_ENOMEM;
     c->cap_pairs = cap;
   }
-  c->pairs[2 * c->npairs] = v, c->pairs[2 * c->npairs + 1] = k;
-  c->npairs++;
+  int *pair = c->pairs + 3 * c->npairs++;
+  pair[0] = v, pair[1] = a, pair[2] = b;
   return LR_OK;
 }
 
@@ -108,7 +108,7 @@ static int build(lr_contact *c, const lr_mesh *m, double cut)
       const lr_edge *e = &m->e[c->item[it]];
       double s, dx, dy;
       if (e->a != v && e->b != v && lr_point_segment(p, m->x + 2 * e->a, m->x + 2 * e->b, &s, &dx, &dy) < cut &&
-          push_pair(c, v, c->item[it]))
+          push_pair(c, v, e->a, e->b))
         return LR_ENOMEM;
     }
   }
@@ -153,9 +153,8 @@ double lr_contact_forces(lr_contact *c, const lr_mesh *m, double *f)
   }
   double energy = 0;
   for (int i = 0; i < c->npairs; i++) {
-    int v = c->pairs[2 * i];
-    const lr_edge *e = &m->e[c->pairs[2 * i + 1]];
-    double s, dx, dy, d = lr_point_segment(m->x + 2 * v, m->x + 2 * e->a, m->x + 2 * e->b, &s, &dx, &dy);
+    int v = c->pairs[3 * i], a = c->pairs[3 * i + 1], b = c->pairs[3 * i + 2];
+    double s, dx, dy, d = lr_point_segment(m->x + 2 * v, m->x + 2 * a, m->x + 2 * b, &s, &dx, &dy);
     if (d >= c->delta || d == 0)
       continue;
     /* E = K/2 (delta - d)^2: the vertex is pushed along (p - q)/d, the edge's ends back by
@@ -163,25 +162,20 @@ double lr_contact_forces(lr_contact *c, const lr_mesh *m, double *f)
     double mag = c->k * (c->delta - d), fx = mag * dx / d, fy = mag * dy / d;
     energy += 0.5 * c->k * (c->delta - d) * (c->delta - d);
     f[2 * v] += fx, f[2 * v + 1] += fy;
-    f[2 * e->a] -= (1 - s) * fx, f[2 * e->a + 1] -= (1 - s) * fy;
-    f[2 * e->b] -= s * fx, f[2 * e->b + 1] -= s * fy;
+    f[2 * a] -= (1 - s) * fx, f[2 * a + 1] -= (1 - s) * fy;
+    f[2 * b] -= s * fx, f[2 * b + 1] -= s * fy;
   }
   return energy;
 }
 
-int lr_contact_crossing(const lr_contact *c, const lr_mesh *m, const double *x_old, int *vertex,
-                        int *edge)
+int lr_contact_crossing(const lr_contact *c, const lr_mesh *m, const double *x_old, int *hit)
 {
   for (int i = 0; i < c->npairs; i++) {
-    int v = c->pairs[2 * i], k = c->pairs[2 * i + 1];
-    if (k >= m->ne)
-      continue;
-    const lr_edge *e = &m->e[k];
-    if (e->right != LR_OUT || e->a == v || e->b == v)
-      continue;
+    const int *pair = c->pairs + 3 * i;
+    int v = pair[0], ea = pair[1], eb = pair[2];
     const double *p = m->x + 2 * v, *p0 = x_old + 2 * v;
-    const double *a = m->x + 2 * e->a, *b = m->x + 2 * e->b;
-    const double *a0 = x_old + 2 * e->a, *b0 = x_old + 2 * e->b;
+    const double *a = m->x + 2 * ea, *b = m->x + 2 * eb;
+    const double *a0 = x_old + 2 * ea, *b0 = x_old + 2 * eb;
     double s0 = lr_orient(a0, b0, p0), s1 = lr_orient(a, b, p);
     if ((s0 > 0) == (s1 > 0))
       continue;
@@ -191,7 +185,7 @@ int lr_contact_crossing(const lr_contact *c, const lr_mesh *m, const double *x_o
     double ex0 = b0[0] - a0[0], ey0 = b0[1] - a0[1], l20 = ex0 * ex0 + ey0 * ey0;
     double t0 = l20 > 0 ? ((p0[0] - a0[0]) * ex0 + (p0[1] - a0[1]) * ey0) / l20 : -1;
     if ((t >= 0 && t <= 1) || (t0 >= 0 && t0 <= 1)) {
-      *vertex = v, *edge = k;
+      hit[0] = v, hit[1] = ea, hit[2] = eb;
       return 1;
     }
   }

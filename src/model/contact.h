@@ -2,8 +2,9 @@
    does not end at it is pushed off with energy K/2 (delta - d)^2 (and the edge the other way),
    so that two parts of the tissue edge meeting across a thin exterior (the notches of the
    double ring) cannot pass through each other. A uniform grid finds the near pairs once, with a
-   skin, and the list is reused until a vertex has moved half the skin or the topology changed
-   (a Verlet list). */
+   skin, and the list is reused until a vertex has moved half the skin or the tissue edge changed
+   (a Verlet list). Pairs name vertices, not edge indices, so a change in the bulk (which
+   renumbers the edges but keeps the tissue edge) leaves the list valid. */
 #ifndef LR_CONTACT_H
 #define LR_CONTACT_H
 
@@ -18,12 +19,13 @@ typedef struct {
   int nx, ny;
   int *head, *next, *item; /* bins: linked lists of edge-edge indices */
   int cap_items, cap_bins;
-  int *pairs, npairs, cap_pairs; /* (vertex, edge) pairs within delta + 2 max_move + skin at x_ref */
+  int *pairs, npairs, cap_pairs; /* (vertex, a, b): a vertex and an edge-edge a -> b within
+                                    delta + 2 max_move + skin of each other at x_ref */
   double skin;       /* um; 0 rebuilds the list at every call */
   double *x_ref;     /* 2 nv positions at the last build (of the edge vertices) */
   int *verts, nverts; /* the tissue-edge vertices at the last build */
   int cap_ref, built_nv, built_ne;
-  int stale;         /* set by the caller when the topology changed */
+  int stale;         /* set by the caller when the tissue edge changed */
   long builds;       /* number of list builds */
 } lr_contact;
 
@@ -45,9 +47,8 @@ void lr_contact_free(lr_contact *c);
 double lr_contact_forces(lr_contact *c, const lr_mesh *m, double *f);
 
 /* After a move from x_old: 1 when an edge vertex passed through a nearby edge-edge (among the
-   candidate pairs of the last lr_contact_forces call), with the vertex and the edge's index. The
-   caller sets stale before calling it again after a topological change. */
-int lr_contact_crossing(const lr_contact *c, const lr_mesh *m, const double *x_old, int *vertex,
-                        int *edge);
+   candidate pairs of the last lr_contact_forces call), with the vertex and the edge's ends in
+   hit[0..2]. The caller sets stale before calling it again after the tissue edge changed. */
+int lr_contact_crossing(const lr_contact *c, const lr_mesh *m, const double *x_old, int *hit);
 
 #endif

@@ -59,25 +59,20 @@ static int reserve(lr_force_work *w, const lr_mesh *m)
   return LR_OK;
 }
 
-/* The confinement's vertex lists (see lr_force_work), from the faces around each vertex. */
+/* The confinement's vertex list (see lr_force_work), in one pass: the edge vertices from the
+   front of the array, the bulk ones from its back, then moved up behind the edge ones. */
 static void list_confined(lr_force_work *w, const lr_mesh *m)
 {
-  int *c = w->confined, ne = 0, nb = 0;
-  for (int pass = 0; pass < 2; pass++)
-    for (int v = 0; v < m->nv; v++)
-      if (!lr_mesh_vertex_free(m, v) && lr_vertex_on_edge(m, v) == !pass) {
-        int *slot = c + 2 * (pass ? ne + nb++ : ne++);
-        slot[0] = v, slot[1] = lr_vertex_ring(m, v);
-      }
-  w->n_edge = ne, w->n_listed = ne + nb, w->listed = m, w->stale = 0;
+  int *c = w->confined, ne = 0, back = w->cap_v;
+  for (int v = 0; v < m->nv; v++)
+    if (!lr_mesh_vertex_free(m, v)) {
+      int *slot = c + 2 * (lr_vertex_on_edge(m, v) ? ne++ : --back);
+      slot[0] = v, slot[1] = lr_vertex_ring(m, v);
+    }
+  memmove(c + 2 * ne, c + 2 * back, 2 * (size_t)(w->cap_v - back) * sizeof *c);
+  w->n_edge = ne, w->n_listed = ne + w->cap_v - back, w->listed = m, w->stale = 0;
 }
 
-/* Edge by edge, so each edge's length and unit vector is computed once: an edge a -> b
-   (counter-clockwise in `left`, clockwise in `right`) adds r_a x r_b / 2 to the area of left and
-   takes it from right, and its length to both perimeters; dA_left/dr = (d_y, -d_x) / 2 at both
-   ends (d = r_b - r_a; the sum over a vertex's two edges is the usual (r_{j+1} - r_{j-1})^perp / 2),
-   dl/dr_a = -u, dl/dr_b = u. Each vertex of a cell starts exactly one of its counter-clockwise
-   edges (a for left, b for right): it takes the cell's traction share there. */
 int lr_forces(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w, double *f,
               const double *pol, double f_a)
 {

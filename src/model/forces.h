@@ -45,9 +45,11 @@ typedef struct {
                        the exterior's: 0, the tissue edge's line tension, 0, 0 */
   double *edge_u;   /* 2 ne unit vectors of the edges, a -> b */
   double *edge_len; /* ne edge lengths */
-  /* the confinement's vertices, (vertex, ring) pairs: the n_edge tissue-edge ones, then the
-     bulk ones up to n_listed; rebuilt when stale (set by whoever changes the topology) or
-     when another mesh is passed */
+  /* the confinement's vertices as (vertex, ring) pairs: the n_edge tissue-edge ones, then the
+     bulk ones up to n_listed; rebuilt when stale (set by whoever changes which vertices are on
+     the tissue edge or free) or when another mesh is passed. A bulk T1 may change a vertex's
+     first cell and so its ring, but only on the double ring, whose distance does not depend
+     on the ring it tries first. */
   int *confined, n_edge, n_listed, cap_v, stale;
   const lr_mesh *listed;
   double shares[LR_MESH_MAXV + 1], shares_of; /* F_a / n for the vertex counts n, of the

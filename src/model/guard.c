@@ -78,10 +78,9 @@ int lr_guard_folds(lr_sim *s, lr_error *err)
     if (pass == 1000)
       return lr_error_set(err, LR_ENUM, "step %ld (t = %.4f h): the mesh could not be kept planar",
                           s->step, s->t);
-    int cv, ce;
-    while (lr_contact_crossing(&s->contact, m, s->x_old, &cv, &ce)) {
+    int vs[3];
+    while (lr_contact_crossing(&s->contact, m, s->x_old, vs)) {
       /* an edge vertex went through an edge-edge: hold all three where they were */
-      int vs[3] = {cv, m->e[ce].a, m->e[ce].b};
       for (int j = 0; j < 3; j++) {
         m->x[2 * vs[j]] = s->x_old[2 * vs[j]];
         m->x[2 * vs[j] + 1] = s->x_old[2 * vs[j] + 1];

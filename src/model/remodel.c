@@ -89,18 +89,21 @@ static int do_zips(lr_sim *s, int *changed)
   const lr_contact *c = &s->contact;
   double reach = s->p.contact_range_um, h = s->p.t1_length_um * s->p.t1_new_factor;
   for (int i = 0; i < c->npairs; i++) {
-    int v = c->pairs[2 * i], k = c->pairs[2 * i + 1];
-    const lr_edge e = m->e[k];
-    if (e.right != LR_OUT || e.a == v || e.b == v || !lr_vertex_on_edge(m, v))
+    const int *pair = c->pairs + 3 * i;
+    int v = pair[0], a = pair[1], b = pair[2];
+    if (!lr_vertex_on_edge(m, v))
       continue;
     double t, dx, dy;
-    if (lr_point_segment(m->x + 2 * v, m->x + 2 * e.a, m->x + 2 * e.b, &t, &dx, &dy) >= reach)
+    if (lr_point_segment(m->x + 2 * v, m->x + 2 * a, m->x + 2 * b, &t, &dx, &dy) >= reach)
       continue;
-    int cells[4] = {m->vf[3 * v], m->vf[3 * v + 1], m->vf[3 * v + 2], e.left};
+    int left = lr_mesh_edge_face(m, a, b); /* a -> b is still an edge-edge: no zip changed it */
+    if (left < 0 || lr_mesh_edge_face(m, b, a) != LR_OUT)
+      continue;
+    int cells[4] = {m->vf[3 * v], m->vf[3 * v + 1], m->vf[3 * v + 2], left};
     if (touched_any(s, cells, 4))
       continue;
     lr_t1 z[2];
-    lr_t1_refusal why = lr_topo_zip(m, v, e.a, e.b, h, z);
+    lr_t1_refusal why = lr_topo_zip(m, v, a, b, h, z);
     if (why == LR_T1_FULL && s->active) /* no spare vertex slot, or a cell would be too long */
       s->refused_t1++, s->refused_by[LR_T1_FULL]++;
     if (why != LR_T1_OK)
@@ -217,9 +220,9 @@ int lr_remodel(lr_sim *s, double moved)
   int closed = 0;
   if (edge_changed || s->holes_seen) /* only a change of the tissue edge makes a new hole */
     close_holes(s, &closed);
-  s->contact.stale |= changed | closed; /* edge indices and positions changed */
+  s->contact.stale |= edge_changed | closed; /* the tissue edge changed (a bulk T1 keeps it) */
   s->wet.stale |= changed | closed;     /* and the wet solve's preconditioner blocks */
-  s->fw.stale |= changed | closed;      /* and the confinement's vertex lists */
+  s->fw.stale |= edge_changed | closed; /* and the confinement's list of edge vertices */
   if (closed && lr_mesh_update_cells(m, s->touched))
     return LR_ENOMEM;
   if (changed | closed) {

@@ -1,7 +1,7 @@
-/* Two doubles, a point or vector (x, y), in one SSE2 register (the GCC and Clang vector
-   extension): the per-vertex and per-edge pairs of the hot loops in one instruction each
-   instead of two. Lane by lane the arithmetic is that of the scalar code, so the results are
-   the same bits. */
+/* Two doubles, a point or vector (x, y), in one 128-bit register (the GCC and Clang vector
+   extension: SSE2 on x86-64, NEON on ARM): the per-vertex and per-edge pairs of the hot loops in
+   one instruction each instead of two. Lane by lane the arithmetic is that of the scalar code,
+   so the results are the same bits. */
 #ifndef LR_VEC2_H
 #define LR_VEC2_H
 

@@ -629,11 +629,70 @@ static void test_margins_after_t1(void)
   lr_sim_free(s);
 }
 
+static int by_triple(const void *x, const void *y)
+{
+  const int *a = x, *b = y;
+  for (int k = 0; k < 3; k++)
+    if (a[k] != b[k])
+      return a[k] < b[k] ? -1 : 1;
+  return 0;
+}
+
+/* A bulk T1 renumbers the edges but cannot change the tissue edge: the contact pairs and the
+   confinement's vertex lists kept across it are those a fresh build finds, and give the same
+   forces. */
+static void test_lists_after_bulk_t1(void)
+{
+  lr_sim *s = make(LR_GEOM_DOUBLE, 90, 100, 1, 0.2);
+  lr_mesh *m = s->mesh;
+  lr_error err;
+  for (int step = 0; step < 4000; step++) /* 2 h: the two tissues press together at the neck */
+    lr_sim_step(s, &err);
+  int k = 0;
+  while (m->e[k].right < 0 || lr_vertex_on_edge(m, m->e[k].a) || lr_vertex_on_edge(m, m->e[k].b))
+    k++; /* a bulk edge, shrunk to 5% so that it flips */
+  int a = m->e[k].a, b = m->e[k].b;
+  double mx = 0.5 * (m->x[2 * a] + m->x[2 * b]), my = 0.5 * (m->x[2 * a + 1] + m->x[2 * b + 1]);
+  for (int j = 0; j < 2; j++) {
+    int v = j ? b : a;
+    m->x[2 * v] = mx + 0.05 * (m->x[2 * v] - mx), m->x[2 * v + 1] = my + 0.05 * (m->x[2 * v + 1] - my);
+  }
+  lr_sim_velocities(s, &err); /* builds both lists */
+  long before[5], builds = s->contact.builds;
+  memcpy(before, s->n_t1, sizeof before);
+  lr_remodel(s, 0);
+  int flipped = s->n_t1[0] > before[0]; /* and nothing on the tissue edge */
+  for (int kind = 1; kind < 5; kind++)
+    flipped &= s->n_t1[kind] == before[kind];
+  size_t n2 = (size_t)m->nv * 2;
+  double *f = calloc(n2, sizeof *f), *g = calloc(n2, sizeof *g);
+  lr_force_work fresh = {0};
+  lr_forces(m, &s->mech, &s->fw, f, s->pol, 32.9); /* the kept confinement list */
+  lr_forces(m, &s->mech, &fresh, g, s->pol, 32.9);
+  int same_forces = memcmp(f, g, n2 * sizeof *f) == 0 && !s->fw.stale;
+  lr_contact kept = s->contact, built = {.delta = kept.delta, .k = kept.k, .max_move = kept.max_move,
+                                         .skin = kept.skin};
+  lr_contact_forces(&s->contact, m, f); /* no rebuild: the kept list */
+  lr_contact_forces(&built, m, g);
+  kept = s->contact;
+  int same_pairs = kept.builds == builds && kept.npairs == built.npairs && kept.npairs > 0;
+  qsort(kept.pairs, (size_t)kept.npairs, 3 * sizeof *kept.pairs, by_triple);
+  qsort(built.pairs, (size_t)built.npairs, 3 * sizeof *built.pairs, by_triple);
+  same_pairs = same_pairs && memcmp(kept.pairs, built.pairs, 3 * (size_t)kept.npairs * sizeof *kept.pairs) == 0;
+  printf("# bulk T1: %d; %d contact pairs kept, %d found afresh\n", flipped, kept.npairs, built.npairs);
+  tap_ok(flipped && same_pairs, "after a bulk T1 the kept contact pairs are those of a fresh search");
+  tap_ok(flipped && same_forces, "and the kept confinement list gives the forces of a fresh one");
+  lr_contact_free(&built), lr_force_work_free(&fresh);
+  free(f), free(g);
+  lr_sim_free(s);
+}
+
 int main(void)
 {
   test_forces(LR_GEOM_SINGLE, 70, 100, "single ring");
   test_forces(LR_GEOM_DOUBLE, 90, 100, "double ring");
   test_contact();
+  test_lists_after_bulk_t1();
   test_inside();
   test_pattern_gradient();
   test_double_distance();

@@ -245,7 +245,9 @@ int lr_mesh_update_cells(lr_mesh *m, const char *changed)
   /* an edge with an unchanged cell on one side keeps its vertices (that cell's list did not
      change) and the cell on its other side (the only one listing the reverse) */
   int kept = 0, need = 0;
-  for (int k = 0; k < m->ne; k++) {
+  while (kept < m->ne && !(changed[m->e[kept].left] && (m->e[kept].right == LR_OUT || changed[m->e[kept].right])))
+    kept++; /* the edges before the first derived again stay where they are */
+  for (int k = kept; k < m->ne; k++) {
     const lr_edge *e = &m->e[k];
     if (!(changed[e->left] && (e->right == LR_OUT || changed[e->right])))
       m->e[kept++] = *e;

@@ -61,7 +61,8 @@ void lr_force_work_free(lr_force_work *w);
 /* Writes -grad E to f (2 nv), the areas and perimeters, the edge units to w, plus, unless pol is
    NULL, the active forces: cell J pulls with F_a p_J, p_J = (cos th_J, sin th_J) given in pol
    (2 nc), shared equally among its n_J vertices (F_a / n_J each). The edges of m->e must be
-   current. Returns 0 or LR_ENOMEM. */
+   current, and w->stale set since the tissue edge or the unused slots last changed (a work
+   first used, or used with another mesh, is built afresh). Returns 0 or LR_ENOMEM. */
 int lr_forces(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w, double *f,
               const double *pol, double f_a);
 

@@ -150,11 +150,11 @@ int lr_mesh_cell_valid(const lr_mesh *m, int c)
   return m->cn[c] >= 3 && lr_mesh_area(m, c) > 0 && lr_mesh_cell_simple(m, c);
 }
 
-int lr_mesh_cell_simple(const lr_mesh *m, int c)
+int lr_mesh_cell_simple(const lr_mesh *m, int c) { return star_shaped(m, c) || !lr_mesh_cell_crosses(m, c); }
+
+int lr_mesh_cell_crosses(const lr_mesh *m, int c)
 {
   int n = m->cn[c];
-  if (star_shaped(m, c))
-    return 1;
   const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
   for (int i = 0; i < n; i++)
     for (int j = i + 2; j < n; j++) {
@@ -162,9 +162,9 @@ int lr_mesh_cell_simple(const lr_mesh *m, int c)
         continue; /* adjacent through the wrap-around */
       if (segments_cross(m->x + 2 * l[i], m->x + 2 * l[(i + 1) % n], m->x + 2 * l[j],
                          m->x + 2 * l[(j + 1) % n]))
-        return 0;
+        return 1;
     }
-  return 1;
+  return 0;
 }
 
 int lr_mesh_edge_face(const lr_mesh *m, int a, int b)

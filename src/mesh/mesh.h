@@ -103,6 +103,10 @@ int lr_mesh_cell_valid(const lr_mesh *m, int c);
 /* The same for a cell of at least three vertices already known to have positive area. */
 int lr_mesh_cell_simple(const lr_mesh *m, int c);
 
+/* 1 when two non-adjacent edges of cell c cross (the pairwise test of lr_mesh_cell_simple,
+   without its star-shaped shortcut). */
+int lr_mesh_cell_crosses(const lr_mesh *m, int c);
+
 /* The cell whose counter-clockwise list has the edge a -> b, or LR_OUT. */
 int lr_mesh_edge_face(const lr_mesh *m, int a, int b);
 

@@ -38,9 +38,9 @@ int lr_cell_margin(const lr_mesh *m, int c, double *margin)
   double L = sqrt(len2_max), convex = turn_min > 0 ? 0.5 * (sqrt(L * L + turn_min) - L) : 0;
   double star = cross_min > 0 && crossings == 1 ? sqrt(r2_max + cross_min) - sqrt(r2_max) : 0;
   *margin = convex > star ? convex : star;
-  if (turn_min > 0 || star > 0)
-    return 1;
-  return lr_mesh_cell_simple(m, c); /* concave, not star-shaped from k: the full test */
+  if (turn_min > 0 || (cross_min > 0 && crossings == 1))
+    return 1; /* convex, or star-shaped from k (lr_mesh_cell_simple's shortcut, taken here) */
+  return !lr_mesh_cell_crosses(m, c); /* the full test */
 }
 
 /* Queues the cells of vertex v for the next pass of the fold guard. */

@@ -50,7 +50,7 @@ struct lr_runfile {
   double last_flush; /* wall clock of the last flush, s */
   char path[4096];
   int nv, nc, nr;
-  long frames, events, index_total;
+  long frames, index_total;
   hid_t ds[LR_NDATASETS]; /* kept open: a closed dataset would recompress its chunk every frame */
   /* a ring of frames: the simulation packs slot (head + queued) % LR_FRAME_SLOTS while the
      writer appends slot head; several, as a flush (it compresses every open chunk) takes as
@@ -58,7 +58,7 @@ struct lr_runfile {
   frame slot[LR_FRAME_SLOTS];
   int head;
   pthread_t writer;
-  pthread_mutex_t lock;   /* guards head, queued, stop, failed and failed_frame */
+  pthread_mutex_t lock;   /* guards head, queued, stop and the failed_ fields */
   pthread_cond_t changed;
   int threaded, queued, stop, failed, failed_errno;
   long failed_frame;
@@ -361,7 +361,6 @@ static int pack(lr_runfile *f, lr_sim *s, frame *fr)
     memcpy(fr->ev_i + ne + 4 * k, cells, sizeof cells);
   }
   fr->nev = ne;
-  f->events += s->nevents;
   lr_sim_clear_events(s);
   return LR_OK;
 }

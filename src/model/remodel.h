@@ -8,8 +8,9 @@
    a vertex; a young edge only once it has collapsed), at most one change per cell per step; a
    T1 that would split the tissue cuts the junction instead (unless it would wound it); without
    a T1, parts of the tissue edge that meet zip; small three-edge holes close. Updates the edge
-   lists and the friction weights, logs the events (after t = 0), marks the contact list stale
-   and voids the changed cells' fold-guard margins. `moved` bounds how far any vertex moved
+   lists and the friction weights, logs the events (after t = 0), marks stale the wet solve's
+   blocks (any change) and the contact and confinement lists (a change of the tissue edge), and
+   voids the changed cells' fold-guard margins. `moved` bounds how far any vertex moved
    since the last force evaluation (whose edge lengths rule out the long edges). LR_ENOMEM
    when out of memory. */
 int lr_remodel(lr_sim *s, double moved);

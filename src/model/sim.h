@@ -39,7 +39,8 @@ typedef struct {
                        oscillation test) */
   double *v_prev2;  /* 2nv those of the one before (wet initial guess) */
   int evaluated;    /* f, v, cvel are those of the current positions */
-  lr_force_work fw; /* areas, perimeters, edge units of the last force evaluation */
+  lr_force_work fw; /* areas, perimeters, edge units of the last force evaluation; the
+                       confinement's vertex list */
   double *margin;   /* nc: how far each cell's vertices may still move before it could fold
                        (fold guard) */
   double *move2;    /* nv: squared move of each vertex in the last move (for the guard) */

@@ -78,6 +78,23 @@ static void test_forces(lr_geometry g, double r_in, double r_out, const char *wh
   lr_sim_free(s);
 }
 
+/* |f - A v| / |f| for the wet operator A v = xi w v - eta sum_j t_ij (t_ij . (v_j - v_i)), with
+   the viscous part from lr_viscous_force (edge units taken from the positions), not from the
+   solver's own edge loop. */
+static double wet_residual(const lr_mesh *m, const double *w, double xi, double eta, const double *v,
+                           const double *f)
+{
+  size_t n2 = (size_t)m->nv * 2;
+  double *visc = malloc(n2 * sizeof *visc), rn = 0, fn = 0;
+  lr_viscous_force(m, eta, v, visc);
+  for (size_t i = 0; i < n2; i++) {
+    double r = f[i] - (xi * w[i / 2] * v[i] - visc[i]);
+    rn += r * r, fn += f[i] * f[i];
+  }
+  free(visc);
+  return sqrt(rn / fn);
+}
+
 static void test_viscous(void)
 {
   lr_sim *s = make(LR_GEOM_DISK, 0, 50, 2, 0.7);
@@ -100,7 +117,7 @@ static void test_viscous(void)
 
   /* the wet solve: residual below tolerance; eta = 0 reproduces the dry velocities */
   double *f = malloc((size_t)n2 * sizeof *f), *w = malloc((size_t)m->nv * sizeof *w);
-  double *vd = malloc((size_t)n2 * sizeof *vd), *r = malloc((size_t)n2 * sizeof *r);
+  double *vd = malloc((size_t)n2 * sizeof *vd);
   shake(s, 1.0);
   lr_force_work fw = {0};
   lr_forces(m, &s->mech, &fw, f, s->pol, 32.9);
@@ -108,11 +125,7 @@ static void test_viscous(void)
   memset(v, 0, (size_t)n2 * sizeof *v);
   lr_wet_solver ws = {0};
   TAP_OK(lr_velocity_wet(&ws, m, fw.edge_u, w, 1, 0.7, f, 1e-10, v) == 0);
-  lr_wet_apply(m, fw.edge_u, w, 1, 0.7, v, r);
-  double rn = 0, fn = 0;
-  for (int i = 0; i < n2; i++)
-    rn += (f[i] - r[i]) * (f[i] - r[i]), fn += f[i] * f[i];
-  tap_ok(sqrt(rn / fn) <= 1e-10, "wet solve residual |F - A v| / |F| below its tolerance");
+  tap_ok(wet_residual(m, w, 1, 0.7, v, f) <= 1e-10, "wet solve residual |F - A v| / |F| below its tolerance");
   printf("# CG iterations from rest: %d\n", ws.iterations);
   /* the preconditioner kept from that geometry (it is refreshed every LR_WET_REFRESH solves)
      on a shaken one: still to tolerance */
@@ -123,11 +136,7 @@ static void test_viscous(void)
   int age = ws.age;
   memset(v, 0, (size_t)n2 * sizeof *v);
   TAP_OK(lr_velocity_wet(&ws, m, fw.edge_u, w, 1, 0.7, f, 1e-10, v) == 0);
-  lr_wet_apply(m, fw.edge_u, w, 1, 0.7, v, r);
-  rn = 0, fn = 0;
-  for (int i = 0; i < n2; i++)
-    rn += (f[i] - r[i]) * (f[i] - r[i]), fn += f[i] * f[i];
-  tap_ok(age == 1 && ws.age == 2 && sqrt(rn / fn) <= 1e-10,
+  tap_ok(age == 1 && ws.age == 2 && wet_residual(m, w, 1, 0.7, v, f) <= 1e-10,
          "with the preconditioner of another geometry the residual is still below its tolerance");
   /* a guess wrong at one vertex only (as after a T1): the local relaxation mends it without
      iterating over the whole mesh; the same guess without it takes CG iterations */
@@ -142,11 +151,7 @@ static void test_viscous(void)
     ws.no_relax = k;
     TAP_OK(lr_velocity_wet(&ws, m, fw.edge_u, w, 1, 0.7, f, 1e-8, v) == 0);
     its[k] = ws.iterations, relaxed[k] = ws.relaxed;
-    lr_wet_apply(m, fw.edge_u, w, 1, 0.7, v, r);
-    rn = 0;
-    for (int i = 0; i < n2; i++)
-      rn += (f[i] - r[i]) * (f[i] - r[i]);
-    res[k] = sqrt(rn / fn);
+    res[k] = wet_residual(m, w, 1, 0.7, v, f);
   }
   ws.no_relax = 0;
   printf("# one wrong vertex: %d CG iterations after %ld local relaxations; %d without; residuals %g %g\n",
@@ -195,7 +200,7 @@ static void test_viscous(void)
   tap_close(vd[2 * last + 1], 32.9 * sin(0.3), 1e-12, "free speed of a polarised tissue is v_a (y)");
   lr_wet_solver_free(&ws);
   lr_force_work_free(&fw);
-  free(v), free(out), free(f), free(w), free(vd), free(r);
+  free(v), free(out), free(f), free(w), free(vd);
   lr_sim_free(s);
 }
 

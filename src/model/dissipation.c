@@ -41,16 +41,6 @@ void lr_velocity_dry(const lr_mesh *m, const double *w, double xi, const double 
   }
 }
 
-void lr_wet_apply(const lr_mesh *m, const double *t, const double *w, double xi, double eta,
-                  const double *v, double *y)
-{
-  for (int i = 0; i < m->nv; i++) {
-    y[2 * i] = xi * w[i] * v[2 * i];
-    y[2 * i + 1] = xi * w[i] * v[2 * i + 1];
-  }
-  add_edges(m, t, eta, v, y);
-}
-
 void lr_viscous_force(const lr_mesh *m, double eta, const double *v, double *out)
 {
   memset(out, 0, (size_t)m->nv * 2 * sizeof *out);

@@ -45,10 +45,6 @@ void lr_velocity_dry(const lr_mesh *m, const double *w, double xi, const double 
 int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const double *w, double xi,
                     double eta, const double *f, double tol, double *v);
 
-/* y = A v for the wet operator (for tests and residuals), t as for lr_velocity_wet. */
-void lr_wet_apply(const lr_mesh *m, const double *t, const double *w, double xi, double eta,
-                  const double *v, double *y);
-
 /* The viscous force on each vertex, eta sum_j t_ij (t_ij . (v_j - v_i)) (for tests). */
 void lr_viscous_force(const lr_mesh *m, double eta, const double *v, double *out);
 

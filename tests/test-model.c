@@ -236,6 +236,108 @@ static void test_relaxation(void)
   lr_sim_free(s);
 }
 
+static double rms_speed(const lr_mesh *m, const double *v)
+{
+  double sum = 0;
+  for (int i = 0; i < 2 * m->nv; i++)
+    sum += v[i] * v[i];
+  return sqrt(sum / m->nv);
+}
+
+/* Forces of the passive energy (no traction) at x + h u. */
+static void forces_at(lr_sim *s, lr_force_work *fw, const double *x, double h, const double *u, double *f)
+{
+  for (int i = 0; i < 2 * s->mesh->nv; i++)
+    s->mesh->x[i] = x[i] + h * u[i];
+  lr_forces(s->mesh, &s->mech, fw, f, NULL, 0);
+}
+
+/* The largest relaxation rate of the dry model x' = (xi W)^-1 F(x) at the current positions:
+   the largest eigenvalue of H u = lambda xi W u (H the energy's Hessian), by power iteration on
+   (xi W)^-1 H with H u from central differences of the forces, lambda the Rayleigh quotient. */
+static double stiffest_rate(lr_sim *s)
+{
+  lr_mesh *m = s->mesh;
+  size_t n2 = 2 * (size_t)m->nv;
+  double *x = malloc(n2 * sizeof *x), *u = malloc(n2 * sizeof *u), *fp = malloc(n2 * sizeof *fp);
+  double *fm = malloc(n2 * sizeof *fm), lambda = 0, h = 1e-6;
+  memcpy(x, m->x, n2 * sizeof *x);
+  lr_force_work fw = {0};
+  gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+  for (size_t i = 0; i < n2; i++)
+    u[i] = gsl_ran_flat(r, -1, 1);
+  for (int it = 0; it < 400; it++) {
+    double uu = 0;
+    for (size_t i = 0; i < n2; i++)
+      uu += u[i] * u[i];
+    for (size_t i = 0; i < n2; i++)
+      u[i] /= sqrt(uu);
+    forces_at(s, &fw, x, h, u, fp);
+    forces_at(s, &fw, x, -h, u, fm);
+    double uhu = 0, umu = 0;
+    for (size_t i = 0; i < n2; i++) {
+      double hu = -(fp[i] - fm[i]) / (2 * h), mi = s->p.xi * s->w[i / 2];
+      uhu += u[i] * hu, umu += mi * u[i] * u[i];
+      u[i] = hu / mi;
+    }
+    lambda = uhu / umu;
+  }
+  memcpy(m->x, x, n2 * sizeof *x);
+  lr_force_work_free(&fw);
+  gsl_rng_free(r);
+  free(x), free(u), free(fp), free(fm);
+  return lambda;
+}
+
+/* A time step beyond explicit Euler's stability limit (lambda dt = 2.5 > 2 in the stiffest
+   mode, lambda measured here): plain Euler diverges from the relaxed tissue, the simulator's
+   steps must still relax it as a gradient flow does (its velocities and energy fall; the
+   old test, substeps only for moves beyond the cap, let the mode grow to 17 um/h rms). */
+static void test_beyond_stability(void)
+{
+  lr_sim *s = make(LR_GEOM_DOUBLE, 90, 100, 1, 0);
+  lr_mesh *m = s->mesh;
+  s->p.v_a_um_per_h = 0, s->p.mu_a_per_h = 0; /* passive from here on */
+  double lambda = stiffest_rate(s), dt = 2.5 / lambda;
+  printf("# dry double ring after the relaxation: lambda_max = %.0f /h, dt = %.6f h\n", lambda, dt);
+  size_t n2 = 2 * (size_t)m->nv;
+  double *x = malloc(n2 * sizeof *x), *f = malloc(n2 * sizeof *f), *v = malloc(n2 * sizeof *v);
+  double *x0 = malloc(n2 * sizeof *x0);
+  memcpy(x, m->x, n2 * sizeof *x);
+  memcpy(x0, m->x, n2 * sizeof *x0);
+  lr_force_work fw = {0};
+  double start = 0, end = 0;
+  int k = 0;
+  for (; k < 200 && !(end > 1e3 * start); k++) {
+    forces_at(s, &fw, x, 0, x, f);
+    lr_velocity_dry(m, s->w, s->p.xi, f, v);
+    if (k == 0)
+      start = rms_speed(m, v);
+    end = rms_speed(m, v);
+    for (size_t i = 0; i < n2; i++)
+      x[i] += dt * v[i];
+  }
+  printf("# plain Euler: rms vertex speed %.3g -> %.3g um/h in %d steps\n", start, end, k);
+  tap_ok(!(end <= 1e3 * start), "beyond dt = 2 / lambda_max plain explicit Euler diverges (control)");
+  memcpy(m->x, x0, n2 * sizeof *x0); /* the relaxed tissue again */
+  lr_error err;
+  s->p.dt_h = dt;
+  double e0 = lr_energy(m, &s->mech);
+  int st = lr_sim_velocities(s, &err);
+  start = rms_speed(m, s->v);
+  for (k = 0; k < 400 && !st; k++)
+    st = lr_sim_step(s, &err);
+  st = st ? st : lr_sim_velocities(s, &err);
+  end = rms_speed(m, s->v);
+  printf("# rheo-sim's steps: rms vertex speed %.3g -> %.3g um/h in 400 steps, %ld substeps\n", start, end, s->substeps);
+  double e1 = lr_energy(m, &s->mech);
+  printf("# energy %.6g -> %.6g\n", e0, e1);
+  tap_ok(!st && end < start && e1 < e0, "and the simulator's steps relax the tissue (its speed and energy fall)");
+  lr_force_work_free(&fw);
+  free(x), free(x0), free(f), free(v);
+  lr_sim_free(s);
+}
+
 /* 8 h of a double ring, the mesh checked every 0.2 h. `rough`: softer cells that do not spread
    to the border, so that cracks open and zip, junctions split and holes close. */
 static void test_long_run(int rough)
@@ -704,6 +806,7 @@ int main(void)
   test_margin();
   test_viscous();
   test_relaxation();
+  test_beyond_stability();
   test_determinism();
   test_stale_margins(0);
   test_stale_margins(1);

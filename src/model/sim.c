@@ -67,8 +67,8 @@ int lr_sim_velocities(lr_sim *s, lr_error *err)
                           s->step, s->t, st == LR_ENOMEM ? "ran out of memory" : "did not converge",
                           s->wet.residual);
   } else {
-    double *last = s->v;
-    s->v = s->v_prev, s->v_prev = last;
+    double *oldest = s->v_prev2; /* the last two evaluations are kept (oscillation test) */
+    s->v_prev2 = s->v_prev, s->v_prev = s->v, s->v = oldest;
     lr_velocity_dry(m, s->w, s->p.xi, s->f, s->v);
   }
   cell_velocities(s);
@@ -164,22 +164,32 @@ int lr_sim_step(lr_sim *s, lr_error *err)
   int st = s->evaluated ? LR_OK : lr_sim_velocities(s, err);
   if (st)
     return st;
-  /* explicit Euler oscillates in the stiffest elastic modes once dt exceeds about 2 xi / K (the
-     dry model's narrow trains at dt = 0.0005 h); the oscillation shows as moves beyond the
-     cap by a vertex whose velocity turned back since the last step (period 2); such a step is
-     taken in substeps in which no vertex moves more than half the cap. A vertex that is fast
-     without turning back (after a T1) or that the fold guard held last step (it turns back
-     because it was held) is only capped, as in Chaste. */
+  /* Explicit Euler multiplies a mode of relaxation rate lambda by 1 - lambda dt per step: past
+     lambda dt = 2 the mode flips sign every step and grows. The stiffest modes (the area modes
+     of elongated cells on the tissue edge) stiffen as the trains stretch: in the dry double
+     ring lambda dt passes 2 within hours at dt = 0.0005 h (2.2 at 8 h, 2.4 at 16 h; wet 1.4 and
+     1.7), so the instability is watched for at every vertex, two ways:
+     - growth: the velocity's change turned back (dv_n . dv_(n-1) < 0) and grew, above a floor
+       of a thousandth of the cap per step: the step is taken in two halves, which turns the
+       factor to 1 - lambda dt / 2, inside (-1, 0) for lambda dt < 4;
+     - a move beyond the cap by a vertex whose velocity turned back: substeps in which no vertex
+       moves more than half the cap.
+     A vertex that is fast without turning back (after a T1) or that the fold guard held last
+     step (it turns back because it was held) is only capped, as in Chaste. */
   double dt = s->p.dt_h, cap = s->p.max_move_um, fastest = 0, t0 = s->t, lim = cap * cap / (dt * dt);
-  int oscillates = 0;
+  double floor2 = 1e-6 * lim;
+  int oscillates = 0, grows = 0;
   for (int i = 0; i < m->nv; i++) {
-    lr_v2 v = lr_v2_get(s->v, i);
-    double v2 = lr_v2_dot(v, v);
+    lr_v2 v = lr_v2_get(s->v, i), vp = lr_v2_get(s->v_prev, i);
+    lr_v2 d1 = v - vp, d0 = vp - lr_v2_get(s->v_prev2, i);
+    double v2 = lr_v2_dot(v, v), a2 = lr_v2_dot(d1, d1);
+    int free = !s->held[i];
     fastest = v2 > fastest ? v2 : fastest;
-    oscillates |= v2 > lim && lr_v2_dot(v, lr_v2_get(s->v_prev, i)) < 0 && !s->held[i];
+    oscillates |= free & (v2 > lim) & (lr_v2_dot(v, vp) < 0);
+    grows |= free & (a2 > floor2) & (a2 > lr_v2_dot(d0, d0)) & (lr_v2_dot(d1, d0) < 0);
   }
   fastest = sqrt(fastest) * dt;
-  int n = oscillates ? (int)fmin(ceil(2 * fastest / cap), LR_MAX_SUBSTEPS) : 1;
+  int n = oscillates ? (int)fmin(ceil(2 * fastest / cap), LR_MAX_SUBSTEPS) : grows ? 2 : 1;
   for (int j = 0; j < n; j++) {
     if (j > 0 && (st = lr_sim_velocities(s, err)))
       return st;

@@ -37,7 +37,7 @@ typedef struct {
   double *f, *v, *w; /* 2nv forces, 2nv velocities, nv friction weights */
   double *v_prev;   /* 2nv velocities of the evaluation before the last (wet initial guess,
                        oscillation test) */
-  double *v_prev2;  /* 2nv those of the one before (wet initial guess) */
+  double *v_prev2;  /* 2nv those of the one before (wet initial guess, oscillation test) */
   int evaluated;    /* f, v, cvel are those of the current positions */
   lr_force_work fw; /* areas, perimeters, edge units of the last force evaluation; the
                        confinement's vertex list */

@@ -33,6 +33,7 @@ src_libliverheo_a_SOURCES = \
 	src/model/sim.c src/model/sim.h \
 	src/model/guard.c src/model/guard.h \
 	src/model/remodel.c src/model/remodel.h \
+	src/model/stiffness.c src/model/stiffness.h \
 	src/kin/tensor.c src/kin/tensor.h \
 	src/kin/kinematics.c src/kin/kinematics.h \
 	src/kin/fields.c src/kin/fields.h \

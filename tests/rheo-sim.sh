@@ -16,6 +16,11 @@ check "6 frames: t = 0 and every 0.1 h" sh -c "h5dump -H -d /frames/time '$tmp/a
 check "parameters are attributes" sh -c "h5dump -a /parameters/v_a_um_per_h '$tmp/a.h5' | grep -q 32.9"
 check "the seed is an attribute" sh -c "h5dump -a /seed '$tmp/a.h5' | grep -q '(0): 3'"
 check "/numerics counts the 0.5 h / 0.0005 h = 1000 steps" sh -c "h5dump -a /numerics/steps '$tmp/a.h5' | grep -q '(0): 1000\$'"
+# the default time step is below explicit Euler's limit 2 / lambda of the wet model (the
+# hexagon's closed form tests the estimate, test-model); a dry run at dt = 0.002 h is not
+check "/numerics: dt times the stiffest rate, below 2 at the defaults" sh -c "h5dump -a /numerics/dt_times_stiffest_rate '$tmp/a.h5' | grep -Eq '\(0\): (0|1)\.'"
+"$bin/rheo-sim" $short --set eta=0 --set dt_h=0.002 --seed 3 -o "$tmp/s.h5"
+check "... and above 2 for a dry run at dt = 0.002 h" sh -c "h5dump -a /numerics/dt_times_stiffest_rate '$tmp/s.h5' | grep -Eq '\(0\): ([2-9]|[1-9][0-9]+)\.'"
 check "the default ini parses" "$bin/rheo-sim" "$top_srcdir/data/params/default.ini" $short -o "$tmp/d.h5"
 check "and matches the built-in defaults" h5diff "$tmp/d.h5" "$tmp/a.h5" /parameters /parameters
 

@@ -6,6 +6,7 @@
 #include "model/guard.h"
 #include "model/remodel.h"
 #include "model/sim.h"
+#include "model/stiffness.h"
 #include "meshes.h"
 #include "tap.h"
 
@@ -244,49 +245,56 @@ static double rms_speed(const lr_mesh *m, const double *v)
   return sqrt(sum / m->nv);
 }
 
-/* Forces of the passive energy (no traction) at x + h u. */
-static void forces_at(lr_sim *s, lr_force_work *fw, const double *x, double h, const double *u, double *f)
+/* One regular hexagon of circumradius r at A0 and P0 (so H = K_A g g^T + K_P h h^T, both along
+   the breathing mode rho: g = sqrt(3) r / 2 rho, h = rho, |rho|^2 = 6), alone (w = 1/6 at each
+   vertex): lambda = (3/4 K_A r^2 + K_P) |rho|^2 / (xi / 6 + eta mu), mu = 1 the breathing mode's
+   eigenvalue of sum_edges t t^T (each edge stretches at unit rate), by symmetry an eigenvector. */
+static void test_stiffest_rate(void)
 {
-  for (int i = 0; i < 2 * s->mesh->nv; i++)
-    s->mesh->x[i] = x[i] + h * u[i];
-  lr_forces(s->mesh, &s->mech, fw, f, NULL, 0);
+  const double r = 6, k_a = 3, k_p = 20;
+  lr_params p;
+  lr_params_default(&p);
+  p.geometry = LR_GEOM_DISK, p.r_out_um = 50;
+  lr_sim s = {.p = p};
+  lr_params_pattern(&p, &s.pattern);
+  lr_mesh *m = lr_mesh_alloc(6, 1);
+  for (int i = 0; i < 6; i++) {
+    m->x[2 * i] = r * cos(M_PI / 3 * i), m->x[2 * i + 1] = r * sin(M_PI / 3 * i);
+    m->cv[i] = i;
+    m->vf[3 * i] = 0, m->vf[3 * i + 1] = LR_OUT, m->vf[3 * i + 2] = LR_OUT;
+  }
+  m->cn[0] = 6, m->ring[0] = 0;
+  lr_mesh_update_topology(m);
+  double a0 = 1.5 * sqrt(3) * r * r, w[6];
+  s.mesh = m, s.w = w;
+  s.mech = (lr_mechanics){&s.pattern, &a0, 6 * r, k_a, k_p, 0, 0, 0};
+  lr_friction_weights(m, w);
+  const double etas[2] = {0, 0.2};
+  for (int k = 0; k < 2; k++) {
+    s.p.xi = 1, s.p.eta = etas[k];
+    double want = (0.75 * k_a * r * r + k_p) * 6 / (1.0 / 6 + etas[k]);
+    char name[128];
+    snprintf(name, sizeof name, "stiffest rate of a regular hexagon, %s: (3/4 K_A r^2 + K_P) 6 / (xi/6 + eta)", k ? "wet" : "dry");
+    tap_close(lr_stiffest_rate(&s, 50) / want, 1, 1e-6, name);
+  }
+  lr_mesh_free(m);
 }
 
-/* The largest relaxation rate of the dry model x' = (xi W)^-1 F(x) at the current positions:
-   the largest eigenvalue of H u = lambda xi W u (H the energy's Hessian), by power iteration on
-   (xi W)^-1 H with H u from central differences of the forces, lambda the Rayleigh quotient. */
-static double stiffest_rate(lr_sim *s)
+/* Measuring the stiffest rate in the middle of a run leaves the run's bits. */
+static void test_stiffest_rate_keeps_run(void)
 {
-  lr_mesh *m = s->mesh;
-  size_t n2 = 2 * (size_t)m->nv;
-  double *x = malloc(n2 * sizeof *x), *u = malloc(n2 * sizeof *u), *fp = malloc(n2 * sizeof *fp);
-  double *fm = malloc(n2 * sizeof *fm), lambda = 0, h = 1e-6;
-  memcpy(x, m->x, n2 * sizeof *x);
-  lr_force_work fw = {0};
-  gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
-  for (size_t i = 0; i < n2; i++)
-    u[i] = gsl_ran_flat(r, -1, 1);
-  for (int it = 0; it < 400; it++) {
-    double uu = 0;
-    for (size_t i = 0; i < n2; i++)
-      uu += u[i] * u[i];
-    for (size_t i = 0; i < n2; i++)
-      u[i] /= sqrt(uu);
-    forces_at(s, &fw, x, h, u, fp);
-    forces_at(s, &fw, x, -h, u, fm);
-    double uhu = 0, umu = 0;
-    for (size_t i = 0; i < n2; i++) {
-      double hu = -(fp[i] - fm[i]) / (2 * h), mi = s->p.xi * s->w[i / 2];
-      uhu += u[i] * hu, umu += mi * u[i] * u[i];
-      u[i] = hu / mi;
-    }
-    lambda = uhu / umu;
+  lr_sim *a = make(LR_GEOM_DOUBLE, 90, 100, 2, 0.2), *b = make(LR_GEOM_DOUBLE, 90, 100, 2, 0.2);
+  lr_error err;
+  int st = 0;
+  for (int k = 0; k < 400 && !st; k++) {
+    st |= lr_sim_step(a, &err) | lr_sim_step(b, &err);
+    if (k == 200)
+      st |= isnan(lr_stiffest_rate(b, 20));
   }
-  memcpy(m->x, x, n2 * sizeof *x);
-  lr_force_work_free(&fw);
-  gsl_rng_free(r);
-  free(x), free(u), free(fp), free(fm);
-  return lambda;
+  tap_ok(!st && a->mesh->nv == b->mesh->nv &&
+             memcmp(a->mesh->x, b->mesh->x, (size_t)a->mesh->nv * 2 * sizeof(double)) == 0,
+         "a run that measures its stiffest rate keeps its bits");
+  lr_sim_free(a), lr_sim_free(b);
 }
 
 /* A time step beyond explicit Euler's stability limit (lambda dt = 2.5 > 2 in the stiffest
@@ -298,7 +306,7 @@ static void test_beyond_stability(void)
   lr_sim *s = make(LR_GEOM_DOUBLE, 90, 100, 1, 0);
   lr_mesh *m = s->mesh;
   s->p.v_a_um_per_h = 0, s->p.mu_a_per_h = 0; /* passive from here on */
-  double lambda = stiffest_rate(s), dt = 2.5 / lambda;
+  double lambda = lr_stiffest_rate(s, 400), dt = 2.5 / lambda;
   printf("# dry double ring after the relaxation: lambda_max = %.0f /h, dt = %.6f h\n", lambda, dt);
   size_t n2 = 2 * (size_t)m->nv;
   double *x = malloc(n2 * sizeof *x), *f = malloc(n2 * sizeof *f), *v = malloc(n2 * sizeof *v);
@@ -309,7 +317,8 @@ static void test_beyond_stability(void)
   double start = 0, end = 0;
   int k = 0;
   for (; k < 200 && !(end > 1e3 * start); k++) {
-    forces_at(s, &fw, x, 0, x, f);
+    memcpy(m->x, x, n2 * sizeof *x);
+    lr_forces(m, &s->mech, &fw, f, NULL, 0);
     lr_velocity_dry(m, s->w, s->p.xi, f, v);
     if (k == 0)
       start = rms_speed(m, v);
@@ -806,6 +815,8 @@ int main(void)
   test_margin();
   test_viscous();
   test_relaxation();
+  test_stiffest_rate();
+  test_stiffest_rate_keeps_run();
   test_beyond_stability();
   test_determinism();
   test_stale_margins(0);

@@ -6,6 +6,7 @@
 #include "io/paramfile.h"
 #include "io/runfile.h"
 #include "model/sim.h"
+#include "model/stiffness.h"
 
 #include <getopt.h>
 #include <math.h>
@@ -166,6 +167,8 @@ int main(int argc, char **argv)
   if (progress)
     fputc('\n', stderr);
   int stopped = stop_signal, complete = st == LR_OK && !stopped;
+  if (complete) /* how close dt came to explicit Euler's limit, at the end (~0.2 s per 1e3 cells wet) */
+    s->stiffest_rate = lr_stiffest_rate(s, 200);
   int cst = lr_runfile_close(f, s, complete, st ? NULL : &err);
   if (stopped && !st) {
     fprintf(stderr, "%s: stopped by %s at t = %.4f h (step %ld of %ld); %s holds its frames, "
@@ -179,11 +182,13 @@ int main(int argc, char **argv)
   if (!quiet && !st)
     fprintf(stderr, "%s: %d cells, %ld steps in %.2f s; T1s bulk %ld, detach %ld, join %ld "
                     "(%ld refused); zips %ld, splits %ld, holes closed %ld; %ld substeps, %ld capped "
-                    "and %ld held moves; %.1f CG iterations and %.0f local relaxations a step\n",
+                    "and %ld held moves; %.1f CG iterations and %.0f local relaxations a step; "
+                    "stiffest mode at the end %.0f /h, dt times it %.2f (stable below 2)\n",
             prog, s->mesh->nc, nsteps, now() - t0, s->n_t1[0], s->n_t1[1], s->n_t1[2],
             s->refused_t1, s->n_t1[LR_T1_ZIP], s->n_t1[LR_T1_SPLIT], s->holes_closed,
             s->substeps, s->capped_moves, s->held_moves,
-            (double)s->cg_iterations / (nsteps + 1), (double)s->relaxations / (nsteps + 1));
+            (double)s->cg_iterations / (nsteps + 1), (double)s->relaxations / (nsteps + 1),
+            s->stiffest_rate, s->stiffest_rate * p.dt_h);
   lr_sim_free(s);
   if (st)
     return lr_cli_fail(prog, st == LR_EIO ? LR_EXIT_IO : LR_EXIT_DATA, "%s", err.msg);

@@ -422,6 +422,11 @@ int lr_runfile_close(lr_runfile *f, const lr_sim *s, int complete, lr_error *err
     const char *names[7] = {"steps", "substeps", "capped_moves", "held_moves", "refused_t1", "cg_iterations", "relaxations"};
     for (int k = 0; k < 7 && g >= 0; k++)
       attr_num(g, names[k], H5T_NATIVE_LLONG, &counts[k]);
+    if (g >= 0 && isfinite(s->stiffest_rate)) {
+      double dt_rate = s->p.dt_h * s->stiffest_rate;
+      attr_num(g, "stiffest_rate_per_h", H5T_NATIVE_DOUBLE, &s->stiffest_rate);
+      attr_num(g, "dt_times_stiffest_rate", H5T_NATIVE_DOUBLE, &dt_rate);
+    }
     if (g < 0 || H5Gclose(g) < 0)
       st = lr_error_set(err, LR_EIO, "%s: cannot write /numerics", f->path);
   }

@@ -237,6 +237,7 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
   }
   s->p = *p;
   s->seed = seed;
+  s->stiffest_rate = NAN;
   s->rng = gsl_rng_alloc(gsl_rng_mt19937);
   if (!s->rng) {
     lr_error_set(err, LR_ENOMEM, "out of memory");

@@ -75,6 +75,8 @@ typedef struct {
   long held_moves;  /* vertices held back because their move would fold a cell */
   long cg_iterations;
   long relaxations;  /* local relaxations of the wet solves (vertices) */
+  double stiffest_rate; /* 1/h, the stiffest mode's relaxation rate where the caller measured it
+                           (lr_stiffest_rate, the run file's /numerics); NaN until then */
 } lr_sim;
 
 /* Builds the initial tissue (seed points, Voronoi, A0 noise, random polarities) and relaxes it

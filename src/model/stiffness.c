@@ -1,0 +1,103 @@
+/* The stiffest mode's relaxation rate by power iteration. */
+#include "model/stiffness.h"
+
+#include <gsl/gsl_rng.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct {
+  lr_sim *s;
+  lr_force_work fw;
+  lr_contact contact; /* its own, rebuilt at every call: the run's Verlet list is not touched */
+  const double *x;    /* the positions */
+} probe;
+
+/* Passive forces at x + h u (no traction: it does not depend on the positions). */
+static int forces_at(probe *p, double h, const double *u, double *f)
+{
+  lr_mesh *m = p->s->mesh;
+  for (int i = 0; i < 2 * m->nv; i++)
+    m->x[i] = p->x[i] + h * u[i];
+  if (lr_forces(m, &p->s->mech, &p->fw, f, NULL, 0))
+    return LR_ENOMEM;
+  return isnan(lr_contact_forces(&p->contact, m, f)) ? LR_ENOMEM : LR_OK;
+}
+
+/* u . A u */
+static double dissipation(const lr_sim *s, const double *t, const double *u)
+{
+  const lr_mesh *m = s->mesh;
+  double sum = 0;
+  for (int i = 0; i < m->nv; i++)
+    sum += s->p.xi * s->w[i] * (u[2 * i] * u[2 * i] + u[2 * i + 1] * u[2 * i + 1]);
+  if (s->p.eta > 0)
+    for (int k = 0; k < m->ne; k++) {
+      int a = m->e[k].a, b = m->e[k].b;
+      double d = t[2 * k] * (u[2 * a] - u[2 * b]) + t[2 * k + 1] * (u[2 * a + 1] - u[2 * b + 1]);
+      sum += s->p.eta * d * d;
+    }
+  return sum;
+}
+
+double lr_stiffest_rate(lr_sim *s, int iterations)
+{
+  lr_mesh *m = s->mesh;
+  size_t n2 = 2 * (size_t)m->nv;
+  double *x = malloc(n2 * sizeof *x), *u = malloc(n2 * sizeof *u), *hu = malloc(n2 * sizeof *hu);
+  double *fm = malloc(n2 * sizeof *fm), *t = malloc(2 * (size_t)m->ne * sizeof *t), lambda = NAN;
+  probe p;
+  memset(&p, 0, sizeof p);
+  p.s = s, p.x = x;
+  lr_wet_solver ws;
+  memset(&ws, 0, sizeof ws);
+  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+  p.contact.delta = s->contact.delta, p.contact.k = s->contact.k; /* skin 0: built at every call */
+  p.contact.max_move = s->contact.max_move, p.contact.stale = 1;
+  if (!x || !u || !hu || !fm || !t || !rng)
+    goto done;
+  memcpy(x, m->x, n2 * sizeof *x);
+  if (forces_at(&p, 0, u, hu)) /* the edge units at the positions (u is not read at h = 0) */
+    goto done;
+  memcpy(t, p.fw.edge_u, 2 * (size_t)m->ne * sizeof *t);
+  gsl_rng_set(rng, 1);
+  for (size_t i = 0; i < n2; i++)
+    u[i] = lr_mesh_vertex_free(m, (int)(i / 2)) ? 0 : gsl_rng_uniform(rng) - 0.5;
+  double h = 1e-6; /* um, against lengths of ~10 um: truncation and round-off both ~1e-10 */
+  for (int it = 0; it < iterations; it++) {
+    double uu = 0;
+    for (size_t i = 0; i < n2; i++)
+      uu += u[i] * u[i];
+    if (!(uu > 0))
+      break;
+    for (size_t i = 0; i < n2; i++)
+      u[i] /= sqrt(uu);
+    if (forces_at(&p, h, u, hu) || forces_at(&p, -h, u, fm)) {
+      lambda = NAN;
+      break;
+    }
+    double uhu = 0;
+    for (size_t i = 0; i < n2; i++)
+      hu[i] = -(hu[i] - fm[i]) / (2 * h), uhu += u[i] * hu[i];
+    lambda = uhu / dissipation(s, t, u);
+    /* u <- A^-1 H u */
+    if (s->p.eta > 0) {
+      memset(u, 0, n2 * sizeof *u);
+      ws.stale = 1;
+      if (lr_velocity_wet(&ws, m, t, s->w, s->p.xi, s->p.eta, hu, 1e-10, u) == LR_ENOMEM) {
+        lambda = NAN;
+        break;
+      }
+    } else
+      lr_velocity_dry(m, s->w, s->p.xi, hu, u);
+  }
+done:
+  if (x)
+    memcpy(m->x, x, n2 * sizeof *x);
+  lr_force_work_free(&p.fw);
+  lr_contact_free(&p.contact);
+  lr_wet_solver_free(&ws);
+  gsl_rng_free(rng);
+  free(x), free(u), free(hu), free(fm), free(t);
+  return lambda;
+}

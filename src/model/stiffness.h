@@ -1,0 +1,17 @@
+/* The relaxation rate of the stiffest elastic mode, which bounds explicit Euler's time step:
+   a mode of rate lambda is multiplied by 1 - lambda dt per step, stable for dt lambda < 2. */
+#ifndef LR_STIFFNESS_H
+#define LR_STIFFNESS_H
+
+#include "model/sim.h"
+
+/* The largest lambda of H u = lambda A u at the current positions: H the Hessian of the passive
+   energy (area, perimeter, line tension, confinement, contact), A the dissipation matrix (xi W
+   dry; xi W + eta sum_edges t t^T over the edge differences, wet). Power iteration on A^-1 H,
+   H u from central differences of the forces, lambda the Rayleigh quotient u.Hu / u.Au (a lower
+   bound that converges from below). The positions are put back bit for bit and the
+   simulation's own work (contact list, force and wet-solve state) is not touched, so a run
+   that calls it keeps its bits. Returns lambda (1/h), or NaN when out of memory. */
+double lr_stiffest_rate(lr_sim *s, int iterations);
+
+#endif

@@ -1,10 +1,12 @@
 /* Benchmark of the simulator: cell-steps per second (cells x steps / wall second, one core, the
    best of three rounds, after 1.5 h of settling) for the dry and the wet model on the double
    ring and on disks of about 10^3 and 10^4 cells, and the wall time of a 48-hour double-ring run
-   with output every t_out; with each, the process's peak memory so far. Prints numbers only. */
+   with output every t_out; with each, dt times the stiffest mode's rate (explicit Euler is
+   stable below 2) and the process's peak memory so far. Prints numbers only. */
 #include "base/heap.h"
 #include "io/runfile.h"
 #include "model/sim.h"
+#include "model/stiffness.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -65,12 +67,14 @@ static void rate(const char *name, lr_geometry g, double r_out, double eta, doub
     double dt = now() - t0;
     best = dt < best ? dt : best;
   }
+  /* how close dt is to explicit Euler's limit (lambda dt < 2); not for the wet 1e4 disk (~3 s) */
+  double lambda = eta > 0 && s->mesh->nc > 5000 ? NAN : lr_stiffest_rate(s, 200);
   printf("%-24s %-3s %6d cells %6d steps %6.3f s %9.3g cell-steps/s %5.1f CG it/step %6.1f relaxed/step %5.2f substeps/step "
-         "%6.3f held/cell-step  peak RSS %.0f MB\n",
+         "%6.3f held/cell-step  dt lambda_max %4.2f  peak RSS %.0f MB\n",
          name, eta > 0 ? "wet" : "dry", s->mesh->nc, steps, best, (double)s->mesh->nc * steps / best,
          (double)(s->cg_iterations - it0) / (3.0 * steps), (double)(s->relaxations - rel0) / (3.0 * steps),
          (double)(s->substeps - sub0) / (3.0 * steps),
-         (double)(s->held_moves - held0) / (3.0 * steps * s->mesh->nc), peak_mb());
+         (double)(s->held_moves - held0) / (3.0 * steps * s->mesh->nc), p.dt_h * lambda, peak_mb());
   lr_sim_free(s);
 }
 
@@ -108,14 +112,17 @@ int main(void)
     if (!st && k % every == 0)
       st = lr_runfile_frame(f, s, &err);
   }
-  if (f)
+  if (f) {
+    if (!st)
+      s->stiffest_rate = lr_stiffest_rate(s, 200);
     lr_runfile_close(f, s, !st, NULL);
+  }
   remove(path);
   if (st)
     printf("48 h double ring: %s\n", err.msg);
   else
-    printf("48 h WT double ring (wet, %d cells, %ld steps, %ld frames): %.2f s wall\n", s->mesh->nc, n,
-           n / every + 1, now() - t0);
+    printf("48 h WT double ring (wet, %d cells, %ld steps, %ld frames): %.2f s wall, %ld substeps, dt lambda_max %.2f at the end\n",
+           s->mesh->nc, n, n / every + 1, now() - t0, s->substeps, p.dt_h * s->stiffest_rate);
   lr_sim_free(s);
   return 0;
 }

@@ -17,7 +17,7 @@ void lr_sim_free(lr_sim *s)
     return;
   lr_mesh_free(s->mesh);
   free(s->a0), free(s->theta), free(s->pol), free(s->f), free(s->v), free(s->v_prev), free(s->v_prev2), free(s->w), free(s->cvel);
-  free(s->scratch), free(s->touched), free(s->held), free(s->queued), free(s->guard_list), free(s->margin), free(s->move2), free(s->cell_move), free(s->events), free(s->x_old), free(s->born), free(s->partner);
+  free(s->scratch), free(s->touched), free(s->held), free(s->flips), free(s->queued), free(s->guard_list), free(s->margin), free(s->move2), free(s->cell_move), free(s->events), free(s->x_old), free(s->born), free(s->partner);
   free(s->edge_next), free(s->edge_start);
   lr_wet_solver_free(&s->wet);
   lr_force_work_free(&s->fw);
@@ -170,8 +170,11 @@ int lr_sim_step(lr_sim *s, lr_error *err)
      ring lambda dt passes 2 within hours at dt = 0.0005 h (2.2 at 8 h, 2.4 at 16 h; wet 1.4 and
      1.7), so the instability is watched for at every vertex, two ways:
      - growth: the velocity's change turned back (dv_n . dv_(n-1) < 0) and grew, above a floor
-       of a thousandth of the cap per step: the step is taken in two halves, which turns the
-       factor to 1 - lambda dt / 2, inside (-1, 0) for lambda dt < 4;
+       of a thousandth of the cap per step, in about four steps running (a count per vertex
+       that such a step raises and any other lowers: an unstable mode does it every step, the
+       flows of a fluid tissue now and then, which at one step in a row would halve a fifth to
+       half of a 1e3-cell disk's steps for nothing): the step is taken in two halves, which
+       turns the factor to 1 - lambda dt / 2, inside (-1, 0) for lambda dt < 4;
      - a move beyond the cap by a vertex whose velocity turned back: substeps in which no vertex
        moves more than half the cap.
      A vertex that is fast without turning back (after a T1) or that the fold guard held last
@@ -186,7 +189,10 @@ int lr_sim_step(lr_sim *s, lr_error *err)
     int free = !s->held[i];
     fastest = v2 > fastest ? v2 : fastest;
     oscillates |= free & (v2 > lim) & (lr_v2_dot(v, vp) < 0);
-    grows |= free & (a2 > floor2) & (a2 > lr_v2_dot(d0, d0)) & (lr_v2_dot(d1, d0) < 0);
+    int flip = free & (a2 > floor2) & (a2 > lr_v2_dot(d0, d0)) & (lr_v2_dot(d1, d0) < 0);
+    int count = s->flips[i] + (flip ? 1 : s->flips[i] > 0 ? -1 : 0);
+    s->flips[i] = (unsigned char)(count < LR_FLIPS_UNSTABLE ? count : LR_FLIPS_UNSTABLE);
+    grows |= count >= LR_FLIPS_UNSTABLE;
   }
   fastest = sqrt(fastest) * dt;
   int n = oscillates ? (int)fmin(ceil(2 * fastest / cap), LR_MAX_SUBSTEPS) : grows ? 2 : 1;
@@ -276,6 +282,7 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
   s->scratch = malloc((size_t)m->nc * 3 * sizeof *s->scratch);
   s->touched = malloc((size_t)m->nc);
   s->held = calloc((size_t)m->nv, 1);
+  s->flips = calloc((size_t)m->nv, 1);
   s->queued = calloc((size_t)m->nc, 1);
   s->guard_list = malloc((size_t)m->nc * 2 * sizeof *s->guard_list);
   s->margin = calloc((size_t)m->nc, sizeof *s->margin); /* 0: checked at the first step */
@@ -291,7 +298,7 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
   s->v_prev = calloc((size_t)m->nv * 2, sizeof *s->v_prev);
   s->v_prev2 = calloc((size_t)m->nv * 2, sizeof *s->v_prev2);
   s->w = malloc((size_t)m->nv * sizeof *s->w);
-  if (!s->a0 || !s->theta || !s->pol || !s->cvel || !s->scratch || !s->touched || !s->held || !s->queued || !s->guard_list || !s->margin || !s->move2 || !s->cell_move || !s->x_old || !s->born || !s->partner || !s->edge_next || !s->edge_start || !s->f || !s->v || !s->v_prev || !s->v_prev2 || !s->w) {
+  if (!s->a0 || !s->theta || !s->pol || !s->cvel || !s->scratch || !s->touched || !s->held || !s->flips || !s->queued || !s->guard_list || !s->margin || !s->move2 || !s->cell_move || !s->x_old || !s->born || !s->partner || !s->edge_next || !s->edge_start || !s->f || !s->v || !s->v_prev || !s->v_prev2 || !s->w) {
     lr_error_set(err, LR_ENOMEM, "out of memory");
     lr_sim_free(s);
     return NULL;

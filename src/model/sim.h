@@ -24,6 +24,7 @@ typedef struct {
 } lr_event;
 
 #define LR_MAX_SUBSTEPS 64 /* most substeps one step is split into */
+#define LR_FLIPS_UNSTABLE 4 /* flips (see lr_sim) that mark a vertex oscillating unstably */
 
 typedef struct {
   lr_params p;
@@ -53,6 +54,8 @@ typedef struct {
   int *partner;     /* nv: the other end of that edge (-1: none) */
   char *touched;    /* nc: cell changed topology this step */
   char *held;       /* nv: vertex held back by the fold guard this step */
+  unsigned char *flips; /* nv: steps of late in which the vertex's velocity change turned back
+                           and grew (raised by one, lowered by any other step) */
   char *queued;     /* nc: cell queued for the fold guard's next pass */
   int *guard_list;  /* 2nc: the fold guard's cells to check, this pass and the next */
   int *edge_next;   /* nv: the next vertex along the tissue edge (hole search; -1 between) */

@@ -182,18 +182,27 @@ int lr_sim_step(lr_sim *s, lr_error *err)
   double dt = s->p.dt_h, cap = s->p.max_move_um, fastest = 0, t0 = s->t, lim = cap * cap / (dt * dt);
   double floor2 = 1e-6 * lim;
   int oscillates = 0, grows = 0;
+  const double *vel = s->v, *vel1 = s->v_prev, *vel2 = s->v_prev2;
+  const char *held = s->held;
+  unsigned char *flips = s->flips; /* locals: its char stores could alias everything else */
+  int flipping = s->n_flipping;
   for (int i = 0; i < m->nv; i++) {
-    lr_v2 v = lr_v2_get(s->v, i), vp = lr_v2_get(s->v_prev, i);
-    lr_v2 d1 = v - vp, d0 = vp - lr_v2_get(s->v_prev2, i);
-    double v2 = lr_v2_dot(v, v), a2 = lr_v2_dot(d1, d1);
-    int free = !s->held[i];
+    lr_v2 v = lr_v2_get(vel, i), vp = lr_v2_get(vel1, i);
+    lr_v2 d1 = v - vp, d0 = vp - lr_v2_get(vel2, i);
+    double v2 = lr_v2_dot(v, v), turn = lr_v2_dot(d1, d0);
     fastest = v2 > fastest ? v2 : fastest;
-    oscillates |= free & (v2 > lim) & (lr_v2_dot(v, vp) < 0);
-    int flip = free & (a2 > floor2) & (a2 > lr_v2_dot(d0, d0)) & (lr_v2_dot(d1, d0) < 0);
-    int count = s->flips[i] + (flip ? 1 : s->flips[i] > 0 ? -1 : 0);
-    s->flips[i] = (unsigned char)(count < LR_FLIPS_UNSTABLE ? count : LR_FLIPS_UNSTABLE);
-    grows |= count >= LR_FLIPS_UNSTABLE;
+    if (v2 > lim && lr_v2_dot(v, vp) < 0 && !held[i])
+      oscillates = 1;
+    if (turn < 0 || (flipping > 0 && flips[i])) { /* rare: 1 vertex-step in 1000 on the ring */
+      double a2 = lr_v2_dot(d1, d1);
+      int flip = turn < 0 && a2 > floor2 && a2 > lr_v2_dot(d0, d0) && !held[i];
+      int count = flips[i] + (flip ? 1 : flips[i] > 0 ? -1 : 0);
+      flipping += (count > 0) - (flips[i] > 0);
+      flips[i] = (unsigned char)(count < LR_FLIPS_UNSTABLE ? count : LR_FLIPS_UNSTABLE);
+      grows |= count >= LR_FLIPS_UNSTABLE;
+    }
   }
+  s->n_flipping = flipping;
   fastest = sqrt(fastest) * dt;
   int n = oscillates ? (int)fmin(ceil(2 * fastest / cap), LR_MAX_SUBSTEPS) : grows ? 2 : 1;
   for (int j = 0; j < n; j++) {

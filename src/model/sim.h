@@ -56,6 +56,7 @@ typedef struct {
   char *held;       /* nv: vertex held back by the fold guard this step */
   unsigned char *flips; /* nv: steps of late in which the vertex's velocity change turned back
                            and grew (raised by one, lowered by any other step) */
+  int n_flipping;   /* vertices with flips > 0 */
   char *queued;     /* nc: cell queued for the fold guard's next pass */
   int *guard_list;  /* 2nc: the fold guard's cells to check, this pass and the next */
   int *edge_next;   /* nv: the next vertex along the tissue edge (hole search; -1 between) */

@@ -68,7 +68,7 @@ static void rate(const char *name, lr_geometry g, double r_out, double eta, doub
     best = dt < best ? dt : best;
   }
   /* how close dt is to explicit Euler's limit (lambda dt < 2); not for the wet 1e4 disk (~3 s) */
-  double lambda = eta > 0 && s->mesh->nc > 5000 ? NAN : lr_stiffest_rate(s, 200);
+  double lambda = eta > 0 && s->mesh->nc > 5000 ? NAN : lr_stiffest_rate(s, 100);
   printf("%-24s %-3s %6d cells %6d steps %6.3f s %9.3g cell-steps/s %5.1f CG it/step %6.1f relaxed/step %5.2f substeps/step "
          "%6.3f held/cell-step  dt lambda_max %4.2f  peak RSS %.0f MB\n",
          name, eta > 0 ? "wet" : "dry", s->mesh->nc, steps, best, (double)s->mesh->nc * steps / best,
@@ -114,7 +114,7 @@ int main(void)
   }
   if (f) {
     if (!st)
-      s->stiffest_rate = lr_stiffest_rate(s, 200);
+      s->stiffest_rate = lr_stiffest_rate(s, 100);
     lr_runfile_close(f, s, !st, NULL);
   }
   remove(path);

@@ -167,8 +167,10 @@ int main(int argc, char **argv)
   if (progress)
     fputc('\n', stderr);
   int stopped = stop_signal, complete = st == LR_OK && !stopped;
-  if (complete) /* how close dt came to explicit Euler's limit, at the end (~0.2 s per 1e3 cells wet) */
-    s->stiffest_rate = lr_stiffest_rate(s, 200);
+  /* how close dt came to explicit Euler's limit, at the end: 100 iterations, within ~1% (a 1e3-cell
+     wet disk: 1532, 1548 and 1549 /h after 50, 200 and 1000), 5 ms on the default double ring */
+  if (complete)
+    s->stiffest_rate = lr_stiffest_rate(s, 100);
   int cst = lr_runfile_close(f, s, complete, st ? NULL : &err);
   if (stopped && !st) {
     fprintf(stderr, "%s: stopped by %s at t = %.4f h (step %ld of %ld); %s holds its frames, "

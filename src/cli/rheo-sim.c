@@ -168,7 +168,7 @@ int main(int argc, char **argv)
     fputc('\n', stderr);
   int stopped = stop_signal, complete = st == LR_OK && !stopped;
   /* how close dt came to explicit Euler's limit, at the end: 100 iterations, within ~1% (a 1e3-cell
-     wet disk: 1532, 1548 and 1549 /h after 50, 200 and 1000), 5 ms on the default double ring */
+     wet disk: 1532 and 1548 /h after 50 and 200, the same after 1000), 5 ms on the double ring */
   if (complete)
     s->stiffest_rate = lr_stiffest_rate(s, 100);
   int cst = lr_runfile_close(f, s, complete, st ? NULL : &err);

@@ -94,17 +94,32 @@ static int row(seeds *s, const lr_ring *r, double rr, int m, double phase, int r
   return LR_OK;
 }
 
-/* A ring's seeds: nrow rows of centres across its width, two ghost rows on either side. */
-static int ring_seeds(seeds *s, const lr_ring *r, int ring, double cell_area, double jitter,
-                      gsl_rng *rng)
+/* A ring's rows: nrow rows of centres h apart across its width, the ghost rows g apart beyond
+   its edges. Rows h apart hold centres cell_area / h apart along them; when that is much
+   longer than h (trains: a ring narrower than its cells), ghost rows h out would sit between
+   consecutive centres and cut them apart (cells with no vertex), so they go 0.6 times the
+   spacing out: the circle through two consecutive centres and the ghost between them then
+   holds no other point, and the centres stay Voronoi neighbours. */
+static void ring_rows(const lr_ring *r, double cell_area, int *nrow, double *h, double *g)
 {
   double a = sqrt(2 * cell_area / sqrt(3)); /* hexagon of area A has neighbour distance a */
   double w = r->r_out - r->r_in, hrow = sqrt(3) / 2 * a;
-  int nrow = (int)fmax(1, round(w / hrow));
-  double h = w / nrow, phase0 = gsl_rng_uniform(rng) * 2 * M_PI;
+  *nrow = (int)fmax(1, round(w / hrow));
+  *h = w / *nrow;
+  *g = fmax(*h, 0.6 * cell_area / *h);
+}
+
+/* A ring's seeds: its rows of centres, two ghost rows on either side. */
+static int ring_seeds(seeds *s, const lr_ring *r, int ring, double cell_area, double jitter,
+                      gsl_rng *rng)
+{
+  double a = sqrt(2 * cell_area / sqrt(3)), h, g;
+  int nrow;
+  ring_rows(r, cell_area, &nrow, &h, &g);
+  double phase0 = gsl_rng_uniform(rng) * 2 * M_PI;
   for (int j = -2; j < nrow + 2; j++) {
-    double rr = r->r_in + h * (j + 0.5);
-    int real = j >= 0 && j < nrow;
+    int real = j >= 0 && j < nrow, beyond = j < 0 ? j : j >= nrow ? j - nrow + 1 : 0;
+    double rr = r->r_in + h * (j + 0.5) + (g - h) * beyond; /* rows h apart, ghosts g apart */
     if (rr <= 0.25 * h)
       continue; /* no ghost rows inside a disk or a small hole */
     int m = (int)fmax(3, round(2 * M_PI * rr * h / cell_area));
@@ -112,9 +127,29 @@ static int ring_seeds(seeds *s, const lr_ring *r, int ring, double cell_area, do
     if (row(s, r, rr, m, phase, real, ring, real ? jitter * a : 0, rng))
       return LR_ENOMEM;
   }
-  if (r->r_in > 0 && r->r_in - 1.5 * h <= 0.25 * h) /* hole too small for ghost rows: one ghost at its centre */
+  if (r->r_in > 0 && r->r_in - 1.5 * h - 2 * (g - h) <= 0.25 * h) /* hole too small for ghost rows: one ghost at its centre */
     if (push(s, r->cx, r->cy, 0, ring))
       return LR_ENOMEM;
+  return LR_OK;
+}
+
+/* Concentric rings closer than their ghost rows reach: a ghost row in the middle of the gap
+   (each ring's ghosts past it are dropped), its points no farther apart than either ring's
+   outermost centres are from it, so that it walls the rings off. */
+static int gap_rows(seeds *s, const lr_pattern *p, double cell_area)
+{
+  for (int k = 0; k + 1 < p->nrings; k++) {
+    const lr_ring *r0 = &p->ring[k], *r1 = &p->ring[k + 1];
+    double h0, g0, h1, g1, gap = r1->r_in - r0->r_out;
+    int n0, n1;
+    ring_rows(r0, cell_area, &n0, &h0, &g0);
+    ring_rows(r1, cell_area, &n1, &h1, &g1);
+    if (gap >= g0 + g1)
+      continue;
+    double mid = r0->r_out + 0.5 * gap, reach = 0.5 * gap + 0.5 * fmin(h0, h1);
+    if (row(s, r0, mid, (int)fmax(3, ceil(2 * M_PI * mid / reach)), 0, 0, k, 0, NULL))
+      return LR_ENOMEM;
+  }
   return LR_OK;
 }
 
@@ -128,11 +163,19 @@ int lr_pattern_seeds(const lr_pattern *p, double cell_area, double jitter, gsl_r
     st = ring_seeds(&s, &p->ring[k], k, cell_area, jitter, rng);
     far = fmax(far, fabs(p->ring[k].cx) + fabs(p->ring[k].cy) + p->ring[k].r_out);
   }
+  if (p->kind == LR_GEOM_CONCENTRIC && !st)
+    st = gap_rows(&s, p, cell_area);
   /* the double ring holds one tissue: drop centres crowding an earlier ring's centres and ghosts
-     that fall inside the union of the rings or crowd a centre */
+     that fall inside the union of the rings or crowd a centre; concentric rings: ghosts nearer
+     another ring than their own (the gap rows wall them off) */
   for (int i = 0; i < s.n && !st; i++) {
     int keep = 1;
     double x = s.x[2 * i], y = s.x[2 * i + 1], gx, gy;
+    if (p->kind == LR_GEOM_CONCENTRIC && !s.real[i]) { /* a ghost nearer another ring */
+      double own = lr_pattern_distance(p, s.ring[i], x, y, &gx, &gy);
+      for (int k = 0; k < p->nrings && keep; k++)
+        keep = k == s.ring[i] || lr_pattern_distance(p, k, x, y, &gx, &gy) > own;
+    }
     if (p->kind == LR_GEOM_DOUBLE) {
       if (!s.real[i] && lr_pattern_distance(p, 0, x, y, &gx, &gy) < 0)
         keep = 0;

@@ -28,7 +28,7 @@ static lr_mesh *build(lr_geometry g, double r_in, double r_out)
   double *pts;
   int *real, *ring, n;
   lr_error err;
-  lr_pattern_seeds(&pat, p.cell_area_um2, 0.02, rng, &pts, &real, &ring, &n, &err);
+  lr_pattern_seeds(&pat, -1, p.cell_area_um2, 0.02, rng, &pts, &real, &ring, &n, &err);
   lr_mesh *m = lr_mesh_voronoi(pts, real, ring, n, &err);
   free(pts), free(real), free(ring);
   gsl_rng_free(rng);

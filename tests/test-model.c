@@ -347,6 +347,48 @@ static void test_beyond_stability(void)
   lr_sim_free(s);
 }
 
+/* Initial tissues of rings narrower than their cells (trains one cell across) and of close
+   concentric rings: each cell a valid polygon, every ring populated at about packing x area /
+   A0 cells, no cell touching another ring's (seedings that failed before: a ghost row between
+   consecutive centres left cells without vertices, one ring's ghosts among the next ring's
+   centres). */
+static void test_initial_trains(void)
+{
+  struct {
+    lr_geometry g;
+    double r_in, r_out, area, packing, gap;
+    int rings;
+    const char *what;
+  } c[3] = {{LR_GEOM_SINGLE, 76, 80, 400, 1.0, 40, 1, "a 4 um ring of 400 um^2 cells"},
+            {LR_GEOM_CONCENTRIC, 24, 30, 200, 1.0, 5, 4, "four 6 um rings 5 um apart, 200 um^2 cells"},
+            {LR_GEOM_CONCENTRIC, 40, 50, 400, 1.3, 20, 3, "three 10 um rings 20 um apart, 400 um^2 cells"}};
+  for (int k = 0; k < 3; k++) {
+    lr_params p;
+    lr_params_default(&p);
+    p.geometry = c[k].g, p.r_in_um = c[k].r_in, p.r_out_um = c[k].r_out, p.cell_area_um2 = c[k].area;
+    p.packing = c[k].packing, p.ring_gap_um = c[k].gap, p.n_rings = c[k].rings, p.t_relax_h = 0.05;
+    lr_error err;
+    lr_sim *s = lr_sim_alloc(&p, 3, &err);
+    int ok = s && lr_mesh_check(s->mesh, &err) == 0, per_ring[LR_MAXRINGS] = {0}, mixed = 0;
+    for (int i = 0; ok && i < s->mesh->nc; i++) {
+      per_ring[s->mesh->ring[i]]++;
+      for (int j = 0; j < s->mesh->nn[i]; j++)
+        mixed += s->mesh->ring[s->mesh->nb[i * LR_MESH_MAXV + j]] != s->mesh->ring[i];
+    }
+    for (int r = 0; ok && r < c[k].rings; r++) {
+      double ri = c[k].r_in + r * (c[k].r_out - c[k].r_in + c[k].gap), ro = ri + c[k].r_out - c[k].r_in;
+      double want = c[k].packing * M_PI * (ro * ro - ri * ri) / c[k].area;
+      ok &= fabs(per_ring[r] - want) <= 0.3 * want + 1;
+    }
+    if (!ok)
+      printf("# %s\n", s ? err.msg : "no tissue");
+    char name[160];
+    snprintf(name, sizeof name, "initial tissue of %s: valid, each ring populated, rings apart", c[k].what);
+    tap_ok(ok && mixed == 0, name);
+    lr_sim_free(s);
+  }
+}
+
 /* 8 h of a double ring, the mesh checked every 0.2 h. `rough`: softer cells that do not spread
    to the border, so that cracks open and zip, junctions split and holes close. */
 static void test_long_run(int rough)
@@ -815,6 +857,7 @@ int main(void)
   test_margin();
   test_viscous();
   test_relaxation();
+  test_initial_trains();
   test_stiffest_rate();
   test_stiffest_rate_keeps_run();
   test_beyond_stability();

@@ -328,6 +328,15 @@ static int by_x(const void *a, const void *b)
   return p < q ? -1 : p > q;
 }
 
+/* The ring of vertex v's first cell. */
+static int vertex_ring(const lr_mesh *m, int v)
+{
+  for (int k = 0; k < 3; k++)
+    if (m->vf[3 * v + k] >= 0)
+      return m->ring[m->vf[3 * v + k]];
+  return -1;
+}
+
 int lr_mesh_overlap(const lr_mesh *m, int *vertex, int *cell)
 {
   /* vertices sorted by x: each cell tests only those within its box's x range */
@@ -353,6 +362,8 @@ int lr_mesh_overlap(const lr_mesh *m, int *vertex, int *cell)
     }
     for (int k = lo; k < n && o[k].x < box[1]; k++) {
       const double *p = m->x + 2 * o[k].v;
+      if (m->rings_apart && m->ring[c] != vertex_ring(m, o[k].v))
+        continue;
       if (!outside_box(box, p) && lr_mesh_index(m, c, o[k].v) < 0 && inside(m, c, p)) {
         *vertex = o[k].v, *cell = c;
         found = 1;
@@ -486,6 +497,35 @@ static int by_angle(const void *p, const void *q)
 {
   double a = ((const fan_item *)p)->angle, b = ((const fan_item *)q)->angle;
   return a < b ? -1 : a > b;
+}
+
+lr_mesh *lr_mesh_merge(lr_mesh *const *parts, int n)
+{
+  int nv = 0, nc = 0;
+  for (int k = 0; k < n; k++)
+    nv += parts[k]->nv, nc += parts[k]->nc;
+  lr_mesh *m = lr_mesh_alloc(nv, nc);
+  if (!m)
+    return NULL;
+  int v0 = 0, c0 = 0;
+  for (int k = 0; k < n; k++) {
+    const lr_mesh *q = parts[k];
+    memcpy(m->x + 2 * (size_t)v0, q->x, 2 * (size_t)q->nv * sizeof *q->x);
+    for (int i = 0; i < 3 * q->nv; i++)
+      m->vf[3 * (size_t)v0 + i] = q->vf[i] >= 0 ? q->vf[i] + c0 : q->vf[i]; /* LR_OUT, LR_FREE kept */
+    for (int c = 0; c < q->nc; c++) {
+      m->cn[c0 + c] = q->cn[c], m->ring[c0 + c] = q->ring[c];
+      for (int j = 0; j < q->cn[c]; j++)
+        m->cv[(size_t)(c0 + c) * LR_MESH_MAXV + j] = q->cv[(size_t)c * LR_MESH_MAXV + j] + v0;
+    }
+    v0 += q->nv, c0 += q->nc;
+  }
+  m->rings_apart = 1;
+  if (lr_mesh_update_topology(m)) {
+    lr_mesh_free(m);
+    return NULL;
+  }
+  return m;
 }
 
 lr_mesh *lr_mesh_voronoi(const double *pts, const int *real, const int *ring, int n, lr_error *err)

@@ -32,6 +32,7 @@ typedef struct {
   int *nb;     /* nc x LR_MESH_MAXV neighbour cells (those sharing an edge) */
   int *nn;     /* nc neighbour counts */
   int cap_e;
+  int rings_apart; /* the rings are separate tissues (concentric): their cells may overlap */
 } lr_mesh;
 
 /* Allocates a mesh for nv vertices and nc cells, all lists empty. NULL when out of memory. */
@@ -43,6 +44,10 @@ void lr_mesh_free(lr_mesh *m);
    Voronoi vertex is a Delaunay circumcentre). Vertices touching a single real cell are dropped
    from it, so that every remaining vertex touches three faces. ring[k] labels real point k. */
 lr_mesh *lr_mesh_voronoi(const double *pts, const int *real, const int *ring, int n, lr_error *err);
+
+/* One mesh of n separate meshes (concentric rings), their vertices and cells in turn, with
+   rings_apart set. NULL when out of memory. */
+lr_mesh *lr_mesh_merge(lr_mesh *const *parts, int n);
 
 /* Adds `extra` unused vertex slots. LR_ENOMEM when out of memory. */
 int lr_mesh_reserve(lr_mesh *m, int extra);
@@ -86,8 +91,9 @@ void lr_mesh_center(const lr_mesh *m, int c, double *cx, double *cy);
 int lr_mesh_check(const lr_mesh *m, lr_error *err);
 
 /* 1 when some vertex lies strictly inside a cell that does not list it (cells overlap: the
-   mesh is no longer planar); the first such pair in *vertex, *cell; -1 when out of memory.
-   Vertices are sorted by x once, so each cell tests only those under its box. */
+   mesh is no longer planar; with rings_apart, a cell of the vertex's own ring); the first
+   such pair in *vertex, *cell; -1 when out of memory. Vertices are sorted by x once, so each
+   cell tests only those under its box. */
 int lr_mesh_overlap(const lr_mesh *m, int *vertex, int *cell);
 
 /* The first cell not listing vertex v (v < 0: any cell) that holds point p strictly inside,

@@ -133,49 +133,28 @@ static int ring_seeds(seeds *s, const lr_ring *r, int ring, double cell_area, do
   return LR_OK;
 }
 
-/* Concentric rings closer than their ghost rows reach: a ghost row in the middle of the gap
-   (each ring's ghosts past it are dropped), its points no farther apart than either ring's
-   outermost centres are from it, so that it walls the rings off. */
-static int gap_rows(seeds *s, const lr_pattern *p, double cell_area)
-{
-  for (int k = 0; k + 1 < p->nrings; k++) {
-    const lr_ring *r0 = &p->ring[k], *r1 = &p->ring[k + 1];
-    double h0, g0, h1, g1, gap = r1->r_in - r0->r_out;
-    int n0, n1;
-    ring_rows(r0, cell_area, &n0, &h0, &g0);
-    ring_rows(r1, cell_area, &n1, &h1, &g1);
-    if (gap >= g0 + g1)
-      continue;
-    double mid = r0->r_out + 0.5 * gap, reach = 0.5 * gap + 0.5 * fmin(h0, h1);
-    if (row(s, r0, mid, (int)fmax(3, ceil(2 * M_PI * mid / reach)), 0, 0, k, 0, NULL))
-      return LR_ENOMEM;
-  }
-  return LR_OK;
-}
-
-int lr_pattern_seeds(const lr_pattern *p, double cell_area, double jitter, gsl_rng *rng,
+int lr_pattern_seeds(const lr_pattern *p, int only, double cell_area, double jitter, gsl_rng *rng,
                      double **pts, int **real, int **ring, int *n, lr_error *err)
 {
   seeds s = {0}, all = {0};
   int st = LR_OK;
   double a = sqrt(2 * cell_area / sqrt(3)), far = 0;
+  if (p->kind == LR_GEOM_DOUBLE) { /* trains: the spacing along the rows sets the crowding */
+    double h, g;
+    int nrow;
+    ring_rows(&p->ring[0], cell_area, &nrow, &h, &g);
+    a = fmax(a, cell_area / h);
+  }
   for (int k = 0; k < p->nrings && !st; k++) {
-    st = ring_seeds(&s, &p->ring[k], k, cell_area, jitter, rng);
+    if (only < 0 || k == only)
+      st = ring_seeds(&s, &p->ring[k], k, cell_area, jitter, rng);
     far = fmax(far, fabs(p->ring[k].cx) + fabs(p->ring[k].cy) + p->ring[k].r_out);
   }
-  if (p->kind == LR_GEOM_CONCENTRIC && !st)
-    st = gap_rows(&s, p, cell_area);
   /* the double ring holds one tissue: drop centres crowding an earlier ring's centres and ghosts
-     that fall inside the union of the rings or crowd a centre; concentric rings: ghosts nearer
-     another ring than their own (the gap rows wall them off) */
+     that fall inside the union of the rings or crowd a centre */
   for (int i = 0; i < s.n && !st; i++) {
     int keep = 1;
     double x = s.x[2 * i], y = s.x[2 * i + 1], gx, gy;
-    if (p->kind == LR_GEOM_CONCENTRIC && !s.real[i]) { /* a ghost nearer another ring */
-      double own = lr_pattern_distance(p, s.ring[i], x, y, &gx, &gy);
-      for (int k = 0; k < p->nrings && keep; k++)
-        keep = k == s.ring[i] || lr_pattern_distance(p, k, x, y, &gx, &gy) > own;
-    }
     if (p->kind == LR_GEOM_DOUBLE) {
       if (!s.real[i] && lr_pattern_distance(p, 0, x, y, &gx, &gy) < 0)
         keep = 0;

@@ -98,9 +98,11 @@ static inline int lr_pattern_inside(const lr_pattern *p, int ring, double x, dou
 
 /* Seed points for a tissue of cells of area about cell_area (um^2): rows of centres along each
    ring (hexagonal order, alternate rows staggered), jittered by jitter times the spacing, with
-   ghost rows outside every edge so that the Voronoi cells of the centres fill the pattern.
-   Allocates *pts (2 n), *real and *ring (n each). */
-int lr_pattern_seeds(const lr_pattern *p, double cell_area, double jitter, gsl_rng *rng,
+   ghost rows outside every edge so that the Voronoi cells of the centres fill the pattern;
+   those of ring `only` alone when only >= 0 (concentric rings are separate tissues: each is
+   tessellated on its own, or a narrow gap's ghosts would cut the trains apart). Allocates
+   *pts (2 n), *real and *ring (n each). */
+int lr_pattern_seeds(const lr_pattern *p, int only, double cell_area, double jitter, gsl_rng *rng,
                      double **pts, int **real, int **ring, int *n, lr_error *err);
 
 #endif

@@ -241,6 +241,33 @@ double lr_sim_ring_omega(const lr_sim *s, int k)
 
 void lr_sim_clear_events(lr_sim *s) { s->nevents = 0; }
 
+/* The Voronoi tissue of the pattern's seed points; concentric rings, which do not interact,
+   each on its own. */
+static lr_mesh *initial_mesh(const lr_pattern *pattern, double cell_area, gsl_rng *rng, lr_error *err)
+{
+  int parts = pattern->kind == LR_GEOM_CONCENTRIC ? pattern->nrings : 1;
+  lr_mesh *part[LR_MAXRINGS] = {NULL}, *m = NULL;
+  int k = 0;
+  for (; k < parts; k++) {
+    double *pts;
+    int *real, *ring, n;
+    if (lr_pattern_seeds(pattern, parts > 1 ? k : -1, cell_area, 0.02, rng, &pts, &real, &ring, &n, err))
+      break;
+    part[k] = lr_mesh_voronoi(pts, real, ring, n, err);
+    free(pts), free(real), free(ring);
+    if (!part[k])
+      break;
+  }
+  if (k == parts) {
+    m = parts > 1 ? lr_mesh_merge(part, parts) : part[0];
+    if (!m)
+      lr_error_set(err, LR_ENOMEM, "out of memory");
+  }
+  for (int j = 0; j < parts && parts > 1; j++)
+    lr_mesh_free(part[j]);
+  return m;
+}
+
 lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
 {
   if (lr_params_check(p, err))
@@ -261,14 +288,7 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
   }
   gsl_rng_set(s->rng, seed);
   lr_params_pattern(p, &s->pattern);
-  double *pts;
-  int *real, *ring, n;
-  if (lr_pattern_seeds(&s->pattern, p->cell_area_um2 / p->packing, 0.02, s->rng, &pts, &real, &ring, &n, err)) {
-    lr_sim_free(s);
-    return NULL;
-  }
-  s->mesh = lr_mesh_voronoi(pts, real, ring, n, err);
-  free(pts), free(real), free(ring);
+  s->mesh = initial_mesh(&s->pattern, p->cell_area_um2 / p->packing, s->rng, err);
   if (!s->mesh) {
     lr_sim_free(s);
     return NULL;

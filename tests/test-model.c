@@ -10,6 +10,7 @@
 #include "meshes.h"
 #include "tap.h"
 
+#include <gsl/gsl_eigen.h>
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 #include <stdlib.h>
@@ -277,6 +278,80 @@ static void test_stiffest_rate(void)
     snprintf(name, sizeof name, "stiffest rate of a regular hexagon, %s: (3/4 K_A r^2 + K_P) 6 / (xi/6 + eta)", k ? "wet" : "dry");
     tap_close(lr_stiffest_rate(&s, 50) / want, 1, 1e-6, name);
   }
+  lr_mesh_free(m);
+}
+
+/* The stiffest rate of two shaken patches against the largest generalized eigenvalue of the
+   dense problem H u = lambda A u (GSL's gsl_eigen_gensymm; H from central differences of the
+   forces, one column per coordinate), dry and wet, with P0 so far above P (a fluid tissue) that
+   the most negative rate outweighs the largest positive one. */
+static void test_stiffest_rate_dense(void)
+{
+  lr_mesh *m = two_patches();
+  lr_params p;
+  lr_params_default(&p);
+  p.geometry = LR_GEOM_DISK, p.r_out_um = 200;
+  lr_sim s = {.p = p};
+  lr_params_pattern(&p, &s.pattern);
+  double a0[64], w[512], perimeter = 0;
+  for (int c = 0; c < m->nc; c++)
+    a0[c] = 1.1 * lr_mesh_area(m, c), perimeter += lr_mesh_perimeter(m, c) / m->nc;
+  lr_friction_weights(m, w);
+  s.mesh = m, s.w = w;
+  s.mech = (lr_mechanics){&s.pattern, a0, 3 * perimeter, 0.3, 20, 0, 0, 0};
+  int n2 = 2 * m->nv;
+  gsl_matrix *h = gsl_matrix_alloc(n2, n2), *a = gsl_matrix_alloc(n2, n2);
+  gsl_vector *eval = gsl_vector_alloc(n2);
+  gsl_eigen_gensymm_workspace *ws = gsl_eigen_gensymm_alloc(n2);
+  double *x = malloc(n2 * sizeof *x), *fp = malloc(n2 * sizeof *fp), *fm = malloc(n2 * sizeof *fm);
+  memcpy(x, m->x, n2 * sizeof *x);
+  lr_force_work fw = {0};
+  for (int j = 0; j < n2; j++) { /* column j of H */
+    m->x[j] = x[j] + 1e-5;
+    lr_forces(m, &s.mech, &fw, fp, NULL, 0);
+    m->x[j] = x[j] - 1e-5;
+    lr_forces(m, &s.mech, &fw, fm, NULL, 0);
+    m->x[j] = x[j];
+    for (int i = 0; i < n2; i++)
+      gsl_matrix_set(h, i, j, -(fp[i] - fm[i]) / 2e-5);
+  }
+  lr_forces(m, &s.mech, &fw, fp, NULL, 0); /* edge units at the positions */
+  int fluid = 0;
+  for (int k = 0; k < 2; k++) {
+    double eta = k ? 0.2 : 0;
+    gsl_matrix *hs = gsl_matrix_alloc(n2, n2);
+    for (int i = 0; i < n2; i++)
+      for (int j = 0; j < n2; j++)
+        gsl_matrix_set(hs, i, j, 0.5 * (gsl_matrix_get(h, i, j) + gsl_matrix_get(h, j, i)));
+    gsl_matrix_set_zero(a);
+    for (int v = 0; v < m->nv; v++)
+      gsl_matrix_set(a, 2 * v, 2 * v, w[v]), gsl_matrix_set(a, 2 * v + 1, 2 * v + 1, w[v]);
+    for (int e = 0; e < m->ne && eta > 0; e++) /* eta t t^T on (u_a - u_b) */
+      for (int i = 0; i < 2; i++)
+        for (int j = 0; j < 2; j++) {
+          double tt = eta * fw.edge_u[2 * e + i] * fw.edge_u[2 * e + j];
+          int ai = 2 * m->e[e].a + i, aj = 2 * m->e[e].a + j, bi = 2 * m->e[e].b + i, bj = 2 * m->e[e].b + j;
+          gsl_matrix_set(a, ai, aj, gsl_matrix_get(a, ai, aj) + tt);
+          gsl_matrix_set(a, bi, bj, gsl_matrix_get(a, bi, bj) + tt);
+          gsl_matrix_set(a, ai, bj, gsl_matrix_get(a, ai, bj) - tt);
+          gsl_matrix_set(a, bi, aj, gsl_matrix_get(a, bi, aj) - tt);
+        }
+    gsl_eigen_gensymm(hs, a, eval, ws); /* destroys hs and a */
+    double top = gsl_vector_max(eval), bottom = gsl_vector_min(eval);
+    fluid += -bottom > top;
+    s.p.xi = 1, s.p.eta = eta;
+    double got = lr_stiffest_rate(&s, 2000);
+    printf("# %s: largest rate %.6g /h, most negative %.6g; power iteration %.6g\n", k ? "wet" : "dry", top, bottom, got);
+    char name[128];
+    snprintf(name, sizeof name, "stiffest rate = largest eigenvalue of the dense problem (GSL), %s", k ? "wet" : "dry");
+    tap_close(got / top, 1, 1e-4, name);
+    gsl_matrix_free(hs);
+  }
+  tap_ok(fluid == 2, "... where a negative rate outweighs it (fluid tissue)");
+  gsl_eigen_gensymm_free(ws);
+  gsl_matrix_free(h), gsl_matrix_free(a), gsl_vector_free(eval);
+  lr_force_work_free(&fw);
+  free(x), free(fp), free(fm);
   lr_mesh_free(m);
 }
 
@@ -859,6 +934,7 @@ int main(void)
   test_relaxation();
   test_initial_trains();
   test_stiffest_rate();
+  test_stiffest_rate_dense();
   test_stiffest_rate_keeps_run();
   test_beyond_stability();
   test_determinism();

@@ -40,6 +40,50 @@ static double dissipation(const lr_sim *s, const double *t, const double *u)
   return sum;
 }
 
+/* Power iteration on A^-1 H + shift I from a fixed random start; the Rayleigh quotient of the
+   last vector, or NaN when out of memory. work: u, hu, fm (2 nv each). */
+static double power(probe *p, lr_wet_solver *ws, const double *t, double shift, int iterations,
+                    double *u, double *hu, double *fm)
+{
+  lr_sim *s = p->s;
+  const lr_mesh *m = s->mesh;
+  size_t n2 = 2 * (size_t)m->nv;
+  double h = 1e-6, lambda = NAN; /* um, against lengths of ~10 um: truncation and round-off ~1e-10 */
+  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+  if (!rng)
+    return NAN;
+  gsl_rng_set(rng, 1);
+  for (size_t i = 0; i < n2; i++)
+    u[i] = lr_mesh_vertex_free(m, (int)(i / 2)) ? 0 : gsl_rng_uniform(rng) - 0.5;
+  gsl_rng_free(rng);
+  for (int it = 0; it < iterations; it++) {
+    double uu = 0;
+    for (size_t i = 0; i < n2; i++)
+      uu += u[i] * u[i];
+    if (!(uu > 0))
+      break;
+    for (size_t i = 0; i < n2; i++)
+      u[i] /= sqrt(uu);
+    if (forces_at(p, h, u, hu) || forces_at(p, -h, u, fm))
+      return NAN;
+    double uhu = 0;
+    for (size_t i = 0; i < n2; i++)
+      hu[i] = -(hu[i] - fm[i]) / (2 * h), uhu += u[i] * hu[i];
+    lambda = uhu / dissipation(s, t, u);
+    memcpy(fm, u, n2 * sizeof *u); /* u <- A^-1 H u + shift u */
+    if (s->p.eta > 0) {
+      memset(u, 0, n2 * sizeof *u);
+      ws->stale = 1;
+      if (lr_velocity_wet(ws, m, t, s->w, s->p.xi, s->p.eta, hu, 1e-10, u) == LR_ENOMEM)
+        return NAN;
+    } else
+      lr_velocity_dry(m, s->w, s->p.xi, hu, u);
+    for (size_t i = 0; shift > 0 && i < n2; i++)
+      u[i] += shift * fm[i];
+  }
+  return lambda;
+}
+
 double lr_stiffest_rate(lr_sim *s, int iterations)
 {
   lr_mesh *m = s->mesh;
@@ -51,53 +95,26 @@ double lr_stiffest_rate(lr_sim *s, int iterations)
   p.s = s, p.x = x;
   lr_wet_solver ws;
   memset(&ws, 0, sizeof ws);
-  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
   p.contact.delta = s->contact.delta, p.contact.k = s->contact.k; /* skin 0: built at every call */
   p.contact.max_move = s->contact.max_move, p.contact.stale = 1;
-  if (!x || !u || !hu || !fm || !t || !rng)
+  if (!x || !u || !hu || !fm || !t)
     goto done;
   memcpy(x, m->x, n2 * sizeof *x);
-  if (forces_at(&p, 0, u, hu)) /* the edge units at the positions (u is not read at h = 0) */
+  memset(u, 0, n2 * sizeof *u);
+  if (forces_at(&p, 0, u, hu)) /* the edge units at the positions */
     goto done;
   memcpy(t, p.fw.edge_u, 2 * (size_t)m->ne * sizeof *t);
-  gsl_rng_set(rng, 1);
-  for (size_t i = 0; i < n2; i++)
-    u[i] = lr_mesh_vertex_free(m, (int)(i / 2)) ? 0 : gsl_rng_uniform(rng) - 0.5;
-  double h = 1e-6; /* um, against lengths of ~10 um: truncation and round-off both ~1e-10 */
-  for (int it = 0; it < iterations; it++) {
-    double uu = 0;
-    for (size_t i = 0; i < n2; i++)
-      uu += u[i] * u[i];
-    if (!(uu > 0))
-      break;
-    for (size_t i = 0; i < n2; i++)
-      u[i] /= sqrt(uu);
-    if (forces_at(&p, h, u, hu) || forces_at(&p, -h, u, fm)) {
-      lambda = NAN;
-      break;
-    }
-    double uhu = 0;
-    for (size_t i = 0; i < n2; i++)
-      hu[i] = -(hu[i] - fm[i]) / (2 * h), uhu += u[i] * hu[i];
-    lambda = uhu / dissipation(s, t, u);
-    /* u <- A^-1 H u */
-    if (s->p.eta > 0) {
-      memset(u, 0, n2 * sizeof *u);
-      ws.stale = 1;
-      if (lr_velocity_wet(&ws, m, t, s->w, s->p.xi, s->p.eta, hu, 1e-10, u) == LR_ENOMEM) {
-        lambda = NAN;
-        break;
-      }
-    } else
-      lr_velocity_dry(m, s->w, s->p.xi, hu, u);
-  }
+  lambda = power(&p, &ws, t, 0, iterations, u, hu, fm);
+  /* a fluid tissue (P < P0) has modes of negative rate, which may dominate: then A^-1 H +
+     |lambda_min| I, whose largest eigenvalue is lambda_max + |lambda_min| */
+  if (lambda < 0)
+    lambda = power(&p, &ws, t, -lambda, iterations, u, hu, fm);
 done:
   if (x)
     memcpy(m->x, x, n2 * sizeof *x);
   lr_force_work_free(&p.fw);
   lr_contact_free(&p.contact);
   lr_wet_solver_free(&ws);
-  gsl_rng_free(rng);
   free(x), free(u), free(hu), free(fm), free(t);
   return lambda;
 }

@@ -9,7 +9,8 @@
    energy (area, perimeter, line tension, confinement, contact), A the dissipation matrix (xi W
    dry; xi W + eta sum_edges t t^T over the edge differences, wet). Power iteration on A^-1 H,
    H u from central differences of the forces, lambda the Rayleigh quotient u.Hu / u.Au (a lower
-   bound that converges from below). The positions are put back bit for bit and the
+   bound that converges from below); when a negative rate dominates (a fluid tissue, P < P0),
+   again on A^-1 H shifted by it. The positions are put back bit for bit and the
    simulation's own work (contact list, force and wet-solve state) is not touched, so a run
    that calls it keeps its bits. Returns lambda (1/h), or NaN when out of memory. */
 double lr_stiffest_rate(lr_sim *s, int iterations);

@@ -255,6 +255,14 @@ static lr_mesh *initial_mesh(const lr_pattern *pattern, double cell_area, gsl_rn
       break;
     part[k] = lr_mesh_voronoi(pts, real, ring, n, err);
     free(pts), free(real), free(ring);
+    const lr_ring *r = &pattern->ring[parts > 1 ? k : 0];
+    double width = r->r_out - r->r_in, length = cell_area / width;
+    if (!part[k] && r->r_in > 0 && length > 2 * width) { /* a hint for narrow rings */
+      char msg[LR_ERRLEN];
+      snprintf(msg, sizeof msg, "%s", err->msg);
+      lr_error_set(err, LR_EINVAL, "%s (cells %.3g um long in a %.3g um ring: try smaller cells or a wider ring)",
+                   msg, length, width);
+    }
     if (!part[k])
       break;
   }

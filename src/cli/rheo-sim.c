@@ -150,8 +150,9 @@ int main(int argc, char **argv)
       if ((st = lr_mesh_check(s->mesh, &err))) {
         char msg[LR_ERRLEN];
         snprintf(msg, sizeof msg, "%s", err.msg);
-        lr_error_set(&err, LR_ENUM, "step %ld (t = %.4f h): broken mesh: %s%s", k, s->t, msg,
-                     p.k_contact_per_h > 0 ? "" : " (k_contact_per_h = 0: nothing keeps parts of the tissue edge apart)");
+        const char *why = p.k_contact_per_h > 0 ? "" : " (k_contact_per_h = 0: nothing keeps parts "
+                                                       "of the tissue edge apart)";
+        lr_error_set(&err, LR_ENUM, "step %ld (t = %.4f h): broken mesh: %s%s", k, s->t, msg, why);
         break;
       }
       if ((st = lr_runfile_frame(f, s, &err)))

@@ -127,7 +127,8 @@ static int ring_seeds(seeds *s, const lr_ring *r, int ring, double cell_area, do
     if (row(s, r, rr, m, phase, real, ring, real ? jitter * a : 0, rng))
       return LR_ENOMEM;
   }
-  if (r->r_in > 0 && r->r_in - 1.5 * h - 2 * (g - h) <= 0.25 * h) /* hole too small for ghost rows: one ghost at its centre */
+  /* a hole too small for ghost rows: one ghost at its centre */
+  if (r->r_in > 0 && r->r_in - 1.5 * h - 2 * (g - h) <= 0.25 * h)
     if (push(s, r->cx, r->cy, 0, ring))
       return LR_ENOMEM;
   return LR_OK;

@@ -54,8 +54,8 @@ typedef struct {
   int *partner;     /* nv: the other end of that edge (-1: none) */
   char *touched;    /* nc: cell changed topology this step */
   char *held;       /* nv: vertex held back by the fold guard this step */
-  unsigned char *flips; /* nv: steps of late in which the vertex's velocity change turned back
-                           and grew (raised by one, lowered by any other step) */
+  unsigned char *flips; /* nv: a count of recent steps in which the vertex's velocity change
+                           turned back and grew (one up for such a step, one down for any other) */
   int n_flipping;   /* vertices with flips > 0 */
   char *queued;     /* nc: cell queued for the fold guard's next pass */
   int *guard_list;  /* 2nc: the fold guard's cells to check, this pass and the next */

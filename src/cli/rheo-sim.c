@@ -193,6 +193,11 @@ int main(int argc, char **argv)
             s->substeps, s->capped_moves, s->held_moves,
             (double)s->cg_iterations / (nsteps + 1), (double)s->relaxations / (nsteps + 1),
             s->stiffest_rate, s->stiffest_rate * p.dt_h);
+  if (!quiet && !st && s->stiffest_rate * p.dt_h > 2) /* the run leant on its halved steps */
+    fprintf(stderr, "%s: warning: dt_h = %g is past explicit Euler's stability limit for the stiffest "
+                    "mode at the end (2 / lambda = %.2g h; %ld substeps kept the run bounded): use "
+                    "dt_h <= %.2g\n",
+            prog, p.dt_h, 2 / s->stiffest_rate, s->substeps, 1.5 / s->stiffest_rate);
   lr_sim_free(s);
   if (st)
     return lr_cli_fail(prog, st == LR_EIO ? LR_EXIT_IO : LR_EXIT_DATA, "%s", err.msg);

@@ -39,13 +39,20 @@ static void shake(lr_sim *s, double amp)
 }
 
 /* Forces against central differences of the energy on a shaken tissue: vertices outside the
-   pattern (confinement), edge vertices inside it (spreading), a line tension on the edge. */
+   pattern (confinement), edge vertices inside it (spreading), a line tension on the edge,
+   edges below the short-edge length (6 um here, so that many are). */
 static void test_forces(lr_geometry g, double r_in, double r_out, const char *what)
 {
   lr_sim *s = make(g, r_in, r_out, 1, 0.2);
   shake(s, 2.0);
   s->mech.edge_tension = 3; /* line tension on the tissue edge too */
+  s->mech.l_short = 6, s->mech.k_short = 50;
   lr_mesh *m = s->mesh;
+  int short_edges = 0;
+  for (int e = 0; e < m->ne; e++) {
+    const double *a = m->x + 2 * m->e[e].a, *b = m->x + 2 * m->e[e].b;
+    short_edges += hypot(b[0] - a[0], b[1] - a[1]) < s->mech.l_short;
+  }
   double *f = malloc((size_t)m->nv * 2 * sizeof *f), worst = 0;
   lr_force_work fw = {0};
   lr_forces(m, &s->mech, &fw, f, NULL, 0);
@@ -59,9 +66,9 @@ static void test_forces(lr_geometry g, double r_in, double r_out, const char *wh
     spread += d < 0 && lr_vertex_on_edge(m, v);
   }
   char name[160];
-  snprintf(name, sizeof name, "%s: vertices outside the pattern (%d) and edge vertices inside it (%d)", what,
-           outside, spread);
-  tap_ok(outside > 10 && spread > 10, name);
+  snprintf(name, sizeof name, "%s: vertices outside the pattern (%d), edge vertices inside it (%d), short edges (%d)",
+           what, outside, spread, short_edges);
+  tap_ok(outside > 10 && spread > 10 && short_edges > 10, name);
   for (int i = 0; i < 2 * m->nv; i++) {
     if (lr_mesh_vertex_free(m, i / 2))
       continue;
@@ -74,7 +81,7 @@ static void test_forces(lr_geometry g, double r_in, double r_out, const char *wh
     double fd = -(ep - em) / (2 * h), err = fabs(fd - f[i]) / (fabs(fd) + 1);
     worst = err > worst ? err : worst;
   }
-  snprintf(name, sizeof name, "%s: forces = -grad E by central differences (area, perimeter, confinement, spreading, tension)", what);
+  snprintf(name, sizeof name, "%s: forces = -grad E by central differences (area, perimeter, confinement, spreading, tension, short edges)", what);
   tap_close(worst, 0, 1e-5, name);
   free(f);
   lr_sim_free(s);
@@ -268,7 +275,7 @@ static void test_stiffest_rate(void)
   lr_mesh_update_topology(m);
   double a0 = 1.5 * sqrt(3) * r * r, w[6];
   s.mesh = m, s.w = w;
-  s.mech = (lr_mechanics){&s.pattern, &a0, 6 * r, k_a, k_p, 0, 0, 0};
+  s.mech = (lr_mechanics){&s.pattern, &a0, 6 * r, k_a, k_p, 0, 0, 0, 0, 0};
   lr_friction_weights(m, w);
   const double etas[2] = {0, 0.2};
   for (int k = 0; k < 2; k++) {
@@ -298,7 +305,7 @@ static void test_stiffest_rate_dense(void)
     a0[c] = 1.1 * lr_mesh_area(m, c), perimeter += lr_mesh_perimeter(m, c) / m->nc;
   lr_friction_weights(m, w);
   s.mesh = m, s.w = w;
-  s.mech = (lr_mechanics){&s.pattern, a0, 3 * perimeter, 0.3, 20, 0, 0, 0};
+  s.mech = (lr_mechanics){&s.pattern, a0, 3 * perimeter, 0.3, 20, 0, 0, 0, 0, 0};
   int n2 = 2 * m->nv;
   gsl_matrix *h = gsl_matrix_alloc(n2, n2), *a = gsl_matrix_alloc(n2, n2);
   gsl_vector *eval = gsl_vector_alloc(n2);

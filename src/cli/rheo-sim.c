@@ -202,8 +202,9 @@ int main(int argc, char **argv)
   else if (!quiet && !st && dt_rate > 20) /* no cell shape relaxes that fast: a collapsed corner */
     fprintf(stderr, "%s: warning: the stiffest mode at the end relaxes %.0f times faster than the step "
                     "(lambda = %.3g /h): a near-degenerate edge or corner, not the time step; with "
-                    "%ld held and %ld capped moves, trust the late frames less\n",
-            prog, dt_rate, s->stiffest_rate, s->held_moves, s->capped_moves);
+                    "%ld held and %ld capped moves, trust the late frames less%s\n",
+            prog, dt_rate, s->stiffest_rate, s->held_moves, s->capped_moves,
+            p.k_short_edge > 0 ? "" : " (k_short_edge_per_h = 300 keeps edges whose T1 is refused from collapsing)");
   lr_sim_free(s);
   if (st)
     return lr_cli_fail(prog, st == LR_EIO ? LR_EXIT_IO : LR_EXIT_DATA, "%s", err.msg);

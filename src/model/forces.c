@@ -16,11 +16,14 @@ double lr_energy(const lr_mesh *m, const lr_mechanics *k)
     double da = lr_mesh_area(m, c) - k->a0[c], dp = lr_mesh_perimeter(m, c) - k->p0;
     e += 0.5 * k->k_area * da * da + 0.5 * k->k_perimeter * dp * dp;
   }
-  for (int i = 0; i < m->ne; i++)
-    if (m->e[i].right == LR_OUT) {
-      const double *a = m->x + 2 * m->e[i].a, *b = m->x + 2 * m->e[i].b;
-      e += k->edge_tension * hypot(b[0] - a[0], b[1] - a[1]);
-    }
+  for (int i = 0; i < m->ne; i++) {
+    const double *a = m->x + 2 * m->e[i].a, *b = m->x + 2 * m->e[i].b;
+    double l = hypot(b[0] - a[0], b[1] - a[1]), short_by = k->l_short - l;
+    if (m->e[i].right == LR_OUT)
+      e += k->edge_tension * l;
+    if (short_by > 0)
+      e += 0.5 * k->k_short * short_by * short_by;
+  }
   for (int v = 0; v < m->nv; v++) {
     if (lr_mesh_vertex_free(m, v))
       continue;
@@ -116,7 +119,8 @@ int lr_forces(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w, double 
     const double *cl = coef + 4 * left, *cr = coef + 4 * right;
     /* area pressure difference across the edge (g times d turned by 90 degrees), and the pull
        along it (line tension on the tissue edge) */
-    double g = cl[0] - cr[0], t = cl[1] + cr[1];
+    double g = cl[0] - cr[0], t = cl[1] + cr[1], short_by = k->l_short - len[e];
+    t -= short_by > 0 ? k->k_short * short_by : 0; /* the short-edge term pushes along the edge */
     lr_v2 pressure = g * (lr_v2){-d[1], d[0]}, pull = t * lr_v2_get(u, e);
     lr_v2_set(f, a, lr_v2_get(f, a) + (pressure + pull + lr_v2_get(cl, 1)));
     lr_v2_set(f, b, lr_v2_get(f, b) + (pressure - pull + lr_v2_get(cr, 1)));

@@ -1,7 +1,9 @@
 /* Mechanical energy of the vertex model and its forces (minus the gradient), plus the active
    polar traction. E = sum_J K_A/2 (A_J - A0_J)^2 + K_P/2 (P_J - P0)^2 (paper, "Model
    definition") + sum over tissue-edge edges Lambda l + confinement, d the signed distance to the
-   pattern's edge: K_c/2 max(0, d)^2. */
+   pattern's edge: K_c/2 max(0, d)^2, + the short-edge term k/2 max(0, l_short - l)^2 over all
+   edges (half the T1 length: edges flip before they reach it, but one whose T1 is refused
+   would otherwise shrink to a point, its corner stalling the steps). */
 #ifndef LR_FORCES_H
 #define LR_FORCES_H
 
@@ -14,6 +16,7 @@ typedef struct {
   double p0;        /* preferred perimeter */
   double k_area, k_perimeter, edge_tension, k_confine;
   double k_spread; /* E = k_spread/2 d^2 for a tissue-edge vertex at depth d inside the pattern */
+  double k_short, l_short; /* E = k_short/2 (l_short - l)^2 for an edge shorter than l_short */
 } lr_mechanics;
 
 /* The ring (component) whose confinement applies to vertex v: that of its first cell. */

@@ -36,6 +36,8 @@ const lr_param_key lr_param_keys[] = {
     {"contact_range_um", R(contact_range_um), 0.5, 0, 100, 0,
      "tissue-edge vertices closer than this to another edge-edge zip with it, or are pushed off when the zip is refused"},
     {"k_contact_per_h", R(k_contact_per_h), 200, 0, 1e7, 0, "self-avoidance stiffness, xi/h (0 also turns off zips)"},
+    {"k_short_edge_per_h", R(k_short_edge), 0, 0, 1e7, 0,
+     "edges shorter than half t1_length_um are pushed back (E = k/2 (l_min - l)^2), xi/h; 300 keeps an edge whose T1 is refused from collapsing (0: off, the paper's energy)"},
     {"v_a_um_per_h", R(v_a_um_per_h), 32.9, 0, 1e5, 0, "free migration speed v_a = F_a / xi"},
     {"mu_a_per_h", R(mu_a_per_h), 0.265, 0, 1e4, 0, "polarity-velocity alignment rate mu_a"},
     {"noise_rot_rad2_per_h", R(noise_rot_per_h), 0, 0, 1e4, 0, "rotational diffusion D_r of the polarity"},

@@ -355,7 +355,8 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
   s->contact.max_move = p->max_move_um;
   s->contact.skin = 2 * p->max_move_um; /* rebuilt about every 2 max_move / (v dt) steps */
   s->mech = (lr_mechanics){&s->pattern, s->a0, p->shape_index * sqrt(p->cell_area_um2),
-                           p->k_area, p->k_perimeter, p->edge_tension, p->k_confine, p->k_spread};
+                           p->k_area, p->k_perimeter, p->edge_tension, p->k_confine, p->k_spread,
+                           p->k_short_edge, 0.5 * p->t1_length_um};
   /* passive relaxation; its rearrangements are not logged */
   s->t = -p->t_relax_h;
   long nrelax = (long)ceil(p->t_relax_h / p->dt_h - 1e-9);

@@ -471,6 +471,33 @@ static void test_initial_trains(void)
   }
 }
 
+/* A faster double ring (v_a 41.3 um/h, mu_a 0.549, eta 0.5, p0 3.75, seed 515755) forms a
+   three-edge hole at the notch whose short edge cannot flip (its end cells already touch); the
+   remodelling rules flip or close every edge below the T1 length, so none may stay collapsed:
+   checked every hour for 40 h, no edge below an eighth of the T1 length and no held move (the
+   old rules: 1e-4 um edges from 36 h, 1e5 held moves an hour). */
+static void test_collapsed_notch(void)
+{
+  lr_params p;
+  lr_params_default(&p);
+  p.v_a_um_per_h = 41.3, p.mu_a_per_h = 0.549, p.eta = 0.5, p.shape_index = 3.75;
+  lr_error err;
+  lr_sim *s = lr_sim_alloc(&p, 515755, &err);
+  double shortest = INFINITY;
+  int st = !s;
+  for (int hour = 0; hour < 40 && !st; hour++) {
+    for (long k = lrint(1 / p.dt_h); k > 0 && !st; k--)
+      st = lr_sim_step(s, &err);
+    for (int e = 0; e < s->mesh->ne && !st; e++)
+      shortest = fmin(shortest, s->fw.edge_len[e]);
+  }
+  printf("# shortest edge at the hourly checks %.3g um, %ld held moves, %ld holes closed\n", shortest,
+         s ? s->held_moves : -1, s ? s->holes_closed : -1);
+  tap_ok(!st && shortest >= p.t1_length_um / 8 && s->held_moves == 0,
+         "a faster double ring keeps no collapsed edge at its notch (40 h) and holds no vertex");
+  lr_sim_free(s);
+}
+
 /* 8 h of a double ring, the mesh checked every 0.2 h. `rough`: softer cells that do not spread
    to the border, so that cracks open and zip, junctions split and holes close. */
 static void test_long_run(int rough)
@@ -948,6 +975,7 @@ int main(void)
   test_stale_margins(0);
   test_stale_margins(1);
   test_margins_after_t1();
+  test_collapsed_notch();
   test_long_run(0);
   test_long_run(1);
   test_v1();

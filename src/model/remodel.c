@@ -119,8 +119,12 @@ static int do_zips(lr_sim *s, int *changed)
   return LR_OK;
 }
 
-/* A hole of three edges (exterior enclosed by three cells, left by a zip) whose perimeter is
-   below six new-edge lengths closes into one vertex. Counts the three-edge holes it saw. */
+/* A hole of three edges (exterior enclosed by three cells, left by a zip or at the double
+   ring's notch) closes into one vertex when its perimeter is below six new-edge lengths, or
+   when one of its edges has collapsed below a quarter of the T1 length: that edge's T1 is
+   refused (its end cells already touch, at the hole's third corner), so without the closing
+   it shrinks to a point and its corner stalls the steps (a v_a = 41 um/h double ring: 1.3e6
+   held moves in 48 h, none with it). Counts the three-edge holes it saw. */
 static void close_holes(lr_sim *s, int *changed)
 {
   lr_mesh *m = s->mesh;
@@ -131,16 +135,16 @@ static void close_holes(lr_sim *s, int *changed)
   for (int k = 0; k < m->ne; k++)
     if (m->e[k].right == LR_OUT)
       s->edge_next[m->e[k].a] = m->e[k].b, start[nstart++] = m->e[k].a;
-  double most = 6 * s->p.t1_length_um * s->p.t1_new_factor;
+  double most = 6 * s->p.t1_length_um * s->p.t1_new_factor, collapsed = 0.25 * s->p.t1_length_um;
   for (int i = 0; i < nstart; i++) {
     int a = start[i], b = s->edge_next[a], c = b >= 0 ? s->edge_next[b] : -1;
     if (c < 0 || s->edge_next[c] != a || a > b || a > c)
       continue; /* not a three-edge loop, or not its smallest vertex */
     s->holes_seen++;
     const double *xa = m->x + 2 * a, *xb = m->x + 2 * b, *xc = m->x + 2 * c;
-    double per = hypot(xb[0] - xa[0], xb[1] - xa[1]) + hypot(xc[0] - xb[0], xc[1] - xb[1]) +
-                 hypot(xa[0] - xc[0], xa[1] - xc[1]);
-    if (per >= most)
+    double ab = hypot(xb[0] - xa[0], xb[1] - xa[1]), bc = hypot(xc[0] - xb[0], xc[1] - xb[1]);
+    double ca = hypot(xa[0] - xc[0], xa[1] - xc[1]);
+    if (ab + bc + ca >= most && fmin(ab, fmin(bc, ca)) >= collapsed)
       continue;
     int cells[3] = {lr_mesh_edge_face(m, a, b), lr_mesh_edge_face(m, b, c), lr_mesh_edge_face(m, c, a)};
     if (touched_any(s, cells, 3) || lr_topo_close_hole(m, a, b, c) != LR_T1_OK)

@@ -288,7 +288,7 @@ static void test_stiffest_rate(void)
   lr_mesh_free(m);
 }
 
-/* The stiffest rate of two shaken patches against the largest generalized eigenvalue of the
+/* The stiffest rate of two patches (tests/meshes.h) against the largest generalized eigenvalue of the
    dense problem H u = lambda A u (GSL's gsl_eigen_gensymm; H from central differences of the
    forces, one column per coordinate), dry and wet, with P0 so far above P (a fluid tissue) that
    the most negative rate outweighs the largest positive one. */
@@ -300,7 +300,9 @@ static void test_stiffest_rate_dense(void)
   p.geometry = LR_GEOM_DISK, p.r_out_um = 200;
   lr_sim s = {.p = p};
   lr_params_pattern(&p, &s.pattern);
-  double a0[64], w[512], perimeter = 0;
+  double a0[64], w[256], perimeter = 0; /* the patches: 30 cells, 56 vertices */
+  if (!tap_ok(m->nc <= 64 && m->nv <= 256, "the two patches fit the dense test's arrays"))
+    return;
   for (int c = 0; c < m->nc; c++)
     a0[c] = 1.1 * lr_mesh_area(m, c), perimeter += lr_mesh_perimeter(m, c) / m->nc;
   lr_friction_weights(m, w);

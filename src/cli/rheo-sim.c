@@ -183,7 +183,8 @@ int main(int argc, char **argv)
       return lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg);
     return 128 + stopped;
   }
-  if (!quiet && !st)
+  double dt_rate = s->stiffest_rate * p.dt_h;
+  if (!quiet && !st) {
     fprintf(stderr, "%s: %d cells, %ld steps in %.2f s; T1s bulk %ld, detach %ld, join %ld "
                     "(%ld refused); zips %ld, splits %ld, holes closed %ld; %ld substeps, %ld capped "
                     "and %ld held moves; %.1f CG iterations and %.0f local relaxations a step; "
@@ -192,19 +193,19 @@ int main(int argc, char **argv)
             s->refused_t1, s->n_t1[LR_T1_ZIP], s->n_t1[LR_T1_SPLIT], s->holes_closed,
             s->substeps, s->capped_moves, s->held_moves,
             (double)s->cg_iterations / (nsteps + 1), (double)s->relaxations / (nsteps + 1),
-            s->stiffest_rate, s->stiffest_rate * p.dt_h);
-  double dt_rate = s->stiffest_rate * p.dt_h;
-  if (!quiet && !st && dt_rate > 2 && dt_rate <= 20) /* the run leant on its halved steps */
-    fprintf(stderr, "%s: warning: dt_h = %g is past explicit Euler's stability limit for the stiffest "
-                    "mode at the end (2 / lambda = %.2g h; %ld substeps kept the run bounded): use "
-                    "dt_h <= %.2g\n",
-            prog, p.dt_h, 2 / s->stiffest_rate, s->substeps, 1.5 / s->stiffest_rate);
-  else if (!quiet && !st && dt_rate > 20) /* no cell shape relaxes that fast: a collapsed corner */
-    fprintf(stderr, "%s: warning: the stiffest mode at the end relaxes %.0f times faster than the step "
-                    "(lambda = %.3g /h): a near-degenerate edge or corner, not the time step; with "
-                    "%ld held and %ld capped moves, trust the late frames less%s\n",
-            prog, dt_rate, s->stiffest_rate, s->held_moves, s->capped_moves,
-            p.k_short_edge > 0 ? "" : " (k_short_edge_per_h = 300 keeps edges whose T1 is refused from collapsing)");
+            s->stiffest_rate, dt_rate);
+    if (dt_rate > 20) /* no cell shape relaxes that fast: a collapsed corner */
+      fprintf(stderr, "%s: warning: the stiffest mode at the end relaxes %.0f times faster than the "
+                      "step (lambda = %.3g /h): a near-degenerate edge or corner, not the time step; "
+                      "with %ld held and %ld capped moves, trust the late frames less%s\n",
+              prog, dt_rate, s->stiffest_rate, s->held_moves, s->capped_moves,
+              p.k_short_edge > 0 ? "" : " (k_short_edge_per_h = 300 keeps edges whose T1 is refused from collapsing)");
+    else if (dt_rate > 2) /* the run leant on its halved steps */
+      fprintf(stderr, "%s: warning: dt_h = %g is past explicit Euler's stability limit for the "
+                      "stiffest mode at the end (2 / lambda = %.2g h; %ld substeps kept the run "
+                      "bounded): use dt_h <= %.2g\n",
+              prog, p.dt_h, 2 / s->stiffest_rate, s->substeps, 1.5 / s->stiffest_rate);
+  }
   lr_sim_free(s);
   if (st)
     return lr_cli_fail(prog, st == LR_EIO ? LR_EXIT_IO : LR_EXIT_DATA, "%s", err.msg);

@@ -1,4 +1,4 @@
-/* Run files: HDF5 output of the simulator, chunked and compressed, flushed frame by frame.
+/* Run files: HDF5 output of the simulator, chunked and compressed, flushed at most twice a second.
    The simulation's thread packs each frame and a writer thread compresses and appends it, so
    the run does not wait for zlib and HDF5 (the other core does it); only the writer calls
    HDF5 between lr_runfile_create and lr_runfile_close. */

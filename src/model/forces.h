@@ -2,8 +2,8 @@
    polar traction. E = sum_J K_A/2 (A_J - A0_J)^2 + K_P/2 (P_J - P0)^2 (paper, "Model
    definition") + sum over tissue-edge edges Lambda l + confinement, d the signed distance to the
    pattern's edge: K_c/2 max(0, d)^2, + the short-edge term k/2 max(0, l_short - l)^2 over all
-   edges (half the T1 length: edges flip before they reach it, but one whose T1 is refused
-   would otherwise shrink to a point, its corner stalling the steps). */
+   edges (off by default, k = 0; l_short is half the T1 length: edges flip before they reach
+   it, but one whose T1 is refused could otherwise shrink to a point). */
 #ifndef LR_FORCES_H
 #define LR_FORCES_H
 

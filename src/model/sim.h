@@ -75,7 +75,8 @@ typedef struct {
   long refused_t1;
   long refused_by[6]; /* by lr_t1_refusal; [0]: detachments that would wound the tissue */
   long capped_moves;
-  long substeps;    /* extra substeps, taken where a vertex oscillated beyond the cap */
+  long substeps;    /* extra substeps: halved steps where a vertex's oscillation grew, and
+                       substeps where one oscillated beyond the cap */
   long held_moves;  /* vertices held back because their move would fold a cell */
   long cg_iterations;
   long relaxations;  /* local relaxations of the wet solves (vertices) */

@@ -161,6 +161,7 @@ static void test_random_t1s(void)
 static void test_random_zips(void)
 {
   int accepted = 0, refused = 0, broken = 0, changed = 0, valid = 1;
+  double shortest = INFINITY; /* of the new junctions */
   gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
   for (int seed = 0; seed < 10; seed++) {
     gsl_rng_set(r, 23 + (unsigned long)seed);
@@ -183,9 +184,14 @@ static void test_random_zips(void)
         t = t < 0 ? 0 : t > 1 ? 1 : t;
         if (hypot(p[0] - q0[0] - t * ex, p[1] - q0[1] - t * ey) > 6)
           continue;
-        if (lr_topo_zip(m, a.a, b.a, b.b, 0.75, NULL) == LR_T1_OK) {
+        lr_t1 z[2];
+        if (lr_topo_zip(m, a.a, b.a, b.b, 0.75, z) == LR_T1_OK) {
           accepted++;
           broken += lr_mesh_update_topology(m) || lr_mesh_check(m, &err) || live_vertices(m) != live0 + 2;
+          for (int k = 0; k < 2; k++) {
+            const double *u = m->x + 2 * z[k].va, *w = m->x + 2 * z[k].vb;
+            shortest = fmin(shortest, hypot(w[0] - u[0], w[1] - u[1]));
+          }
         } else {
           refused++;
           changed += copy_differs(&start, m);
@@ -196,8 +202,13 @@ static void test_random_zips(void)
     lr_mesh_free(m);
   }
   gsl_rng_free(r);
-  printf("# zips: %d accepted (%d broken), %d refused (%d changed)\n", accepted, broken, refused, changed);
+  printf("# zips: %d accepted (%d broken), %d refused (%d changed); shortest new junction %.3g um\n",
+         accepted, broken, refused, changed, shortest);
   tap_ok(valid && accepted > 20 && broken == 0, "zips between two jittered patches leave a valid mesh, two vertices more");
+  /* a junction below a quarter of the T1 length (0.125 um at the default 0.5) flips at once,
+     cooldown or not, and the zip and the split then alternated step after step (the old floor,
+     a tenth of the new length: 0.075 um); the zip keeps a quarter of the new length */
+  tap_ok(shortest >= 0.25 * 0.75 * (1 - 1e-12), "no zip's junction is born shorter than a quarter of the new length");
   tap_ok(refused > 20 && changed == 0, "a refused zip leaves the mesh exactly as it was");
 }
 

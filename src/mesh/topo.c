@@ -246,9 +246,10 @@ lr_t1_refusal lr_topo_zip(lr_mesh *m, int v, int p, int q, double new_length, lr
     return LR_T1_INVALID; /* v is not on the exterior side of the edge */
   double ex = xq[0] - xp[0], ey = xq[1] - xp[1], len = hypot(ex, ey);
   double s = ((xv[0] - xp[0]) * ex + (xv[1] - xp[1]) * ey) / (len * len);
-  /* the new vertices sit either side of v's foot on the edge, inside the edge's span */
+  /* the new vertices sit either side of v's foot on the edge, inside the edge's span, at least
+     a quarter of the new length from v (shorter ones would have collapsed at once) */
   double h = fmin(new_length, 0.45 * len * fmin(s, 1 - s));
-  if (!(len > 0) || !(h > 0.1 * new_length))
+  if (!(len > 0) || !(h >= 0.25 * new_length))
     return LR_T1_INVALID;
   int nn[2];
   if (lr_mesh_take_slots(m, 2, nn))

@@ -8,11 +8,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* 1 when edge (a, b) was born in a T1 less than the cooldown ago: flipping it back now would
-   be a flip-flop. */
+/* 1 when edge (a, b) was born in a T1 or a zip less than the cooldown ago: flipping it back
+   now would be a flip-flop. A T1 records its new edge at both ends, a zip its two junctions at
+   their outer ends (their inner end is shared). */
 static int young(const lr_sim *s, int a, int b)
 {
-  return s->partner[a] == b && s->partner[b] == a && s->t - s->born[a] < s->p.t1_cooldown_h;
+  double cool = s->p.t1_cooldown_h;
+  return (s->partner[a] == b && s->t - s->born[a] < cool) || (s->partner[b] == a && s->t - s->born[b] < cool);
 }
 
 /* A detachment opens the exterior between two cells; inside the pattern, away from its edge,
@@ -109,6 +111,8 @@ static int do_zips(lr_sim *s, int *changed)
     if (why != LR_T1_OK)
       continue;
     touch(s, cells, 4);
+    for (int k = 0; k < 2; k++) /* the junctions (v, n1) and (v, n2) */
+      s->partner[z[k].vb] = v, s->born[z[k].vb] = s->t;
     if (s->active) {
       s->n_t1[LR_T1_ZIP]++;
       if (log_event(s, &z[0]) || log_event(s, &z[1]))

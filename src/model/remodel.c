@@ -19,7 +19,9 @@ static int young(const lr_sim *s, int a, int b)
 
 /* A detachment opens the exterior between two cells; inside the pattern, away from its edge,
    that would be a wound in a tissue that adheres everywhere on the pattern, so it is refused
-   when the edge's midpoint lies deeper than a quarter of a cell length inside the pattern. */
+   when the edge's midpoint lies deeper than a quarter of a cell length inside the pattern
+   (unless the edge has collapsed: where the tissue edge has receded from the pattern's, such
+   an edge's corner would stall the steps, the fold guard holding it at every step). */
 static int wound(const lr_sim *s, int left, int a, int b)
 {
   const lr_mesh *m = s->mesh;
@@ -81,6 +83,49 @@ static void touch(lr_sim *s, const int *cells, int n)
       s->touched[cells[k]] = 1;
 }
 
+/* 1 when v, touching the tissue-edge edge a -> b, is a's or b's neighbour along the tissue
+   edge (it runs v -> a -> b or a -> b -> v) more than `side` away from it: a narrow notch of
+   exterior between two cells whose sides touch at its mouth. (A short edge v -> a, which also
+   brings v near a -> b, is the T1 pass's.) */
+static int notch(const lr_mesh *m, int v, int a, int b, double side)
+{
+  const double *xv = m->x + 2 * v, *xa = m->x + 2 * a, *xb = m->x + 2 * b;
+  if (lr_mesh_edge_face(m, a, v) == LR_OUT && lr_mesh_edge_face(m, v, a) != LR_OUT)
+    return hypot(xa[0] - xv[0], xa[1] - xv[1]) > side;
+  if (lr_mesh_edge_face(m, v, b) == LR_OUT && lr_mesh_edge_face(m, b, v) != LR_OUT)
+    return hypot(xb[0] - xv[0], xb[1] - xv[1]) > side;
+  return 0;
+}
+
+/* A notch whose sides touch closes: its side a -> b flips (a join: its cell leaves the tissue
+   edge, the cells at its ends meet), where a zip cannot (the cell at the notch's tip already
+   touches the far side's cell) and contact alone would leave the two sides pressed together,
+   the fold guard holding them in place at every step. */
+static int close_notch(lr_sim *s, int a, int b, int *changed)
+{
+  lr_mesh *m = s->mesh;
+  int left = lr_mesh_edge_face(m, a, b), right, pa, pb;
+  lr_topo_faces(m, left, a, b, &right, &pa, &pb);
+  int faces[4] = {left, right, pa, pb};
+  lr_t1 t1;
+  if (touched_any(s, faces, 4))
+    return LR_OK;
+  lr_t1_refusal why = lr_topo_t1(m, a, b, s->p.t1_length_um * s->p.t1_new_factor, &t1);
+  if (why != LR_T1_OK) {
+    if (s->active)
+      s->refused_t1++, s->refused_by[why]++;
+    return LR_OK;
+  }
+  touch(s, faces, 4);
+  birth(s, &t1);
+  *changed = 1;
+  if (s->active) {
+    s->n_t1[t1.kind]++;
+    return log_event(s, &t1);
+  }
+  return LR_OK;
+}
+
 /* Two parts of the tissue edge that meet (an edge vertex within the contact range of an
    edge-edge, on its exterior side) zip together: the tissue adheres wherever it touches. The
    candidates are the contact pairs found before the move; skipped after a T1 changed the edge
@@ -106,6 +151,11 @@ static int do_zips(lr_sim *s, int *changed)
       continue;
     lr_t1 z[2];
     lr_t1_refusal why = lr_topo_zip(m, v, a, b, h, z);
+    if (why == LR_T1_ADJACENT && notch(m, v, a, b, 2 * h)) {
+      if (close_notch(s, a, b, changed))
+        return LR_ENOMEM;
+      continue;
+    }
     if (why == LR_T1_FULL && s->active) /* no spare vertex slot, or a cell would be too long */
       s->refused_t1++, s->refused_by[LR_T1_FULL]++;
     if (why != LR_T1_OK)
@@ -194,7 +244,7 @@ int lr_remodel(lr_sim *s, double moved)
     int faces[4] = {e.left, right, pa, pb};
     if (touched_any(s, faces, 4))
       continue;
-    if (wound(s, e.left, e.a, e.b)) {
+    if (len2 >= l2 / 16 && wound(s, e.left, e.a, e.b)) { /* a collapsed edge detaches: held, it stalls */
       s->refused_t1++;
       s->refused_by[0]++;
       continue;

@@ -68,13 +68,15 @@ static void rate(const char *name, lr_geometry g, double r_out, double eta, doub
     best = dt < best ? dt : best;
   }
   /* how close dt is to explicit Euler's limit (lambda dt < 2); not for the wet 1e4 disk (~3 s) */
-  double lambda = eta > 0 && s->mesh->nc > 5000 ? NAN : lr_stiffest_rate(s, 100);
+  char stability[32] = "   -"; /* not measured */
+  if (!(eta > 0 && s->mesh->nc > 5000))
+    snprintf(stability, sizeof stability, "%4.2f", p.dt_h * lr_stiffest_rate(s, 100));
   printf("%-24s %-3s %6d cells %6d steps %6.3f s %9.3g cell-steps/s %5.1f CG it/step %6.1f relaxed/step %5.2f substeps/step "
-         "%6.3f held/cell-step  dt lambda_max %4.2f  peak RSS %.0f MB\n",
+         "%6.3f held/cell-step  dt lambda_max %s  peak RSS %.0f MB\n",
          name, eta > 0 ? "wet" : "dry", s->mesh->nc, steps, best, (double)s->mesh->nc * steps / best,
          (double)(s->cg_iterations - it0) / (3.0 * steps), (double)(s->relaxations - rel0) / (3.0 * steps),
          (double)(s->substeps - sub0) / (3.0 * steps),
-         (double)(s->held_moves - held0) / (3.0 * steps * s->mesh->nc), p.dt_h * lambda, peak_mb());
+         (double)(s->held_moves - held0) / (3.0 * steps * s->mesh->nc), stability, peak_mb());
   lr_sim_free(s);
 }
 

@@ -43,7 +43,7 @@ lr_t1_refusal lr_topo_t1(lr_mesh *m, int va, int vb, double new_length, lr_t1 *o
 /* Zip (Chaste's T3 swap, without removing a cell): edge vertex v (cells A, B and the exterior)
    has come within reach of the tissue-edge edge p -> q of cell C from the exterior side. v
    moves halfway onto the edge and two new vertices (slots taken from the mesh) are placed
-   new_length from it along the edge (less where the edge is short, but not below half of it:
+   new_length from it along the edge (less where the edge is short, but not below a quarter:
    refused then), so that A and B each gain a junction with C. Logged as
    two gained pairs (A, C) and (B, C) in out[0], out[1]. The mesh is unchanged on a refusal. */
 lr_t1_refusal lr_topo_zip(lr_mesh *m, int v, int p, int q, double new_length, lr_t1 out[2]);

@@ -481,12 +481,13 @@ static void test_initial_trains(void)
    vertices at every step; the old rules: 1e-4 um edges from 36 h, 1e5 held
    moves an hour; a rule refusing to detach collapsed edges where the tissue edge receded:
    7e-4 um from 12 h, 1e4 an hour). */
-/* Runs `hours` hours; the most held moves in one of them (-1 on a failed step), and the
-   shortest edge at the hourly checks. */
+/* Runs `hours` hours; the most held moves in one of them (-1 on a failed step, or when the
+   mesh check fails or a cell is lost at an hourly check), and the shortest edge at the checks. */
 static long most_held_in_an_hour(lr_sim *s, int hours, double *shortest)
 {
   lr_error err;
   long steps = lrint(1 / s->p.dt_h), most = 0;
+  int nc = s->mesh->nc;
   *shortest = INFINITY;
   for (int hour = 0; hour < hours; hour++) {
     long held0 = s->held_moves;
@@ -495,6 +496,10 @@ static long most_held_in_an_hour(lr_sim *s, int hours, double *shortest)
         printf("# %s\n", err.msg);
         return -1;
       }
+    if (lr_mesh_check(s->mesh, &err) || s->mesh->nc != nc) {
+      printf("# t = %g h: %s\n", s->t, s->mesh->nc != nc ? "a cell was lost" : err.msg);
+      return -1;
+    }
     for (int e = 0; e < s->mesh->ne; e++)
       *shortest = fmin(*shortest, s->fw.edge_len[e]);
     most = s->held_moves - held0 > most ? s->held_moves - held0 : most;
@@ -534,8 +539,8 @@ static void test_notch_closes(void)
   long steps = lrint(1 / p.dt_h), most = s ? most_held_in_an_hour(s, 12, &shortest) : -1;
   printf("# %ld held moves in 12 h (at most %ld in an hour), %ld joins\n", s ? s->held_moves : -1, most,
          s ? s->n_t1[LR_T1_JOIN] : -1);
-  tap_ok(most >= 0 && most <= 2 * steps && lr_mesh_check(s->mesh, &err) == 0,
-         "the pressed notch of a fluid fast tissue closes: no stalled sides, a valid mesh");
+  tap_ok(most >= 0 && most <= 2 * steps,
+         "the pressed notch of a fluid fast tissue closes: no stalled sides, a valid mesh every hour");
   lr_sim_free(s);
 }
 

@@ -473,14 +473,6 @@ static void test_initial_trains(void)
   }
 }
 
-/* A faster double ring (v_a 41.3 um/h, mu_a 0.549, eta 0.5, p0 3.75, seed 515755) forms a
-   three-edge hole at the notch whose short edge cannot flip (its end cells already touch); the
-   remodelling rules flip or close every edge below the T1 length, so none may stay collapsed
-   and stall the steps: checked every hour for 40 h, no edge below an eighth of the T1 length,
-   and in no hour more than two held moves a step (a stalled corner holds its three to five
-   vertices at every step; the old rules: 1e-4 um edges from 36 h, 1e5 held
-   moves an hour; a rule refusing to detach collapsed edges where the tissue edge receded:
-   7e-4 um from 12 h, 1e4 an hour). */
 /* Runs `hours` hours; the most held moves in one of them (-1 on a failed step, or when the
    mesh check fails or a cell is lost at an hourly check), and the shortest edge at the checks. */
 static long most_held_in_an_hour(lr_sim *s, int hours, double *shortest)
@@ -507,6 +499,14 @@ static long most_held_in_an_hour(lr_sim *s, int hours, double *shortest)
   return most;
 }
 
+/* A faster double ring (v_a 41.3 um/h, mu_a 0.549, eta 0.5, p0 3.75, seed 515755) forms a
+   three-edge hole at the notch whose short edge cannot flip (its end cells already touch); the
+   remodelling rules flip or close every edge below the T1 length, so none may stay collapsed
+   and stall the steps: checked every hour for 40 h, no edge below an eighth of the T1 length,
+   and in no hour more than two held moves a step (a stalled corner holds its three to five
+   vertices at every step; the old rules: 1e-4 um edges from 36 h, 1e5 held moves an hour; a
+   rule refusing to detach collapsed edges where the tissue edge receded: 7e-4 um from 12 h,
+   1e4 an hour). */
 static void test_collapsed_notch(void)
 {
   lr_params p;
@@ -535,7 +535,7 @@ static void test_notch_closes(void)
   p.geometry = LR_GEOM_CONCENTRIC, p.shape_index = 4.0, p.v_a_um_per_h = 56;
   lr_error err;
   lr_sim *s = lr_sim_alloc(&p, 1, &err);
-  double shortest;
+  double shortest = 0;
   long steps = lrint(1 / p.dt_h), most = s ? most_held_in_an_hour(s, 12, &shortest) : -1;
   printf("# %ld held moves in 12 h (at most %ld in an hour), %ld joins\n", s ? s->held_moves : -1, most,
          s ? s->n_t1[LR_T1_JOIN] : -1);
@@ -546,7 +546,7 @@ static void test_notch_closes(void)
 
 /* 8 h of a double ring, the mesh checked every 0.2 h. `rough`: softer cells that do not spread
    to the border, so that cracks open and zip, junctions split and holes close (all three in
-   seed 27, as in 2 of seeds 1-40: most notches now close by a join, and zipped junctions are
+   seed 27, as in 3 of seeds 1-40: most notches now close by a join, and zipped junctions are
    not split again within the cooldown). */
 static void test_long_run(int rough)
 {

@@ -473,6 +473,22 @@ static void test_initial_trains(void)
   }
 }
 
+/* A double ring of cells 73 um long in its 10 um bands (800 um^2 at packing 1.1, seed 3): the
+   first draw of the lattice leaves a seed point at the neck with a 2-vertex cell; the next
+   draw builds. */
+static void test_long_cells_double(void)
+{
+  lr_params p;
+  lr_params_default(&p);
+  p.cell_area_um2 = 800, p.t_relax_h = 0.05;
+  lr_error err;
+  lr_sim *s = lr_sim_alloc(&p, 3, &err);
+  if (!s)
+    printf("# %s\n", err.msg);
+  tap_ok(s && lr_mesh_check(s->mesh, &err) == 0, "a double ring of cells seven times longer than its bands are wide builds");
+  lr_sim_free(s);
+}
+
 /* Runs `hours` hours; the most held moves in one of them (-1 on a failed step, or when the
    mesh check fails or a cell is lost at an hourly check), and the shortest edge at the checks. */
 static long most_held_in_an_hour(lr_sim *s, int hours, double *shortest)
@@ -1015,6 +1031,7 @@ int main(void)
   test_viscous();
   test_relaxation();
   test_initial_trains();
+  test_long_cells_double();
   test_stiffest_rate();
   test_stiffest_rate_dense();
   test_stiffest_rate_keeps_run();

@@ -241,27 +241,34 @@ double lr_sim_ring_omega(const lr_sim *s, int k)
 
 void lr_sim_clear_events(lr_sim *s) { s->nevents = 0; }
 
+#define LR_SEEDINGS 8 /* draws of the seed points before the initial tissue is given up */
+
 /* The Voronoi tissue of the pattern's seed points; concentric rings, which do not interact,
-   each on its own. */
+   each on its own. Cells several times longer than the ring is wide can leave a seed point at
+   the double ring's neck with a degenerate cell (2 vertices) for one draw of the lattice's
+   phase and jitter and not for the next: up to LR_SEEDINGS draws are made (the first, whose
+   random numbers every working seed already used, decides whenever it works). */
 static lr_mesh *initial_mesh(const lr_pattern *pattern, double cell_area, gsl_rng *rng, lr_error *err)
 {
   int parts = pattern->kind == LR_GEOM_CONCENTRIC ? pattern->nrings : 1;
   lr_mesh *part[LR_MAXRINGS] = {NULL}, *m = NULL;
   int k = 0;
   for (; k < parts; k++) {
-    double *pts;
-    int *real, *ring, n;
-    if (lr_pattern_seeds(pattern, parts > 1 ? k : -1, cell_area, 0.02, rng, &pts, &real, &ring, &n, err))
-      break;
-    part[k] = lr_mesh_voronoi(pts, real, ring, n, err);
-    free(pts), free(real), free(ring);
+    for (int draw = 0; draw < LR_SEEDINGS && !part[k]; draw++) {
+      double *pts;
+      int *real, *ring, n;
+      if (lr_pattern_seeds(pattern, parts > 1 ? k : -1, cell_area, 0.02, rng, &pts, &real, &ring, &n, err))
+        break;
+      part[k] = lr_mesh_voronoi(pts, real, ring, n, err);
+      free(pts), free(real), free(ring);
+    }
     const lr_ring *r = &pattern->ring[parts > 1 ? k : 0];
     double width = r->r_out - r->r_in, length = cell_area / width;
     if (!part[k] && r->r_in > 0 && length > 2 * width) { /* a hint for narrow rings */
       char msg[LR_ERRLEN];
       snprintf(msg, sizeof msg, "%s", err->msg);
-      lr_error_set(err, LR_EINVAL, "%s (cells %.3g um long in a %.3g um ring: try smaller cells or a wider ring)",
-                   msg, length, width);
+      lr_error_set(err, LR_EINVAL, "%s, in each of %d seedings (cells %.3g um long in a %.3g um ring: try "
+                   "smaller cells or a wider ring)", msg, LR_SEEDINGS, length, width);
     }
     if (!part[k])
       break;

@@ -83,6 +83,18 @@ static void touch(lr_sim *s, const int *cells, int n)
       s->touched[cells[k]] = 1;
 }
 
+/* Records a change made this step: its cells changed, the edge it made (for the cooldown), and
+   after t = 0 its count and its event. */
+static int record(lr_sim *s, const int faces[4], const lr_t1 *t1)
+{
+  touch(s, faces, 4);
+  birth(s, t1);
+  if (!s->active)
+    return LR_OK;
+  s->n_t1[t1->kind]++;
+  return log_event(s, t1);
+}
+
 /* 1 when v, touching the tissue-edge edge a -> b, is a's or b's neighbour along the tissue
    edge (it runs v -> a -> b or a -> b -> v) more than `side` away from it: a narrow notch of
    exterior between two cells whose sides touch at its mouth. (A short edge v -> a, which also
@@ -101,10 +113,10 @@ static int notch(const lr_mesh *m, int v, int a, int b, double side)
    edge, the cells at its ends meet), where a zip cannot (the cell at the notch's tip already
    touches the far side's cell) and contact alone would leave the two sides pressed together,
    the fold guard holding them in place at every step. */
-static int close_notch(lr_sim *s, int a, int b, int *changed)
+static int close_notch(lr_sim *s, int left, int a, int b, int *changed)
 {
   lr_mesh *m = s->mesh;
-  int left = lr_mesh_edge_face(m, a, b), right, pa, pb;
+  int right, pa, pb;
   lr_topo_faces(m, left, a, b, &right, &pa, &pb);
   int faces[4] = {left, right, pa, pb};
   lr_t1 t1;
@@ -112,18 +124,11 @@ static int close_notch(lr_sim *s, int a, int b, int *changed)
     return LR_OK;
   lr_t1_refusal why = lr_topo_t1(m, a, b, s->p.t1_length_um * s->p.t1_new_factor, &t1);
   if (why != LR_T1_OK) {
-    if (s->active)
-      s->refused_t1++, s->refused_by[why]++;
+    s->refused_t1++, s->refused_by[why]++;
     return LR_OK;
   }
-  touch(s, faces, 4);
-  birth(s, &t1);
   *changed = 1;
-  if (s->active) {
-    s->n_t1[t1.kind]++;
-    return log_event(s, &t1);
-  }
-  return LR_OK;
+  return record(s, faces, &t1);
 }
 
 /* Two parts of the tissue edge that meet (an edge vertex within the contact range of an
@@ -152,7 +157,7 @@ static int do_zips(lr_sim *s, int *changed)
     lr_t1 z[2];
     lr_t1_refusal why = lr_topo_zip(m, v, a, b, h, z);
     if (why == LR_T1_ADJACENT && notch(m, v, a, b, 2 * h)) {
-      if (close_notch(s, a, b, changed))
+      if (close_notch(s, left, a, b, changed))
         return LR_ENOMEM;
       continue;
     }
@@ -258,15 +263,10 @@ int lr_remodel(lr_sim *s, double moved)
       s->refused_by[why]++;
       continue;
     }
-    touch(s, faces, 4);
-    birth(s, &t1);
     changed = 1;
     edge_changed |= t1.kind != LR_T1_BULK;
-    if (s->active) {
-      s->n_t1[t1.kind]++;
-      if (log_event(s, &t1))
-        return LR_ENOMEM;
-    }
+    if (record(s, faces, &t1))
+      return LR_ENOMEM;
   }
   if (!changed) {
     if (do_zips(s, &changed))

@@ -23,6 +23,7 @@ src_libliverheo_a_SOURCES = \
 	src/io/paramfile.c src/io/paramfile.h \
 	src/io/runfile.c src/io/runfile.h \
 	src/io/runread.c src/io/runread.h src/io/h5setup.h \
+	src/io/runrecord.c src/io/runrecord.h \
 	src/mesh/mesh.c src/mesh/mesh.h \
 	src/mesh/topo.c src/mesh/topo.h \
 	src/mesh/pattern.c src/mesh/pattern.h \
@@ -34,6 +35,7 @@ src_libliverheo_a_SOURCES = \
 	src/model/guard.c src/model/guard.h \
 	src/model/remodel.c src/model/remodel.h \
 	src/model/stiffness.c src/model/stiffness.h \
+	src/model/runloop.c src/model/runloop.h \
 	src/kin/tensor.c src/kin/tensor.h \
 	src/kin/kinematics.c src/kin/kinematics.h \
 	src/kin/fields.c src/kin/fields.h \

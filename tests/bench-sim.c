@@ -5,7 +5,7 @@
    stable below 2) and the process's peak memory so far. Prints numbers only. */
 #include "base/heap.h"
 #include "io/runfile.h"
-#include "model/sim.h"
+#include "model/runloop.h"
 #include "model/stiffness.h"
 
 #include <math.h>
@@ -80,6 +80,8 @@ static void rate(const char *name, lr_geometry g, double r_out, double eta, doub
   lr_sim_free(s);
 }
 
+static int write_frame(lr_sim *s, void *file, lr_error *err) { return lr_runfile_frame(file, s, err); }
+
 int main(void)
 {
   lr_heap_keep(); /* as rheo-sim */
@@ -105,20 +107,11 @@ int main(void)
   if (fd >= 0)
     close(fd);
   lr_runfile *f = s && fd >= 0 ? lr_runfile_create(path, s, "bench", &err) : NULL;
-  long n = lrint(p.t_end_h / p.dt_h), every = lrint(p.t_out_h / p.dt_h);
-  int st = !f;
-  if (!st)
-    st = lr_runfile_frame(f, s, &err);
-  for (long k = 1; k <= n && !st; k++) {
-    st = lr_sim_step(s, &err);
-    if (!st && k % every == 0)
-      st = lr_runfile_frame(f, s, &err);
-  }
-  if (f) {
-    if (!st)
-      s->stiffest_rate = lr_stiffest_rate(s, 100);
+  long n = lr_sim_run_steps(&p), every = lrint(p.t_out_h / p.dt_h);
+  lr_run_hooks hooks = {write_frame, f, NULL};
+  int st = !f || lr_sim_run(s, &hooks, &err);
+  if (f)
     lr_runfile_close(f, s, !st, NULL);
-  }
   remove(path);
   if (st)
     printf("48 h double ring: %s\n", err.msg);

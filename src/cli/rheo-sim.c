@@ -5,8 +5,7 @@
 #include "cli/common.h"
 #include "io/paramfile.h"
 #include "io/runfile.h"
-#include "model/sim.h"
-#include "model/stiffness.h"
+#include "model/runloop.h"
 
 #include <getopt.h>
 #include <math.h>
@@ -32,7 +31,7 @@ static void usage(FILE *fp)
     "  --set key=value  override one parameter (repeatable; applied after CONFIG.ini)\n"
     "  --seed N         random seed (default 1): same parameters and seed, same bits\n"
     "  -o, --output F   the run file to write (required)\n"
-    "  --quiet          no progress line\n"
+    "  --quiet          no progress line and no summary (warnings are still printed)\n"
     "  --list-keys      print every parameter key with its default and meaning\n"
     "  --help, --version\n"
     "\n"
@@ -74,6 +73,30 @@ static double now(void)
   struct timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* What the frame callback needs: the file, the progress line, the test hook. */
+typedef struct {
+  lr_runfile *f;
+  int progress;
+  double t0;
+  unsigned long frames, kill_at;
+} run_state;
+
+static int on_frame(lr_sim *s, void *user, lr_error *err)
+{
+  run_state *rs = user;
+  int st = lr_runfile_frame(rs->f, s, err);
+  if (st)
+    return st;
+  if (rs->frames++ == rs->kill_at && rs->kill_at) /* frames after the first */
+    raise(SIGKILL);
+  if (rs->progress && s->t > 0) {
+    double el = now() - rs->t0, frac = s->t / s->p.t_end_h;
+    fprintf(stderr, "\r%s: t = %.1f / %.1f h (%3.0f%%), ETA %.0f s   ", prog, s->t, s->p.t_end_h,
+            100 * frac, el / frac * (1 - frac));
+  }
+  return LR_OK;
 }
 
 int main(int argc, char **argv)
@@ -136,43 +159,14 @@ int main(int argc, char **argv)
     lr_sim_free(s);
     return lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg);
   }
-  long nsteps = lrint(p.t_end_h / p.dt_h), every = lrint(p.t_out_h / p.dt_h);
-  int progress = !quiet && isatty(STDERR_FILENO), st = LR_OK;
-  unsigned long frames = 0;
-  if (every < 1)
-    every = 1;
+  run_state rs = {f, !quiet && isatty(STDERR_FILENO), t0, 0, kill_at};
+  lr_run_hooks hooks = {on_frame, &rs, &stop_signal};
+  long nsteps = lr_sim_run_steps(&p);
   catch_stops();
-  st = lr_runfile_frame(f, s, &err);
-  for (long k = 1; k <= nsteps && !st && !stop_signal; k++) {
-    if ((st = lr_sim_step(s, &err)))
-      break;
-    if (k % every == 0 || k == nsteps) {
-      if ((st = lr_mesh_check(s->mesh, &err))) {
-        char msg[LR_ERRLEN];
-        snprintf(msg, sizeof msg, "%s", err.msg);
-        const char *why = p.k_contact_per_h > 0 ? "" : " (k_contact_per_h = 0: nothing keeps parts "
-                                                       "of the tissue edge apart)";
-        lr_error_set(&err, LR_ENUM, "step %ld (t = %.4f h): broken mesh: %s%s", k, s->t, msg, why);
-        break;
-      }
-      if ((st = lr_runfile_frame(f, s, &err)))
-        break;
-      if (++frames == kill_at && kill_at)
-        raise(SIGKILL);
-      if (progress) {
-        double el = now() - t0, frac = (double)k / nsteps;
-        fprintf(stderr, "\r%s: t = %.1f / %.1f h (%3.0f%%), ETA %.0f s   ", prog, s->t, p.t_end_h,
-                100 * frac, el / frac * (1 - frac));
-      }
-    }
-  }
-  if (progress)
+  int st = lr_sim_run(s, &hooks, &err);
+  if (rs.progress)
     fputc('\n', stderr);
   int stopped = stop_signal, complete = st == LR_OK && !stopped;
-  /* how close dt came to explicit Euler's limit, at the end: 100 iterations, within ~1% (a 1e3-cell
-     wet disk: 1532 and 1548 /h after 50 and 200, the same after 1000), 5 ms on the double ring */
-  if (complete)
-    s->stiffest_rate = lr_stiffest_rate(s, 100);
   int cst = lr_runfile_close(f, s, complete, st ? NULL : &err);
   if (stopped && !st) {
     fprintf(stderr, "%s: stopped by %s at t = %.4f h (step %ld of %ld); %s holds its frames, "
@@ -183,28 +177,21 @@ int main(int argc, char **argv)
       return lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg);
     return 128 + stopped;
   }
-  double dt_rate = s->stiffest_rate * p.dt_h;
-  if (!quiet && !st) {
-    fprintf(stderr, "%s: %d cells, %ld steps in %.2f s; T1s bulk %ld, detach %ld, join %ld "
-                    "(%ld refused); zips %ld, splits %ld, holes closed %ld; %ld substeps, %ld capped "
-                    "and %ld held moves; %.1f CG iterations and %.0f local relaxations a step; "
-                    "stiffest mode at the end %.0f /h, dt times it %.2f (stable below 2)\n",
-            prog, s->mesh->nc, nsteps, now() - t0, s->n_t1[0], s->n_t1[1], s->n_t1[2],
-            s->refused_t1, s->n_t1[LR_T1_ZIP], s->n_t1[LR_T1_SPLIT], s->holes_closed,
-            s->substeps, s->capped_moves, s->held_moves,
-            (double)s->cg_iterations / (nsteps + 1), (double)s->relaxations / (nsteps + 1),
-            s->stiffest_rate, dt_rate);
-    if (dt_rate > 20) /* no cell shape relaxes that fast: a collapsed corner */
-      fprintf(stderr, "%s: warning: the stiffest mode at the end relaxes %.0f times faster than the "
-                      "step (lambda = %.3g /h): a near-degenerate edge or corner, not the time step; "
-                      "with %ld held and %ld capped moves, trust the late frames less%s\n",
-              prog, dt_rate, s->stiffest_rate, s->held_moves, s->capped_moves,
-              p.k_short_edge > 0 ? "" : " (k_short_edge_per_h = 300 keeps edges whose T1 is refused from collapsing)");
-    else if (dt_rate > 2) /* the run leant on its halved steps */
-      fprintf(stderr, "%s: warning: dt_h = %g is past explicit Euler's stability limit for the "
-                      "stiffest mode at the end (2 / lambda = %.2g h; %ld substeps kept the run "
-                      "bounded): use dt_h <= %.2g\n",
-              prog, p.dt_h, 2 / s->stiffest_rate, s->substeps, 1.5 / s->stiffest_rate);
+  if (!st) {
+    /* warnings even with --quiet; the summary only without */
+    char warning[LR_ERRLEN];
+    if (!quiet)
+      fprintf(stderr, "%s: %d cells, %ld steps in %.2f s; T1s bulk %ld, detach %ld, join %ld "
+                      "(%ld refused); zips %ld, splits %ld, holes closed %ld; %ld substeps, %ld capped "
+                      "and %ld held moves; %.1f CG iterations and %.0f local relaxations a step; "
+                      "stiffest mode at the end %.0f /h, dt times it %.2f (stable below 2)\n",
+              prog, s->mesh->nc, nsteps, now() - t0, s->n_t1[0], s->n_t1[1], s->n_t1[2],
+              s->refused_t1, s->n_t1[LR_T1_ZIP], s->n_t1[LR_T1_SPLIT], s->holes_closed,
+              s->substeps, s->capped_moves, s->held_moves,
+              (double)s->cg_iterations / (nsteps + 1), (double)s->relaxations / (nsteps + 1),
+              s->stiffest_rate, s->stiffest_rate * p.dt_h);
+    if (lr_sim_run_warning(s, warning, sizeof warning))
+      fprintf(stderr, "%s: warning: %s\n", prog, warning);
   }
   lr_sim_free(s);
   if (st)

@@ -19,7 +19,7 @@ static int tap_ok(int cond, const char *name)
 
 /* Passes when got and want agree to relative tolerance rel (absolute near zero); NaN equals
    NaN, infinities must match exactly. */
-static int tap_close(double got, double want, double rel, const char *name)
+__attribute__((unused)) static int tap_close(double got, double want, double rel, const char *name)
 {
   int ok;
   if (isnan(want))

@@ -46,6 +46,7 @@ src_libliverheo_a_SOURCES = \
 	src/fit/ringfit.c src/fit/ringfit.h \
 	src/fit/synth.c src/fit/synth.h \
 	src/report/paperstats.c src/report/paperstats.h \
+	src/sweep/sweepfile.c src/sweep/sweepfile.h \
 	src/cli/common.c src/cli/common.h
 
 bin_PROGRAMS = src/rheo-stats src/rheo-report src/rheo-fit src/rheo-sim src/rheo-kin

@@ -62,13 +62,12 @@ static void usage(FILE *fp)
 
 static void summary(FILE *fp, const lr_analysis *a)
 {
-  fputs("mode\tomega1\tomega2\tv1\tv2\tv_mean\ttau_min\ttau_r2\tn_points\telongation\tn_t1\tfrom_h\tto_h\t"
-        "tau_indirect_min\n", fp);
-  fputs(a->has_mode ? lr_mode_name(a->mode) : a->no_rings ? "-" : a->geometry, fp);
-  double v[] = {a->omega[0], a->omega[1], a->v[0], a->v[1], a->v_mean, a->tau_min, a->tau_r2,
-                (double)a->n_points, a->elongation, (double)a->n_t1, a->from_h, a->to_h,
-                a->tau_indirect_min};
-  for (int k = 0; k < 13; k++) {
+  double v[LR_ANALYSIS_NSUMMARY];
+  lr_analysis_summary(a, v);
+  for (int k = 0; k < LR_ANALYSIS_NSUMMARY; k++)
+    fprintf(fp, "%s%s", lr_analysis_summary_names[k], k + 1 < LR_ANALYSIS_NSUMMARY ? "\t" : "\n");
+  fputs(lr_analysis_mode_text(a), fp);
+  for (int k = 1; k < LR_ANALYSIS_NSUMMARY; k++) {
     fputc('\t', fp);
     lr_fprint_num(fp, v[k]);
   }
@@ -273,27 +272,9 @@ int main(int argc, char **argv)
   }
   if (a.note[0])
     fprintf(stderr, "%s: %s\n", prog, a.note);
-  if (write_h5 && !cells) {
-    static const char *const names[] = {"mode", "omega1", "omega2", "v1", "v2", "v_mean", "tau_min", "tau_r2",
-                                        "n_points", "elongation", "n_t1", "from_h", "to_h", "tau_indirect_min"};
-    double vals[] = {a.has_mode ? (double)a.mode : NAN, a.omega[0], a.omega[1], a.v[0], a.v[1], a.v_mean,
-                     a.tau_min, a.tau_r2, (double)a.n_points, a.elongation, (double)a.n_t1, a.from_h, a.to_h,
-                     a.tau_indirect_min};
-    double *fl = malloc((size_t)a.nsample * 3 * 7 * sizeof *fl);
-    for (int p = 0; fl && p < a.nsample; p++)
-      for (int k = 0; k < 3; k++) {
-        double *row = fl + 7 * (3 * p + k);
-        row[0] = a.sample[2 * p], row[1] = a.sample[2 * p + 1], row[2] = k;
-        row[3] = a.eps_dev[3 * p + k], row[4] = a.rate_dev[3 * p + k];
-        row[5] = a.total_dev[3 * p + k], row[6] = a.indirect_dev[3 * p + k];
-      }
-    st = fl ? lr_run_write_analysis(argv[optind], names, vals, 14, fl, 3 * a.nsample, 7, &err)
-            : lr_error_set(&err, LR_ENOMEM, "out of memory");
-    free(fl);
-    if (st) {
-      lr_analysis_free(&a);
-      return lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg);
-    }
+  if (write_h5 && !cells && (st = lr_analysis_store(argv[optind], &a, &err))) {
+    lr_analysis_free(&a);
+    return lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg);
   }
   if (fields && write_fields(fields, &a, &err))
     st = LR_EIO;

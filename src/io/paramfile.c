@@ -87,6 +87,17 @@ int lr_paramfile_read(const char *path, lr_params *p, lr_error *err)
   return LR_OK;
 }
 
+int lr_paramfile_set_key(const char *key, const char *value, lr_params *p, lr_error *err)
+{
+  const lr_param_key *k = lr_param_find(key);
+  if (!k)
+    return lr_error_set(err, LR_EINVAL, "key '%s': unknown key", key);
+  char why[256];
+  if (set_value(k, value, p, why, sizeof why))
+    return lr_error_set(err, LR_EINVAL, "key '%s': %s", key, why);
+  return LR_OK;
+}
+
 int lr_paramfile_set(const char *assignment, lr_params *p, lr_error *err)
 {
   const char *eq = strchr(assignment, '=');

@@ -15,6 +15,9 @@ int lr_paramfile_read(const char *path, lr_params *p, lr_error *err);
 /* Applies one "key=value" override; errors are "--set KEY: ...". */
 int lr_paramfile_set(const char *assignment, lr_params *p, lr_error *err);
 
+/* Sets one key from its text; errors are "key 'K': ...". */
+int lr_paramfile_set_key(const char *key, const char *value, lr_params *p, lr_error *err);
+
 /* The value of a key as text (for attributes and echoing). */
 void lr_paramfile_format(const lr_params *p, const lr_param_key *k, char *buf, size_t len);
 

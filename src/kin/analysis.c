@@ -197,3 +197,39 @@ int lr_analysis_run(const lr_run *r, const lr_analysis_options *o, lr_analysis *
     return lr_error_set(err, LR_ENOMEM, "out of memory");
   return LR_OK;
 }
+
+const char *const lr_analysis_summary_names[LR_ANALYSIS_NSUMMARY] = {
+    "mode", "omega1", "omega2", "v1", "v2", "v_mean", "tau_min", "tau_r2", "n_points", "elongation",
+    "n_t1", "from_h", "to_h", "tau_indirect_min"};
+
+void lr_analysis_summary(const lr_analysis *a, double *v)
+{
+  double row[LR_ANALYSIS_NSUMMARY] = {a->has_mode ? (double)a->mode : NAN, a->omega[0], a->omega[1], a->v[0],
+                                      a->v[1], a->v_mean, a->tau_min, a->tau_r2, (double)a->n_points,
+                                      a->elongation, (double)a->n_t1, a->from_h, a->to_h, a->tau_indirect_min};
+  memcpy(v, row, sizeof row);
+}
+
+const char *lr_analysis_mode_text(const lr_analysis *a)
+{
+  return a->has_mode ? lr_mode_name(a->mode) : a->no_rings ? "-" : a->geometry;
+}
+
+int lr_analysis_store(const char *path, const lr_analysis *a, lr_error *err)
+{
+  double vals[LR_ANALYSIS_NSUMMARY], *fl = malloc(((size_t)a->nsample * 3 * 7 + 1) * sizeof *fl);
+  if (!fl)
+    return lr_error_set(err, LR_ENOMEM, "%s: out of memory for the analysis fields", path);
+  lr_analysis_summary(a, vals);
+  for (int p = 0; p < a->nsample; p++)
+    for (int k = 0; k < 3; k++) {
+      double *row = fl + 7 * (3 * p + k);
+      row[0] = a->sample[2 * p], row[1] = a->sample[2 * p + 1], row[2] = k;
+      row[3] = a->eps_dev[3 * p + k], row[4] = a->rate_dev[3 * p + k];
+      row[5] = a->total_dev[3 * p + k], row[6] = a->indirect_dev[3 * p + k];
+    }
+  int st = lr_run_write_analysis(path, lr_analysis_summary_names, vals, LR_ANALYSIS_NSUMMARY, fl,
+                                 3 * a->nsample, 7, err);
+  free(fl);
+  return st;
+}

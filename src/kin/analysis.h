@@ -47,4 +47,20 @@ typedef struct {
 int lr_analysis_run(const lr_run *r, const lr_analysis_options *o, lr_analysis *out, lr_error *err);
 void lr_analysis_free(lr_analysis *a);
 
+/* The summary columns, as rheo-kin prints them and /analysis stores them: mode omega1 omega2
+   v1 v2 v_mean tau_min tau_r2 n_points elongation n_t1 from_h to_h tau_indirect_min. */
+#define LR_ANALYSIS_NSUMMARY 14
+extern const char *const lr_analysis_summary_names[LR_ANALYSIS_NSUMMARY];
+
+/* The summary as numbers (mode: 0 ODR, 1 SDR, 2 unstable, 3 oscillating, NaN without a mode). */
+void lr_analysis_summary(const lr_analysis *a, double *values);
+
+/* The mode column's text: the double ring's mode, else the geometry ("-" for tracked cells). */
+const char *lr_analysis_mode_text(const lr_analysis *a);
+
+/* Stores the summary (attributes) and the fields (rows x, y, component 0/1/2 for xx/yy/xy,
+   eps_cell_dev, epsdot_r_dev, epsdot_total_dev, epsdot_r_indirect_dev) in run file path under
+   /analysis, replacing what was there. */
+int lr_analysis_store(const char *path, const lr_analysis *a, lr_error *err);
+
 #endif

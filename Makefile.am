@@ -47,14 +47,19 @@ src_libliverheo_a_SOURCES = \
 	src/fit/synth.c src/fit/synth.h \
 	src/report/paperstats.c src/report/paperstats.h \
 	src/sweep/sweepfile.c src/sweep/sweepfile.h \
+	src/sweep/sweeprun.c src/sweep/sweeprun.h \
+	src/sweep/sweeptable.c src/sweep/sweeptable.h \
 	src/cli/common.c src/cli/common.h
 
-bin_PROGRAMS = src/rheo-stats src/rheo-report src/rheo-fit src/rheo-sim src/rheo-kin
+bin_PROGRAMS = src/rheo-stats src/rheo-report src/rheo-fit src/rheo-sim src/rheo-kin src/rheo-sweep
 src_rheo_stats_SOURCES = src/cli/rheo-stats.c
 src_rheo_report_SOURCES = src/cli/rheo-report.c
 src_rheo_fit_SOURCES = src/cli/rheo-fit.c
 src_rheo_sim_SOURCES = src/cli/rheo-sim.c
 src_rheo_kin_SOURCES = src/cli/rheo-kin.c
+src_rheo_sweep_SOURCES = src/cli/rheo-sweep.c
+src_rheo_sweep_CPPFLAGS = $(AM_CPPFLAGS) $(MPI_CFLAGS)
+src_rheo_sweep_LDADD = $(LDADD) $(MPI_LIBS)
 
 dist_man_MANS = src/cli/rheo-stats.1 src/cli/rheo-report.1 src/cli/rheo-fit.1 src/cli/rheo-sim.1 src/cli/rheo-kin.1
 

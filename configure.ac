@@ -25,6 +25,7 @@ LR_REQUIRE_HDF5
 LR_REQUIRE_PKG([QHULL], [qhull_r], [libqhull-dev])
 LR_REQUIRE_PKG([INIH], [inih], [libinih-dev])
 
+LR_OPTION_MPI
 LR_ENABLE_SANITIZERS
 LR_ENABLE_VALGRIND
 

@@ -23,3 +23,26 @@ AC_DEFUN([LR_REQUIRE_HDF5], [
   AC_SUBST([HDF5_CFLAGS])
   AC_SUBST([HDF5_LIBS])
 ])
+
+# LR_OPTION_MPI: --with-mpi builds rheo-sweep over MPI (pkg-config ompi-c or mpi, else mpicc's
+# own flags); without it nothing of MPI is needed.
+AC_DEFUN([LR_OPTION_MPI], [
+  AC_ARG_WITH([mpi],
+    [AS_HELP_STRING([--with-mpi], [build rheo-sweep so that mpirun spreads its runs over the ranks])],
+    [], [with_mpi=no])
+  AS_IF([test "x$with_mpi" != xno], [
+    PKG_CHECK_MODULES([MPI], [ompi-c], [], [
+      PKG_CHECK_MODULES([MPI], [mpi], [], [
+        AC_PATH_PROG([MPICC], [mpicc], [])
+        AS_IF([test "x$MPICC" = x],
+              [AC_MSG_ERROR([MPI not found: install it with 'apt-get install openmpi-bin libopenmpi-dev'])])
+        MPI_CFLAGS=`$MPICC --showme:compile`
+        MPI_LIBS=`$MPICC --showme:link`
+      ])])
+    AC_PATH_PROG([MPIRUN], [mpirun], [])
+    AC_DEFINE([LR_WITH_MPI], [1], [rheo-sweep runs over MPI])
+  ])
+  AC_SUBST([MPI_CFLAGS])
+  AC_SUBST([MPI_LIBS])
+  AM_CONDITIONAL([WITH_MPI], [test "x$with_mpi" != xno])
+])

@@ -8,7 +8,10 @@ printf 'v,g\n1,A\n2,A\nx,B\n3,B\n' > "$tmp/bad.csv"
 fails "non-numeric cell names file:line and column" "bad.csv:4: column 'v'" \
   "$bin/rheo-stats" ttest "$tmp/bad.csv" --value v --by g
 printf 'v,g\n1,A\n2,A\nNaN,B\n3,B\n' > "$tmp/nan.csv"
-fails "NaN cell" "nan.csv:4: column 'v'" "$bin/rheo-stats" describe "$tmp/nan.csv" --value v
+check "a NaN value is left out: n of group B is 1" \
+  test "$("$bin/rheo-stats" describe "$tmp/nan.csv" --value v --by g 2>/dev/null | awk '$1 == "B" { print $2 }')" = 1
+check "a NaN value left out is said on stderr with its line" \
+  sh -c "'$bin/rheo-stats' describe '$tmp/nan.csv' --value v 2>&1 >/dev/null | grep -q 'missing v (NaN or NA) left out, the first at line 4'"
 fails "missing column" "no column 'w'" "$bin/rheo-stats" describe "$data/sleep.csv" --value w
 printf 'v,g\n1,A\n2,A\n3,B\n' > "$tmp/single.csv"
 fails "single-member group" "group 'B' has a single member" \

@@ -76,7 +76,11 @@ static int load_groups(const char *file, const opts *o, lr_table **t, lr_groups 
   *t = lr_table_read(file, err);
   if (!*t)
     return LR_EIO;
-  return lr_columns_groups(*t, o->value, o->by, gs, err);
+  int st = lr_columns_groups(*t, o->value, o->by, gs, err);
+  if (!st && gs->missing)
+    fprintf(stderr, "%s: %s: %zu row(s) with a missing %s (NaN or NA) left out, the first at line %zu\n",
+            prog, file, gs->missing, o->value, gs->missing_line);
+  return st;
 }
 
 /* Picks the groups named in --groups (or all of them) and checks how many there must be. */

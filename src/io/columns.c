@@ -30,7 +30,7 @@ int lr_columns_groups(const lr_table *t, const char *value, const char *by, lr_g
 {
   size_t vc, bc = 0;
   out->g = NULL;
-  out->k = 0;
+  out->k = out->missing = out->missing_line = 0;
   if (lr_table_column(t, value, &vc, err) || (by && lr_table_column(t, by, &bc, err)))
     return LR_EINVAL;
   size_t nr = lr_table_nrows(t);
@@ -41,6 +41,12 @@ int lr_columns_groups(const lr_table *t, const char *value, const char *by, lr_g
     return lr_error_set(err, LR_ENOMEM, "out of memory");
   for (size_t r = 0; r < nr; r++) {
     double v;
+    const char *cell = lr_table_cell(t, r, vc);
+    if (!strcmp(cell, "NaN") || !strcmp(cell, "nan") || !strcmp(cell, "NA")) {
+      if (!out->missing++)
+        out->missing_line = lr_table_line(t, r);
+      continue;
+    }
     if (lr_table_number(t, r, vc, &v, err)) {
       lr_groups_free(out);
       return LR_EINVAL;

@@ -15,11 +15,14 @@ typedef struct {
 typedef struct {
   lr_group *g;
   size_t k;
+  size_t missing;      /* rows left out: their value is NaN or NA */
+  size_t missing_line; /* the line of the first of them */
 } lr_groups;
 
 /* Reads column `value` as numbers, split by the text of column `by` (NULL: one group named
-   "all"), groups in order of first appearance. Non-numeric, NaN or empty cells are errors that
-   name file, line and column. */
+   "all"), groups in order of first appearance. A value NaN or NA is missing: its row is left
+   out and counted (as R's t.test leaves NA out). Other non-numeric or empty cells are errors
+   that name file, line and column. */
 int lr_columns_groups(const lr_table *t, const char *value, const char *by, lr_groups *out,
                       lr_error *err);
 

@@ -169,11 +169,18 @@ static int seen(const lr_sweep *sw, const char *name)
   return 0;
 }
 
-static int handler(void *user, const char *section, const char *name, const char *value)
+static int handler(void *user, const char *section, const char *name, const char *raw)
 {
   parse_ctx *c = user;
   lr_sweep *sw = c->sw;
-  char why[LR_ERRLEN];
+  char why[LR_ERRLEN], text[4096];
+  snprintf(text, sizeof text, "%s", raw);
+  for (char *h = strchr(text, '#'); h; h = strchr(h + 1, '#'))
+    if (h > text && isspace((unsigned char)h[-1])) { /* a comment after the value */
+      *h = '\0';
+      break;
+    }
+  const char *value = trim(text);
   if (!strcmp(section, "sweep"))
     return sweep_key(c, name, value);
   if (!strcmp(section, "kinematics"))

@@ -1,0 +1,352 @@
+/* rheo-sweep: replicates and parameter sweeps of rheo-sim with their kinematics, on local cores,
+   MPI ranks or a batch scheduler's job array, into one table per ensemble; resumable. */
+#include "config.h"
+
+#include "base/heap.h"
+#include "cli/common.h"
+#include "sweep/sweeptable.h"
+
+#include <errno.h>
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+#ifdef LR_WITH_MPI
+#include <mpi.h>
+#endif
+
+static const char *prog = "rheo-sweep";
+
+static void usage(FILE *fp)
+{
+  fprintf(fp,
+    "Usage: rheo-sweep SWEEP.ini -o DIR [--jobs N] [--shard K/N | --merge] [--quiet]\n"
+    "Runs every run of a sweep (points x replicates of rheo-sim, each with rheo-kin's analysis)\n"
+    "and writes one table per ensemble. The sweep file's format: rheo-sweep(1).\n"
+    "\n"
+    "  -o, --output DIR  where to write (created): DIR/runs/ID.h5 (each run as rheo-sim writes it,\n"
+    "                    its kinematics under /analysis), DIR/summary.tsv (a row per run),\n"
+    "                    DIR/points.tsv (a row per point), DIR/commands.sh (each run's commands)\n"
+    "  --jobs N          simulations at once on this machine (default: the number of cores)\n"
+    "  --shard K/N       run only the K-th of N shares of the runs (a job array's task K), and\n"
+    "                    write no tables\n"
+    "  --merge           run nothing: write the tables once every run of every shard is there\n"
+    "  --quiet           no progress line and no final line (failures are still reported)\n"
+    "  --help, --version\n"
+    "\n"
+    "Run r (from 0) is point r / replicates, replicate r %% replicates, with seed = base seed + r:\n"
+    "DIR/commands.sh has the rheo-sim and rheo-kin commands that redo any run alone, bit for bit.\n"
+    "Started again with the same command, a sweep redoes only the runs that did not finish (a\n"
+    "killed sweep leaves no half-written table or run file); a finished run of other parameters\n"
+    "than the sweep file's is an error. The tables do not depend on --jobs, --shard or MPI.\n"
+    "Under MPI (built with ./configure --with-mpi): mpirun -n N rheo-sweep SWEEP.ini -o DIR.\n"
+    "\n"
+    "Exit status: 0 every run succeeded, 1 some runs failed (their status column says why) or a\n"
+    "bad sweep file, 2 usage error, 3 file error.\n");
+}
+
+static double now(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* A directory that exists afterwards. */
+static int make_dir(const char *path, lr_error *err)
+{
+  if (mkdir(path, 0777) && errno != EEXIST)
+    return lr_error_set(err, LR_EIO, "%s: cannot create the directory: %s", path, strerror(errno));
+  struct stat st;
+  if (stat(path, &st) || !S_ISDIR(st.st_mode))
+    return lr_error_set(err, LR_EIO, "%s: not a directory", path);
+  return LR_OK;
+}
+
+/* What the progress line counts. */
+typedef struct {
+  int total, reused, done, failed, show;
+  double t0;
+} progress;
+
+static void show(const progress *p)
+{
+  if (!p->show)
+    return;
+  double el = now() - p->t0;
+  int left = p->total - p->reused - p->done;
+  fprintf(stderr, "\r%s: %d / %d runs done, %d failed", prog, p->reused + p->done, p->total, p->failed);
+  if (p->done > 0 && left > 0)
+    fprintf(stderr, ", ETA %.0f s", el / p->done * left);
+  fputs("   ", stderr);
+}
+
+/* After run r finished: its result from disk, its failure reported. */
+static void finished(const lr_sweep *sw, const char *dir, int r, progress *p)
+{
+  lr_sweep_result res;
+  lr_error err;
+  p->done++;
+  if (lr_sweep_run_state(sw, dir, r, &res, &err) == LR_SWEEP_DONE && !res.ok) {
+    char id[32];
+    lr_sweep_run_id(sw, r, id, sizeof id);
+    p->failed++;
+    fprintf(stderr, "%s%s: run %s failed: %s\n", p->show ? "\n" : "", prog, id, res.error);
+  }
+  show(p);
+}
+
+/* The runs in todo[0..n-1], at most jobs at once, each in a child process. */
+static int run_local(const lr_sweep *sw, const char *dir, const int *todo, int n, int jobs, progress *p,
+                     lr_error *err)
+{
+  pid_t *pid = calloc((size_t)jobs, sizeof *pid);
+  int *slot_run = calloc((size_t)jobs, sizeof *slot_run), next = 0, running = 0, st = LR_OK;
+  if (!pid || !slot_run) {
+    free(pid), free(slot_run);
+    return lr_error_set(err, LR_ENOMEM, "out of memory");
+  }
+  fflush(NULL);
+  while (running > 0 || (next < n && !st)) {
+    for (int k = 0; k < jobs && next < n && !st; k++) {
+      if (pid[k])
+        continue;
+      pid_t c = fork();
+      if (c < 0) {
+        st = lr_error_set(err, LR_EIO, "cannot start a run: fork: %s", strerror(errno));
+        break;
+      }
+      if (c == 0) {
+        lr_sweep_result res;
+        lr_error e;
+        int cst = lr_sweep_run_one(sw, dir, todo[next], PACKAGE_VERSION, &res, &e);
+        if (cst)
+          fprintf(stderr, "\n%s: %s\n", prog, e.msg);
+        _exit(cst ? LR_EXIT_IO : LR_EXIT_OK);
+      }
+      pid[k] = c, slot_run[k] = todo[next++], running++;
+    }
+    if (!running)
+      break;
+    int status;
+    pid_t c = wait(&status);
+    if (c < 0) {
+      st = lr_error_set(err, LR_EIO, "wait: %s", strerror(errno));
+      break;
+    }
+    for (int k = 0; k < jobs; k++) {
+      if (pid[k] != c)
+        continue;
+      pid[k] = 0, running--;
+      if (WIFSIGNALED(status)) {
+        char msg[64];
+        snprintf(msg, sizeof msg, "the run's process was killed by signal %d", WTERMSIG(status));
+        if (lr_sweep_record_failure(sw, dir, slot_run[k], msg, err))
+          st = LR_EIO;
+      } else if (WEXITSTATUS(status) != LR_EXIT_OK && !st)
+        st = lr_error_set(err, LR_EIO, "a run could not write its files (see above)");
+      finished(sw, dir, slot_run[k], p);
+    }
+  }
+  free(pid), free(slot_run);
+  return st;
+}
+
+#ifdef LR_WITH_MPI
+/* Every rank takes the next run from a counter on rank 0 (MPI_Fetch_and_op), so ranks that
+   finish early take more; runs in this process. */
+static int run_mpi(const lr_sweep *sw, const char *dir, const int *todo, int n, progress *p, lr_error *err)
+{
+  int rank, st = LR_OK;
+  long *counter, one = 1, got;
+  MPI_Win win;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Win_allocate(rank == 0 ? sizeof(long) : 0, sizeof(long), MPI_INFO_NULL, MPI_COMM_WORLD, &counter, &win);
+  if (rank == 0)
+    *counter = 0;
+  MPI_Barrier(MPI_COMM_WORLD);
+  MPI_Win_lock_all(0, win);
+  for (;;) {
+    MPI_Fetch_and_op(&one, &got, MPI_LONG, 0, 0, MPI_SUM, win);
+    MPI_Win_flush(0, win);
+    if (got >= n || st)
+      break;
+    lr_sweep_result res;
+    if ((st = lr_sweep_run_one(sw, dir, todo[got], PACKAGE_VERSION, &res, err)))
+      break;
+    finished(sw, dir, todo[got], p);
+  }
+  MPI_Win_unlock_all(win);
+  MPI_Win_free(&win);
+  return st;
+}
+#endif
+
+/* Parses "K/N" with 1 <= K <= N. */
+static int parse_shard(const char *s, int *k, int *n)
+{
+  char *end;
+  long a = strtol(s, &end, 10), b = *end == '/' ? strtol(end + 1, &end, 10) : 0;
+  if (*end || a < 1 || b < 1 || a > b || b > 1000000)
+    return -1;
+  *k = (int)a, *n = (int)b;
+  return 0;
+}
+
+/* Ends the program with code on every rank (MPI) or this process. */
+static int finish(int code)
+{
+#ifdef LR_WITH_MPI
+  int size;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  if (code != LR_EXIT_OK && code != 1 && size > 1) {
+    fflush(NULL);
+    MPI_Abort(MPI_COMM_WORLD, code);
+  }
+  MPI_Finalize();
+#endif
+  return code;
+}
+
+int main(int argc, char **argv)
+{
+  enum { O_JOBS = 256, O_SHARD, O_MERGE, O_QUIET };
+  static const struct option longopts[] = {
+      {"output", required_argument, 0, 'o'}, {"jobs", required_argument, 0, O_JOBS},
+      {"shard", required_argument, 0, O_SHARD}, {"merge", no_argument, 0, O_MERGE},
+      {"quiet", no_argument, 0, O_QUIET},    LR_CLI_STANDARD_OPTIONS,
+      {0, 0, 0, 0}};
+  int rank = 0, ranks = 1;
+#ifdef LR_WITH_MPI
+  MPI_Init(&argc, &argv);
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+#endif
+  const char *dir = NULL;
+  long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
+  unsigned long jobs = ncpu > 0 ? (unsigned long)ncpu : 1;
+  int shard_k = 1, shard_n = 1, merge = 0, quiet = 0, c, seen_jobs = 0, seen_shard = 0;
+  lr_error err = {""};
+  lr_heap_keep(); /* as rheo-sim */
+  opterr = 0;
+  while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
+    switch (c) {
+    case 'o':
+      if (dir)
+        return finish(lr_cli_fail(prog, LR_EXIT_USAGE, "-o given twice"));
+      dir = optarg;
+      break;
+    case O_JOBS:
+      if (seen_jobs++ || lr_cli_ulong("--jobs", optarg, &jobs, &err) || jobs < 1 || jobs > 4096)
+        return finish(lr_cli_fail(prog, LR_EXIT_USAGE, "option --jobs: '%s' %s", optarg,
+                                  seen_jobs > 1 ? "given twice" : "is not an integer in [1, 4096]"));
+      break;
+    case O_SHARD:
+      if (seen_shard++ || parse_shard(optarg, &shard_k, &shard_n))
+        return finish(lr_cli_fail(prog, LR_EXIT_USAGE, "option --shard: '%s' %s", optarg,
+                                  seen_shard > 1 ? "given twice" : "is not K/N with 1 <= K <= N"));
+      break;
+    case O_MERGE: merge = 1; break;
+    case O_QUIET: quiet = 1; break;
+    default: return finish(lr_cli_standard_option(prog, c, argv, usage));
+    }
+  }
+  if (argc - optind != 1)
+    return finish(lr_cli_fail(prog, LR_EXIT_USAGE, argc == optind ? "give one SWEEP.ini (try --help)"
+                                                                   : "unexpected argument '%s'", argv[optind + 1]));
+  if (!dir)
+    return finish(lr_cli_fail(prog, LR_EXIT_USAGE, "give the output directory with -o DIR"));
+  if (merge && seen_shard)
+    return finish(lr_cli_fail(prog, LR_EXIT_USAGE, "--merge writes the tables of all shards: give no --shard"));
+  static lr_sweep sw;
+  int st = lr_sweep_read(argv[optind], &sw, &err);
+  if (st)
+    return finish(lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg));
+  char runs[4200];
+  snprintf(runs, sizeof runs, "%s/runs", dir);
+  if (rank == 0 && (make_dir(dir, &err) || make_dir(runs, &err)))
+    return finish(lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg));
+#ifdef LR_WITH_MPI
+  MPI_Barrier(MPI_COMM_WORLD); /* the directories exist */
+#endif
+
+  /* what is done already: every run's state, a run of other parameters stops the sweep */
+  int nruns = lr_sweep_nruns(&sw), ntodo = 0, mine = 0;
+  lr_sweep_result *res = calloc((size_t)nruns, sizeof *res);
+  int *todo = malloc((size_t)nruns * sizeof *todo);
+  if (!res || !todo)
+    return finish(lr_cli_fail(prog, LR_EXIT_DATA, "out of memory for %d runs", nruns));
+  progress pr = {0, 0, 0, 0, !quiet && rank == 0 && isatty(STDERR_FILENO), now()};
+  for (int r = 0; r < nruns; r++) {
+    if (r % shard_n != shard_k - 1 && !merge)
+      continue;
+    mine++;
+    int s = lr_sweep_run_state(&sw, dir, r, &res[r], &err);
+    if (s < 0)
+      return finish(lr_cli_fail(prog, LR_EXIT_DATA, "%s", err.msg));
+    if (s == LR_SWEEP_TODO)
+      todo[ntodo++] = r;
+    else
+      pr.reused++, pr.failed += !res[r].ok;
+  }
+  pr.total = mine;
+  if (merge && ntodo > 0) {
+    char id[32];
+    lr_sweep_run_id(&sw, todo[0], id, sizeof id);
+    return finish(lr_cli_fail(prog, LR_EXIT_DATA, "%d of %d runs are not finished (the first: %s/runs/%s.h5); "
+                              "run the missing shards first", ntodo, nruns, dir, id));
+  }
+  char commands[4200];
+  snprintf(commands, sizeof commands, "%s/commands.sh", dir);
+  if (rank == 0 && lr_sweep_write_commands(&sw, dir, commands, &err))
+    return finish(lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg));
+  show(&pr);
+  if (ranks > 1) {
+#ifdef LR_WITH_MPI
+    st = run_mpi(&sw, dir, todo, ntodo, &pr, &err);
+    int any = st, all;
+    MPI_Allreduce(&any, &all, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+    if (all && !st)
+      st = lr_error_set(&err, LR_EIO, "another rank could not write its files");
+#endif
+  } else
+    st = run_local(&sw, dir, todo, ntodo, (int)jobs, &pr, &err);
+  if (pr.show)
+    fputc('\n', stderr);
+  if (st)
+    return finish(lr_cli_fail(prog, LR_EXIT_IO, "%s (the runs finished so far are kept: run the same "
+                              "command again to go on)", err.msg));
+  if (rank != 0)
+    return finish(LR_EXIT_OK);
+
+  /* the tables, from the files: the same whichever way the runs were made */
+  int failed = 0;
+  if (shard_n == 1) {
+    for (int r = 0; r < nruns; r++) {
+      if (lr_sweep_run_state(&sw, dir, r, &res[r], &err) != LR_SWEEP_DONE)
+        return finish(lr_cli_fail(prog, LR_EXIT_IO, "run %d is not finished: %s", r, err.msg));
+      failed += !res[r].ok;
+    }
+    char summary[4200], points[4200];
+    snprintf(summary, sizeof summary, "%s/summary.tsv", dir);
+    snprintf(points, sizeof points, "%s/points.tsv", dir);
+    if (lr_sweep_write_summary(&sw, res, summary, &err) || lr_sweep_write_points(&sw, res, points, &err))
+      return finish(lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg));
+  } else
+    failed = pr.failed;
+  if (!quiet && shard_n == 1)
+    fprintf(stderr, "%s: %d runs (%d run now, %d finished before), %d failed, in %.1f s; tables: "
+                    "%s/summary.tsv, %s/points.tsv\n", prog, pr.total, pr.done, pr.reused, failed,
+            now() - pr.t0, dir, dir);
+  else if (!quiet)
+    fprintf(stderr, "%s: shard %d/%d: %d runs (%d run now, %d finished before), %d failed, in %.1f s; "
+                    "rheo-sweep --merge writes the tables once every shard is done\n", prog, shard_k,
+            shard_n, pr.total, pr.done, pr.reused, failed, now() - pr.t0);
+  free(res), free(todo);
+  return finish(failed ? LR_EXIT_DATA : LR_EXIT_OK);
+}

@@ -77,7 +77,7 @@ unit_tests = tests/test-describe tests/test-ttest tests/test-anova tests/test-fr
 	tests/test-ringlaw tests/test-ringfit tests/test-mesh tests/test-model \
 	tests/test-kinematics tests/test-vec2 tests/test-runrecord
 check_PROGRAMS = $(unit_tests) tests/bench-bootstrap tests/bench-sim
-program_tests = tests/rheo-stats.sh tests/rheo-stats-errors.sh tests/paper-stats.sh tests/rheo-fit.sh tests/rheo-sim.sh tests/rheo-kin.sh
+program_tests = tests/rheo-stats.sh tests/rheo-stats-errors.sh tests/paper-stats.sh tests/rheo-fit.sh tests/rheo-sim.sh tests/rheo-kin.sh tests/rheo-sweep.sh
 TESTS = $(unit_tests) $(program_tests)
 noinst_HEADERS = tests/tap.h tests/meshes.h
 EXTRA_DIST = autogen.sh $(program_tests) tests/lib.sh tests/data README.md .ci data reports/README.md src/io/runfile-schema.md

@@ -9,6 +9,7 @@
 #include <errno.h>
 #include <getopt.h>
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -86,12 +87,16 @@ static void show(const progress *p)
   fputs("   ", stderr);
 }
 
+/* testing: the whole process group dies by SIGKILL once this many runs are done (0: never) */
+static unsigned long kill_after = 0;
+
 /* After run r finished: its result from disk, its failure reported. */
 static void finished(const lr_sweep *sw, const char *dir, int r, progress *p)
 {
   lr_sweep_result res;
   lr_error err;
-  p->done++;
+  if (++p->done == (int)kill_after)
+    kill(0, SIGKILL);
   if (lr_sweep_run_state(sw, dir, r, &res, &err) == LR_SWEEP_DONE && !res.ok) {
     char id[32];
     lr_sweep_run_id(sw, r, id, sizeof id);
@@ -215,11 +220,12 @@ static int finish(int code)
 
 int main(int argc, char **argv)
 {
-  enum { O_JOBS = 256, O_SHARD, O_MERGE, O_QUIET };
+  enum { O_JOBS = 256, O_SHARD, O_MERGE, O_QUIET, O_KILL };
   static const struct option longopts[] = {
       {"output", required_argument, 0, 'o'}, {"jobs", required_argument, 0, O_JOBS},
       {"shard", required_argument, 0, O_SHARD}, {"merge", no_argument, 0, O_MERGE},
-      {"quiet", no_argument, 0, O_QUIET},    LR_CLI_STANDARD_OPTIONS,
+      {"quiet", no_argument, 0, O_QUIET},    {"kill-after-runs", required_argument, 0, O_KILL},
+      LR_CLI_STANDARD_OPTIONS,
       {0, 0, 0, 0}};
   int rank = 0, ranks = 1;
 #ifdef LR_WITH_MPI
@@ -252,6 +258,10 @@ int main(int argc, char **argv)
                                   seen_shard > 1 ? "given twice" : "is not K/N with 1 <= K <= N"));
       break;
     case O_MERGE: merge = 1; break;
+    case O_KILL:
+      if (lr_cli_ulong("--kill-after-runs", optarg, &kill_after, &err))
+        return finish(lr_cli_fail(prog, LR_EXIT_USAGE, "%s", err.msg));
+      break;
     case O_QUIET: quiet = 1; break;
     default: return finish(lr_cli_standard_option(prog, c, argv, usage));
     }

@@ -142,13 +142,14 @@ int lr_sweep_write_commands(const lr_sweep *sw, const char *dir, const char *pat
                 "# (here written to ID.h5 in the working directory), rheo-kin its /analysis.\n", sw->path, dir);
   int idx[LR_SWEEP_MAXKEYS];
   const lr_analysis_options *o = &sw->kin;
+  char *base = sw->base[0] ? realpath(sw->base, NULL) : NULL; /* the commands run anywhere */
   for (int r = 0; r < lr_sweep_nruns(sw); r++) {
     char id[32];
     lr_sweep_run_id(sw, r, id, sizeof id);
     lr_sweep_point_index(sw, r / sw->replicates, idx);
     fputs("rheo-sim ", a.fp);
     if (sw->base[0]) {
-      quoted(a.fp, sw->base);
+      quoted(a.fp, base ? base : sw->base);
       fputc(' ', a.fp);
     }
     for (int k = 0; k < sw->nfixed; k++)
@@ -163,5 +164,6 @@ int lr_sweep_write_commands(const lr_sweep *sw, const char *dir, const char *pat
     fprintf(a.fp, " --sigma %.17g --cutoff %.17g%s >/dev/null\n", o->sigma_cells, o->cutoff_sigmas,
             o->intercept ? " --intercept" : "");
   }
+  free(base);
   return lr_atomic_commit(&a, err);
 }

@@ -1,0 +1,124 @@
+#!/bin/sh
+# rheo-sweep end to end on data/sweeps/smoke.ini (2 points x 3 replicates): the tables do not
+# depend on --jobs, on a kill -9 and a resume, on a truncated run file, on shards or MPI; a run
+# alone with its command from commands.sh gives the same file; impossible points are recorded;
+# the per-point statistics agree with rheo-stats on summary.tsv.
+. "${top_srcdir:-.}/tests/lib.sh"
+
+smoke="$top_srcdir/data/sweeps/smoke.ini"
+sweep() { "$bin/rheo-sweep" "$@" --quiet; }
+same_tables() { # same_tables NAME DIR: DIR's tables are those of the --jobs 1 sweep, byte for byte
+  if cmp -s "$tmp/j1/summary.tsv" "$2/summary.tsv" && cmp -s "$tmp/j1/points.tsv" "$2/points.tsv"; then ok "$1"
+  else not_ok "$1"; diff "$tmp/j1/summary.tsv" "$2/summary.tsv" | sed 's/^/#   /' | head -5; fi
+}
+
+sweep "$smoke" -o "$tmp/j1" --jobs 1
+sweep "$smoke" -o "$tmp/j2" --jobs 2
+check "six runs, six rows and a header" test "$(wc -l < "$tmp/j1/summary.tsv")" -eq 7
+check "every run ok" test "$(awk -F'\t' 'NR > 1 && $6 != "ok"' "$tmp/j1/summary.tsv" | wc -l)" -eq 0
+check "two points" test "$(wc -l < "$tmp/j1/points.tsv")" -eq 3
+check "seeds 1..6 in run order (base seed 1 plus the run index)" \
+  test "$(cut -f4 "$tmp/j1/summary.tsv" | tail -n +2 | tr '\n' ' ')" = "1 2 3 4 5 6 "
+check "eta 0.2 for point 0, 0.5 for point 1" \
+  test "$(cut -f5 "$tmp/j1/summary.tsv" | tail -n +2 | tr '\n' ' ')" = "0.2 0.2 0.2 0.5 0.5 0.5 "
+same_tables "--jobs 2 gives the tables of --jobs 1" "$tmp/j2"
+check "the run files hold /analysis" h5dump -a /analysis/tau_min "$tmp/j1/runs/p000-r000.h5"
+
+# a run alone: the command commands.sh gives for run p001-r002 makes the sweep's file
+line=$(grep -- '-o p001-r002.h5' "$tmp/j1/commands.sh")
+(cd "$tmp" && PATH="$OLDPWD/$bin:$PATH" sh -c "$line")
+check "commands.sh redoes run p001-r002 alone, the same file (h5diff)" h5diff "$tmp/p001-r002.h5" "$tmp/j1/runs/p001-r002.h5"
+# the summary row is rheo-kin's on the file with the sweep's window
+"$bin/rheo-kin" "$tmp/j1/runs/p001-r002.h5" --from 1 > "$tmp/kin.tsv"
+close "the summary's tau_min is rheo-kin's on the run file" "$(field "$tmp/j1/summary.tsv" 6 tau_min)" "$(field "$tmp/kin.tsv" 1 tau_min)" 1e-10
+close "... and its v_mean" "$(field "$tmp/j1/summary.tsv" 6 v_mean)" "$(field "$tmp/kin.tsv" 1 v_mean)" 1e-10
+
+# killed by SIGKILL, process group and all, after two runs (the other job mid-run), then resumed
+rc=0
+setsid -w "$bin/rheo-sweep" "$smoke" -o "$tmp/k" --jobs 2 --quiet --kill-after-runs 2 2>/dev/null || rc=$?
+check "the killed sweep died by SIGKILL" test "$rc" -eq 137
+check "... leaving no table" test ! -e "$tmp/k/summary.tsv"
+whole=0
+for f in "$tmp"/k/runs/*.h5; do
+  h5dump -a /complete "$f" 2>/dev/null | grep -q '(0): 1' && h5dump -a /analysis/tau_min "$f" >/dev/null 2>&1 &&
+    whole=$((whole + 1))
+done
+check "... and only whole run files under their final names (2 or more)" \
+  test "$whole" -eq "$(ls "$tmp"/k/runs/*.h5 | wc -l)" -a "$whole" -ge 2
+sweep "$smoke" -o "$tmp/k" --jobs 2 2> "$tmp/k.err" || true
+"$bin/rheo-sweep" "$smoke" -o "$tmp/k" --jobs 2 2> "$tmp/k2.err"
+same_tables "resumed after kill -9: the same tables" "$tmp/k"
+check "a second resume redoes nothing" grep -q '(0 run now, 6 finished before)' "$tmp/k2.err"
+
+# a truncated run file is redone
+cp -r "$tmp/j1" "$tmp/t"
+rm "$tmp/t/summary.tsv"
+head -c 20000 "$tmp/j1/runs/p000-r001.h5" > "$tmp/t/runs/p000-r001.h5"
+"$bin/rheo-sweep" "$smoke" -o "$tmp/t" 2> "$tmp/t.err"
+check "a truncated run file is redone (1 run now)" grep -q '(1 run now, 5 finished before)' "$tmp/t.err"
+same_tables "... and the tables are those of the whole sweep" "$tmp/t"
+
+# a run file of other parameters is an error, not reused
+sed 's/^seed = 1 /seed = 2 /' "$smoke" > "$tmp/seed2.ini"
+sed -i "s|^base = \.\./|base = $(cd "$top_srcdir" && pwd)/data/|" "$tmp/seed2.ini"
+fails "a run file of another seed is an error naming it" "p000-r000.h5: seed 1 in the file, 2 in the sweep" \
+  "$bin/rheo-sweep" "$tmp/seed2.ini" -o "$tmp/j1"
+
+# shards of a job array, then --merge
+for k in 1 2 3; do sweep "$smoke" -o "$tmp/s" --shard $k/3 --jobs 1; done
+check "a shard writes no table" test ! -e "$tmp/s/summary.tsv"
+sweep "$smoke" -o "$tmp/s" --merge
+same_tables "three shards merged: the same tables" "$tmp/s"
+sweep "$smoke" -o "$tmp/s2" --shard 1/2 --jobs 1
+fails "--merge before every shard is done says how many are missing" "3 of 6 runs are not finished" \
+  "$bin/rheo-sweep" "$smoke" -o "$tmp/s2" --merge
+
+# MPI, where it was built
+if "$bin/rheo-sweep" --version >/dev/null && [ -n "${MPIRUN:-}" ] && [ -x "$MPIRUN" ]; then
+  "$MPIRUN" --allow-run-as-root --oversubscribe -n 2 "$bin/rheo-sweep" "$smoke" -o "$tmp/m" --quiet
+  same_tables "mpirun -n 2: the same tables" "$tmp/m"
+else
+  echo "ok $((n = n + 1)) - mpirun -n 2: the same tables # SKIP not built with --with-mpi"
+fi
+
+# an impossible point: its runs fail with the reason, the others go on, exit 1
+cat > "$tmp/bad.ini" <<EOT
+[sweep]
+replicates = 2
+[vary]
+r_in_um = 80, 150   # r_out_um is 100
+[set]
+t_end_h = 0.5
+EOT
+rc=0
+sweep "$tmp/bad.ini" -o "$tmp/b" 2> "$tmp/b.err" || rc=$?
+check "a sweep with an impossible point exits 1" test "$rc" -eq 1
+check "... its two runs say why" test "$(grep -c 'must be smaller than r_out_um' "$tmp/b/summary.tsv")" -eq 2
+check "... the other point's two runs are ok" test "$(awk -F'\t' '$6 == "ok"' "$tmp/b/summary.tsv" | wc -l)" -eq 2
+check "... and each failure is reported on stderr" test "$(grep -c 'failed: r_in_um = 150' "$tmp/b.err")" -eq 2
+
+# points.tsv against rheo-stats on summary.tsv's rows of the same point (an independent path:
+# the table reader and describe), and the ODR fraction against rheo-stats fraction
+awk -F'\t' 'NR == 1 || $2 == 1' "$tmp/j1/summary.tsv" > "$tmp/p1.tsv"
+"$bin/rheo-stats" describe "$tmp/p1.tsv" --value tau_min > "$tmp/d.tsv" 2>/dev/null
+close "point 1: tau_min mean as rheo-stats describe" "$(field "$tmp/j1/points.tsv" 2 tau_min_mean)" "$(field "$tmp/d.tsv" 1 mean)" 1e-9
+close "point 1: tau_min sd as rheo-stats describe" "$(field "$tmp/j1/points.tsv" 2 tau_min_sd)" "$(field "$tmp/d.tsv" 1 sd)" 1e-9
+close "point 1: tau_min n as rheo-stats describe" "$(field "$tmp/j1/points.tsv" 2 tau_min_n)" "$(field "$tmp/d.tsv" 1 n)" 0
+"$bin/rheo-stats" describe "$tmp/p1.tsv" --value elongation --by mode > "$tmp/e.tsv"
+want=$(awk -F'\t' '$1 == "ODR" { print $3 }' "$tmp/e.tsv")
+close "point 1: ODR elongation mean as rheo-stats describe --by mode" "$(field "$tmp/j1/points.tsv" 2 elongation_ODR_mean)" "$want" 1e-9
+k=$(awk -F'\t' 'NR > 1 && $7 == "ODR"' "$tmp/p1.tsv" | wc -l)
+"$bin/rheo-stats" fraction "$k" 3 > "$tmp/f.tsv"
+close "point 1: ODR fraction as rheo-stats fraction" "$(field "$tmp/j1/points.tsv" 2 frac_ODR)" "$(field "$tmp/f.tsv" 1 fraction)" 1e-12
+close "point 1: ODR Wilson low as rheo-stats fraction" "$(field "$tmp/j1/points.tsv" 2 frac_ODR_low)" "$(field "$tmp/f.tsv" 1 wilson_low)" 1e-12
+close "point 1: ODR fraction sd as rheo-stats fraction" "$(field "$tmp/j1/points.tsv" 2 frac_ODR_sd)" "$(field "$tmp/f.tsv" 1 sd)" 1e-12
+check "rheo-stats ttest reads summary.tsv as it is" \
+  "$bin/rheo-stats" ttest "$tmp/j1/summary.tsv" --value v_mean --by point --groups 0,1
+
+# usage and sweep-file errors
+fails "no -o" "give the output directory" "$bin/rheo-sweep" "$smoke"
+fails "--jobs 0" "option --jobs" "$bin/rheo-sweep" "$smoke" -o "$tmp/x" --jobs 0
+fails "--shard 3/2" "option --shard" "$bin/rheo-sweep" "$smoke" -o "$tmp/x" --shard 3/2
+fails "--jobs twice" "given twice" "$bin/rheo-sweep" "$smoke" -o "$tmp/x" --jobs 1 --jobs 2
+fails "a missing sweep file" "nope.ini" "$bin/rheo-sweep" "$tmp/nope.ini" -o "$tmp/x"
+done_testing

@@ -81,20 +81,21 @@ static int read_axis(lr_sweep_axis *a, const char *text, char *why, size_t len)
     if (expand_range(a, text, why, len))
       return -1;
   } else {
-    char buf[4096], *save = NULL;
+    char buf[4096];
     snprintf(buf, sizeof buf, "%s", text);
-    for (char *t = strtok_r(buf, ",", &save); t; t = strtok_r(NULL, ",", &save)) {
+    for (char *t = buf, *comma; t; t = comma ? comma + 1 : NULL) {
+      if ((comma = strchr(t, ',')))
+        *comma = '\0';
       t = trim(t);
-      if (!*t || a->nvalues == LR_SWEEP_MAXVALUES || strlen(t) >= sizeof a->values[0]) {
-        snprintf(why, len, *t ? "more than %d values or a value over 31 characters" : "an empty value in the list",
-                 LR_SWEEP_MAXVALUES);
+      if (!*t) {
+        snprintf(why, len, "%s", a->nvalues || comma ? "an empty value in the list" : "an empty list");
+        return -1;
+      }
+      if (a->nvalues == LR_SWEEP_MAXVALUES || strlen(t) >= sizeof a->values[0]) {
+        snprintf(why, len, "more than %d values or a value over 31 characters", LR_SWEEP_MAXVALUES);
         return -1;
       }
       snprintf(a->values[a->nvalues++], sizeof a->values[0], "%s", t);
-    }
-    if (a->nvalues == 0 || text[strlen(text) - 1] == ',') {
-      snprintf(why, len, "%s", a->nvalues ? "an empty value in the list" : "an empty list");
-      return -1;
     }
   }
   lr_params trial;

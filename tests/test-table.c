@@ -35,7 +35,13 @@ int main(void)
   lr_groups_free(&gs);
   lr_table_free(t);
 
-  t = parse("v,g\n1,A\nnan,B\n", &err);
+  /* NaN and NA are missing values: left out and counted; other text is an error */
+  t = parse("v,g\n1,A\nnan,B\n2,B\nNA,A\n", &err);
+  TAP_OK(lr_columns_groups(t, "v", "g", &gs, &err) == 0);
+  TAP_OK(gs.k == 2 && gs.g[0].n == 1 && gs.g[1].n == 1 && gs.missing == 2 && gs.missing_line == 3);
+  lr_groups_free(&gs);
+  lr_table_free(t);
+  t = parse("v,g\n1,A\nnone,B\n", &err);
   TAP_OK(lr_columns_groups(t, "v", "g", &gs, &err) != 0);
   TAP_OK(strstr(err.msg, "t.csv:3") && strstr(err.msg, "column 'v'"));
   lr_table_free(t);

@@ -67,7 +67,7 @@ dist_man_MANS = src/cli/rheo-stats.1 src/cli/rheo-report.1 src/cli/rheo-fit.1 sr
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/tap-driver.sh
 TEST_EXTENSIONS = .sh
 SH_LOG_DRIVER = $(LOG_DRIVER)
-AM_TESTS_ENVIRONMENT = top_srcdir='$(top_srcdir)' top_builddir='$(top_builddir)'; export top_srcdir top_builddir;
+AM_TESTS_ENVIRONMENT = top_srcdir='$(top_srcdir)' top_builddir='$(top_builddir)' MPIRUN='$(MPIRUN)'; export top_srcdir top_builddir MPIRUN;
 if USE_VALGRIND
 LOG_COMPILER = $(VALGRIND) --quiet --error-exitcode=99 --leak-check=full
 endif

@@ -44,5 +44,6 @@ AC_DEFUN([LR_OPTION_MPI], [
   ])
   AC_SUBST([MPI_CFLAGS])
   AC_SUBST([MPI_LIBS])
+  AC_SUBST([MPIRUN])
   AM_CONDITIONAL([WITH_MPI], [test "x$with_mpi" != xno])
 ])

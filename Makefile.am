@@ -61,7 +61,7 @@ src_rheo_sweep_SOURCES = src/cli/rheo-sweep.c
 src_rheo_sweep_CPPFLAGS = $(AM_CPPFLAGS) $(MPI_CFLAGS)
 src_rheo_sweep_LDADD = $(LDADD) $(MPI_LIBS)
 
-dist_man_MANS = src/cli/rheo-stats.1 src/cli/rheo-report.1 src/cli/rheo-fit.1 src/cli/rheo-sim.1 src/cli/rheo-kin.1
+dist_man_MANS = src/cli/rheo-stats.1 src/cli/rheo-report.1 src/cli/rheo-fit.1 src/cli/rheo-sim.1 src/cli/rheo-kin.1 src/cli/rheo-sweep.1
 
 # --- tests: C unit tests and shell program tests, all printing TAP --------------------------
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/tap-driver.sh
@@ -126,3 +126,5 @@ examplesdir = $(pkgdatadir)/examples
 dist_examples_DATA = data/examples/tracked-cells.csv data/examples/tracked-links.csv data/examples/README.md
 paramsdir = $(pkgdatadir)/params
 dist_params_DATA = data/params/default.ini
+sweepsdir = $(pkgdatadir)/sweeps
+dist_sweeps_DATA = data/sweeps/smoke.ini data/sweeps/wt.ini data/sweeps/slurm-array.sh

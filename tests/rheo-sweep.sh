@@ -73,6 +73,14 @@ sweep "$smoke" -o "$tmp/s2" --shard 1/2 --jobs 1
 fails "--merge before every shard is done says how many are missing" "3 of 6 runs are not finished" \
   "$bin/rheo-sweep" "$smoke" -o "$tmp/s2" --merge
 
+# the worked Slurm script, its tasks run by hand as Slurm would
+for k in 1 2 3; do
+  SLURM_ARRAY_TASK_ID=$k SLURM_ARRAY_TASK_COUNT=3 SLURM_CPUS_PER_TASK=1 PATH="$bin:$PATH" \
+    bash "$top_srcdir/data/sweeps/slurm-array.sh" "$smoke" "$tmp/slurm" 2>/dev/null
+done
+sweep "$smoke" -o "$tmp/slurm" --merge
+same_tables "data/sweeps/slurm-array.sh's three tasks, merged: the same tables" "$tmp/slurm"
+
 # MPI, where it was built
 if "$bin/rheo-sweep" --version >/dev/null && [ -n "${MPIRUN:-}" ] && [ -x "$MPIRUN" ]; then
   "$MPIRUN" --allow-run-as-root --oversubscribe -n 2 "$bin/rheo-sweep" "$smoke" -o "$tmp/m" --quiet

@@ -80,7 +80,7 @@ check_PROGRAMS = $(unit_tests) tests/bench-bootstrap tests/bench-sim
 program_tests = tests/rheo-stats.sh tests/rheo-stats-errors.sh tests/paper-stats.sh tests/rheo-fit.sh tests/rheo-sim.sh tests/rheo-kin.sh tests/rheo-sweep.sh
 TESTS = $(unit_tests) $(program_tests)
 noinst_HEADERS = tests/tap.h tests/meshes.h
-EXTRA_DIST = autogen.sh $(program_tests) tests/lib.sh tests/data README.md .ci data reports/README.md src/io/runfile-schema.md
+EXTRA_DIST = autogen.sh $(program_tests) tests/lib.sh tests/bench-sweep.sh tests/data README.md .ci data reports/README.md src/io/runfile-schema.md
 
 tests_test_describe_SOURCES = tests/test-describe.c
 tests_test_ttest_SOURCES = tests/test-ttest.c
@@ -111,9 +111,10 @@ reproduce: src/rheo-report src/rheo-sim src/rheo-kin
 	src/rheo-kin reports/default-run.h5 -o reports/default-run-summary.tsv --fields reports/default-run-fields.tsv
 	@echo "wrote reports/default-run.h5 (48 h WT double ring) and its kinematics, reports/default-run-summary.tsv"
 
-bench: tests/bench-bootstrap tests/bench-sim
+bench: tests/bench-bootstrap tests/bench-sim src/rheo-sweep src/rheo-sim src/rheo-kin
 	tests/bench-bootstrap
 	tests/bench-sim
+	top_srcdir='$(top_srcdir)' top_builddir='$(top_builddir)' MPIRUN='$(MPIRUN)' $(SHELL) $(top_srcdir)/tests/bench-sweep.sh
 
 .PHONY: reproduce bench
 CLEANFILES = reports/paper-statistics.tsv reports/paper-statistics.tex reports/default-run.h5 \

@@ -233,6 +233,13 @@ int main(int argc, char **argv)
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
 #endif
+#ifndef LR_WITH_MPI
+  /* under mpirun every rank would run every run */
+  const char *mpi_size = getenv("OMPI_COMM_WORLD_SIZE") ? getenv("OMPI_COMM_WORLD_SIZE") : getenv("PMI_SIZE");
+  if (mpi_size && atoi(mpi_size) > 1)
+    return lr_cli_fail(prog, LR_EXIT_USAGE, "started by mpirun with %s ranks, but built without MPI: "
+                       "./configure --with-mpi, or run it without mpirun", mpi_size);
+#endif
   const char *dir = NULL;
   long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
   unsigned long jobs = ncpu > 0 ? (unsigned long)ncpu : 1;

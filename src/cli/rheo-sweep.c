@@ -203,10 +203,21 @@ static int parse_shard(const char *s, int *k, int *n)
   return 0;
 }
 
+/* Whether an MPI launcher started this process (Open MPI's mpirun, a PMI or PMIx one such as
+   MPICH's or srun): a singleton MPI_Init costs 0.4 s and gives nothing to a local sweep. */
+static int launched_by_mpi(void)
+{
+  return getenv("OMPI_COMM_WORLD_SIZE") || getenv("PMI_SIZE") || getenv("PMIX_RANK");
+}
+
+static int use_mpi = 0;
+
 /* Ends the program with code on every rank (MPI) or this process. */
 static int finish(int code)
 {
 #ifdef LR_WITH_MPI
+  if (!use_mpi)
+    return code;
   int size;
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   if (code != LR_EXIT_OK && code != 1 && size > 1) {
@@ -229,14 +240,16 @@ int main(int argc, char **argv)
       {0, 0, 0, 0}};
   int rank = 0, ranks = 1;
 #ifdef LR_WITH_MPI
-  MPI_Init(&argc, &argv);
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
-#endif
-#ifndef LR_WITH_MPI
+  if ((use_mpi = launched_by_mpi())) {
+    MPI_Init(&argc, &argv);
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  }
+#else
   /* under mpirun every rank would run every run */
   const char *mpi_size = getenv("OMPI_COMM_WORLD_SIZE") ? getenv("OMPI_COMM_WORLD_SIZE") : getenv("PMI_SIZE");
-  if (mpi_size && atoi(mpi_size) > 1)
+  (void)use_mpi;
+  if (launched_by_mpi() && mpi_size && atoi(mpi_size) > 1)
     return lr_cli_fail(prog, LR_EXIT_USAGE, "started by mpirun with %s ranks, but built without MPI: "
                        "./configure --with-mpi, or run it without mpirun", mpi_size);
 #endif
@@ -289,7 +302,8 @@ int main(int argc, char **argv)
   if (rank == 0 && (make_dir(dir, &err) || make_dir(runs, &err)))
     return finish(lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg));
 #ifdef LR_WITH_MPI
-  MPI_Barrier(MPI_COMM_WORLD); /* the directories exist */
+  if (use_mpi)
+    MPI_Barrier(MPI_COMM_WORLD); /* the directories exist */
 #endif
 
   /* what is done already: every run's state, a run of other parameters stops the sweep */

@@ -229,6 +229,86 @@ static int finish(int code)
   return code;
 }
 
+/* Everything after the options: the runs' states, the runs to do, the tables. Returns the exit
+   code; res and todo have room for every run. */
+static int sweep(const lr_sweep *sw, const char *dir, int jobs, int shard_k, int shard_n, int merge, int quiet,
+                 int rank, int ranks, lr_sweep_result *res, int *todo)
+{
+  lr_error err = {""};
+  int nruns = lr_sweep_nruns(sw), ntodo = 0, mine = 0, st;
+  char commands[4200];
+  progress pr = {0, 0, 0, 0, !quiet && rank == 0 && isatty(STDERR_FILENO), now()};
+  for (int r = 0; r < nruns; r++) {
+    if (r % shard_n != shard_k - 1 && !merge)
+      continue;
+    mine++;
+    int s = lr_sweep_run_state(sw, dir, r, &res[r], &err);
+    if (s < 0)
+      return lr_cli_fail(prog, LR_EXIT_DATA, "%s", err.msg);
+    if (s == LR_SWEEP_TODO)
+      todo[ntodo++] = r;
+    else
+      pr.reused++, pr.failed += !res[r].ok;
+  }
+  pr.total = mine;
+  if (merge && ntodo > 0) {
+    char id[32];
+    lr_sweep_run_id(sw, todo[0], id, sizeof id);
+    return lr_cli_fail(prog, LR_EXIT_DATA, "%d of %d runs are not finished (the first: %s/runs/%s.h5); "
+                       "run the missing shards first", ntodo, nruns, dir, id);
+  }
+  snprintf(commands, sizeof commands, "%s/commands.sh", dir);
+  if (rank == 0 && lr_sweep_write_commands(sw, dir, commands, &err))
+    return lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg);
+  show(&pr);
+  if (ranks > 1) {
+#ifdef LR_WITH_MPI
+    st = run_mpi(sw, dir, todo, ntodo, &pr, &err);
+    int any = st, all;
+    MPI_Allreduce(&any, &all, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+    if (all && !st)
+      st = lr_error_set(&err, LR_EIO, "another rank could not write its files");
+#endif
+  } else
+    st = run_local(sw, dir, todo, ntodo, jobs, &pr, &err);
+  if (pr.show)
+    fputc('\n', stderr);
+  if (st)
+    return lr_cli_fail(prog, LR_EXIT_IO, "%s (the runs finished so far are kept: run the same "
+                       "command again to go on)", err.msg);
+  if (rank != 0)
+    return LR_EXIT_OK;
+
+  /* the tables, from the files: the same whichever way the runs were made */
+  int failed = 0;
+  if (shard_n == 1) {
+    for (int r = 0; r < nruns; r++) {
+      if (lr_sweep_run_state(sw, dir, r, &res[r], &err) != LR_SWEEP_DONE) {
+        char id[32];
+        lr_sweep_run_id(sw, r, id, sizeof id);
+        return lr_cli_fail(prog, LR_EXIT_IO, "run %s: no finished run file after it ran%s%s", id,
+                           err.msg[0] ? ": " : "", err.msg);
+      }
+      failed += !res[r].ok;
+    }
+    char summary[4200], points[4200];
+    snprintf(summary, sizeof summary, "%s/summary.tsv", dir);
+    snprintf(points, sizeof points, "%s/points.tsv", dir);
+    if (lr_sweep_write_summary(sw, res, summary, &err) || lr_sweep_write_points(sw, res, points, &err))
+      return lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg);
+  } else
+    failed = pr.failed;
+  if (!quiet && shard_n == 1)
+    fprintf(stderr, "%s: %d runs (%d run now, %d finished before), %d failed, in %.1f s; tables: "
+                    "%s/summary.tsv, %s/points.tsv\n", prog, pr.total, pr.done, pr.reused, failed,
+            now() - pr.t0, dir, dir);
+  else if (!quiet)
+    fprintf(stderr, "%s: shard %d/%d: %d runs (%d run now, %d finished before), %d failed, in %.1f s; "
+                    "rheo-sweep --merge writes the tables once every shard is done\n", prog, shard_k,
+            shard_n, pr.total, pr.done, pr.reused, failed, now() - pr.t0);
+  return failed ? LR_EXIT_DATA : LR_EXIT_OK;
+}
+
 int main(int argc, char **argv)
 {
   enum { O_JOBS = 256, O_SHARD, O_MERGE, O_QUIET, O_KILL };
@@ -306,78 +386,11 @@ int main(int argc, char **argv)
     MPI_Barrier(MPI_COMM_WORLD); /* the directories exist */
 #endif
 
-  /* what is done already: every run's state, a run of other parameters stops the sweep */
-  int nruns = lr_sweep_nruns(&sw), ntodo = 0, mine = 0;
+  int nruns = lr_sweep_nruns(&sw);
   lr_sweep_result *res = calloc((size_t)nruns, sizeof *res);
   int *todo = malloc((size_t)nruns * sizeof *todo);
-  if (!res || !todo)
-    return finish(lr_cli_fail(prog, LR_EXIT_DATA, "out of memory for %d runs", nruns));
-  progress pr = {0, 0, 0, 0, !quiet && rank == 0 && isatty(STDERR_FILENO), now()};
-  for (int r = 0; r < nruns; r++) {
-    if (r % shard_n != shard_k - 1 && !merge)
-      continue;
-    mine++;
-    int s = lr_sweep_run_state(&sw, dir, r, &res[r], &err);
-    if (s < 0)
-      return finish(lr_cli_fail(prog, LR_EXIT_DATA, "%s", err.msg));
-    if (s == LR_SWEEP_TODO)
-      todo[ntodo++] = r;
-    else
-      pr.reused++, pr.failed += !res[r].ok;
-  }
-  pr.total = mine;
-  if (merge && ntodo > 0) {
-    char id[32];
-    lr_sweep_run_id(&sw, todo[0], id, sizeof id);
-    return finish(lr_cli_fail(prog, LR_EXIT_DATA, "%d of %d runs are not finished (the first: %s/runs/%s.h5); "
-                              "run the missing shards first", ntodo, nruns, dir, id));
-  }
-  char commands[4200];
-  snprintf(commands, sizeof commands, "%s/commands.sh", dir);
-  if (rank == 0 && lr_sweep_write_commands(&sw, dir, commands, &err))
-    return finish(lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg));
-  show(&pr);
-  if (ranks > 1) {
-#ifdef LR_WITH_MPI
-    st = run_mpi(&sw, dir, todo, ntodo, &pr, &err);
-    int any = st, all;
-    MPI_Allreduce(&any, &all, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-    if (all && !st)
-      st = lr_error_set(&err, LR_EIO, "another rank could not write its files");
-#endif
-  } else
-    st = run_local(&sw, dir, todo, ntodo, (int)jobs, &pr, &err);
-  if (pr.show)
-    fputc('\n', stderr);
-  if (st)
-    return finish(lr_cli_fail(prog, LR_EXIT_IO, "%s (the runs finished so far are kept: run the same "
-                              "command again to go on)", err.msg));
-  if (rank != 0)
-    return finish(LR_EXIT_OK);
-
-  /* the tables, from the files: the same whichever way the runs were made */
-  int failed = 0;
-  if (shard_n == 1) {
-    for (int r = 0; r < nruns; r++) {
-      if (lr_sweep_run_state(&sw, dir, r, &res[r], &err) != LR_SWEEP_DONE)
-        return finish(lr_cli_fail(prog, LR_EXIT_IO, "run %d is not finished: %s", r, err.msg));
-      failed += !res[r].ok;
-    }
-    char summary[4200], points[4200];
-    snprintf(summary, sizeof summary, "%s/summary.tsv", dir);
-    snprintf(points, sizeof points, "%s/points.tsv", dir);
-    if (lr_sweep_write_summary(&sw, res, summary, &err) || lr_sweep_write_points(&sw, res, points, &err))
-      return finish(lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg));
-  } else
-    failed = pr.failed;
-  if (!quiet && shard_n == 1)
-    fprintf(stderr, "%s: %d runs (%d run now, %d finished before), %d failed, in %.1f s; tables: "
-                    "%s/summary.tsv, %s/points.tsv\n", prog, pr.total, pr.done, pr.reused, failed,
-            now() - pr.t0, dir, dir);
-  else if (!quiet)
-    fprintf(stderr, "%s: shard %d/%d: %d runs (%d run now, %d finished before), %d failed, in %.1f s; "
-                    "rheo-sweep --merge writes the tables once every shard is done\n", prog, shard_k,
-            shard_n, pr.total, pr.done, pr.reused, failed, now() - pr.t0);
+  int code = !res || !todo ? lr_cli_fail(prog, LR_EXIT_DATA, "out of memory for %d runs", nruns)
+                           : sweep(&sw, dir, (int)jobs, shard_k, shard_n, merge, quiet, rank, ranks, res, todo);
   free(res), free(todo);
-  return finish(failed ? LR_EXIT_DATA : LR_EXIT_OK);
+  return finish(code);
 }

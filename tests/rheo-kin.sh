@@ -15,6 +15,15 @@ check "... with the reason on stderr" grep -q "no topological change" "$tmp/err"
 check "fields: 3 components per default point" test "$(awk 'NR > 1' "$tmp/f.tsv" | wc -l)" -eq 48
 check "the default window is the last half" test "$(field "$tmp/s.tsv" 1 from_h)" = 10
 
+# concentric rings (not a double ring, though two): 16 points on each ring's mid-radius, all
+# inside the tissue, so every field value is a number
+"$bin/rheo-sim" --quiet --set geometry=concentric --set n_rings=2 --set t_end_h=3 -o "$tmp/conc.h5"
+"$bin/rheo-kin" "$tmp/conc.h5" --fields "$tmp/cf.tsv" > "$tmp/cs.tsv" 2>/dev/null
+check "two concentric rings: 2 x 16 points x 3 components" test "$(awk 'NR > 1' "$tmp/cf.tsv" | wc -l)" -eq 96
+check "... every eps_cell_dev and epsdot_r_dev finite" \
+  test "$(awk -F'\t' 'NR > 1 && ($4 == "NaN" || $5 == "NaN")' "$tmp/cf.tsv" | wc -l)" -eq 0
+check "... and points on both rings" test "$(awk -F'\t' 'NR > 1 { r = sqrt($1 * $1 + $2 * $2); print (r > 120) }' "$tmp/cf.tsv" | sort -u | wc -l)" -eq 2
+
 "$bin/rheo-kin" "$tmp/ring.h5" --write-h5 > /dev/null 2>&1
 close "--write-h5 stores the summary in the run file" \
   "$(h5dump -a /analysis/v1 "$tmp/ring.h5" | awk '/\(0\)/ { print $2 }')" "$(field "$tmp/s.tsv" 1 v1)" 1e-5

@@ -34,7 +34,7 @@ static void usage(FILE *fp)
     "  --sigma CELLS    kernel sd in cell lengths sqrt(A0) (default 0.75, the paper's)\n"
     "  --cutoff S       kernel cut-off in sigmas (default 3)\n"
     "  --at X,Y         a sample point in um (repeatable; default: a grid across the contact of a\n"
-    "                   double ring, 16 points on the mid-radius of a single ring)\n"
+    "                   double ring, 16 points on the mid-radius of every other ring)\n"
     "  -o FILE          the summary (default: standard output)\n"
     "  --fields FILE    columns x y component eps_cell_dev epsdot_r_dev ...\n"
     "  --rings FILE     one row per ring (every ring of a concentric run): ring r_in_um r_out_um\n"

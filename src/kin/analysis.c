@@ -49,26 +49,33 @@ static int neighbours(const lr_run *r, int f, int *nb_ptr, int *nb, int *vc)
   return n;
 }
 
-static void default_points(const lr_run *r, double L, double **pts, int *n)
+/* A double ring: a grid across the contact; any other pattern: 16 points on each ring's
+   mid-radius (every ring of a concentric run). NULL when out of memory. */
+static double *default_points(const lr_run *r, double L, int *n)
 {
-  if (r->nr == 2) {
-    *n = 0;
-    *pts = malloc(5 * 7 * 2 * sizeof **pts);
+  double *pts;
+  *n = 0;
+  if (!strcmp(r->geometry, "double") && r->nr == 2) {
+    if (!(pts = malloc(5 * 7 * 2 * sizeof *pts)))
+      return NULL;
     double mx = 0.5 * (r->ring_center[0] + r->ring_center[2]), my = 0.5 * (r->ring_center[1] + r->ring_center[3]);
     for (int i = -2; i <= 2; i++)
       for (int j = -3; j <= 3; j++) {
-        (*pts)[2 * *n] = mx + 0.5 * L * i, (*pts)[2 * *n + 1] = my + L * j;
+        pts[2 * *n] = mx + 0.5 * L * i, pts[2 * *n + 1] = my + L * j;
         (*n)++;
       }
-  } else {
-    *n = 16;
-    *pts = malloc(16 * 2 * sizeof **pts);
-    double rm = 0.5 * (r->ring_rin[0] + r->ring_rout[0]);
-    for (int k = 0; k < 16; k++) {
-      (*pts)[2 * k] = r->ring_center[0] + rm * cos(2 * M_PI * k / 16);
-      (*pts)[2 * k + 1] = r->ring_center[1] + rm * sin(2 * M_PI * k / 16);
+    return pts;
+  }
+  if (!(pts = malloc((size_t)(r->nr > 0 ? r->nr : 1) * 16 * 2 * sizeof *pts)))
+    return NULL;
+  for (int ring = 0; ring < r->nr; ring++) {
+    double rm = 0.5 * (r->ring_rin[ring] + r->ring_rout[ring]);
+    for (int k = 0; k < 16; k++, (*n)++) {
+      pts[2 * *n] = r->ring_center[2 * ring] + rm * cos(2 * M_PI * k / 16);
+      pts[2 * *n + 1] = r->ring_center[2 * ring + 1] + rm * sin(2 * M_PI * k / 16);
     }
   }
+  return pts;
 }
 
 int lr_analysis_run(const lr_run *r, const lr_analysis_options *o, lr_analysis *out, lr_error *err)
@@ -129,7 +136,7 @@ int lr_analysis_run(const lr_run *r, const lr_analysis_options *o, lr_analysis *
     if (pts)
       memcpy(pts, o->pts, (size_t)np * 2 * sizeof *pts);
   } else
-    default_points(r, L, &pts, &np);
+    pts = default_points(r, L, &np);
   lr_kin_frame *fr = calloc((size_t)nw, sizeof *fr);
   int *nbp = malloc((size_t)nw * (r->nc + 1) * sizeof *nbp), *nb = malloc((size_t)nw * r->nc * 24 * sizeof *nb);
   int *vc = malloc((size_t)r->nv * 3 * sizeof *vc), *pp = malloc((size_t)nw * (r->nc + 1) * sizeof *pp);

@@ -42,7 +42,8 @@ typedef struct {
 
 /* Analyses run r. The cell length is sqrt(cell_area); M0 is the texture of the stress-free
    hexagonal tissue of that area; default sample points: a grid across the contact of a double
-   ring (x in -L..L, y in -3L..3L, step L/2 and L), 16 points on the mid-radius of a ring.
+   ring (x in -L..L, y in -3L..3L, step L/2 and L), 16 points on the mid-radius of each other ring
+   (every ring of a concentric run).
    out is released with lr_analysis_free, after a failure too (it may hold arrays then). */
 int lr_analysis_run(const lr_run *r, const lr_analysis_options *o, lr_analysis *out, lr_error *err);
 void lr_analysis_free(lr_analysis *a);

@@ -36,7 +36,7 @@ static void usage(FILE *fp)
     "  --at X,Y         a sample point in um (repeatable; default: a grid across the contact of a\n"
     "                   double ring, 16 points on the mid-radius of every other ring)\n"
     "  -o FILE          the summary (default: standard output)\n"
-    "  --fields FILE    columns x y component eps_cell_dev epsdot_r_dev ...\n"
+    "  --fields FILE    columns x y (um) component eps_cell_dev (no unit) epsdot_r_dev (1/h) ...\n"
     "  --rings FILE     one row per ring (every ring of a concentric run): ring r_in_um r_out_um\n"
     "                   r_um (rms radius) omega_rad_per_h v_um_per_h stable_share; rheo-fit v1\n"
     "                   reads it (--r-in r_in_um --r-out r_out_um --v v_um_per_h)\n"
@@ -56,7 +56,8 @@ static void usage(FILE *fp)
     "from_h to_h tau_indirect_min (omega in rad/h, v in um/h; NaN with the reason on stderr when\n"
     "undefined). FIELDS also gives epsdot_total_dev (the flow's strain rate: symmetric part of the\n"
     "kernel-weighted least-squares velocity gradient) and epsdot_r_indirect_dev = total - d eps/dt\n"
-    "(the indirect estimate of Tlili et al. 2020), so one estimator can check the other.\n"
+    "(the indirect estimate of Tlili et al. 2020), so one estimator can check the other; every\n"
+    "rate column (epsdot_*) is in 1/h, the strain eps_cell_dev has no unit, tau = strain / rate.\n"
     "Exit status: 0 success, 1 bad input data, 2 usage error, 3 file error.\n");
 }
 

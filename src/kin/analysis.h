@@ -30,12 +30,13 @@ typedef struct {
   int n_points;
   double elongation;
   long n_t1;
-  /* fields: per sample point, components xx, yy, xy of eps_cell_dev and epsdot_r_dev */
+  /* fields: per sample point, components xx, yy, xy of eps_cell_dev (no unit) and of the
+     rates (1/h) epsdot_r_dev, epsdot_total_dev, epsdot_r_indirect_dev */
   int nsample;
   double *sample;  /* 2 nsample */
   double *eps_dev; /* 3 nsample */
   double *rate_dev; /* 3 nsample */
-  double *total_dev, *indirect_dev; /* 3 nsample: flow strain rate, indirect epsdot_r */
+  double *total_dev, *indirect_dev; /* 3 nsample: flow strain rate, indirect epsdot_r (1/h) */
   double tau_indirect_min;
   char note[256];  /* why a quantity is NaN, "" otherwise */
 } lr_analysis;
@@ -60,7 +61,7 @@ void lr_analysis_summary(const lr_analysis *a, double *values);
 const char *lr_analysis_mode_text(const lr_analysis *a);
 
 /* Stores the summary (attributes) and the fields (rows x, y, component 0/1/2 for xx/yy/xy,
-   eps_cell_dev, epsdot_r_dev, epsdot_total_dev, epsdot_r_indirect_dev) in run file path under
+   eps_cell_dev, then the rates in 1/h epsdot_r_dev, epsdot_total_dev, epsdot_r_indirect_dev) in run file path under
    /analysis, replacing what was there. */
 int lr_analysis_store(const char *path, const lr_analysis *a, lr_error *err);
 

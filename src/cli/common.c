@@ -5,6 +5,7 @@
 
 #include <errno.h>
 #include <getopt.h>
+#include <gsl/gsl_errno.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -101,3 +102,5 @@ int lr_cli_split_names(const char *s, char **buf, const char **names, int max)
   }
   return n;
 }
+
+void lr_cli_init(void) { gsl_set_error_handler_off(); }

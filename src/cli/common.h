@@ -15,6 +15,10 @@ enum {
   LR_EXIT_IO = 3     /* a file could not be read or written */
 };
 
+/* What every program does first: GSL reports errors by status instead of aborting (the
+   library checks every status). */
+void lr_cli_init(void);
+
 /* getopt values of the long options every program takes (--help, --version). */
 enum { LR_CLI_O_HELP = 1000, LR_CLI_O_VERSION };
 #define LR_CLI_STANDARD_OPTIONS {"help", no_argument, 0, LR_CLI_O_HELP}, {"version", no_argument, 0, LR_CLI_O_VERSION}

@@ -308,6 +308,7 @@ static int cmd_synth(int npos, const opts *o, lr_error *err)
 
 int main(int argc, char **argv)
 {
+  lr_cli_init();
   enum { O_R = 256, O_RIN, O_ROUT, O_V, O_SIGMA, O_BY, O_LEVEL, O_CI, O_REPS, O_SEED, O_BAND,
          O_DIAG, O_VA, O_MUA, O_JOINT, O_RADII, O_PER, O_NOISE };
   static const struct option longopts[] = {

@@ -180,6 +180,7 @@ static int analyse_tracks(const char *cells, const char *links, double dt_min, d
 
 int main(int argc, char **argv)
 {
+  lr_cli_init();
   enum { O_FROM = 256, O_TO, O_SIGMA, O_CUT, O_ICEPT, O_AT, O_FIELDS, O_CELLS,
          O_LINKS, O_DT, O_PX, O_M0, O_WRITE, O_RINGS };
   static const struct option longopts[] = {

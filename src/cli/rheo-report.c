@@ -52,6 +52,7 @@ static int write_both(const lr_paper_stats *s, const char *outdir, lr_error *err
 
 int main(int argc, char **argv)
 {
+  lr_cli_init();
   static const struct option longopts[] = {{"data", required_argument, 0, 'd'},
                                            {"out", required_argument, 0, 'o'},
                                            LR_CLI_STANDARD_OPTIONS,

@@ -101,6 +101,7 @@ static int on_frame(lr_sim *s, void *user, lr_error *err)
 
 int main(int argc, char **argv)
 {
+  lr_cli_init();
   enum { O_SET = 256, O_SEED, O_QUIET, O_LIST, O_KILL };
   static const struct option longopts[] = {
       {"set", required_argument, 0, O_SET},        {"seed", required_argument, 0, O_SEED},

@@ -368,6 +368,7 @@ static int cmd_adjust(const opts *o, lr_error *err)
 
 int main(int argc, char **argv)
 {
+  lr_cli_init();
   enum { O_VALUE = 256, O_BY, O_GROUPS, O_WELCH, O_STUDENT, O_PAIRED, O_SUMMARY, O_STAT, O_METHOD,
          O_LEVEL, O_REPS, O_SEED, O_P, O_P0 };
   static const struct option longopts[] = {

@@ -311,6 +311,7 @@ static int sweep(const lr_sweep *sw, const char *dir, int jobs, int shard_k, int
 
 int main(int argc, char **argv)
 {
+  lr_cli_init();
   enum { O_JOBS = 256, O_SHARD, O_MERGE, O_QUIET, O_KILL };
   static const struct option longopts[] = {
       {"output", required_argument, 0, 'o'}, {"jobs", required_argument, 0, O_JOBS},

@@ -90,7 +90,7 @@ static int minimise(objective_ctx *c, unsigned dim, double *x, const double *lb,
 }
 
 /* Fills cov, se from the Jacobian at theta: cov = scale (J^T W J)^-1 (inf when singular). */
-static void covariance(const lr_nls_model *m, const lr_nls_data *d, lr_nls_fit *fit)
+static int covariance(const lr_nls_model *m, const lr_nls_data *d, lr_nls_fit *fit)
 {
   size_t p = fit->np;
   gsl_matrix *a = gsl_matrix_calloc(p, p);
@@ -102,16 +102,21 @@ static void covariance(const lr_nls_model *m, const lr_nls_data *d, lr_nls_fit *
       for (size_t k = 0; k < p; k++)
         *gsl_matrix_ptr(a, j, k) += w * g[j] * g[k];
   }
-  gsl_set_error_handler_off();
+  if (!a)
+    return LR_ENOMEM;
+  /* a singular matrix is an answer here, not an error: GSL's handler would abort */
+  gsl_error_handler_t *handler = gsl_set_error_handler_off();
   int singular = gsl_linalg_cholesky_decomp1(a) != 0;
   if (!singular)
     singular = gsl_linalg_cholesky_invert(a) != 0;
+  gsl_set_error_handler(handler);
   for (size_t j = 0; j < p; j++) {
     for (size_t k = 0; k < p; k++)
       fit->cov[j * p + k] = singular ? INFINITY : fit->scale * gsl_matrix_get(a, j, k);
     fit->se[j] = sqrt(fit->cov[j * p + j]);
   }
   gsl_matrix_free(a);
+  return LR_OK;
 }
 
 static int check_data(const lr_nls_model *m, const lr_nls_data *d, lr_error *err)
@@ -162,7 +167,8 @@ int lr_nls_fit_run(const lr_nls_model *m, const lr_nls_data *d, const double *lo
     double tol = 1e-9 * (fabs(upper[k]) + fabs(lower[k]) + 1);
     out->at_bound[k] = out->theta[k] - lower[k] < tol || upper[k] - out->theta[k] < tol;
   }
-  covariance(m, d, out);
+  if (covariance(m, d, out))
+    return lr_error_set(err, LR_ENOMEM, "out of memory for the covariance");
   return LR_OK;
 }
 

@@ -538,6 +538,9 @@ lr_mesh *lr_mesh_voronoi(const double *pts, const int *real, const int *ring, in
   lr_mesh *m = NULL;
   fan_item *fan = NULL;
   int *fan_n = NULL, *fan_items = NULL;
+  FILE *qerr = NULL;
+  char *qmsg = NULL;
+  size_t qlen = 0;
   if (!coords || !cell_of) {
     lr_error_set(err, LR_ENOMEM, "out of memory");
     goto done;
@@ -545,10 +548,18 @@ lr_mesh *lr_mesh_voronoi(const double *pts, const int *real, const int *ring, in
   memcpy(coords, pts, (size_t)n * 2 * sizeof *coords);
   for (int i = 0; i < n; i++)
     cell_of[i] = real[i] ? nc++ : LR_OUT;
-  qh_zero(qh, stderr);
+  /* qhull's messages go to a buffer: the library prints nothing, a failure quotes them */
+  if (!(qerr = open_memstream(&qmsg, &qlen))) {
+    lr_error_set(err, LR_ENOMEM, "out of memory");
+    goto done;
+  }
+  qh_zero(qh, qerr);
   char cmd[] = "qhull d Qbb QJ Pp";
-  if (qh_new_qhull(qh, 2, n, coords, False, cmd, NULL, stderr)) {
-    lr_error_set(err, LR_ENUM, "qhull could not triangulate the %d seed points", n);
+  if (qh_new_qhull(qh, 2, n, coords, False, cmd, NULL, qerr)) {
+    fflush(qerr);
+    size_t first = qmsg ? strcspn(qmsg, "\n") : 0;
+    lr_error_set(err, LR_ENUM, "qhull could not triangulate the %d seed points%s%.*s", n, first ? ": " : "",
+                 (int)(first < 200 ? first : 200), qmsg ? qmsg : "");
     qh_freeqhull(qh, !qh_ALL);
     goto done;
   }
@@ -690,6 +701,9 @@ lr_mesh *lr_mesh_voronoi(const double *pts, const int *real, const int *ring, in
     m = NULL;
   }
 done:
+  if (qerr)
+    fclose(qerr);
+  free(qmsg);
   free(coords), free(cell_of), free(tri), free(vid), free(cc), free(fan), free(fan_n), free(fan_items);
   return m;
 }

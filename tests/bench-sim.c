@@ -34,6 +34,8 @@ static void rate(const char *name, lr_geometry g, double r_out, double eta, doub
   lr_params p;
   lr_params_default(&p);
   p.geometry = g, p.eta = eta, p.t_relax_h = 0.2;
+  if (eta == 0) /* the dry model is stiffer: the default step is past explicit Euler's limit */
+    p.dt_h = 0.0002;
   if (p0 > 0)
     p.shape_index = p0;
   if (g == LR_GEOM_DISK)
@@ -71,9 +73,9 @@ static void rate(const char *name, lr_geometry g, double r_out, double eta, doub
   char stability[32] = "   -"; /* not measured */
   if (!(eta > 0 && s->mesh->nc > 5000))
     snprintf(stability, sizeof stability, "%4.2f", p.dt_h * lr_stiffest_rate(s, 100));
-  printf("%-24s %-3s %6d cells %6d steps %6.3f s %9.3g cell-steps/s %5.1f CG it/step %6.1f relaxed/step %5.2f substeps/step "
+  printf("%-24s %-3s dt %.4f h %6d cells %6d steps %6.3f s %9.3g cell-steps/s %5.1f CG it/step %6.1f relaxed/step %5.2f substeps/step "
          "%6.3f held/cell-step  dt lambda_max %s  peak RSS %.0f MB\n",
-         name, eta > 0 ? "wet" : "dry", s->mesh->nc, steps, best, (double)s->mesh->nc * steps / best,
+         name, eta > 0 ? "wet" : "dry", p.dt_h, s->mesh->nc, steps, best, (double)s->mesh->nc * steps / best,
          (double)(s->cg_iterations - it0) / (3.0 * steps), (double)(s->relaxations - rel0) / (3.0 * steps),
          (double)(s->substeps - sub0) / (3.0 * steps),
          (double)(s->held_moves - held0) / (3.0 * steps * s->mesh->nc), stability, peak_mb());

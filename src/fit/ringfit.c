@@ -125,11 +125,12 @@ static int finish(lr_ringfit *out, const lr_nls_data *d, const double *lo, const
   return LR_OK;
 }
 
+/* The median of x[0..n-1]; NaN when out of memory (no starting points follow). */
 static double median_of(const double *x, size_t n)
 {
   double *t = malloc(n * sizeof *t);
   if (!t)
-    return x[0];
+    return NAN;
   memcpy(t, x, n * sizeof *t);
   double m = lr_median_inplace(t, n);
   free(t);
@@ -147,6 +148,8 @@ static size_t v1_starts(const double *r, const double *v, size_t n, double *star
   if (vmax <= 0)
     vmax = 1;
   double rmed = median_of(r, n);
+  if (isnan(rmed))
+    return 0;
   const double vf[] = {1.05, 2.0}, rf[] = {0.1, 1.0, 10.0};
   size_t k = 0;
   for (int a = 0; a < 2; a++)
@@ -175,6 +178,8 @@ int lr_ringfit_v1(const double *r, const double *v, const double *sigma, size_t 
   out->model = (lr_nls_model){2, names, model_v1, out};
   double lo[] = {VA_MIN, MUA_MIN}, hi[] = {VA_MAX, MUA_MAX}, starts[12];
   size_t ns = v1_starts(r, v, n, starts, 2, 0, NULL);
+  if (ns == 0)
+    return lr_error_set(err, LR_ENOMEM, "out of memory");
   lr_nls_data d = {n, r, v, sigma, NULL};
   if (lr_nls_fit_run(&out->model, &d, lo, hi, starts, ns, &out->fit, err))
     return LR_ENUM;
@@ -249,7 +254,8 @@ int lr_ringfit_v2(const double *r, const double *v, const double *sigma, const i
         starts[k * np + j] = b0[k];
   }
   lr_nls_data d = {nt, x, y, sigma ? s : NULL, gr};
-  int st = lr_nls_fit_run(&out->model, &d, lo, hi, starts, ns, &out->fit, err);
+  int st = ns == 0 ? lr_error_set(err, LR_ENOMEM, "out of memory")
+                   : lr_nls_fit_run(&out->model, &d, lo, hi, starts, ns, &out->fit, err);
   if (!st)
     st = finish(out, &d, lo, hi, x, nt, o, err);
   free(x), free(gr);

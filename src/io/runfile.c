@@ -116,20 +116,32 @@ static int append(hid_t d, hid_t memtype, hsize_t k, const void *data)
   return st < 0 ? -1 : 0;
 }
 
-static void attr_string(hid_t loc, const char *name, const char *value)
+/* The attribute writers and group_create keep in *bad the name of the first object that could
+   not be written. */
+static void attr_string(hid_t loc, const char *name, const char *value, const char **bad)
 {
   hid_t type = H5Tcopy(H5T_C_S1);
   H5Tset_size(type, strlen(value) + 1);
   hid_t space = H5Screate(H5S_SCALAR), a = H5Acreate2(loc, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
-  H5Awrite(a, type, value);
+  if ((a < 0 || H5Awrite(a, type, value) < 0) && !*bad)
+    *bad = name;
   H5Aclose(a), H5Sclose(space), H5Tclose(type);
 }
 
-static void attr_num(hid_t loc, const char *name, hid_t type, const void *value)
+static void attr_num(hid_t loc, const char *name, hid_t type, const void *value, const char **bad)
 {
   hid_t space = H5Screate(H5S_SCALAR), a = H5Acreate2(loc, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
-  H5Awrite(a, type, value);
+  if ((a < 0 || H5Awrite(a, type, value) < 0) && !*bad)
+    *bad = name;
   H5Aclose(a), H5Sclose(space);
+}
+
+static hid_t group_create(hid_t loc, const char *name, const char **bad)
+{
+  hid_t g = H5Gcreate2(loc, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (g < 0 && !*bad)
+    *bad = name;
+  return g;
 }
 
 static int write_fixed(hid_t loc, const char *name, hid_t type, int rank, const hsize_t *dims,
@@ -166,31 +178,32 @@ lr_runfile *lr_runfile_create(const char *path, const lr_sim *s, const char *ver
     return NULL;
   }
   hid_t root = f->file;
+  const char *bad = NULL;
   int zero = 0, schema = SCHEMA_VERSION;
   unsigned long long seed = s->seed;
-  attr_string(root, "program", "rheo-sim");
-  attr_string(root, "version", version);
-  attr_string(root, "geometry", lr_geometry_name(s->p.geometry));
-  attr_num(root, "seed", H5T_NATIVE_ULLONG, &seed);
-  attr_num(root, "complete", H5T_NATIVE_INT, &zero);
-  attr_num(root, "schema_version", H5T_NATIVE_INT, &schema);
-  attr_num(root, "n_cells", H5T_NATIVE_INT, &m->nc);
-  attr_num(root, "n_vertices", H5T_NATIVE_INT, &m->nv);
-  attr_num(root, "n_rings", H5T_NATIVE_INT, &f->nr);
-  hid_t g = H5Gcreate2(root, "parameters", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  attr_string(root, "program", "rheo-sim", &bad);
+  attr_string(root, "version", version, &bad);
+  attr_string(root, "geometry", lr_geometry_name(s->p.geometry), &bad);
+  attr_num(root, "seed", H5T_NATIVE_ULLONG, &seed, &bad);
+  attr_num(root, "complete", H5T_NATIVE_INT, &zero, &bad);
+  attr_num(root, "schema_version", H5T_NATIVE_INT, &schema, &bad);
+  attr_num(root, "n_cells", H5T_NATIVE_INT, &m->nc, &bad);
+  attr_num(root, "n_vertices", H5T_NATIVE_INT, &m->nv, &bad);
+  attr_num(root, "n_rings", H5T_NATIVE_INT, &f->nr, &bad);
+  hid_t g = group_create(root, "parameters", &bad);
   for (int k = 0; k < lr_param_nkeys; k++) {
     const lr_param_key *key = &lr_param_keys[k];
     const char *base = (const char *)&s->p + key->offset;
     if (key->type == LR_KEY_REAL)
-      attr_num(g, key->name, H5T_NATIVE_DOUBLE, base);
+      attr_num(g, key->name, H5T_NATIVE_DOUBLE, base, &bad);
     else if (key->type == LR_KEY_INT)
-      attr_num(g, key->name, H5T_NATIVE_INT, base);
+      attr_num(g, key->name, H5T_NATIVE_INT, base, &bad);
     else
-      attr_string(g, key->name, lr_geometry_name(*(const lr_geometry *)base));
+      attr_string(g, key->name, lr_geometry_name(*(const lr_geometry *)base), &bad);
   }
   H5Gclose(g);
   int st = 0;
-  g = H5Gcreate2(root, "rings", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  g = group_create(root, "rings", &bad);
   double rc[2 * LR_MAXRINGS], rin[LR_MAXRINGS], rout[LR_MAXRINGS];
   for (int k = 0; k < f->nr; k++) {
     rc[2 * k] = s->pattern.ring[k].cx, rc[2 * k + 1] = s->pattern.ring[k].cy;
@@ -201,7 +214,7 @@ lr_runfile *lr_runfile_create(const char *path, const lr_sim *s, const char *ver
   st |= write_fixed(g, "r_in", H5T_NATIVE_DOUBLE, 1, &d1, rin);
   st |= write_fixed(g, "r_out", H5T_NATIVE_DOUBLE, 1, &d1, rout);
   H5Gclose(g);
-  g = H5Gcreate2(root, "cells", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  g = group_create(root, "cells", &bad);
   hsize_t dc = (hsize_t)m->nc;
   st |= write_fixed(g, "ring", H5T_NATIVE_INT, 1, &dc, m->ring);
   st |= write_fixed(g, "a0", H5T_NATIVE_DOUBLE, 1, &dc, s->a0);
@@ -227,12 +240,12 @@ lr_runfile *lr_runfile_create(const char *path, const lr_sim *s, const char *ver
       {"events/cells", H5T_NATIVE_INT, 2, {0, 4}},
       {"events/centers", H5T_NATIVE_DOUBLE, 3, {0, 4, 2}},
   };
-  H5Gclose(H5Gcreate2(root, "frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
-  H5Gclose(H5Gcreate2(root, "events", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  H5Gclose(group_create(root, "frames", &bad));
+  H5Gclose(group_create(root, "events", &bad));
   for (int k = 0; k < LR_NDATASETS; k++)
     st |= (f->ds[k] = create_ext(root, growing[k].name, growing[k].type, growing[k].rank, growing[k].dims)) < 0;
-  if (st || H5Fflush(f->file, H5F_SCOPE_GLOBAL) < 0) {
-    lr_error_set(err, LR_EIO, "%s: cannot write the HDF5 layout", path);
+  if (st || bad || H5Fflush(f->file, H5F_SCOPE_GLOBAL) < 0) {
+    lr_error_set(err, LR_EIO, "%s: cannot write the HDF5 layout%s%s", path, bad ? " at " : "", bad ? bad : "");
     lr_runfile_close(f, NULL, 0, NULL);
     return NULL;
   }
@@ -417,18 +430,19 @@ int lr_runfile_close(lr_runfile *f, const lr_sim *s, int complete, lr_error *err
   if (st)
     complete = 0;
   if (s && !st) {
-    hid_t g = H5Gcreate2(f->file, "numerics", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const char *bad = NULL;
+    hid_t g = group_create(f->file, "numerics", &bad);
     long long counts[7] = {s->step, s->substeps, s->capped_moves, s->held_moves, s->refused_t1, s->cg_iterations, s->relaxations};
     const char *names[7] = {"steps", "substeps", "capped_moves", "held_moves", "refused_t1", "cg_iterations", "relaxations"};
     for (int k = 0; k < 7 && g >= 0; k++)
-      attr_num(g, names[k], H5T_NATIVE_LLONG, &counts[k]);
+      attr_num(g, names[k], H5T_NATIVE_LLONG, &counts[k], &bad);
     if (g >= 0 && isfinite(s->stiffest_rate)) {
       double dt_rate = s->p.dt_h * s->stiffest_rate;
-      attr_num(g, "stiffest_rate_per_h", H5T_NATIVE_DOUBLE, &s->stiffest_rate);
-      attr_num(g, "dt_times_stiffest_rate", H5T_NATIVE_DOUBLE, &dt_rate);
+      attr_num(g, "stiffest_rate_per_h", H5T_NATIVE_DOUBLE, &s->stiffest_rate, &bad);
+      attr_num(g, "dt_times_stiffest_rate", H5T_NATIVE_DOUBLE, &dt_rate, &bad);
     }
-    if (g < 0 || H5Gclose(g) < 0)
-      st = lr_error_set(err, LR_EIO, "%s: cannot write /numerics", f->path);
+    if (g < 0 || H5Gclose(g) < 0 || bad)
+      st = lr_error_set(err, LR_EIO, "%s: cannot write /numerics%s%s", f->path, bad ? "/" : "", bad ? bad : "");
   }
   if (complete) {
     int one = 1;

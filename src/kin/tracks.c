@@ -189,8 +189,12 @@ int lr_tracks_read(const char *cells_path, const char *links_path, double dt_min
   out->nb = malloc((2 * nl + 1) * sizeof *out->nb);
   out->link = malloc((2 * nl + 1) * sizeof *out->link);
   out->link_time = malloc((2 * nl + 1) * sizeof *out->link_time);
-  if (!out->frame || !out->nb_ptr || !out->nb || !out->link || !out->link_time) {
-    free(byf), free(lstart);
+  int maxn = 0;
+  for (int f = 0; f < nf; f++)
+    maxn = start[f + 1] - start[f] > maxn ? start[f + 1] - start[f] : maxn;
+  int *fill = malloc(((size_t)maxn + 1) * sizeof *fill);
+  if (!out->frame || !out->nb_ptr || !out->nb || !out->link || !out->link_time || !fill) {
+    free(byf), free(lstart), free(fill);
     st = lr_error_set(err, LR_ENOMEM, "out of memory");
     goto done;
   }
@@ -207,14 +211,14 @@ int lr_tracks_read(const char *cells_path, const char *links_path, double dt_min
     }
     for (int c = 0; c < n; c++)
       ptr[c + 1] += ptr[c];
-    int *fill = calloc((size_t)n + 1, sizeof *fill), *nbf = out->nb + nbused;
-    for (int i = 0; i < cnt[f] && fill; i++) {
+    int *nbf = out->nb + nbused;
+    memset(fill, 0, ((size_t)n + 1) * sizeof *fill);
+    for (int i = 0; i < cnt[f]; i++) {
       long long k = byf[lstart[f] + i];
       int a = find(ids, start, f, (long)(k >> 32)), b = find(ids, start, f, (long)(k & 0xffffffffLL));
       nbf[ptr[a] + fill[a]++] = b;
       nbf[ptr[b] + fill[b]++] = a;
     }
-    free(fill);
     out->frame[f] = (lr_kin_frame){n, out->xy + 2 * start[f], ptr, nbf, NULL, NULL, out->v + 2 * start[f], out->time[f]};
     nbused += 2 * cnt[f];
     /* link changes from the previous frame, among cells present in both */
@@ -251,7 +255,7 @@ int lr_tracks_read(const char *cells_path, const char *links_path, double dt_min
       out->v[2 * c] = tb > ta ? (b[0] - a[0]) / (tb - ta) : 0;
       out->v[2 * c + 1] = tb > ta ? (b[1] - a[1]) / (tb - ta) : 0;
     }
-  free(byf), free(lstart);
+  free(byf), free(lstart), free(fill);
 done:
   free(ids), free(start), free(fnum), free(cnt), free(keys);
   lr_table_free(ct);

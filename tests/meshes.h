@@ -132,7 +132,7 @@ __attribute__((unused)) static void jitter(lr_mesh *m, gsl_rng *r, double amp, i
       int ok = 1, ov, oc;
       for (int k = 0; k < 3; k++)
         ok &= m->vf[3 * v + k] < 0 || lr_mesh_cell_valid(m, m->vf[3 * v + k]);
-      if (!ok || lr_mesh_overlap(m, &ov, &oc))
+      if (!ok || lr_mesh_overlap(m, &ov, &oc) || ov >= 0)
         m->x[2 * v] = ox, m->x[2 * v + 1] = oy;
     }
 }

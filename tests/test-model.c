@@ -283,7 +283,9 @@ static void test_stiffest_rate(void)
     double want = (0.75 * k_a * r * r + k_p) * 6 / (1.0 / 6 + etas[k]);
     char name[128];
     snprintf(name, sizeof name, "stiffest rate of a regular hexagon, %s: (3/4 K_A r^2 + K_P) 6 / (xi/6 + eta)", k ? "wet" : "dry");
-    tap_close(lr_stiffest_rate(&s, 50) / want, 1, 1e-6, name);
+    double got = NAN;
+    lr_stiffest_rate(&s, 50, &got, NULL);
+    tap_close(got / want, 1, 1e-6, name);
   }
   lr_mesh_free(m);
 }
@@ -349,7 +351,8 @@ static void test_stiffest_rate_dense(void)
     double top = gsl_vector_max(eval), bottom = gsl_vector_min(eval);
     fluid += -bottom > top;
     s.p.xi = 1, s.p.eta = eta;
-    double got = lr_stiffest_rate(&s, 2000);
+    double got = NAN;
+    lr_stiffest_rate(&s, 2000, &got, NULL);
     printf("# %s: largest rate %.6g /h, most negative %.6g; power iteration %.6g\n", k ? "wet" : "dry", top, bottom, got);
     char name[128];
     snprintf(name, sizeof name, "stiffest rate = largest eigenvalue of the dense problem (GSL), %s", k ? "wet" : "dry");
@@ -373,7 +376,10 @@ static void test_stiffest_rate_keeps_run(void)
   for (int k = 0; k < 400 && !st; k++) {
     st |= lr_sim_step(a, &err) | lr_sim_step(b, &err);
     if (k == 200)
-      st |= isnan(lr_stiffest_rate(b, 20));
+    {
+      double rate;
+      st |= lr_stiffest_rate(b, 20, &rate, &err) || isnan(rate);
+    }
   }
   tap_ok(!st && a->mesh->nv == b->mesh->nv &&
              memcmp(a->mesh->x, b->mesh->x, (size_t)a->mesh->nv * 2 * sizeof(double)) == 0,
@@ -390,7 +396,9 @@ static void test_beyond_stability(void)
   lr_sim *s = make(LR_GEOM_DOUBLE, 90, 100, 1, 0);
   lr_mesh *m = s->mesh;
   s->p.v_a_um_per_h = 0, s->p.mu_a_per_h = 0; /* passive from here on */
-  double lambda = lr_stiffest_rate(s, 400), dt = 2.5 / lambda;
+  double lambda = NAN;
+  lr_stiffest_rate(s, 400, &lambda, NULL);
+  double dt = 2.5 / lambda;
   printf("# dry double ring after the relaxation: lambda_max = %.0f /h, dt = %.6f h\n", lambda, dt);
   size_t n2 = 2 * (size_t)m->nv;
   double *x = malloc(n2 * sizeof *x), *f = malloc(n2 * sizeof *f), *v = malloc(n2 * sizeof *v);
@@ -703,15 +711,16 @@ static void test_contact(void)
   lr_contact c = {.delta = 0.5, .k = 200, .max_move = 0.25, .skin = 0};
   size_t n2 = (size_t)m->nv * 2;
   double *f = calloc(n2, sizeof *f), *g = calloc(n2, sizeof *g), worst = 0;
-  double e = lr_contact_forces(&c, m, f);
+  double e, ep, em;
+  lr_contact_forces(&c, m, f, &e);
   printf("# contact energy %g over %d candidate pairs\n", e, c.npairs);
   tap_ok(e > 1 && c.npairs > 10, "the patches touch: contact energy and candidate pairs");
   for (size_t i = 0; i < n2; i++) {
     double x = m->x[i], h = 1e-6;
     m->x[i] = x + h;
-    double ep = lr_contact_forces(&c, m, g);
+    lr_contact_forces(&c, m, g, &ep);
     m->x[i] = x - h;
-    double em = lr_contact_forces(&c, m, g);
+    lr_contact_forces(&c, m, g, &em);
     m->x[i] = x;
     double fd = -(ep - em) / (2 * h), err = fabs(fd - f[i]) / (fabs(fd) + 1);
     worst = err > worst ? err : worst;
@@ -719,22 +728,22 @@ static void test_contact(void)
   tap_close(worst, 0, 1e-6, "contact forces = -grad E by central differences");
   lr_contact v = {.delta = 0.5, .k = 200, .max_move = 0.25, .skin = 0.5};
   memset(f, 0, n2 * sizeof *f);
-  lr_contact_forces(&v, m, f); /* builds the list */
+  lr_contact_forces(&v, m, f, NULL); /* builds the list */
   gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
   double diff = 0;
   for (int round = 0; round < 20; round++) {
     for (size_t i = 0; i < n2; i++) /* drifts of at most 20 * 0.012 = 0.24 < skin / 2 */
       m->x[i] += gsl_ran_flat(r, -0.012, 0.012) / sqrt(2);
     memset(f, 0, n2 * sizeof *f), memset(g, 0, n2 * sizeof *g);
-    lr_contact_forces(&v, m, f);
-    lr_contact_forces(&c, m, g);
+    lr_contact_forces(&v, m, f, NULL);
+    lr_contact_forces(&c, m, g, NULL);
     for (size_t i = 0; i < n2; i++)
       diff = fmax(diff, fabs(f[i] - g[i]));
   }
   tap_ok(v.builds == 1, "the Verlet list is not rebuilt while every vertex stays within half its skin");
   tap_close(diff, 0, 1e-12, "and gives the forces of a fresh search");
   v.stale = 1;
-  lr_contact_forces(&v, m, f);
+  lr_contact_forces(&v, m, f, NULL);
   tap_ok(v.builds == 2, "a topological change (stale) rebuilds it");
   gsl_rng_free(r);
   lr_contact_free(&c), lr_contact_free(&v);
@@ -1003,8 +1012,8 @@ static void test_lists_after_bulk_t1(void)
   int same_forces = memcmp(f, g, n2 * sizeof *f) == 0 && !s->fw.stale;
   lr_contact kept = s->contact, built = {.delta = kept.delta, .k = kept.k, .max_move = kept.max_move,
                                          .skin = kept.skin};
-  lr_contact_forces(&s->contact, m, f); /* no rebuild: the kept list */
-  lr_contact_forces(&built, m, g);
+  lr_contact_forces(&s->contact, m, f, NULL); /* no rebuild: the kept list */
+  lr_contact_forces(&built, m, g, NULL);
   kept = s->contact;
   int same_pairs = kept.builds == builds && kept.npairs == built.npairs && kept.npairs > 0;
   qsort(kept.pairs, (size_t)kept.npairs, 3 * sizeof *kept.pairs, by_triple);

@@ -14,3 +14,9 @@ int lr_error_set(lr_error *err, int status, const char *fmt, ...)
   }
   return status;
 }
+
+const char *lr_status_string(int status)
+{
+  static const char *const names[] = {"ok", "bad input", "out of memory", "file error", "numerical failure"};
+  return status >= 0 && status <= LR_ENUM ? names[status] : "unknown status";
+}

@@ -10,9 +10,11 @@ enum lr_status {
   LR_EINVAL = 1, /* bad input: a value, a column */
   LR_ENOMEM = 2, /* allocation failed */
   LR_EIO = 3,    /* a file could not be read or written */
-  LR_ENUM = 4,   /* a numerical failure: no convergence, a blow-up */
-  LR_EUSAGE = 5  /* the command line: a missing or malformed argument or option */
+  LR_ENUM = 4    /* a numerical failure: no convergence, a blow-up */
 };
+
+/* A status's name: "ok", "bad input", "out of memory", "file error", "numerical failure". */
+const char *lr_status_string(int status);
 
 #define LR_ERRLEN 512
 

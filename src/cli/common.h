@@ -15,6 +15,9 @@ enum {
   LR_EXIT_IO = 3     /* a file could not be read or written */
 };
 
+/* The programs' own status beside the library's (base/error.h): the command line is wrong. */
+enum { LR_EUSAGE = 5 };
+
 /* What every program does first: GSL reports errors by status instead of aborting (the
    library checks every status). */
 void lr_cli_init(void);

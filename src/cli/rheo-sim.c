@@ -147,7 +147,7 @@ int main(int argc, char **argv)
     return lr_cli_fail(prog, lr_cli_exit_code(rst), "%s", err.msg);
   for (int k = 0; k < nsets; k++)
     if (lr_paramfile_set(sets[k], &p, &err))
-      return lr_cli_fail(prog, LR_EXIT_DATA, "%s", err.msg);
+      return lr_cli_fail(prog, LR_EXIT_DATA, "--set %s", err.msg);
   if (lr_params_check(&p, &err))
     return lr_cli_fail(prog, LR_EXIT_DATA, "%s%s", nsets ? "after --set: " : "", err.msg);
 

@@ -268,6 +268,11 @@ static int cmd_bootstrap(const opts *o, lr_error *err)
     st = lr_bootstrap(g[0]->x, g[0]->n, need == 2 ? g[1]->x : NULL, need == 2 ? g[1]->n : 0,
                       (lr_boot_stat)stat, (lr_boot_method)method, o->level, o->reps, o->seed, &r,
                       err);
+  if (st && !strncmp(err->msg, "BCa:", 4)) { /* the way out, as an option */
+    char msg[LR_ERRLEN];
+    snprintf(msg, sizeof msg, "%s", err->msg);
+    lr_error_set(err, st, "%.400s: use --method percentile", msg);
+  }
   if (!st) {
     puts("stat\testimate\tci_low\tci_high\tlevel\tmethod\treps\tseed");
     printf("%s\t", stats[stat]);

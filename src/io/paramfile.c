@@ -102,7 +102,7 @@ int lr_paramfile_set(const char *assignment, lr_params *p, lr_error *err)
 {
   const char *eq = strchr(assignment, '=');
   if (!eq || eq == assignment)
-    return lr_error_set(err, LR_EINVAL, "--set '%s': not key=value", assignment);
+    return lr_error_set(err, LR_EINVAL, "'%s': not key=value", assignment);
   char key[128];
   size_t n = (size_t)(eq - assignment);
   if (n >= sizeof key)
@@ -114,13 +114,7 @@ int lr_paramfile_set(const char *assignment, lr_params *p, lr_error *err)
   const char *value = eq + 1;
   while (*value == ' ')
     value++;
-  const lr_param_key *k = lr_param_find(key);
-  if (!k)
-    return lr_error_set(err, LR_EINVAL, "--set %s: unknown key", key);
-  char why[256];
-  if (set_value(k, value, p, why, sizeof why))
-    return lr_error_set(err, LR_EINVAL, "--set %s: %s", key, why);
-  return LR_OK;
+  return lr_paramfile_set_key(key, value, p, err);
 }
 
 void lr_paramfile_format(const lr_params *p, const lr_param_key *k, char *buf, size_t len)

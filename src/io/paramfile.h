@@ -12,7 +12,7 @@
    Unknown keys, malformed or out-of-range values are errors "FILE:LINE: key 'K': ...". */
 int lr_paramfile_read(const char *path, lr_params *p, lr_error *err);
 
-/* Applies one "key=value" override; errors are "--set KEY: ...". */
+/* Applies one "key=value" override; errors are "key 'K': ..." or "'TEXT': not key=value". */
 int lr_paramfile_set(const char *assignment, lr_params *p, lr_error *err);
 
 /* Sets one key from its text; errors are "key 'K': ...". */

@@ -341,8 +341,9 @@ int lr_mesh_overlap(const lr_mesh *m, int *vertex, int *cell)
 {
   /* vertices sorted by x: each cell tests only those within its box's x range */
   by_x_item *o = malloc((size_t)(m->nv + 1) * sizeof *o);
+  *vertex = *cell = -1;
   if (!o)
-    return -1;
+    return LR_ENOMEM;
   int n = 0;
   for (int v = 0; v < m->nv; v++)
     if (!lr_mesh_vertex_free(m, v))
@@ -372,7 +373,7 @@ int lr_mesh_overlap(const lr_mesh *m, int *vertex, int *cell)
     }
   }
   free(o);
-  return found;
+  return LR_OK;
 }
 
 int lr_mesh_check(const lr_mesh *m, lr_error *err)
@@ -468,10 +469,10 @@ int lr_mesh_check(const lr_mesh *m, lr_error *err)
         lr_mesh_edge_face(m, e->b, e->a) != e->right || (e->right != LR_OUT && e->right < e->left))
       return lr_error_set(err, LR_EINVAL, "edge %d (%d -> %d) does not match the cells", k, e->a, e->b);
   }
-  int ov, oc, overlap = lr_mesh_overlap(m, &ov, &oc);
-  if (overlap < 0)
+  int ov, oc;
+  if (lr_mesh_overlap(m, &ov, &oc))
     return lr_error_set(err, LR_ENOMEM, "out of memory");
-  if (overlap)
+  if (ov >= 0)
     return lr_error_set(err, LR_EINVAL, "vertex %d lies inside cell %d, which does not hold it (cells overlap)",
                         ov, oc);
   return LR_OK;

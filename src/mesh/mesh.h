@@ -90,10 +90,10 @@ void lr_mesh_center(const lr_mesh *m, int c, double *cx, double *cy);
    or LR_EINVAL with the first violation in err. */
 int lr_mesh_check(const lr_mesh *m, lr_error *err);
 
-/* 1 when some vertex lies strictly inside a cell that does not list it (cells overlap: the
-   mesh is no longer planar; with rings_apart, a cell of the vertex's own ring); the first
-   such pair in *vertex, *cell; -1 when out of memory. Vertices are sorted by x once, so each
-   cell tests only those under its box. */
+/* Whether some vertex lies strictly inside a cell that does not list it (cells overlap: the
+   mesh is no longer planar; with rings_apart, a cell of the vertex's own ring): the first
+   such pair in *vertex, *cell, else -1 in both; LR_ENOMEM when out of memory. Vertices are
+   sorted by x once, so each cell tests only those under its box. */
 int lr_mesh_overlap(const lr_mesh *m, int *vertex, int *cell);
 
 /* The first cell not listing vertex v (v < 0: any cell) that holds point p strictly inside,

@@ -132,18 +132,20 @@ static int needs_build(const lr_contact *c, const lr_mesh *m)
   return 0;
 }
 
-double lr_contact_forces(lr_contact *c, const lr_mesh *m, double *f)
+int lr_contact_forces(lr_contact *c, const lr_mesh *m, double *f, double *energy_out)
 {
+  if (energy_out)
+    *energy_out = 0;
   if (c->k <= 0 || c->delta <= 0)
-    return 0;
+    return LR_OK;
   if (needs_build(c, m)) {
     if (m->nv > c->cap_ref) {
       if (lr_grow_double(&c->x_ref, (size_t)m->nv * 2) || lr_grow_int(&c->verts, (size_t)m->nv))
-        return NAN;
+        return LR_ENOMEM;
       c->cap_ref = m->nv;
     }
     if (build(c, m, c->delta + 2 * c->max_move + c->skin))
-      return NAN;
+      return LR_ENOMEM;
     for (int i = 0; i < c->nverts; i++) {
       int v = c->verts[i];
       c->x_ref[2 * v] = m->x[2 * v], c->x_ref[2 * v + 1] = m->x[2 * v + 1];
@@ -165,7 +167,9 @@ double lr_contact_forces(lr_contact *c, const lr_mesh *m, double *f)
     f[2 * a] -= (1 - s) * fx, f[2 * a + 1] -= (1 - s) * fy;
     f[2 * b] -= s * fx, f[2 * b + 1] -= s * fy;
   }
-  return energy;
+  if (energy_out)
+    *energy_out = energy;
+  return LR_OK;
 }
 
 int lr_contact_crossing(const lr_contact *c, const lr_mesh *m, const double *x_old, int *hit)

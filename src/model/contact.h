@@ -43,8 +43,9 @@ static inline double lr_point_segment(const double *p, const double *a, const do
 
 void lr_contact_free(lr_contact *c);
 
-/* Adds the contact forces to f (2 nv); returns the contact energy, or NaN when out of memory. */
-double lr_contact_forces(lr_contact *c, const lr_mesh *m, double *f);
+/* Adds the contact forces to f (2 nv) and puts the contact energy in *energy (may be NULL);
+   LR_ENOMEM when the pair list cannot grow. */
+int lr_contact_forces(lr_contact *c, const lr_mesh *m, double *f, double *energy);
 
 /* After a move from x_old: 1 when an edge vertex passed through a nearby edge-edge (among the
    candidate pairs of the last lr_contact_forces call), with the vertex and the edge's ends in

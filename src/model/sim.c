@@ -49,7 +49,7 @@ int lr_sim_velocities(lr_sim *s, lr_error *err)
       return lr_error_set(err, LR_ENUM, "step %ld (t = %.4f h): cell %d is %s (area %g)", s->step,
                           s->t, c, isnan(shape[2 * c]) ? "not a number" : "inverted or of zero area",
                           shape[2 * c]);
-  if (isnan(lr_contact_forces(&s->contact, m, s->f)))
+  if (lr_contact_forces(&s->contact, m, s->f, NULL))
     return lr_error_set(err, LR_ENOMEM, "out of memory");
   if (s->p.eta > 0) {
     /* initial guess: the velocities extrapolated quadratically from the last three solves

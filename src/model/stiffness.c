@@ -21,7 +21,7 @@ static int forces_at(probe *p, double h, const double *u, double *f)
     m->x[i] = p->x[i] + h * u[i];
   if (lr_forces(m, &p->s->mech, &p->fw, f, NULL, 0))
     return LR_ENOMEM;
-  return isnan(lr_contact_forces(&p->contact, m, f)) ? LR_ENOMEM : LR_OK;
+  return lr_contact_forces(&p->contact, m, f, NULL);
 }
 
 /* u . A u */
@@ -41,9 +41,9 @@ static double dissipation(const lr_sim *s, const double *t, const double *u)
 }
 
 /* Power iteration on A^-1 H + shift I from a fixed random start; the Rayleigh quotient of the
-   last vector, or NaN when out of memory. work: u, hu, fm (2 nv each). */
-static double power(probe *p, lr_wet_solver *ws, const double *t, double shift, int iterations,
-                    double *u, double *hu, double *fm)
+   last vector in *lambda (NaN when the start has no free vertex). work: u, hu, fm (2 nv each). */
+static int power(probe *p, lr_wet_solver *ws, const double *t, double shift, int iterations,
+                 double *u, double *hu, double *fm, double *lambda_out)
 {
   lr_sim *s = p->s;
   const lr_mesh *m = s->mesh;
@@ -51,7 +51,7 @@ static double power(probe *p, lr_wet_solver *ws, const double *t, double shift, 
   double h = 1e-6, lambda = NAN; /* um, against lengths of ~10 um: truncation and round-off ~1e-10 */
   gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
   if (!rng)
-    return NAN;
+    return LR_ENOMEM;
   gsl_rng_set(rng, 1);
   for (size_t i = 0; i < n2; i++)
     u[i] = lr_mesh_vertex_free(m, (int)(i / 2)) ? 0 : gsl_rng_uniform(rng) - 0.5;
@@ -65,7 +65,7 @@ static double power(probe *p, lr_wet_solver *ws, const double *t, double shift, 
     for (size_t i = 0; i < n2; i++)
       u[i] /= sqrt(uu);
     if (forces_at(p, h, u, hu) || forces_at(p, -h, u, fm))
-      return NAN;
+      return LR_ENOMEM;
     double uhu = 0;
     for (size_t i = 0; i < n2; i++)
       hu[i] = -(hu[i] - fm[i]) / (2 * h), uhu += u[i] * hu[i];
@@ -75,21 +75,23 @@ static double power(probe *p, lr_wet_solver *ws, const double *t, double shift, 
       memset(u, 0, n2 * sizeof *u);
       ws->stale = 1;
       if (lr_velocity_wet(ws, m, t, s->w, s->p.xi, s->p.eta, hu, 1e-10, u) == LR_ENOMEM)
-        return NAN;
+        return LR_ENOMEM;
     } else
       lr_velocity_dry(m, s->w, s->p.xi, hu, u);
     for (size_t i = 0; shift > 0 && i < n2; i++)
       u[i] += shift * fm[i];
   }
-  return lambda;
+  *lambda_out = lambda;
+  return LR_OK;
 }
 
-double lr_stiffest_rate(lr_sim *s, int iterations)
+int lr_stiffest_rate(lr_sim *s, int iterations, double *rate, lr_error *err)
 {
   lr_mesh *m = s->mesh;
   size_t n2 = 2 * (size_t)m->nv;
   double *x = malloc(n2 * sizeof *x), *u = malloc(n2 * sizeof *u), *hu = malloc(n2 * sizeof *hu);
   double *fm = malloc(n2 * sizeof *fm), *t = malloc(2 * (size_t)m->ne * sizeof *t), lambda = NAN;
+  int st = LR_ENOMEM;
   probe p;
   memset(&p, 0, sizeof p);
   p.s = s, p.x = x;
@@ -104,11 +106,11 @@ double lr_stiffest_rate(lr_sim *s, int iterations)
   if (forces_at(&p, 0, u, hu)) /* the edge units at the positions */
     goto done;
   memcpy(t, p.fw.edge_u, 2 * (size_t)m->ne * sizeof *t);
-  lambda = power(&p, &ws, t, 0, iterations, u, hu, fm);
+  st = power(&p, &ws, t, 0, iterations, u, hu, fm, &lambda);
   /* a fluid tissue (P < P0) has modes of negative rate, which may dominate: then A^-1 H +
      |lambda_min| I, whose largest eigenvalue is lambda_max + |lambda_min| */
-  if (lambda < 0)
-    lambda = power(&p, &ws, t, -lambda, iterations, u, hu, fm);
+  if (!st && lambda < 0)
+    st = power(&p, &ws, t, -lambda, iterations, u, hu, fm, &lambda);
 done:
   if (x)
     memcpy(m->x, x, n2 * sizeof *x);
@@ -116,5 +118,6 @@ done:
   lr_contact_free(&p.contact);
   lr_wet_solver_free(&ws);
   free(x), free(u), free(hu), free(fm), free(t);
-  return lambda;
+  *rate = st ? NAN : lambda;
+  return st ? lr_error_set(err, st, "out of memory for the stiffest mode's rate") : LR_OK;
 }

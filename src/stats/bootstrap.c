@@ -89,7 +89,7 @@ int lr_boot_interval(const double *t, size_t R, lr_boot_method method, double le
       below += t[i] < t0;
     if (below == 0 || below == R)
       return lr_error_set(err, LR_ENUM,
-                          "BCa: the estimate lies outside all %zu replicates; use --method percentile",
+                          "BCa: the estimate lies outside all %zu replicates (the percentile method still applies)",
                           R);
     double z0 = gsl_cdf_ugaussian_Pinv((double)below / (double)R);
     double za = gsl_cdf_ugaussian_Pinv(lo), zb = gsl_cdf_ugaussian_Pinv(hi);

@@ -189,7 +189,7 @@ static int handler(void *user, const char *section, const char *name, const char
   if (strcmp(section, "vary") && strcmp(section, "set"))
     return fail(c, "section [%s]: unknown section (sweep, vary, set, kinematics)", section);
   if (!lr_param_find(name))
-    return fail(c, "key '%s': unknown parameter key (rheo-sim --list-keys lists them)", name);
+    return fail(c, "key '%s': unknown parameter key", name);
   if (seen(sw, name))
     return fail(c, "key '%s': given twice in [vary] and [set]", name);
   if (sw->naxes == LR_SWEEP_MAXKEYS || sw->nfixed == LR_SWEEP_MAXKEYS)

@@ -23,7 +23,9 @@ check "/numerics: dt times the stiffest rate, below 2 at the defaults" sh -c "h5
 "$bin/rheo-sim" --set t_end_h=0.5 --set t_relax_h=0.1 --set eta=0 --set dt_h=0.002 --seed 3 -o "$tmp/s2.h5" 2> "$tmp/s2.err"
 check "... and above 2 for a dry run at dt = 0.002 h" sh -c "h5dump -a /numerics/dt_times_stiffest_rate '$tmp/s.h5' | grep -Eq '\(0\): ([2-9]|[1-9][0-9]+)\.'"
 check "... where rheo-sim warns and names a stable dt_h" grep -q "warning: dt_h = 0.002 is past explicit Euler's stability limit.*use dt_h <= 0.000" "$tmp/s2.err"
-check "... and not at the defaults" sh -c "! '$bin/rheo-sim' --set t_end_h=0.2 --set t_relax_h=0.1 -o '$tmp/s3.h5' 2>&1 | grep -q warning"
+rc=0
+"$bin/rheo-sim" --set t_end_h=0.2 --set t_relax_h=0.1 -o "$tmp/s3.h5" 2> "$tmp/s3.err" || rc=$?
+check "... and not at the defaults (a run that succeeds)" sh -c "[ $rc -eq 0 ] && ! grep -q warning '$tmp/s3.err'"
 check "the default ini parses" "$bin/rheo-sim" "$top_srcdir/data/params/default.ini" $short -o "$tmp/d.h5"
 check "and matches the built-in defaults" h5diff "$tmp/d.h5" "$tmp/a.h5" /parameters /parameters
 

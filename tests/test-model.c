@@ -663,32 +663,46 @@ static void test_v1(void)
   }
 }
 
+/* The double ring's flow modes over eight seeds of the wet WT defaults, 24 h: a mode is a
+   property of a run, not of a frame (the rule of rheo-kin and the paper: a ring is stable when
+   >= 80% of the frames of 12-24 h share the sign of its mean angular velocity), so most runs
+   (the paper: at least 70%) have both rings stable, and both modes, ODR and SDR, appear. */
 static void test_modes(void)
 {
-  int odr = 0, sdr = 0;
-  for (unsigned long seed = 1; seed <= 6; seed++) {
+  int odr = 0, sdr = 0, stable = 0, failed = 0;
+  enum { SEEDS = 8, MAXF = 200 };
+  for (unsigned long seed = 1; seed <= SEEDS; seed++) {
     lr_params p;
     lr_params_default(&p);
-    p.eta = 0;
     lr_error err;
     lr_sim *s = lr_sim_alloc(&p, seed, &err);
-    double w0 = 0, w1 = 0;
-    long steps = lrint(24 / p.dt_h), every = lrint(0.1 / p.dt_h), n = 0; /* mean over 16-24 h */
-    for (long k = 0; k < steps; k++) {
-      lr_sim_step(s, &err);
-      if (k >= steps * 2 / 3 && k % every == 0) {
-        lr_sim_velocities(s, &err);
-        w0 += lr_sim_ring_omega(s, 0), w1 += lr_sim_ring_omega(s, 1), n++;
+    double w[2][MAXF], mean[2] = {0, 0};
+    long steps = lrint(24 / p.dt_h), every = lrint(0.1 / p.dt_h);
+    int n = 0, st = !s;
+    for (long k = 1; k <= steps && !st; k++) {
+      st = lr_sim_step(s, &err);
+      if (!st && k >= steps / 2 && k % every == 0 && n < MAXF && !(st = lr_sim_velocities(s, &err))) {
+        for (int r = 0; r < 2; r++)
+          mean[r] += (w[r][n] = lr_sim_ring_omega(s, r));
+        n++;
       }
     }
-    w0 /= n, w1 /= n;
-    printf("# seed %lu: mean omega %.4f %.4f rad/h\n", seed, w0, w1);
-    odr += w0 * w1 < 0;
-    sdr += w0 * w1 > 0;
+    failed += st != 0;
+    int same[2] = {0, 0};
+    for (int r = 0; r < 2; r++)
+      for (int f = 0; f < n; f++)
+        same[r] += (w[r][f] > 0) == (mean[r] > 0);
+    int both = n > 0 && same[0] >= 0.8 * n && same[1] >= 0.8 * n;
+    printf("# seed %lu: mean omega %.4f %.4f rad/h, sign shares %.2f %.2f%s\n", seed, mean[0] / n, mean[1] / n,
+           (double)same[0] / n, (double)same[1] / n, both ? "" : " (not stable)");
+    stable += both;
+    odr += both && mean[0] * mean[1] < 0;
+    sdr += both && mean[0] * mean[1] > 0;
     lr_sim_free(s);
   }
-  tap_ok(odr > 0, "counter-rotating rings (ODR) appear over six seeds");
-  tap_ok(sdr > 0, "co-rotating rings (SDR) appear over six seeds");
+  tap_ok(failed == 0, "eight 24 h WT double rings run without a failure");
+  tap_ok(stable >= 6, "at least 6 of 8 WT double rings are stable (both rings keep their sign)");
+  tap_ok(odr > 0 && sdr > 0, "both modes appear among the stable ones (ODR and SDR)");
 }
 
 /* Two hexagonal patches pushed to within a fraction of the contact range of each other. */
@@ -890,17 +904,18 @@ static void test_determinism(void)
 {
   lr_sim *a = make(LR_GEOM_DOUBLE, 90, 100, 5, 0.2), *b = make(LR_GEOM_DOUBLE, 90, 100, 5, 0.2);
   lr_error err;
-  for (int k = 0; k < 500; k++)
-    lr_sim_step(a, &err), lr_sim_step(b, &err);
-  TAP_OK(memcmp(a->mesh->x, b->mesh->x, (size_t)a->mesh->nv * 2 * sizeof(double)) == 0);
-  TAP_OK(memcmp(a->theta, b->theta, (size_t)a->mesh->nc * sizeof(double)) == 0);
+  int st = 0;
+  for (int k = 0; k < 500 && !st; k++)
+    st = lr_sim_step(a, &err) || lr_sim_step(b, &err);
+  TAP_OK(st == 0 && memcmp(a->mesh->x, b->mesh->x, (size_t)a->mesh->nv * 2 * sizeof(double)) == 0);
+  TAP_OK(st == 0 && memcmp(a->theta, b->theta, (size_t)a->mesh->nc * sizeof(double)) == 0);
   /* frames evaluate the velocities between steps: the output rate must not change the run */
-  for (int k = 0; k < 500; k++) {
+  for (int k = 0; k < 500 && !st; k++) {
     if (k % 7 == 0)
-      lr_sim_velocities(b, &err);
-    lr_sim_step(a, &err), lr_sim_step(b, &err);
+      st = lr_sim_velocities(b, &err);
+    st = st || lr_sim_step(a, &err) || lr_sim_step(b, &err);
   }
-  tap_ok(memcmp(a->mesh->x, b->mesh->x, (size_t)a->mesh->nv * 2 * sizeof(double)) == 0,
+  tap_ok(st == 0 && memcmp(a->mesh->x, b->mesh->x, (size_t)a->mesh->nv * 2 * sizeof(double)) == 0,
          "velocities evaluated between steps (frames) leave the run bit for bit as it was");
   lr_sim_free(a), lr_sim_free(b);
 }

@@ -18,7 +18,7 @@ const char *lr_status_string(int status);
 
 #define LR_ERRLEN 512
 
-/* A message buffer filled by a failing function; msg is "" when nothing failed. */
+/* A message buffer filled by a failing function; a function that succeeds leaves it as it was. */
 typedef struct {
   char msg[LR_ERRLEN];
 } lr_error;

@@ -4,7 +4,7 @@
 
 #include <stdio.h>
 
-/* Writes v with 10 significant digits (%.12g), "NaN" for a NaN, "inf"/"-inf" for infinities;
+/* Writes v with 12 significant digits (%.12g), "NaN" for a NaN, "inf"/"-inf" for infinities;
    never rounds a small p-value to 0. */
 void lr_fprint_num(FILE *fp, double v);
 

@@ -7,7 +7,7 @@ LDADD = src/libliverheo.a $(NLOPT_LIBS) $(HDF5_LIBS) $(QHULL_LIBS) $(INIH_LIBS) 
 
 noinst_LIBRARIES = src/libliverheo.a
 src_libliverheo_a_SOURCES = \
-	src/base/error.c src/base/error.h src/base/grow.h src/base/heap.h src/base/vec2.h \
+	src/base/error.c src/base/error.h src/base/clock.h src/base/grow.h src/base/heap.h src/base/vec2.h \
 	src/stats/describe.c src/stats/describe.h \
 	src/stats/ttest.c src/stats/ttest.h \
 	src/stats/anova.c src/stats/anova.h \

@@ -3,6 +3,7 @@
    ring and on disks of about 10^3 and 10^4 cells, and the wall time of a 48-hour double-ring run
    with output every t_out; with each, dt times the stiffest mode's rate (explicit Euler is
    stable below 2) and the process's peak memory so far. Prints numbers only. */
+#include "base/clock.h"
 #include "base/heap.h"
 #include "io/runfile.h"
 #include "model/runloop.h"
@@ -12,7 +13,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <sys/resource.h>
-#include <time.h>
 #include <unistd.h>
 
 /* The process's peak resident memory so far, MB (Linux reports KiB). */
@@ -20,13 +20,6 @@ static double peak_mb(void)
 {
   struct rusage u;
   return getrusage(RUSAGE_SELF, &u) == 0 ? u.ru_maxrss / 1024.0 : NAN;
-}
-
-static double now(void)
-{
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
 static void rate(const char *name, lr_geometry g, double r_out, double eta, double p0, int steps)
@@ -59,14 +52,14 @@ static void rate(const char *name, lr_geometry g, double r_out, double eta, doub
   double best = INFINITY;
   long it0 = s->cg_iterations, rel0 = s->relaxations, sub0 = s->substeps, held0 = s->held_moves;
   for (int round = 0; round < 3; round++) {
-    double t0 = now();
+    double t0 = lr_clock_now();
     for (int k = 0; k < steps; k++)
       if (lr_sim_step(s, &err)) {
         printf("%s: %s\n", name, err.msg);
         lr_sim_free(s);
         return;
       }
-    double dt = now() - t0;
+    double dt = lr_clock_now() - t0;
     best = dt < best ? dt : best;
   }
   /* how close dt is to explicit Euler's limit (lambda dt < 2); not for the wet 1e4 disk (~3 s) */
@@ -103,7 +96,7 @@ int main(void)
   lr_params p;
   lr_params_default(&p);
   lr_error err;
-  double t0 = now();
+  double t0 = lr_clock_now();
   lr_sim *s = lr_sim_alloc(&p, 1, &err);
   char path[] = "/tmp/bench-sim-XXXXXX";
   int fd = mkstemp(path);
@@ -120,7 +113,7 @@ int main(void)
     printf("48 h double ring: %s\n", err.msg);
   else
     printf("48 h WT double ring (wet, %d cells, %ld steps, %ld frames): %.2f s wall, %ld substeps, dt lambda_max %.2f at the end\n",
-           s->mesh->nc, n, n / every + 1, now() - t0, s->substeps, p.dt_h * s->stiffest_rate);
+           s->mesh->nc, n, n / every + 1, lr_clock_now() - t0, s->substeps, p.dt_h * s->stiffest_rate);
   lr_sim_free(s);
   return 0;
 }

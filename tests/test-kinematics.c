@@ -79,14 +79,6 @@ int main(void)
   tap_close(lr_kin_kernel(30, 40, 1e7, 3e7) / lr_kin_kernel(0, 0, 1e7, 3e7), 1, 1e-10, "sigma >> tissue: uniform weights");
   tap_close(lr_kin_kernel(3, 4, 1, 3), 0, 0, "beyond the cut-off the weight is 0");
 
-  /* rigid rotation at omega about (5, -2) */
-  double xy[40], v[40], w = 0.27;
-  for (int i = 0; i < 20; i++) {
-    xy[2 * i] = 5 + 95 * cos(0.3 * i), xy[2 * i + 1] = -2 + 95 * sin(0.3 * i);
-    v[2 * i] = -w * (xy[2 * i + 1] + 2), v[2 * i + 1] = w * (xy[2 * i] - 5);
-  }
-  tap_close(lr_kin_ring_omega(xy, v, 20, 5, -2), w, 1e-14, "rigid rotation gives the applied angular velocity");
-
   /* modes from constructed series */
   double w0[200], w1[200];
   for (int i = 0; i < 200; i++)

@@ -61,7 +61,7 @@ static void test_forces(lr_geometry g, double r_in, double r_out, const char *wh
   for (int v = 0; v < m->nv; v++) {
     if (lr_mesh_vertex_free(m, v))
       continue;
-    double gx, gy, d = lr_pattern_distance(&s->pattern, lr_vertex_ring(m, v), m->x[2 * v], m->x[2 * v + 1], &gx, &gy);
+    double gx, gy, d = lr_pattern_distance(&s->pattern, lr_mesh_vertex_ring(m, v), m->x[2 * v], m->x[2 * v + 1], &gx, &gy);
     outside += d > 0;
     spread += d < 0 && lr_vertex_on_edge(m, v);
   }
@@ -900,6 +900,24 @@ static void test_margin(void)
          "a cell within its margin (convex, or concave and star-shaped) stays simple (fold guard's skip)");
 }
 
+/* Each ring of a double ring turned rigidly at its own rate about its own centre: the ring's
+   angular velocity is that rate, whatever the other ring does. */
+static void test_ring_omega(void)
+{
+  lr_sim *s = make(LR_GEOM_DOUBLE, 90, 100, 1, 0.2);
+  const double w[2] = {0.27, -0.41};
+  const lr_mesh *m = s->mesh;
+  for (int c = 0; c < m->nc; c++) {
+    const lr_ring *r = &s->pattern.ring[m->ring[c]];
+    double cx, cy;
+    lr_mesh_center(m, c, &cx, &cy);
+    s->cvel[2 * c] = -w[m->ring[c]] * (cy - r->cy), s->cvel[2 * c + 1] = w[m->ring[c]] * (cx - r->cx);
+  }
+  tap_close(lr_sim_ring_omega(s, 0), w[0], 1e-12, "a rigid rotation of ring 0 gives its angular velocity");
+  tap_close(lr_sim_ring_omega(s, 1), w[1], 1e-12, "... and of ring 1, about its own centre");
+  lr_sim_free(s);
+}
+
 static void test_determinism(void)
 {
   lr_sim *a = make(LR_GEOM_DOUBLE, 90, 100, 5, 0.2), *b = make(LR_GEOM_DOUBLE, 90, 100, 5, 0.2);
@@ -1060,6 +1078,7 @@ int main(void)
   test_stiffest_rate_dense();
   test_stiffest_rate_keeps_run();
   test_beyond_stability();
+  test_ring_omega();
   test_determinism();
   test_stale_margins(0);
   test_stale_margins(1);

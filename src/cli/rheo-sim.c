@@ -1,6 +1,7 @@
 /* rheo-sim: the reference simulator, an active dry/wet vertex model on rings, to HDF5. */
 #include "config.h"
 
+#include "base/clock.h"
 #include "base/heap.h"
 #include "cli/common.h"
 #include "io/paramfile.h"
@@ -13,7 +14,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
 static const char *prog = "rheo-sim";
@@ -68,13 +68,6 @@ static void catch_stops(void)
   sigaction(SIGTERM, &a, NULL);
 }
 
-static double now(void)
-{
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 /* What the frame callback needs: the file, the progress line, the test hook. */
 typedef struct {
   lr_runfile *f;
@@ -92,7 +85,7 @@ static int on_frame(lr_sim *s, void *user, lr_error *err)
   if (rs->frames++ == rs->kill_at && rs->kill_at) /* frames after the first */
     raise(SIGKILL);
   if (rs->progress && s->t > 0) {
-    double el = now() - rs->t0, frac = s->t / s->p.t_end_h;
+    double el = lr_clock_now() - rs->t0, frac = s->t / s->p.t_end_h;
     fprintf(stderr, "\r%s: t = %.1f / %.1f h (%3.0f%%), ETA %.0f s   ", prog, s->t, s->p.t_end_h,
             100 * frac, el / frac * (1 - frac));
   }
@@ -151,7 +144,7 @@ int main(int argc, char **argv)
   if (lr_params_check(&p, &err))
     return lr_cli_fail(prog, LR_EXIT_DATA, "%s%s", nsets ? "after --set: " : "", err.msg);
 
-  double t0 = now();
+  double t0 = lr_clock_now();
   lr_sim *s = lr_sim_alloc(&p, seed, &err);
   if (!s)
     return lr_cli_fail(prog, LR_EXIT_DATA, "initial tissue: %s", err.msg);
@@ -186,7 +179,7 @@ int main(int argc, char **argv)
                       "(%ld refused); zips %ld, splits %ld, holes closed %ld; %ld substeps, %ld capped "
                       "and %ld held moves; %.1f CG iterations and %.0f local relaxations a step; "
                       "stiffest mode at the end %.0f /h, dt times it %.2f (stable below 2)\n",
-              prog, s->mesh->nc, nsteps, now() - t0, s->n_t1[0], s->n_t1[1], s->n_t1[2],
+              prog, s->mesh->nc, nsteps, lr_clock_now() - t0, s->n_t1[0], s->n_t1[1], s->n_t1[2],
               s->refused_t1, s->n_t1[LR_T1_ZIP], s->n_t1[LR_T1_SPLIT], s->holes_closed,
               s->substeps, s->capped_moves, s->held_moves,
               (double)s->cg_iterations / (nsteps + 1), (double)s->relaxations / (nsteps + 1),

@@ -2,6 +2,7 @@
    MPI ranks or a batch scheduler's job array, into one table per ensemble; resumable. */
 #include "config.h"
 
+#include "base/clock.h"
 #include "base/heap.h"
 #include "cli/common.h"
 #include "sweep/sweeptable.h"
@@ -15,7 +16,6 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
-#include <time.h>
 #include <unistd.h>
 #ifdef LR_WITH_MPI
 #include <mpi.h>
@@ -51,13 +51,6 @@ static void usage(FILE *fp)
     "bad sweep file, 2 usage error, 3 file error.\n");
 }
 
-static double now(void)
-{
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 /* A directory that exists afterwards. */
 static int make_dir(const char *path, lr_error *err)
 {
@@ -79,7 +72,7 @@ static void show(const progress *p)
 {
   if (!p->show)
     return;
-  double el = now() - p->t0;
+  double el = lr_clock_now() - p->t0;
   int left = p->total - p->reused - p->done;
   fprintf(stderr, "\r%s: %d / %d runs done, %d failed", prog, p->reused + p->done, p->total, p->failed);
   if (p->done > 0 && left > 0)
@@ -237,7 +230,7 @@ static int sweep(const lr_sweep *sw, const char *dir, int jobs, int shard_k, int
   lr_error err = {""};
   int nruns = lr_sweep_nruns(sw), ntodo = 0, mine = 0, st;
   char commands[4200];
-  progress pr = {0, 0, 0, 0, !quiet && rank == 0 && isatty(STDERR_FILENO), now()};
+  progress pr = {0, 0, 0, 0, !quiet && rank == 0 && isatty(STDERR_FILENO), lr_clock_now()};
   for (int r = 0; r < nruns; r++) {
     if (r % shard_n != shard_k - 1 && !merge)
       continue;
@@ -301,11 +294,11 @@ static int sweep(const lr_sweep *sw, const char *dir, int jobs, int shard_k, int
   if (!quiet && shard_n == 1)
     fprintf(stderr, "%s: %d runs (%d run now, %d finished before), %d failed, in %.1f s; tables: "
                     "%s/summary.tsv, %s/points.tsv\n", prog, pr.total, pr.done, pr.reused, failed,
-            now() - pr.t0, dir, dir);
+            lr_clock_now() - pr.t0, dir, dir);
   else if (!quiet)
     fprintf(stderr, "%s: shard %d/%d: %d runs (%d run now, %d finished before), %d failed, in %.1f s; "
                     "rheo-sweep --merge writes the tables once every shard is done\n", prog, shard_k,
-            shard_n, pr.total, pr.done, pr.reused, failed, now() - pr.t0);
+            shard_n, pr.total, pr.done, pr.reused, failed, lr_clock_now() - pr.t0);
   return failed ? LR_EXIT_DATA : LR_EXIT_OK;
 }
 

@@ -4,6 +4,7 @@
    HDF5 between lr_runfile_create and lr_runfile_close. */
 #include "io/runfile.h"
 
+#include "base/clock.h"
 #include "base/grow.h"
 #include "io/h5setup.h"
 #include "io/paramfile.h"
@@ -14,14 +15,6 @@
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
-
-static double wall(void)
-{
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 #define SCHEMA_VERSION 1
 #define LR_FRAME_SLOTS 8
@@ -291,7 +284,7 @@ static int write_frame(lr_runfile *f, const frame *fr)
     st |= append(f->ds[E_CENTERS], H5T_NATIVE_DOUBLE, fr->nev, fr->ev_d + fr->nev);
   }
   /* flushing makes the file readable if the run dies; at most twice a second keeps it cheap */
-  double now = wall();
+  double now = lr_clock_now();
   if (!st && (f->frames == 0 || now - f->last_flush >= 0.5)) {
     st = H5Fflush(f->file, H5F_SCOPE_GLOBAL) < 0;
     f->last_flush = now;

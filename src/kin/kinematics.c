@@ -125,15 +125,3 @@ lr_mode lr_kin_mode(const double *w0, const double *w1, size_t n)
     return s0 != s1 ? LR_MODE_ODR : LR_MODE_SDR;
   return (r0 >= 3 || r1 >= 3) ? LR_MODE_OSCILLATING : LR_MODE_UNSTABLE;
 }
-
-double lr_kin_ring_omega(const double *xy, const double *v, size_t n, double cx, double cy)
-{
-  double sum = 0;
-  size_t m = 0;
-  for (size_t i = 0; i < n; i++) {
-    double dx = xy[2 * i] - cx, dy = xy[2 * i + 1] - cy, d2 = dx * dx + dy * dy;
-    if (d2 > 0)
-      sum += (dx * v[2 * i + 1] - dy * v[2 * i]) / d2, m++;
-  }
-  return m ? sum / m : NAN;
-}

@@ -42,10 +42,6 @@ double lr_kin_elongation(lr_sym2 i);
 double lr_kin_slope(const double *x, const double *y, size_t n, int intercept, double *r2,
                     double *icept);
 
-/* Angular velocity (rad/h) about (cx, cy) of n cells at xy moving at v: the mean of
-   (r - c) x v / |r - c|^2 (counter-clockwise positive). */
-double lr_kin_ring_omega(const double *xy, const double *v, size_t n, double cx, double cy);
-
 typedef enum { LR_MODE_ODR, LR_MODE_SDR, LR_MODE_UNSTABLE, LR_MODE_OSCILLATING } lr_mode;
 
 const char *lr_mode_name(lr_mode m);

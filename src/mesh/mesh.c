@@ -329,7 +329,7 @@ static int by_x(const void *a, const void *b)
 }
 
 /* The ring of vertex v's first cell. */
-static int vertex_ring(const lr_mesh *m, int v)
+int lr_mesh_vertex_ring(const lr_mesh *m, int v)
 {
   for (int k = 0; k < 3; k++)
     if (m->vf[3 * v + k] >= 0)
@@ -363,7 +363,7 @@ int lr_mesh_overlap(const lr_mesh *m, int *vertex, int *cell)
     }
     for (int k = lo; k < n && o[k].x < box[1]; k++) {
       const double *p = m->x + 2 * o[k].v;
-      if (m->rings_apart && m->ring[c] != vertex_ring(m, o[k].v))
+      if (m->rings_apart && m->ring[c] != lr_mesh_vertex_ring(m, o[k].v))
         continue;
       if (!outside_box(box, p) && lr_mesh_index(m, c, o[k].v) < 0 && inside(m, c, p)) {
         *vertex = o[k].v, *cell = c;

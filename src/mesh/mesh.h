@@ -90,6 +90,10 @@ void lr_mesh_center(const lr_mesh *m, int c, double *cx, double *cy);
    or LR_EINVAL with the first violation in err. */
 int lr_mesh_check(const lr_mesh *m, lr_error *err);
 
+/* The ring (component) of vertex v: that of its first cell (the one whose confinement applies
+   to it); -1 for an unused slot. */
+int lr_mesh_vertex_ring(const lr_mesh *m, int v);
+
 /* Whether some vertex lies strictly inside a cell that does not list it (cells overlap: the
    mesh is no longer planar; with rings_apart, a cell of the vertex's own ring): the first
    such pair in *vertex, *cell, else -1 in both; LR_ENOMEM when out of memory. Vertices are

@@ -27,7 +27,7 @@ double lr_energy(const lr_mesh *m, const lr_mechanics *k)
   for (int v = 0; v < m->nv; v++) {
     if (lr_mesh_vertex_free(m, v))
       continue;
-    double gx, gy, d = lr_pattern_distance(k->pattern, lr_vertex_ring(m, v), m->x[2 * v], m->x[2 * v + 1], &gx, &gy);
+    double gx, gy, d = lr_pattern_distance(k->pattern, lr_mesh_vertex_ring(m, v), m->x[2 * v], m->x[2 * v + 1], &gx, &gy);
     if (d > 0)
       e += 0.5 * k->k_confine * d * d;
     else if (lr_vertex_on_edge(m, v))
@@ -70,7 +70,7 @@ static void list_confined(lr_force_work *w, const lr_mesh *m)
   for (int v = 0; v < m->nv; v++)
     if (!lr_mesh_vertex_free(m, v)) {
       int *slot = c + 2 * (lr_vertex_on_edge(m, v) ? ne++ : --back);
-      slot[0] = v, slot[1] = lr_vertex_ring(m, v);
+      slot[0] = v, slot[1] = lr_mesh_vertex_ring(m, v);
     }
   memmove(c + 2 * ne, c + 2 * back, 2 * (size_t)(w->cap_v - back) * sizeof *c);
   w->n_edge = ne, w->n_listed = ne + w->cap_v - back, w->listed = m, w->stale = 0;

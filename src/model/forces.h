@@ -19,15 +19,6 @@ typedef struct {
   double k_short, l_short; /* E = k_short/2 (l_short - l)^2 for an edge shorter than l_short */
 } lr_mechanics;
 
-/* The ring (component) whose confinement applies to vertex v: that of its first cell. */
-static inline int lr_vertex_ring(const lr_mesh *m, int v)
-{
-  for (int k = 0; k < 3; k++)
-    if (m->vf[3 * v + k] >= 0) /* a cell, not the exterior or an unused slot */
-      return m->ring[m->vf[3 * v + k]];
-  return 0;
-}
-
 /* 1 when vertex v lies on the tissue edge (one of its faces is the exterior). */
 static inline int lr_vertex_on_edge(const lr_mesh *m, int v)
 {

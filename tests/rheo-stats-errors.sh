@@ -29,6 +29,14 @@ fails "k > n" "larger than n" "$bin/rheo-stats" fraction 11 10
 fails "ragged row" "bad2.csv:3" sh -c "printf 'a,b\n1,2\n3\n' > '$tmp/bad2.csv'; '$bin/rheo-stats' describe '$tmp/bad2.csv' --value a"
 fails "p out of range" "not a p-value" sh -c "printf 'p\n1.5\n' > '$tmp/p.csv'; '$bin/rheo-stats' adjust '$tmp/p.csv' --p p"
 fails "three groups for a t-test" "3 group(s)" "$bin/rheo-stats" ttest "$data/plantgrowth.tsv" --value weight --by group
+fails "a repeated single-valued option is an error" "option --by given twice" \
+  "$bin/rheo-stats" describe "$data/sleep.csv" --value extra --by group --by ID
+fails "--where on an unknown column names the columns" "no column 'nope'" \
+  "$bin/rheo-stats" describe "$data/sleep.csv" --value extra --where nope=1
+fails "--where no row matches" "no row has group=7" \
+  "$bin/rheo-stats" describe "$data/sleep.csv" --value extra --where group=7
+fails "--where without =" "is not COL=VALUE" "$bin/rheo-stats" describe "$data/sleep.csv" --value extra --where group
+fails "fraction with three numbers" "K1 N1 K2 N2" "$bin/rheo-stats" fraction 1 2 3
 # exit status: 1 bad data, 2 a usage error, 3 an unreadable file (README, --help)
 status() { # status NAME WANT COMMAND...
   name=$1 want=$2; shift 2

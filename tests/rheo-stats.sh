@@ -62,6 +62,20 @@ close "holm is the default" "$(field "$tmp/adj" 4 p_holm)" 0.02 1e-12
 check "bootstrap: same seed, same bytes" cmp "$tmp/b1" "$tmp/b2"
 close "bootstrap diff estimate" "$(field "$tmp/b1" 1 estimate)" 1.58 1e-12
 check "bootstrap echoes seed and reps" test "$(field "$tmp/b1" 1 seed),$(field "$tmp/b1" 1 reps)" = "11,2000"
+# several grouping columns and row filters (counts and means by hand from the rows)
+printf 'cond\tmode\tv\nWT\tODR\t1\nWT\tODR\t3\nWT\tSDR\t5\nShX\tODR\t7\nShX\tSDR\t9\nShX\tSDR\t11\n' > "$tmp/two.tsv"
+"$bin/rheo-stats" describe "$tmp/two.tsv" --value v --by cond,mode > "$tmp/d2"
+check "--by cond,mode: four groups" test "$(awk 'NR > 1' "$tmp/d2" | cut -f1 | tr '\n' ' ')" = "WT/ODR WT/SDR ShX/ODR ShX/SDR "
+close "--by cond,mode: WT/ODR mean (1 + 3) / 2" "$(field "$tmp/d2" 1 mean)" 2 1e-15
+close "--by cond,mode: ShX/SDR mean (9 + 11) / 2" "$(field "$tmp/d2" 4 mean)" 10 1e-15
+"$bin/rheo-stats" describe "$tmp/two.tsv" --value v --where mode=SDR --by cond > "$tmp/d3"
+check "--where mode=SDR --by cond: WT's one SDR row, ShX's two" test "$(field "$tmp/d3" 1 n),$(field "$tmp/d3" 2 n)" = "1,2"
+"$bin/rheo-stats" describe "$tmp/two.tsv" --value v --where mode=SDR --where cond=ShX > "$tmp/d4"
+close "two --where filters must both hold: mean 10" "$(field "$tmp/d4" 1 mean)" 10 1e-15
+"$bin/rheo-stats" fraction 6 20 11 20 > "$tmp/f2"
+close "fraction K1 N1 K2 N2: the difference" "$(field "$tmp/f2" 1 diff)" -0.25 1e-15
+# Fisher's exact p of 6/20 vs 11/20 in exact rational arithmetic (Python fractions): 299797/1496835
+close "fraction K1 N1 K2 N2: Fisher's exact p" "$(field "$tmp/f2" 1 p_fisher)" 0.20028727281230063 1e-10
 check "--help exits 0" "$bin/rheo-stats" --help
 check "--version exits 0" "$bin/rheo-stats" --version
 done_testing

@@ -35,6 +35,13 @@ int main(void)
   lr_groups_free(&gs);
   lr_table_free(t);
 
+  /* keeping the rows of one value: the others go, lines stay with their rows */
+  t = parse("v,g\n1,A\n2,B\n3,A\n", &err);
+  TAP_OK(lr_table_keep(t, "g", "A", &err) == 0 && lr_table_nrows(t) == 2);
+  TAP_OK(strcmp(lr_table_cell(t, 1, 0), "3") == 0 && lr_table_line(t, 1) == 4);
+  TAP_OK(lr_table_keep(t, "h", "A", &err) != 0 && strstr(err.msg, "no column 'h'"));
+  lr_table_free(t);
+
   /* NaN and NA are missing values: left out and counted; other text is an error */
   t = parse("v,g\n1,A\nnan,B\n2,B\nNA,A\n", &err);
   TAP_OK(lr_columns_groups(t, "v", "g", &gs, &err) == 0);

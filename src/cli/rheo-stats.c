@@ -45,13 +45,19 @@ static void usage(FILE *fp)
     "  fraction  K N [--level 0.95] [--p0 0.5]\n"
     "            -> k n fraction sd wilson_low wilson_high cp_low cp_high p_binom\n"
     "            sd = sqrt(p(1-p)/n) (the paper's +-); p_binom: exact two-sided test of p = p0.\n"
+    "  fraction  K1 N1 K2 N2 [--level 0.95]\n"
+    "            -> k1 n1 fraction1 k2 n2 fraction2 diff ci_low ci_high chisq p_chisq p_fisher\n"
+    "            diff = fraction1 - fraction2 with its interval and the chi-square test, both\n"
+    "            with Yates' correction (R prop.test); p_fisher: Fisher's exact test (R\n"
+    "            fisher.test), two-sided.\n"
     "  pool      MEAN,SD,N MEAN,SD,N ...\n"
     "            -> n mean sd   (exact summary of the union of the groups)\n"
     "  adjust    FILE --p COL [--method holm|bh]\n"
     "            -> the table with an added column p_holm or p_bh\n"
     "\n"
     "Options:\n"
-    "  --value COL     column of values          --by COL        column of group labels\n"
+    "  --value COL     column of values          --by COL[,COL]  column(s) of group labels\n"
+    "  --where COL=V   use only the rows whose COL is V (repeatable; all must hold)\n"
     "  --groups A,B    groups to use, in order   --level X       confidence level (0.95)\n"
     "  --reps N        bootstrap resamples (10000)  --seed S     generator seed (1)\n"
     "  --help          this text                 --version       the version\n"
@@ -67,6 +73,8 @@ typedef struct {
   unsigned long reps, seed;
   int npos;
   char **pos;
+  int nwhere;
+  const char *where[8]; /* COL=VALUE row filters */
 } opts;
 
 static int load_groups(const char *file, const opts *o, lr_table **t, lr_groups *gs, lr_error *err)
@@ -76,6 +84,17 @@ static int load_groups(const char *file, const opts *o, lr_table **t, lr_groups 
   *t = lr_table_read(file, err);
   if (!*t)
     return LR_EIO;
+  for (int k = 0; k < o->nwhere; k++) {
+    const char *eq = strchr(o->where[k], '=');
+    char col[256];
+    if (!eq || eq == o->where[k] || (size_t)(eq - o->where[k]) >= sizeof col)
+      return lr_error_set(err, LR_EUSAGE, "option --where: '%s' is not COL=VALUE", o->where[k]);
+    snprintf(col, sizeof col, "%.*s", (int)(eq - o->where[k]), o->where[k]);
+    if (lr_table_keep(*t, col, eq + 1, err))
+      return LR_EINVAL;
+    if (lr_table_nrows(*t) == 0)
+      return lr_error_set(err, LR_EINVAL, "%s: no row has %s", file, o->where[k]);
+  }
   int st = lr_columns_groups(*t, o->value, o->by, gs, err);
   if (!st && gs->missing)
     fprintf(stderr, "%s: %s: %zu row(s) with a missing %s (NaN or NA) left out, the first at line %zu\n",
@@ -288,12 +307,39 @@ static int cmd_bootstrap(const opts *o, lr_error *err)
   return st;
 }
 
+/* Two fractions: the difference with its interval, the chi-square and Fisher's test. */
+static int fraction_compare(const opts *o, lr_error *err)
+{
+  unsigned long v[4];
+  static const char *const names[4] = {"K1", "N1", "K2", "N2"};
+  for (int i = 0; i < 4; i++)
+    if (lr_cli_ulong(names[i], o->pos[i], &v[i], err))
+      return LR_EUSAGE;
+  lr_fraction_comparison r;
+  int st = lr_fraction_compare(v[0], v[1], v[2], v[3], o->level, &r, err);
+  if (st)
+    return st;
+  puts("k1\tn1\tfraction1\tk2\tn2\tfraction2\tdiff\tci_low\tci_high\tchisq\tp_chisq\tp_fisher");
+  printf("%lu\t%lu\t", v[0], v[1]);
+  lr_fprint_num(stdout, (double)v[0] / v[1]);
+  printf("\t%lu\t%lu", v[2], v[3]);
+  double x[] = {(double)v[2] / v[3], r.diff, r.ci_low, r.ci_high, r.chisq, r.p_chisq, r.p_fisher};
+  for (int i = 0; i < 7; i++) {
+    putchar('\t');
+    lr_fprint_num(stdout, x[i]);
+  }
+  putchar('\n');
+  return LR_OK;
+}
+
 static int cmd_fraction(const opts *o, lr_error *err)
 {
   unsigned long k, n;
   lr_fraction_result r;
+  if (o->npos == 4)
+    return fraction_compare(o, err);
   if (o->npos != 2)
-    return lr_error_set(err, LR_EUSAGE, "fraction needs K N");
+    return lr_error_set(err, LR_EUSAGE, "fraction needs K N, or K1 N1 K2 N2 to compare two");
   int st = lr_cli_ulong("K", o->pos[0], &k, err);
   if (!st)
     st = lr_cli_ulong("N", o->pos[1], &n, err);
@@ -371,11 +417,20 @@ static int cmd_adjust(const opts *o, lr_error *err)
   return st;
 }
 
+/* The long name of option code c. */
+static const char *option_name(const struct option *list, int c)
+{
+  for (; list->name; list++)
+    if (list->val == c)
+      return list->name;
+  return "?";
+}
+
 int main(int argc, char **argv)
 {
   lr_cli_init();
   enum { O_VALUE = 256, O_BY, O_GROUPS, O_WELCH, O_STUDENT, O_PAIRED, O_SUMMARY, O_STAT, O_METHOD,
-         O_LEVEL, O_REPS, O_SEED, O_P, O_P0 };
+         O_LEVEL, O_REPS, O_SEED, O_P, O_P0 , O_WHERE, O_LAST };
   static const struct option longopts[] = {
       {"value", required_argument, 0, O_VALUE},   {"by", required_argument, 0, O_BY},
       {"groups", required_argument, 0, O_GROUPS}, {"welch", no_argument, 0, O_WELCH},
@@ -384,6 +439,7 @@ int main(int argc, char **argv)
       {"method", required_argument, 0, O_METHOD}, {"level", required_argument, 0, O_LEVEL},
       {"reps", required_argument, 0, O_REPS},     {"seed", required_argument, 0, O_SEED},
       {"p", required_argument, 0, O_P},           {"p0", required_argument, 0, O_P0},
+      {"where", required_argument, 0, O_WHERE},
       LR_CLI_STANDARD_OPTIONS,
       {0, 0, 0, 0}};
   opts o = {.kind = LR_TTEST_WELCH, .level = 0.95, .p0 = 0.5, .reps = 10000, .seed = 1};
@@ -397,9 +453,16 @@ int main(int argc, char **argv)
   const char *cmd = argv[1];
   optind = 2;
   opterr = 0;
-  int c, kinds = 0;
+  int c, kinds = 0, seen[O_LAST - 256] = {0};
   while ((c = getopt_long(argc, argv, ":h", longopts, NULL)) != -1) {
+    if (c >= 256 && c < O_LAST && c != O_WHERE && seen[c - 256]++) /* a second value would be dropped */
+      return lr_cli_fail(prog, LR_EXIT_USAGE, "option --%s given twice", option_name(longopts, c));
     switch (c) {
+    case O_WHERE:
+      if (o.nwhere == 8)
+        return lr_cli_fail(prog, LR_EXIT_USAGE, "at most 8 --where options");
+      o.where[o.nwhere++] = optarg;
+      break;
     case O_VALUE: o.value = optarg; break;
     case O_BY: o.by = optarg; break;
     case O_GROUPS: o.groups = optarg; break;

@@ -6,6 +6,8 @@
 
 #include <stddef.h>
 
+#define LR_COLUMNS_MAXBY 4 /* grouping columns */
+
 typedef struct {
   char *name;
   double *x;
@@ -20,7 +22,8 @@ typedef struct {
 } lr_groups;
 
 /* Reads column `value` as numbers, split by the text of column `by` (NULL: one group named
-   "all"), groups in order of first appearance. A value NaN or NA is missing: its row is left
+   "all"; "A,B": by the columns A and B together, labels "a/b"), groups in order of first
+   appearance. A value NaN or NA is missing: its row is left
    out and counted (as R's t.test leaves NA out). Other non-numeric or empty cells are errors
    that name file, line and column. */
 int lr_columns_groups(const lr_table *t, const char *value, const char *by, lr_groups *out,

@@ -261,3 +261,25 @@ int lr_table_number(const lr_table *t, size_t row, size_t col, double *out, lr_e
   *out = v;
   return LR_OK;
 }
+
+int lr_table_keep(lr_table *t, const char *col_name, const char *value, lr_error *err)
+{
+  size_t col, kept = 0;
+  if (lr_table_column(t, col_name, &col, err))
+    return LR_EINVAL;
+  for (size_t r = 0; r < t->nrows; r++) {
+    char **row = t->cells + (r + 1) * t->ncols;
+    if (strcmp(row[col], value) != 0) {
+      for (size_t c = 0; c < t->ncols; c++)
+        free(row[c]);
+      continue;
+    }
+    if (kept != r) {
+      memmove(t->cells + (kept + 1) * t->ncols, row, t->ncols * sizeof *row);
+      t->lines[kept + 1] = t->lines[r + 1];
+    }
+    kept++;
+  }
+  t->nrows = kept;
+  return LR_OK;
+}

@@ -31,6 +31,10 @@ size_t lr_table_line(const lr_table *t, size_t row);
 /* Finds a column by name; fills err naming the file and the columns it has when absent. */
 int lr_table_column(const lr_table *t, const char *name, size_t *col, lr_error *err);
 
+/* Keeps only the rows whose column col_name reads exactly value (rows keep their lines);
+   an unknown column is an error naming the columns there are. */
+int lr_table_keep(lr_table *t, const char *col_name, const char *value, lr_error *err);
+
 /* Reads a cell as a finite number; "FILE:LINE: column 'X': ..." in err otherwise. */
 int lr_table_number(const lr_table *t, size_t row, size_t col, double *out, lr_error *err);
 

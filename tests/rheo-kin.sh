@@ -92,11 +92,19 @@ fails "a missing column" "no column 'cell'" \
   "$bin/rheo-kin" --cells "$tmp/c3.csv" --links "$tmp/l.csv" --dt-min 10 --um-per-px 1 --m0-um 30
 fails "tracked cells need every option" "need --cells, --links" "$bin/rheo-kin" --cells "$tmp/c.csv"
 
-fails "missing file" "nope.h5" "$bin/rheo-kin" "$tmp/nope.h5"
+fails "missing file: no such file" "nope.h5: No such file or directory" "$bin/rheo-kin" "$tmp/nope.h5"
 printf 'not hdf5\n' > "$tmp/bad.h5"
-fails "not an HDF5 file" "not a readable HDF5 file" "$bin/rheo-kin" "$tmp/bad.h5"
+fails "a CSV: not an HDF5 file" "bad.h5: not an HDF5 file" "$bin/rheo-kin" "$tmp/bad.h5"
+head -c 4000 "$tmp/ring.h5" > "$tmp/cut.h5"
+fails "a truncated run file says so" "cut.h5: a damaged or truncated HDF5 file" "$bin/rheo-kin" "$tmp/cut.h5"
 h5copy -i "$tmp/ring.h5" -o "$tmp/part.h5" -s /frames -d /frames
-fails "missing datasets or attributes" "part.h5: missing" "$bin/rheo-kin" "$tmp/part.h5"
+fails "an HDF5 file of something else: not a run file" "part.h5: an HDF5 file, but not a rheo-sim run file" \
+  "$bin/rheo-kin" "$tmp/part.h5"
+"$bin/rheo-sim" --set geometry=single --set t_end_h=5 --set t_relax_h=0.1 --quiet --kill-at-frame 20 \
+  -o "$tmp/killed.h5" 2>/dev/null || true
+"$bin/rheo-kin" "$tmp/killed.h5" > /dev/null 2> "$tmp/killed.err" || true
+check "an incomplete run: a warning with the hours it holds" \
+  grep -q "warning: .*killed.h5 is marked incomplete (the run stopped before t_end_h): it holds 0 to " "$tmp/killed.err"
 fails "an empty window" "holds fewer than 2 frames" "$bin/rheo-kin" "$tmp/ring.h5" --from 100
 fails "bad --at" "is not X,Y" "$bin/rheo-kin" "$tmp/ring.h5" --at 3
 check "--help" "$bin/rheo-kin" --help

@@ -59,6 +59,8 @@ fails "dt <= 0" "bad3.ini:1: key 'dt_h'" "$bin/rheo-sim" "$tmp/bad3.ini" -o "$tm
 printf 'k_perimeter_per_h = -2\n' > "$tmp/bad4.ini"
 fails "negative stiffness" "key 'k_perimeter_per_h'" "$bin/rheo-sim" "$tmp/bad4.ini" -o "$tmp/x.h5"
 fails "R_in >= R_out" "r_in_um = 120 must be smaller" "$bin/rheo-sim" --set r_in_um=120 -o "$tmp/x.h5"
+fails "a misspelt key suggests the nearest" "--set key 'r_inner_um': unknown key (did you mean 'r_in_um'?)" \
+  "$bin/rheo-sim" --set r_inner_um=80 -o "$tmp/x.h5"
 fails "unknown --set key" "--set key 'nope': unknown key" "$bin/rheo-sim" --set nope=1 -o "$tmp/x.h5"
 fails "bad geometry" "not one of single" "$bin/rheo-sim" --set geometry=triangle -o "$tmp/x.h5"
 fails "no output" "-o RUN.h5" "$bin/rheo-sim" --quiet

@@ -97,7 +97,7 @@ int main(void)
              sw.kin.cutoff_sigmas == 3 && sw.kin.intercept == 1, "[kinematics]: given keys and defaults");
 
   bad("unknown key in [sweep]", "[sweep]\nreplicate = 3\n", "bad.ini:2: key 'replicate': unknown key");
-  bad("unknown parameter", "[vary]\n\neta = 0.1\nr_inner_um = 1, 2\n", "bad.ini:4: key 'r_inner_um': unknown parameter");
+  bad("unknown parameter", "[vary]\n\neta = 0.1\nr_inner_um = 1, 2\n", "bad.ini:4: key 'r_inner_um': unknown parameter key (did you mean 'r_in_um'?)");
   bad("empty list", "[vary]\neta =\n", "bad.ini:2: key 'eta': an empty list");
   bad("empty value in a list", "[vary]\neta = 0.1,,0.2\n", "bad.ini:2: key 'eta': an empty value");
   bad("zip of unequal lengths names the second list's line", "[sweep]\ncombine = zip\n[vary]\neta = 0.1, 0.2\n\nshape_index = 3.7\n",

@@ -265,6 +265,9 @@ int main(int argc, char **argv)
     st = lr_run_read(argv[optind], &run, &err);
     if (st)
       return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
+    if (!run.complete)
+      fprintf(stderr, "%s: warning: %s is marked incomplete (the run stopped before t_end_h): it holds "
+                      "%.4g to %.4g h\n", prog, argv[optind], run.time[0], run.time[run.nf - 1]);
     st = lr_analysis_run(&run, &o, &a, &err);
     lr_run_free(&run);
     if (st) {

@@ -54,8 +54,10 @@ static int handler(void *user, const char *section, const char *name, const char
   const lr_param_key *k = lr_param_find(name);
   char why[256];
   if (!k) {
+    const char *near = lr_param_nearest(name);
     if (!c->first[0])
-      snprintf(c->first, sizeof c->first, "key '%s': unknown key", name);
+      snprintf(c->first, sizeof c->first, "key '%s': unknown key%s%s%s", name, near ? " (did you mean '" : "",
+               near ? near : "", near ? "'?)" : "");
     return 0;
   }
   if (set_value(k, value, c->p, why, sizeof why)) {
@@ -90,8 +92,10 @@ int lr_paramfile_read(const char *path, lr_params *p, lr_error *err)
 int lr_paramfile_set_key(const char *key, const char *value, lr_params *p, lr_error *err)
 {
   const lr_param_key *k = lr_param_find(key);
+  const char *near = k ? NULL : lr_param_nearest(key);
   if (!k)
-    return lr_error_set(err, LR_EINVAL, "key '%s': unknown key", key);
+    return lr_error_set(err, LR_EINVAL, "key '%s': unknown key%s%s%s", key, near ? " (did you mean '" : "",
+                        near ? near : "", near ? "'?)" : "");
   char why[256];
   if (set_value(k, value, p, why, sizeof why))
     return lr_error_set(err, LR_EINVAL, "key '%s': %s", key, why);

@@ -3,7 +3,9 @@
 
 #include "io/h5setup.h"
 
+#include <errno.h>
 #include <hdf5.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -74,10 +76,24 @@ int lr_run_read(const char *path, lr_run *r, lr_error *err)
 {
   memset(r, 0, sizeof *r);
   lr_h5_setup();
+  FILE *probe = fopen(path, "rb");
+  if (!probe)
+    return lr_error_set(err, LR_EIO, "%s: %s", path, strerror(errno));
+  fclose(probe);
+  if (H5Fis_hdf5(path) <= 0)
+    return lr_error_set(err, LR_EINVAL, "%s: not an HDF5 file (a rheo-sim run file is)", path);
   hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
   if (f < 0)
-    return lr_error_set(err, LR_EIO, "%s: not a readable HDF5 file", path);
+    return lr_error_set(err, LR_EIO, "%s: a damaged or truncated HDF5 file (cannot be opened)", path);
+  char program[32] = "";
+  if (read_string_attr(f, "program", program, sizeof program, path, err) || strcmp(program, "rheo-sim")) {
+    H5Fclose(f);
+    return lr_error_set(err, LR_EINVAL, "%s: an HDF5 file, but not a rheo-sim run file (no root attribute "
+                        "program = rheo-sim)", path);
+  }
   int st = read_string_attr(f, "geometry", r->geometry, sizeof r->geometry, path, err);
+  if (!st)
+    st = read_attr(f, "/", "complete", H5T_NATIVE_INT, &r->complete, path, err);
   if (!st)
     st = read_attr(f, "/", "n_cells", H5T_NATIVE_INT, &r->nc, path, err);
   if (!st)

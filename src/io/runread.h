@@ -8,6 +8,7 @@
 
 typedef struct {
   char geometry[16]; /* root attribute: single, concentric, double or disk ("" for tracked cells) */
+  int complete;      /* root attribute: 1 when the run reached t_end_h */
   int nv, nc, nr, nf, ne;
   double cell_area;  /* parameters/cell_area_um2 */
   double *ring_center, *ring_rin, *ring_rout; /* nr x 2, nr, nr */
@@ -24,8 +25,9 @@ typedef struct {
   double *ev_centers; /* ne x 8 */
 } lr_run;
 
-/* Reads the whole run; a missing dataset or attribute, or frames out of time order, is an error
-   naming the file and the object. */
+/* Reads the whole run. Errors name the file and say which: no such file, not an HDF5 file,
+   a damaged or truncated one, not a run file (a missing dataset or attribute, naming it),
+   frames out of time order. */
 int lr_run_read(const char *path, lr_run *run, lr_error *err);
 void lr_run_free(lr_run *run);
 

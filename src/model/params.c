@@ -138,3 +138,37 @@ void lr_params_pattern(const lr_params *p, lr_pattern *out)
   }
   }
 }
+
+/* Levenshtein distance of a and b (each under 64 characters; longer ones count as far). */
+static int edit_distance(const char *a, const char *b)
+{
+  size_t n = strlen(a), m = strlen(b);
+  if (n >= 64 || m >= 64)
+    return 1 << 20;
+  int row[65];
+  for (size_t j = 0; j <= m; j++)
+    row[j] = (int)j;
+  for (size_t i = 1; i <= n; i++) {
+    int diag = row[0];
+    row[0] = (int)i;
+    for (size_t j = 1; j <= m; j++) {
+      int up = row[j], best = diag + (a[i - 1] != b[j - 1]);
+      best = up + 1 < best ? up + 1 : best;
+      best = row[j - 1] + 1 < best ? row[j - 1] + 1 : best;
+      diag = up, row[j] = best;
+    }
+  }
+  return row[m];
+}
+
+const char *lr_param_nearest(const char *name)
+{
+  int limit = (int)strlen(name) / 3 > 2 ? (int)strlen(name) / 3 : 2, best = limit + 1;
+  const char *found = NULL;
+  for (int k = 0; k < lr_param_nkeys; k++) {
+    int d = edit_distance(name, lr_param_keys[k].name);
+    if (d < best)
+      best = d, found = lr_param_keys[k].name;
+  }
+  return found;
+}

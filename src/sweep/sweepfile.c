@@ -188,8 +188,11 @@ static int handler(void *user, const char *section, const char *name, const char
     return kinematics_key(c, name, value);
   if (strcmp(section, "vary") && strcmp(section, "set"))
     return fail(c, "section [%s]: unknown section (sweep, vary, set, kinematics)", section);
-  if (!lr_param_find(name))
-    return fail(c, "key '%s': unknown parameter key", name);
+  if (!lr_param_find(name)) {
+    const char *near = lr_param_nearest(name);
+    return fail(c, "key '%s': unknown parameter key%s%s%s", name, near ? " (did you mean '" : "", near ? near : "",
+                near ? "'?)" : "");
+  }
   if (seen(sw, name))
     return fail(c, "key '%s': given twice in [vary] and [set]", name);
   if (sw->naxes == LR_SWEEP_MAXKEYS || sw->nfixed == LR_SWEEP_MAXKEYS)

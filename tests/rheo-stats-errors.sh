@@ -52,4 +52,19 @@ status "k > n is bad data" 1 "$bin/rheo-stats" fraction 11 10
 status "a non-numeric cell is bad data" 1 "$bin/rheo-stats" ttest "$tmp/bad.csv" --value v --by g
 status "a missing file is an I/O error" 3 "$bin/rheo-stats" describe "$tmp/nope.csv" --value v
 status "rheo-fit without FILE is a usage error" 2 "$bin/rheo-fit" v1
+# the README's promise: 1 bad data, 2 usage, 3 files, for the table reader's errors too
+printf 'a,b\n1,2\n3\n' > "$tmp/ragged.csv"
+: > "$tmp/empty.csv"
+status "a row with the wrong number of fields is bad data" 1 "$bin/rheo-stats" describe "$tmp/ragged.csv" --value a
+status "an empty file is bad data" 1 "$bin/rheo-stats" describe "$tmp/empty.csv" --value a
+status "rheo-fit: a ragged table is bad data" 1 "$bin/rheo-fit" v1 "$tmp/ragged.csv" --r a --v b
+status "rheo-fit: a missing table is a file error" 3 "$bin/rheo-fit" v1 "$tmp/nope.csv" --r a --v b
+status "rheo-fit: a missing --v is a usage error" 2 "$bin/rheo-fit" v1 "$data/v1-noisy.tsv" --r r
+status "rheo-fit: --r with --r-in is a usage error" 2 "$bin/rheo-fit" v1 "$data/v1-noisy.tsv" --r r --r-in r --r-out r --v v
+status "rheo-kin: a missing run file is a file error" 3 "$bin/rheo-kin" "$tmp/nope.h5"
+status "rheo-kin: a CSV is bad data" 1 "$bin/rheo-kin" "$tmp/ragged.csv"
+status "rheo-sim: a bad --set value is bad data" 1 "$bin/rheo-sim" --set eta=-1 -o "$tmp/x.h5"
+status "rheo-sim: no -o is a usage error" 2 "$bin/rheo-sim"
+status "rheo-sweep: a bad sweep file is bad data" 1 "$bin/rheo-sweep" "$tmp/ragged.csv" -o "$tmp/sw"
+status "rheo-sweep: a missing sweep file is a file error" 3 "$bin/rheo-sweep" "$tmp/nope.ini" -o "$tmp/sw"
 done_testing

@@ -57,7 +57,8 @@ int main(void)
   TAP_OK(strstr(err.msg, "t.csv:2") != NULL);
   TAP_OK(parse("# only comments\n", &err) == NULL);
   TAP_OK(parse("a,b\n\"open,2\n", &err) == NULL);
-  TAP_OK(lr_table_read("/nonexistent/x.csv", &err) == NULL);
+  lr_table *none;
+  TAP_OK(lr_table_read("/nonexistent/x.csv", &none, &err) == LR_EIO && none == NULL);
   TAP_OK(strstr(err.msg, "/nonexistent/x.csv") != NULL);
   return tap_done();
 }

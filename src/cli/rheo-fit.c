@@ -83,9 +83,12 @@ static int read_points(const char *file, const opts *o, int with_mode, points *p
 {
   memset(p, 0, sizeof *p);
   if (!o->vcol || (!o->rcol && !(o->rin && o->rout)))
-    return lr_error_set(err, LR_EINVAL, "give --v COL and --r COL (or --r-in COL --r-out COL)");
-  if (!(p->t = lr_table_read(file, err)))
-    return LR_EIO;
+    return lr_error_set(err, LR_EUSAGE, "give --v COL and --r COL (or --r-in COL --r-out COL)");
+  if (o->rcol && (o->rin || o->rout))
+    return lr_error_set(err, LR_EUSAGE, "give either --r COL or --r-in COL --r-out COL, not both");
+  int rst = lr_table_read(file, &p->t, err);
+  if (rst)
+    return rst;
   size_t n = lr_table_nrows(p->t), cr = 0, ci = 0, co = 0, cv, cs = 0, cm = 0;
   if ((o->rcol ? lr_table_column(p->t, o->rcol, &cr, err)
                : lr_table_column(p->t, o->rin, &ci, err) || lr_table_column(p->t, o->rout, &co, err)) ||

@@ -81,9 +81,9 @@ static int load_groups(const char *file, const opts *o, lr_table **t, lr_groups 
 {
   if (!o->value)
     return lr_error_set(err, LR_EUSAGE, "option --value COL is required");
-  *t = lr_table_read(file, err);
-  if (!*t)
-    return LR_EIO;
+  int rst = lr_table_read(file, t, err);
+  if (rst)
+    return rst;
   for (int k = 0; k < o->nwhere; k++) {
     const char *eq = strchr(o->where[k], '=');
     char col[256];
@@ -389,9 +389,10 @@ static int cmd_adjust(const opts *o, lr_error *err)
     return lr_error_set(err, LR_EUSAGE, "option --p COL is required");
   if (o->method && parse_enum("--method", o->method, methods, 2, &method, err))
     return LR_EUSAGE;
-  lr_table *t = lr_table_read(o->pos[0], err);
-  if (!t)
-    return LR_EIO;
+  lr_table *t;
+  int rst = lr_table_read(o->pos[0], &t, err);
+  if (rst)
+    return rst;
   size_t col, nr = lr_table_nrows(t), nc = lr_table_ncols(t);
   double *p = malloc((nr ? nr : 1) * sizeof *p);
   int st = p ? lr_table_column(t, o->pcol, &col, err) : lr_error_set(err, LR_ENOMEM, "out of memory");

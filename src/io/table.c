@@ -192,13 +192,12 @@ fail:
   return NULL;
 }
 
-lr_table *lr_table_read(const char *path, lr_error *err)
+int lr_table_read(const char *path, lr_table **out, lr_error *err)
 {
+  *out = NULL;
   FILE *fp = strcmp(path, "-") == 0 ? stdin : fopen(path, "rb");
-  if (!fp) {
-    lr_error_set(err, LR_EIO, "%s: %s", path, strerror(errno));
-    return NULL;
-  }
+  if (!fp)
+    return lr_error_set(err, LR_EIO, "%s: %s", path, strerror(errno));
   size_t cap = 1 << 16, len = 0;
   char *buf = malloc(cap);
   while (buf) {
@@ -218,18 +217,15 @@ lr_table *lr_table_read(const char *path, lr_error *err)
   int bad = ferror(fp);
   if (fp != stdin)
     fclose(fp);
-  if (!buf) {
-    lr_error_set(err, LR_ENOMEM, "%s: out of memory", path);
-    return NULL;
-  }
+  if (!buf)
+    return lr_error_set(err, LR_ENOMEM, "%s: out of memory", path);
   if (bad) {
     free(buf);
-    lr_error_set(err, LR_EIO, "%s: read error", path);
-    return NULL;
+    return lr_error_set(err, LR_EIO, "%s: read error", path);
   }
-  lr_table *t = lr_table_parse(buf, len, strcmp(path, "-") == 0 ? "<stdin>" : path, err);
+  *out = lr_table_parse(buf, len, strcmp(path, "-") == 0 ? "<stdin>" : path, err);
   free(buf);
-  return t;
+  return *out ? LR_OK : LR_EINVAL;
 }
 
 int lr_table_column(const lr_table *t, const char *name, size_t *col, lr_error *err)

@@ -9,11 +9,12 @@
 
 typedef struct lr_table lr_table;
 
-/* Reads a table from path ("-" is standard input). The delimiter is a tab when the header line
-   has one, a comma otherwise; CSV fields may be double-quoted ("" escapes a quote). Lines that
-   start with '#' and blank lines are skipped. Every row must have as many fields as the header.
-   Returns NULL and fills err on failure. */
-lr_table *lr_table_read(const char *path, lr_error *err);
+/* Reads a table from path ("-" is standard input) into *out. The delimiter is a tab when the
+   header line has one, a comma otherwise; CSV fields may be double-quoted ("" escapes a quote).
+   Lines that start with '#' and blank lines are skipped. Every row must have as many fields as
+   the header. Returns LR_EIO when the file cannot be read, LR_EINVAL when its text is not such
+   a table (an empty file, a ragged row: the message names the line), LR_ENOMEM. */
+int lr_table_read(const char *path, lr_table **out, lr_error *err);
 
 /* Parses a table held in memory; name is used in messages. */
 lr_table *lr_table_parse(const char *text, size_t len, const char *name, lr_error *err);

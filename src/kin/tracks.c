@@ -62,13 +62,12 @@ int lr_tracks_read(const char *cells_path, const char *links_path, double dt_min
                    lr_tracks *out, lr_error *err)
 {
   memset(out, 0, sizeof *out);
-  lr_table *ct = lr_table_read(cells_path, err), *lt = NULL;
-  if (!ct)
-    return LR_EIO;
-  if (!(lt = lr_table_read(links_path, err))) {
+  lr_table *ct = NULL, *lt = NULL;
+  int rst = lr_table_read(cells_path, &ct, err);
+  if (!rst && (rst = lr_table_read(links_path, &lt, err)))
     lr_table_free(ct);
-    return LR_EIO;
-  }
+  if (rst)
+    return rst;
   size_t cf, cc, cx, cy, lf, la, lb;
   int st = LR_OK;
   id_entry *ids = NULL;

@@ -312,8 +312,7 @@ int lr_paperstats_compute(const char *dir, lr_paper_stats *out, lr_error *err)
   for (int i = 0; i < 5 && !st; i++) {
     char path[4096];
     snprintf(path, sizeof path, "%s/%s", dir, names[i]);
-    if (!(*slot[i] = lr_table_read(path, err)))
-      st = LR_EIO;
+    st = lr_table_read(path, slot[i], err);
   }
   static const char *const gcols[] = {"id", "mean", "sd", "n", NULL};
   if (!st)

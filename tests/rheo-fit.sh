@@ -11,6 +11,13 @@ check "method column says wald" test "$(field "$tmp/fit.tsv" 1 method)" = wald
 check "level defaults to 0.8" test "$(field "$tmp/fit.tsv" 1 level)" = 0.8
 check "band has r fit low high" test "$(head -1 "$tmp/band.tsv" | cut -f1-4)" = "$(printf 'r\tfit\tlow\thigh')"
 check "band has 101 points" test "$(awk 'NR > 1' "$tmp/band.tsv" | wc -l)" -eq 101
+check "the band spans the data's radii, 40 to 220 um" \
+  test "$(awk 'NR == 2 { a = $1 } END { print a "-" $1 }' "$tmp/band.tsv")" = "40-220"
+"$bin/rheo-fit" v1 "$data/v1-noisy.tsv" --r r --v v --band "$tmp/band2.tsv" --band-range 100:200:3 > /dev/null 2>&1
+check "--band-range 100:200:3: radii 100, 150, 200" test "$(awk 'NR > 1 { printf "%s ", $1 }' "$tmp/band2.tsv")" = "100 150 200 "
+printf 'r\tv\n50\t10\n50\t11\n50\t9\n' > "$tmp/oner.tsv"
+fails "a V1 fit at one radius is refused" "every point is at one radius (50 um)" "$bin/rheo-fit" v1 "$tmp/oner.tsv" --r r --v v
+fails "a repeated option is an error" "option --v given twice" "$bin/rheo-fit" v1 "$data/v1-noisy.tsv" --r r --v v --v v
 close "diagnostics rss" "$(field "$tmp/diag.tsv" 1 rss)" 63.439945432329 1e-9
 
 # the rms radius from R_in, R_out: R_in = 0, R_out = r sqrt(2) gives sqrt((0 + 2 r^2) / 2) = r

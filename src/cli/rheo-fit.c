@@ -43,6 +43,8 @@ static void usage(FILE *fp)
     "  --reps N        bootstrap resamples (default 2000)   --seed S   bootstrap seed (1)\n"
     "  --band FILE     the fitted curve with its confidence band (low high) and prediction\n"
     "                  band (pred_low pred_high): columns [mode] r fit low high pred_low pred_high\n"
+    "  --band-range R1:R2[:N]  the band's radii: N (default 101) from R1 to R2 um (default:\n"
+    "                  the data's smallest to largest radius)\n"
     "  --diagnostics FILE   rss, dof, convergence (default: one line on stderr)\n"
     "A parameter the radii cannot pin down is reported as not identifiable, with an unbounded\n"
     "interval. Output: TSV param estimate se ci_low ci_high level method.\n"
@@ -53,6 +55,8 @@ static void usage(FILE *fp)
 
 typedef struct {
   const char *rcol, *rin, *rout, *vcol, *sigma, *by, *joint, *band, *diag, *radii, *out;
+  double band_from, band_to; /* --band-range (NaN: the data's radii) */
+  int band_points;
   double level, va, mua, noise;
   int have_va, have_mua, have_noise;
   lr_ci_method ci;
@@ -168,15 +172,19 @@ static int write_band(const lr_ringfit *f, const points *p, const opts *o, int v
   lr_atomic a;
   if (lr_atomic_open(&a, o->band, err))
     return LR_EIO;
-  double rmax = 0;
-  for (size_t i = 0; i < p->n; i++)
-    rmax = p->r[i] > rmax ? p->r[i] : rmax;
+  double r0 = o->band_from, r1 = o->band_to;
+  if (isnan(r0)) { /* the data's radii */
+    r0 = INFINITY, r1 = -INFINITY;
+    for (size_t i = 0; i < p->n; i++)
+      r0 = p->r[i] < r0 ? p->r[i] : r0, r1 = p->r[i] > r1 ? p->r[i] : r1;
+  }
+  int nb = o->band_points;
   fputs(v2 ? "mode\tr\tfit\tlow\thigh\tpred_low\tpred_high\n" : "r\tfit\tlow\thigh\tpred_low\tpred_high\n",
         a.fp);
   int ng = v2 ? p->nmodes : 1;
   for (int g = 0; g < ng; g++)
-    for (int k = 0; k <= 100; k++) {
-      double r = 1.2 * rmax * k / 100, y[5];
+    for (int k = 0; k < nb; k++) {
+      double r = nb > 1 ? r0 + (r1 - r0) * k / (nb - 1) : r0, y[5];
       lr_ringfit_band(f, r, v2 ? g : 0, o->level, &y[0], &y[1], &y[2], &y[3], &y[4]);
       if (v2)
         fprintf(a.fp, "%s\t", p->modes[g]);
@@ -309,11 +317,20 @@ static int cmd_synth(int npos, const opts *o, lr_error *err)
   return st;
 }
 
+/* The long name of option code c. */
+static const char *option_name(const struct option *list, int c)
+{
+  for (; list->name; list++)
+    if (list->val == c)
+      return list->name;
+  return "?";
+}
+
 int main(int argc, char **argv)
 {
   lr_cli_init();
   enum { O_R = 256, O_RIN, O_ROUT, O_V, O_SIGMA, O_BY, O_LEVEL, O_CI, O_REPS, O_SEED, O_BAND,
-         O_DIAG, O_VA, O_MUA, O_JOINT, O_RADII, O_PER, O_NOISE };
+         O_DIAG, O_VA, O_MUA, O_JOINT, O_RADII, O_PER, O_NOISE, O_BAND_RANGE, O_LAST };
   static const struct option longopts[] = {
       {"r", required_argument, 0, O_R},         {"r-in", required_argument, 0, O_RIN},
       {"r-out", required_argument, 0, O_ROUT},  {"v", required_argument, 0, O_V},
@@ -324,9 +341,11 @@ int main(int argc, char **argv)
       {"va", required_argument, 0, O_VA},       {"mua", required_argument, 0, O_MUA},
       {"joint", required_argument, 0, O_JOINT}, {"radii", required_argument, 0, O_RADII},
       {"per-radius", required_argument, 0, O_PER}, {"noise", required_argument, 0, O_NOISE},
+      {"band-range", required_argument, 0, O_BAND_RANGE},
       LR_CLI_STANDARD_OPTIONS,
       {0, 0, 0, 0}};
-  opts o = {.level = 0.80, .ci = LR_CI_PROFILE, .reps = 2000, .seed = 1, .per_radius = 1};
+  opts o = {.level = 0.80, .ci = LR_CI_PROFILE, .reps = 2000, .seed = 1, .per_radius = 1,
+            .band_from = NAN, .band_to = NAN, .band_points = 101};
   lr_error err = {""};
   if (argc < 2)
     return usage(stderr), LR_EXIT_USAGE;
@@ -337,9 +356,22 @@ int main(int argc, char **argv)
   const char *cmd = argv[1];
   optind = 2;
   opterr = 0;
-  int c, st = LR_OK;
+  int c, st = LR_OK, seen[O_LAST - 256] = {0};
   while ((c = getopt_long(argc, argv, ":h", longopts, NULL)) != -1 && !st) {
+    if (c >= 256 && c < O_LAST && seen[c - 256]++) /* a second value would be dropped */
+      return lr_cli_fail(prog, LR_EXIT_USAGE, "option --%s given twice", option_name(longopts, c));
     switch (c) {
+    case O_BAND_RANGE: {
+      char *end;
+      o.band_from = strtod(optarg, &end);
+      if (*end == ':')
+        o.band_to = strtod(end + 1, &end);
+      if (*end == ':')
+        o.band_points = (int)strtol(end + 1, &end, 10);
+      if (*end || !(o.band_to > o.band_from) || !(o.band_from >= 0) || o.band_points < 2 || o.band_points > 100000)
+        st = lr_error_set(&err, LR_EINVAL, "option --band-range: '%s' is not R1:R2[:N] with 0 <= R1 < R2, N >= 2", optarg);
+      break;
+    }
     case O_R: o.rcol = optarg; break;
     case O_RIN: o.rin = optarg; break;
     case O_ROUT: o.rout = optarg; break;

@@ -173,6 +173,12 @@ int lr_ringfit_v1(const double *r, const double *v, const double *sigma, size_t 
     return LR_EINVAL;
   if (n < 3)
     return lr_error_set(err, LR_EINVAL, "%zu points: fitting v_a and mu_a needs at least 3", n);
+  size_t other = 1;
+  while (other < n && r[other] == r[0])
+    other++;
+  if (other == n) /* V1(r0) = v fixes one combination of the two: a curve of equal fits */
+    return lr_error_set(err, LR_EINVAL, "every point is at one radius (%g um): v_a and mu_a need at least two "
+                        "radii (any pair on a curve fits one)", r[0]);
   out->fits_activity = 1;
   out->sigma_known = sigma != NULL;
   out->model = (lr_nls_model){2, names, model_v1, out};

@@ -26,4 +26,11 @@ want=$(cat "$top_srcdir"/data/paper/fractions.tsv "$top_srcdir"/data/paper/poole
 check "one row per reported item ($rows)" test "$rows" -eq "$want"
 if "$bin/rheo-report" paper-stats --data "$tmp/none" --out "$tmp/x" 2> "$tmp/err"; then
   not_ok "missing data dir fails"; else check "missing data dir names the file" grep -q 'none/groups.tsv' "$tmp/err"; fi
+# a user's own comparison with no reported p: computed, with no verdict on it
+cp -r "$top_srcdir/data/paper" "$tmp/mine"
+chmod -R u+w "$tmp/mine"
+awk -F'\t' -v OFS='\t' '$1 == "exp_tau_shiia_vs_wt" { $1 = "my_tau"; $7 = "-"; print }' "$top_srcdir/data/paper/tests.tsv" >> "$tmp/mine/tests.tsv"
+"$bin/rheo-report" paper-stats --data "$tmp/mine" --out "$tmp/mine-out" 2>/dev/null
+verdict_in() { awk -F'\t' -v id="$2" '$1 == id { print $7 }' "$1/paper-statistics.tsv"; }
+check "reported_p '-': computed, no verdict" test "$(verdict_in "$tmp/mine-out" my_tau)" = "computed (no value reported)"
 done_testing

@@ -150,8 +150,12 @@ static int do_tests(const tables *tb, lr_paper_stats *out, lr_error *err)
     SET(id, "%s", cell(t, i, "id"));
     SET(source, "%s", cell(t, i, "source"));
     SET(quantity, "p-value, %s: %s vs %s", cell(t, i, "quantity"), cell(t, i, "a"), cell(t, i, "b"));
-    SET(reported, "p %s %s", strcmp(rel, "<") == 0 ? "<" : "=", rep);
-    if (isnan(lr_halfunit(rep)))
+    int unreported = strcmp(rep, "-") == 0; /* a comparison to make, with nothing to check it against */
+    if (unreported)
+      SET(reported, "-");
+    else
+      SET(reported, "p %s %s", strcmp(rel, "<") == 0 ? "<" : "=", rep);
+    if (!unreported && isnan(lr_halfunit(rep)))
       return lr_error_set(err, LR_EINVAL, "%s:%zu: column 'reported_p': '%s' is not a number",
                           lr_table_name(t), lr_table_line(t, i), rep);
     if (strcmp(cell(t, i, "a"), "-") == 0) {
@@ -164,7 +168,7 @@ static int do_tests(const tables *tb, lr_paper_stats *out, lr_error *err)
     side a, b;
     if (resolve(tb, cell(t, i, "a"), &a, err) || resolve(tb, cell(t, i, "b"), &b, err))
       return LR_EINVAL;
-    double reported = strtod(rep, NULL), h = lr_halfunit(rep);
+    double reported = unreported ? NAN : strtod(rep, NULL), h = unreported ? NAN : lr_halfunit(rep);
     long corners = 1L << (2 * (a.k + b.k));
     lr_ttest_kind kinds[2] = {LR_TTEST_STUDENT, LR_TTEST_WELCH};
     double p[2], lo[2], hi[2];
@@ -181,7 +185,10 @@ static int do_tests(const tables *tb, lr_paper_stats *out, lr_error *err)
     }
     int pick = 0;
     const char *verdict = LR_VERDICT_NOT;
-    if (strcmp(rel, "<") == 0) {
+    if (unreported) {
+      pick = 1; /* Welch, R's default */
+      verdict = LR_VERDICT_UNREPORTED;
+    } else if (strcmp(rel, "<") == 0) {
       pick = p[0] < reported ? 0 : 1;
       verdict = p[pick] < reported ? LR_VERDICT_BOUND : LR_VERDICT_NOT;
     } else if (lr_rounds_to(p[0], rep) || lr_rounds_to(p[1], rep)) {

@@ -16,6 +16,7 @@
 #define LR_VERDICT_NODATA "no summaries reported"
 #define LR_VERDICT_DERIVED "derived (not reported)"
 #define LR_VERDICT_RAW "needs the raw data"
+#define LR_VERDICT_UNREPORTED "computed (no value reported)"
 
 typedef struct {
   char id[64];

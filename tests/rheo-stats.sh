@@ -76,6 +76,13 @@ close "two --where filters must both hold: mean 10" "$(field "$tmp/d4" 1 mean)" 
 close "fraction K1 N1 K2 N2: the difference" "$(field "$tmp/f2" 1 diff)" -0.25 1e-15
 # Fisher's exact p of 6/20 vs 11/20 in exact rational arithmetic (Python fractions): 299797/1496835
 close "fraction K1 N1 K2 N2: Fisher's exact p" "$(field "$tmp/f2" 1 p_fisher)" 0.20028727281230063 1e-10
+# fractions counted in a table: of the rows with a mode (a failed run's '-' is none)
+printf 'cond\tmode\nWT\tODR\nWT\tSDR\nWT\tODR\nWT\t-\nShX\tSDR\nShX\tODR\n' > "$tmp/modes.tsv"
+"$bin/rheo-stats" fraction "$tmp/modes.tsv" --value mode --count ODR --by cond > "$tmp/fr"
+check "fraction FILE --count ODR --by cond: WT 2 of 3 (the '-' row left out), ShX 1 of 2" \
+  test "$(field "$tmp/fr" 1 k)/$(field "$tmp/fr" 1 n),$(field "$tmp/fr" 2 k)/$(field "$tmp/fr" 2 n)" = "2/3,1/2"
+"$bin/rheo-stats" fraction 2 3 > "$tmp/fr1"
+close "... with the Wilson interval of fraction 2 3" "$(field "$tmp/fr" 1 wilson_low)" "$(field "$tmp/fr1" 1 wilson_low)" 1e-15
 check "--help exits 0" "$bin/rheo-stats" --help
 check "--version exits 0" "$bin/rheo-stats" --version
 done_testing

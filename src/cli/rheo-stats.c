@@ -45,6 +45,9 @@ static void usage(FILE *fp)
     "  fraction  K N [--level 0.95] [--p0 0.5]\n"
     "            -> k n fraction sd wilson_low wilson_high cp_low cp_high p_binom\n"
     "            sd = sqrt(p(1-p)/n) (the paper's +-); p_binom: exact two-sided test of p = p0.\n"
+    "  fraction  FILE --value COL --count LEVEL [--by COL] [--level 0.95] [--p0 0.5]\n"
+    "            -> group k n fraction ... as above: k rows whose COL is LEVEL of the n with a\n"
+    "            value (not empty, -, NA or NaN), e.g. --value mode --count ODR on a sweep table\n"
     "  fraction  K1 N1 K2 N2 [--level 0.95]\n"
     "            -> k1 n1 fraction1 k2 n2 fraction2 diff ci_low ci_high chisq p_chisq p_fisher\n"
     "            diff = fraction1 - fraction2 with its interval and the chi-square test, both\n"
@@ -75,12 +78,12 @@ typedef struct {
   char **pos;
   int nwhere;
   const char *where[8]; /* COL=VALUE row filters */
+  const char *count;    /* fraction FILE: the level counted */
 } opts;
 
-static int load_groups(const char *file, const opts *o, lr_table **t, lr_groups *gs, lr_error *err)
+/* Reads file and keeps the rows every --where allows. */
+static int load_table(const char *file, const opts *o, lr_table **t, lr_error *err)
 {
-  if (!o->value)
-    return lr_error_set(err, LR_EUSAGE, "option --value COL is required");
   int rst = lr_table_read(file, t, err);
   if (rst)
     return rst;
@@ -95,7 +98,17 @@ static int load_groups(const char *file, const opts *o, lr_table **t, lr_groups 
     if (lr_table_nrows(*t) == 0)
       return lr_error_set(err, LR_EINVAL, "%s: no row has %s", file, o->where[k]);
   }
-  int st = lr_columns_groups(*t, o->value, o->by, gs, err);
+  return LR_OK;
+}
+
+static int load_groups(const char *file, const opts *o, lr_table **t, lr_groups *gs, lr_error *err)
+{
+  if (!o->value)
+    return lr_error_set(err, LR_EUSAGE, "option --value COL is required");
+  int st = load_table(file, o, t, err);
+  if (st)
+    return st;
+  st = lr_columns_groups(*t, o->value, o->by, gs, err);
   if (!st && gs->missing)
     fprintf(stderr, "%s: %s: %zu row(s) with a missing %s (NaN or NA) left out, the first at line %zu\n",
             prog, file, gs->missing, o->value, gs->missing_line);
@@ -332,14 +345,79 @@ static int fraction_compare(const opts *o, lr_error *err)
   return LR_OK;
 }
 
+static void fraction_row(const char *lead, unsigned long k, unsigned long n, const lr_fraction_result *r)
+{
+  if (lead)
+    printf("%s\t", lead);
+  printf("%lu\t%lu", k, n);
+  double v[] = {r->fraction, r->sd, r->wilson_low, r->wilson_high, r->cp_low, r->cp_high, r->p_binom};
+  for (int i = 0; i < 7; i++) {
+    putchar('\t');
+    lr_fprint_num(stdout, v[i]);
+  }
+  putchar('\n');
+}
+
+/* K and N counted in a table: the rows whose --value column is --count, of those with a value
+   (not empty, -, NA or NaN), per group. */
+static int fraction_table(const opts *o, lr_error *err)
+{
+  if (!o->value || !o->count)
+    return lr_error_set(err, LR_EUSAGE, "fraction FILE needs --value COL --count LEVEL");
+  lr_table *t;
+  int st = load_table(o->pos[0], o, &t, err);
+  size_t vc, bc[LR_COLUMNS_MAXBY], nby = 0, nr = t ? lr_table_nrows(t) : 0, ng = 0;
+  if (!st && (lr_table_column(t, o->value, &vc, err) || lr_columns_by(t, o->by, bc, &nby, err)))
+    st = LR_EINVAL;
+  char **name = st ? NULL : calloc(nr + 1, sizeof *name);
+  unsigned long *k = st ? NULL : calloc(nr + 1, sizeof *k), *n = st ? NULL : calloc(nr + 1, sizeof *n);
+  if (!st && (!name || !k || !n))
+    st = lr_error_set(err, LR_ENOMEM, "out of memory");
+  for (size_t r = 0; !st && r < nr; r++) {
+    const char *cell = lr_table_cell(t, r, vc);
+    char label[1024];
+    if (!*cell || !strcmp(cell, "-") || !strcmp(cell, "NA") || !strcmp(cell, "NaN"))
+      continue;
+    if ((st = lr_columns_label(t, bc, nby, r, label, sizeof label, err)))
+      break;
+    size_t g = 0;
+    while (g < ng && strcmp(name[g], label))
+      g++;
+    if (g == ng && !(name[ng++] = strdup(label))) {
+      st = lr_error_set(err, LR_ENOMEM, "out of memory");
+      break;
+    }
+    n[g]++, k[g] += !strcmp(cell, o->count);
+  }
+  if (!st && ng == 0)
+    st = lr_error_set(err, LR_EINVAL, "%s: no row has a value in column '%s'", o->pos[0], o->value);
+  lr_fraction_result *res = st ? NULL : calloc(ng, sizeof *res);
+  if (!st && !res)
+    st = lr_error_set(err, LR_ENOMEM, "out of memory");
+  for (size_t g = 0; !st && g < ng; g++)
+    st = lr_fraction(k[g], n[g], o->level, o->p0, &res[g], err);
+  if (!st) {
+    puts("group\tk\tn\tfraction\tsd\twilson_low\twilson_high\tcp_low\tcp_high\tp_binom");
+    for (size_t g = 0; g < ng; g++)
+      fraction_row(name[g], k[g], n[g], &res[g]);
+  }
+  for (size_t g = 0; name && g < ng; g++)
+    free(name[g]);
+  free(res), free(name), free(k), free(n);
+  lr_table_free(t);
+  return st;
+}
+
 static int cmd_fraction(const opts *o, lr_error *err)
 {
   unsigned long k, n;
   lr_fraction_result r;
   if (o->npos == 4)
     return fraction_compare(o, err);
+  if (o->npos == 1)
+    return fraction_table(o, err);
   if (o->npos != 2)
-    return lr_error_set(err, LR_EUSAGE, "fraction needs K N, or K1 N1 K2 N2 to compare two");
+    return lr_error_set(err, LR_EUSAGE, "fraction needs K N, K1 N1 K2 N2 (to compare two) or FILE --value COL --count LEVEL");
   int st = lr_cli_ulong("K", o->pos[0], &k, err);
   if (!st)
     st = lr_cli_ulong("N", o->pos[1], &n, err);
@@ -348,13 +426,7 @@ static int cmd_fraction(const opts *o, lr_error *err)
   if (st)
     return st;
   puts("k\tn\tfraction\tsd\twilson_low\twilson_high\tcp_low\tcp_high\tp_binom");
-  printf("%lu\t%lu", k, n);
-  double v[] = {r.fraction, r.sd, r.wilson_low, r.wilson_high, r.cp_low, r.cp_high, r.p_binom};
-  for (int i = 0; i < 7; i++) {
-    putchar('\t');
-    lr_fprint_num(stdout, v[i]);
-  }
-  putchar('\n');
+  fraction_row(NULL, k, n, &r);
   return LR_OK;
 }
 
@@ -431,7 +503,7 @@ int main(int argc, char **argv)
 {
   lr_cli_init();
   enum { O_VALUE = 256, O_BY, O_GROUPS, O_WELCH, O_STUDENT, O_PAIRED, O_SUMMARY, O_STAT, O_METHOD,
-         O_LEVEL, O_REPS, O_SEED, O_P, O_P0 , O_WHERE, O_LAST };
+         O_LEVEL, O_REPS, O_SEED, O_P, O_P0 , O_WHERE, O_COUNT, O_LAST };
   static const struct option longopts[] = {
       {"value", required_argument, 0, O_VALUE},   {"by", required_argument, 0, O_BY},
       {"groups", required_argument, 0, O_GROUPS}, {"welch", no_argument, 0, O_WELCH},
@@ -440,7 +512,7 @@ int main(int argc, char **argv)
       {"method", required_argument, 0, O_METHOD}, {"level", required_argument, 0, O_LEVEL},
       {"reps", required_argument, 0, O_REPS},     {"seed", required_argument, 0, O_SEED},
       {"p", required_argument, 0, O_P},           {"p0", required_argument, 0, O_P0},
-      {"where", required_argument, 0, O_WHERE},
+      {"where", required_argument, 0, O_WHERE},   {"count", required_argument, 0, O_COUNT},
       LR_CLI_STANDARD_OPTIONS,
       {0, 0, 0, 0}};
   opts o = {.kind = LR_TTEST_WELCH, .level = 0.95, .p0 = 0.5, .reps = 10000, .seed = 1};
@@ -465,6 +537,7 @@ int main(int argc, char **argv)
       o.where[o.nwhere++] = optarg;
       break;
     case O_VALUE: o.value = optarg; break;
+    case O_COUNT: o.count = optarg; break;
     case O_BY: o.by = optarg; break;
     case O_GROUPS: o.groups = optarg; break;
     case O_WELCH: o.kind = LR_TTEST_WELCH, o.welch = 1, kinds++; break;

@@ -26,25 +26,46 @@ const lr_group *lr_groups_find(const lr_groups *gs, const char *name)
   return NULL;
 }
 
+int lr_columns_by(const lr_table *t, const char *by, size_t *cols, size_t *n, lr_error *err)
+{
+  *n = 0;
+  for (const char *b = by; b && *b; (*n)++) {
+    size_t len = strcspn(b, ",");
+    char name[256];
+    if (*n == LR_COLUMNS_MAXBY || len == 0 || len >= sizeof name)
+      return lr_error_set(err, LR_EINVAL, "grouping columns '%s': at most %d non-empty names", by, LR_COLUMNS_MAXBY);
+    memcpy(name, b, len);
+    name[len] = '\0';
+    if (lr_table_column(t, name, &cols[*n], err))
+      return LR_EINVAL;
+    b += len + (b[len] == ',');
+  }
+  return LR_OK;
+}
+
+int lr_columns_label(const lr_table *t, const size_t *cols, size_t n, size_t r, char *buf, size_t len,
+                     lr_error *err)
+{
+  snprintf(buf, len, "all");
+  for (size_t j = 0; j < n; j++) {
+    const char *label = lr_table_cell(t, r, cols[j]);
+    if (label[0] == '\0')
+      return lr_error_set(err, LR_EINVAL, "%s:%zu: column '%s': empty group label", lr_table_name(t),
+                          lr_table_line(t, r), lr_table_header(t, cols[j]));
+    size_t used = j ? strlen(buf) : 0;
+    snprintf(buf + used, len - used, "%s%s", j ? "/" : "", label);
+  }
+  return LR_OK;
+}
+
 int lr_columns_groups(const lr_table *t, const char *value, const char *by, lr_groups *out,
                       lr_error *err)
 {
   size_t vc, bc[LR_COLUMNS_MAXBY], nby = 0;
   out->g = NULL;
   out->k = out->missing = out->missing_line = 0;
-  if (lr_table_column(t, value, &vc, err))
+  if (lr_table_column(t, value, &vc, err) || lr_columns_by(t, by, bc, &nby, err))
     return LR_EINVAL;
-  for (const char *b = by; b && *b; nby++) { /* the grouping columns, comma-separated */
-    size_t len = strcspn(b, ",");
-    char name[256];
-    if (nby == LR_COLUMNS_MAXBY || len == 0 || len >= sizeof name)
-      return lr_error_set(err, LR_EINVAL, "grouping columns '%s': at most %d non-empty names", by, LR_COLUMNS_MAXBY);
-    memcpy(name, b, len);
-    name[len] = '\0';
-    if (lr_table_column(t, name, &bc[nby], err))
-      return LR_EINVAL;
-    b += len + (b[len] == ',');
-  }
   size_t nr = lr_table_nrows(t);
   if (nr == 0)
     return lr_error_set(err, LR_EINVAL, "%s: the table has no data rows", lr_table_name(t));
@@ -59,20 +80,10 @@ int lr_columns_groups(const lr_table *t, const char *value, const char *by, lr_g
         out->missing_line = lr_table_line(t, r);
       continue;
     }
-    if (lr_table_number(t, r, vc, &v, err)) {
+    char key[1024];
+    if (lr_table_number(t, r, vc, &v, err) || lr_columns_label(t, bc, nby, r, key, sizeof key, err)) {
       lr_groups_free(out);
       return LR_EINVAL;
-    }
-    char key[1024] = "all";
-    for (size_t j = 0; j < nby; j++) {
-      const char *label = lr_table_cell(t, r, bc[j]);
-      if (label[0] == '\0') {
-        lr_groups_free(out);
-        return lr_error_set(err, LR_EINVAL, "%s:%zu: column '%s': empty group label",
-                            lr_table_name(t), lr_table_line(t, r), lr_table_header(t, bc[j]));
-      }
-      size_t used = j ? strlen(key) : 0;
-      snprintf(key + used, sizeof key - used, "%s%s", j ? "/" : "", label);
     }
     lr_group *g = (lr_group *)lr_groups_find(out, key);
     if (!g) {

@@ -29,6 +29,14 @@ typedef struct {
 int lr_columns_groups(const lr_table *t, const char *value, const char *by, lr_groups *out,
                       lr_error *err);
 
+/* The grouping columns named in by ("A" or "A,B"; NULL: none) into cols[0..*n-1]. */
+int lr_columns_by(const lr_table *t, const char *by, size_t *cols, size_t *n, lr_error *err);
+
+/* Row r's group label: the cells of cols joined by '/' ("all" without columns); an empty cell
+   is an error naming the file, line and column. */
+int lr_columns_label(const lr_table *t, const size_t *cols, size_t n, size_t r, char *buf, size_t len,
+                     lr_error *err);
+
 /* Finds a group by name; NULL when absent. */
 const lr_group *lr_groups_find(const lr_groups *gs, const char *name);
 

@@ -51,6 +51,14 @@ fails "NaN velocity" "nan.csv:3: column 'v'" "$bin/rheo-fit" v1 "$tmp/nan.csv" -
 printf 'r,v\n50,10\n60,12\n' > "$tmp/few.csv"
 fails "fewer points than parameters" "needs at least 3" "$bin/rheo-fit" v1 "$tmp/few.csv" --r r --v v
 fails "unknown --ci" "unknown method" "$bin/rheo-fit" v1 "$tmp/few.csv" --r r --v v --ci magic
+# a joint fit whose single-ring table has its own column names gives the fit of the same table
+# under the double-ring table's names
+sed '1s/.*/rad\tspeed/' "$data/v1-noisy.tsv" > "$tmp/own.tsv"
+"$bin/rheo-fit" v2 "$tmp/dr.csv" --r r --v v --by mode --joint "$data/v1-noisy.tsv" --ci wald > "$tmp/j1.tsv" 2>/dev/null
+"$bin/rheo-fit" v2 "$tmp/dr.csv" --r r --v v --by mode --joint "$tmp/own.tsv" --joint-r rad --joint-v speed \
+  --ci wald > "$tmp/j2.tsv" 2>/dev/null
+check "--joint-r/--joint-v: the same joint fit as with the same names" cmp "$tmp/j1.tsv" "$tmp/j2.tsv"
+check "... which fits v_a too" grep -q '^v_a' "$tmp/j2.tsv"
 fails "v2 without activity" "either --va" "$bin/rheo-fit" v2 "$tmp/dr.csv" --r r --v v --by mode
 check "--help" "$bin/rheo-fit" --help
 done_testing

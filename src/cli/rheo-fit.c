@@ -33,7 +33,9 @@ static void usage(FILE *fp)
     "v1 fits V1(r) = v_a mu_a r / sqrt(mu_a^2 r^2 + v_a^2) (r in um, v in um/h) to a CSV/TSV\n"
     "table; r is the rms radius sqrt((R_in^2 + R_out^2)/2) when --r-in/--r-out are given.\n"
     "v2 fits V2 = v_a mu_a B r / sqrt(mu_a^2 B^2 r^2 + v_a^2) with one B per mode (B_ODR,\n"
-    "B_SDR, ...), v_a and mu_a fixed or fitted jointly with a single-ring table (same columns).\n"
+    "B_SDR, ...), v_a and mu_a fixed or fitted jointly with a single-ring table (the same column\n"
+    "names, or its own with --joint-r COL or --joint-r-in COL --joint-r-out COL, --joint-v COL,\n"
+    "--joint-sigma COL).\n"
     "\n"
     "Fitting: bounded least squares by NLopt's BOBYQA from several starts. Without --sigma the\n"
     "standard errors come from the Jacobian scaled by rss/(n - p) and intervals use Student's t;\n"
@@ -55,6 +57,7 @@ static void usage(FILE *fp)
 
 typedef struct {
   const char *rcol, *rin, *rout, *vcol, *sigma, *by, *joint, *band, *diag, *radii, *out;
+  const char *jrcol, *jrin, *jrout, *jvcol, *jsigma; /* the joint file's columns (NULL: the same) */
   double band_from, band_to; /* --band-range (NaN: the data's radii) */
   int band_points;
   double level, va, mua, noise;
@@ -264,8 +267,14 @@ static int cmd_v2(int npos, char **pos, const opts *o, lr_error *err)
   lr_ringfit f;
   lr_ringfit_options fo = fit_options(o);
   int st = read_points(pos[0], o, 1, &p, err);
-  if (!st && o->joint)
-    st = read_points(o->joint, o, 0, &s, err);
+  if (!st && o->joint) {
+    opts js = *o; /* the single-ring file's own column names where given */
+    if (o->jrcol || o->jrin || o->jrout)
+      js.rcol = o->jrcol, js.rin = o->jrin, js.rout = o->jrout;
+    js.vcol = o->jvcol ? o->jvcol : o->vcol;
+    js.sigma = o->jsigma ? o->jsigma : o->sigma;
+    st = read_points(o->joint, &js, 0, &s, err);
+  }
   if (!st)
     st = lr_ringfit_v2(p.r, p.v, p.s, p.mode, p.n, (const char *const *)p.modes, p.nmodes, o->va,
                        o->mua, o->joint ? s.r : NULL, s.v, s.s, s.n, &fo, &f, err);
@@ -330,7 +339,8 @@ int main(int argc, char **argv)
 {
   lr_cli_init();
   enum { O_R = 256, O_RIN, O_ROUT, O_V, O_SIGMA, O_BY, O_LEVEL, O_CI, O_REPS, O_SEED, O_BAND,
-         O_DIAG, O_VA, O_MUA, O_JOINT, O_RADII, O_PER, O_NOISE, O_BAND_RANGE, O_LAST };
+         O_DIAG, O_VA, O_MUA, O_JOINT, O_RADII, O_PER, O_NOISE, O_BAND_RANGE, O_JR, O_JRIN, O_JROUT, O_JV, O_JSIGMA,
+         O_LAST };
   static const struct option longopts[] = {
       {"r", required_argument, 0, O_R},         {"r-in", required_argument, 0, O_RIN},
       {"r-out", required_argument, 0, O_ROUT},  {"v", required_argument, 0, O_V},
@@ -342,6 +352,9 @@ int main(int argc, char **argv)
       {"joint", required_argument, 0, O_JOINT}, {"radii", required_argument, 0, O_RADII},
       {"per-radius", required_argument, 0, O_PER}, {"noise", required_argument, 0, O_NOISE},
       {"band-range", required_argument, 0, O_BAND_RANGE},
+      {"joint-r", required_argument, 0, O_JR},  {"joint-r-in", required_argument, 0, O_JRIN},
+      {"joint-r-out", required_argument, 0, O_JROUT}, {"joint-v", required_argument, 0, O_JV},
+      {"joint-sigma", required_argument, 0, O_JSIGMA},
       LR_CLI_STANDARD_OPTIONS,
       {0, 0, 0, 0}};
   opts o = {.level = 0.80, .ci = LR_CI_PROFILE, .reps = 2000, .seed = 1, .per_radius = 1,
@@ -381,6 +394,11 @@ int main(int argc, char **argv)
     case O_BAND: o.band = optarg; break;
     case O_DIAG: o.diag = optarg; break;
     case O_JOINT: o.joint = optarg; break;
+    case O_JR: o.jrcol = optarg; break;
+    case O_JRIN: o.jrin = optarg; break;
+    case O_JROUT: o.jrout = optarg; break;
+    case O_JV: o.jvcol = optarg; break;
+    case O_JSIGMA: o.jsigma = optarg; break;
     case O_RADII: o.radii = optarg; break;
     case O_LEVEL:
       st = lr_cli_double("--level", optarg, &o.level, &err);

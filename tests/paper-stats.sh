@@ -26,6 +26,11 @@ want=$(cat "$top_srcdir"/data/paper/fractions.tsv "$top_srcdir"/data/paper/poole
 check "one row per reported item ($rows)" test "$rows" -eq "$want"
 if "$bin/rheo-report" paper-stats --data "$tmp/none" --out "$tmp/x" 2> "$tmp/err"; then
   not_ok "missing data dir fails"; else check "missing data dir names the file" grep -q 'none/groups.tsv' "$tmp/err"; fi
+check "comparisons are labelled by condition and group" \
+  grep -q 'p-value, velocity: exp WT ODR vs exp WT SDR' "$tmp/paper-statistics.tsv"
+check "... pooled ones by their parts" grep -q 'p-value, tau: exp ShIIA .* vs exp WT (ODR + SDR)' "$tmp/paper-statistics.tsv"
+check "... and one without summaries says so" grep -q 'p-value, t_c - t_f (the paper prints no group summaries)' "$tmp/paper-statistics.tsv"
+check "fit ids are plain words (WT (Fig. 4) -> fit_wt_fig_4_v_a)" grep -q '^fit_wt_fig_4_v_a	' "$tmp/paper-statistics.tsv"
 # a user's own comparison with no reported p: computed, with no verdict on it
 cp -r "$top_srcdir/data/paper" "$tmp/mine"
 chmod -R u+w "$tmp/mine"

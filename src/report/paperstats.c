@@ -7,6 +7,7 @@
 #include "stats/roundoff.h"
 #include "stats/ttest.h"
 
+#include <ctype.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -94,6 +95,32 @@ static int resolve(const tables *tb, const char *id, side *s, lr_error *err)
   return st;
 }
 
+/* A reader's name for a group or pooled id: "exp WT ODR" (condition and group), a pooled one
+   "exp WT (ODR + SDR)"; the id itself when unknown. */
+static void side_label(const tables *tb, const char *id, char *buf, size_t len)
+{
+  size_t r;
+  snprintf(buf, len, "%s", id);
+  if (find_row(tb->groups, id, &r)) {
+    snprintf(buf, len, "%s %s", cell(tb->groups, r, "condition"), cell(tb->groups, r, "group"));
+    return;
+  }
+  if (!find_row(tb->pooled, id, &r))
+    return;
+  char parts[512], *save = NULL;
+  snprintf(parts, sizeof parts, "%s", cell(tb->pooled, r, "parts"));
+  size_t used = 0;
+  for (char *tok = strtok_r(parts, ",", &save); tok && used < len; tok = strtok_r(NULL, ",", &save)) {
+    size_t g;
+    if (!find_row(tb->groups, tok, &g))
+      return;
+    used += (size_t)snprintf(buf + used, len - used, used ? " + %s" : "%s (%s", used ? cell(tb->groups, g, "group")
+                             : cell(tb->groups, g, "condition"), cell(tb->groups, g, "group"));
+  }
+  if (used < len)
+    snprintf(buf + used, len - used, ")");
+}
+
 /* The summary of a side with each component's mean and sd shifted by the signs in `corner`
    (bit 2i for mean i, bit 2i+1 for sd i) times half a unit; corner < 0: as printed. */
 static lr_summary summarise(const side *s, long corner, int bit0)
@@ -149,7 +176,14 @@ static int do_tests(const tables *tb, lr_paper_stats *out, lr_error *err)
     const char *rep = cell(t, i, "reported_p"), *rel = cell(t, i, "relation");
     SET(id, "%s", cell(t, i, "id"));
     SET(source, "%s", cell(t, i, "source"));
-    SET(quantity, "p-value, %s: %s vs %s", cell(t, i, "quantity"), cell(t, i, "a"), cell(t, i, "b"));
+    if (strcmp(cell(t, i, "a"), "-") == 0)
+      SET(quantity, "p-value, %s (the paper prints no group summaries)", cell(t, i, "quantity"));
+    else {
+      char la[256], lb[256];
+      side_label(tb, cell(t, i, "a"), la, sizeof la);
+      side_label(tb, cell(t, i, "b"), lb, sizeof lb);
+      SET(quantity, "p-value, %.40s: %.50s vs %.50s", cell(t, i, "quantity"), la, lb);
+    }
     int unreported = strcmp(rep, "-") == 0; /* a comparison to make, with nothing to check it against */
     if (unreported)
       SET(reported, "-");
@@ -226,7 +260,9 @@ static int do_pooled(const tables *tb, lr_paper_stats *out, lr_error *err)
       return lr_error_set(err, LR_ENOMEM, "out of memory");
     SET(id, "%s", cell(t, i, "id"));
     SET(source, "%s", cell(t, i, "source"));
-    SET(quantity, "pooled summary of %s", cell(t, i, "parts"));
+    char label[256];
+    side_label(tb, cell(t, i, "id"), label, sizeof label);
+    SET(quantity, "pooled summary: %.140s", label);
     SET(reported, "-");
     SET(recomputed, "%.4g +- %.4g (n = %g)", m.mean, m.sd, m.n);
     SET(test, "pool");
@@ -291,7 +327,17 @@ static int do_fits(const tables *tb, lr_paper_stats *out, lr_error *err)
     lr_paper_row *row = new_row(out);
     if (!row)
       return lr_error_set(err, LR_ENOMEM, "out of memory");
-    SET(id, "fit_%s_%s", cell(t, i, "condition"), cell(t, i, "param"));
+    char slug[48];
+    size_t m = 0;
+    for (const char *c = cell(t, i, "condition"); *c && m + 1 < sizeof slug; c++) /* "WT (Fig. 4)" -> wt_fig_4 */
+      if (isalnum((unsigned char)*c))
+        slug[m++] = (char)tolower((unsigned char)*c);
+      else if (m > 0 && slug[m - 1] != '_')
+        slug[m++] = '_';
+    while (m > 0 && slug[m - 1] == '_')
+      m--;
+    slug[m] = '\0';
+    SET(id, "fit_%s_%s", slug, cell(t, i, "param"));
     for (char *c = row->id; *c; c++)
       if (*c == ' ' || *c == '(' || *c == ')' || *c == '.')
         *c = '_';

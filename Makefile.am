@@ -80,7 +80,8 @@ check_PROGRAMS = $(unit_tests) tests/bench-bootstrap tests/bench-sim
 program_tests = tests/rheo-stats.sh tests/rheo-stats-errors.sh tests/paper-stats.sh tests/rheo-fit.sh tests/rheo-sim.sh tests/rheo-kin.sh tests/rheo-sweep.sh
 TESTS = $(unit_tests) $(program_tests)
 noinst_HEADERS = tests/tap.h tests/meshes.h
-EXTRA_DIST = autogen.sh $(program_tests) tests/lib.sh tests/bench-sweep.sh tests/data README.md .ci data reports/README.md src/io/runfile-schema.md
+dist_doc_DATA = README.md src/DESIGN.md src/io/runfile-schema.md
+EXTRA_DIST = autogen.sh $(program_tests) tests/lib.sh tests/bench-sweep.sh tests/data .ci data reports/README.md
 
 tests_test_describe_SOURCES = tests/test-describe.c
 tests_test_ttest_SOURCES = tests/test-ttest.c

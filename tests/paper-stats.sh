@@ -1,6 +1,6 @@
 #!/bin/sh
 # The reproduction of the paper's statistics. Expected verdicts come from R 4.2.2 computations on
-# the printed summaries (see DESIGN.md section 5): Student's test gives p = 1.6246e-7 for ShIIA vs
+# the printed summaries (see src/DESIGN.md section 5): Student's test gives p = 1.6246e-7 for ShIIA vs
 # WT tau (printed 1.6e-7: reproduced) and p = 0.01426 for the simulated ODR vs SDR velocities
 # (printed 0.04; even at the printed precision p stays below 0.021: not reproducible);
 # sqrt(p(1-p)/n) is 5.18% for 47/93 (printed 5%) and 8.67% for 18/33 (printed 8%).

@@ -22,7 +22,7 @@ close "paired p" "$(field "$tmp/t" 1 p)" 0.00283289019738427 1e-9
 "$bin/rheo-stats" ttest "$data/sleep.csv" --value extra --by group --groups 2,1 > "$tmp/t"
 close "--groups orders the difference" "$(field "$tmp/t" 1 diff)" 1.58 1e-9
 
-# DESIGN.md: ShIIA tau 149+-38 (46) vs WT 100.1+-17.7 (23), Student: t = 5.85, df = 67, p = 1.6e-7
+# src/DESIGN.md section 5: ShIIA tau 149+-38 (46) vs WT 100.1+-17.7 (23), Student: t = 5.85, df = 67, p = 1.6e-7
 "$bin/rheo-stats" ttest --summary 149,38,46 100.1,17.7,23 --student > "$tmp/t"
 close "summary student t" "$(field "$tmp/t" 1 t)" 5.84633282674 1e-9
 close "summary student p" "$(field "$tmp/t" 1 p)" 1.63775911852e-07 1e-9

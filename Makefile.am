@@ -77,7 +77,7 @@ unit_tests = tests/test-describe tests/test-ttest tests/test-anova tests/test-fr
 	tests/test-ringlaw tests/test-ringfit tests/test-mesh tests/test-model \
 	tests/test-kinematics tests/test-vec2 tests/test-runrecord tests/test-sweepfile tests/test-error
 check_PROGRAMS = $(unit_tests) tests/bench-bootstrap tests/bench-sim
-program_tests = tests/rheo-stats.sh tests/rheo-stats-errors.sh tests/paper-stats.sh tests/rheo-fit.sh tests/rheo-sim.sh tests/rheo-kin.sh tests/rheo-sweep.sh
+program_tests = tests/rheo-stats.sh tests/rheo-stats-errors.sh tests/paper-stats.sh tests/rheo-fit.sh tests/rheo-sim.sh tests/rheo-kin.sh tests/rheo-sweep.sh tests/readme.sh
 TESTS = $(unit_tests) $(program_tests)
 noinst_HEADERS = tests/tap.h tests/meshes.h
 dist_doc_DATA = README.md src/DESIGN.md src/io/runfile-schema.md
@@ -126,7 +126,7 @@ paperdatadir = $(pkgdatadir)/paper
 dist_paperdata_DATA = data/paper/groups.tsv data/paper/pooled.tsv data/paper/tests.tsv \
 	data/paper/fractions.tsv data/paper/fits.tsv data/paper/geometry.tsv data/paper/README.md
 examplesdir = $(pkgdatadir)/examples
-dist_examples_DATA = data/examples/tracked-cells.csv data/examples/tracked-links.csv data/examples/README.md
+dist_examples_DATA = data/examples/tracked-cells.csv data/examples/tracked-links.csv data/examples/wt-summary.tsv data/examples/README.md
 paramsdir = $(pkgdatadir)/params
 dist_params_DATA = data/params/default.ini
 sweepsdir = $(pkgdatadir)/sweeps

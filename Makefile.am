@@ -108,7 +108,6 @@ tests_bench_sim_SOURCES = tests/bench-sim.c
 reproduce: src/rheo-report src/rheo-sim src/rheo-kin
 	$(MKDIR_P) reports
 	src/rheo-report paper-stats --data $(top_srcdir)/data/paper --out reports
-	@echo "wrote reports/paper-statistics.tsv and reports/paper-statistics.tex"
 	src/rheo-sim $(top_srcdir)/data/params/default.ini --seed 1 -o reports/default-run.h5
 	src/rheo-kin reports/default-run.h5 -o reports/default-run-summary.tsv --fields reports/default-run-fields.tsv
 	@echo "wrote reports/default-run.h5 (48 h WT double ring) and its kinematics, reports/default-run-summary.tsv"

@@ -8,6 +8,10 @@
 
 "$bin/rheo-report" paper-stats --data "$top_srcdir/data/paper" --out "$tmp" 2> "$tmp/err"
 check "writes the TSV" test -s "$tmp/paper-statistics.tsv"
+# the tally counts the verdicts of the table
+n_rep=$(awk -F'\t' 'NR > 1 && $7 == "reproduced"' "$tmp/paper-statistics.tsv" | wc -l)
+check "ends with a tally of the verdicts ($n_rep reproduced) and where the files are" \
+  sh -c "grep -q ' items:.* $n_rep reproduced' '$tmp/err' && grep -q 'wrote .*paper-statistics.tsv' '$tmp/err'"
 check "writes the LaTeX table" grep -q 'end{tabular}' "$tmp/paper-statistics.tex"
 check "no temporary files left" sh -c "! ls '$tmp' | grep -q '\.tmp\.'"
 verdict() { awk -F'\t' -v id="$1" '$1 == id { print $7 }' "$tmp/paper-statistics.tsv"; }

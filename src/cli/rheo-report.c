@@ -85,6 +85,23 @@ int main(int argc, char **argv)
     return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
   mkdir(out, 0755);
   st = write_both(&s, out, &err);
+  if (!st) { /* the tally, verdicts in order of first appearance */
+    const char *seen[16];
+    int count[16], nv = 0;
+    for (size_t i = 0; i < s.n; i++) {
+      int k = 0;
+      while (k < nv && strcmp(seen[k], s.rows[i].verdict))
+        k++;
+      if (k == nv && nv < 16)
+        seen[nv] = s.rows[i].verdict, count[nv++] = 0;
+      if (k < nv)
+        count[k]++;
+    }
+    fprintf(stderr, "%s: %zu items:", prog, s.n);
+    for (int k = 0; k < nv; k++)
+      fprintf(stderr, "%s %d %s", k ? "," : "", count[k], seen[k]);
+    fprintf(stderr, "\n%s: wrote %s/paper-statistics.tsv and %s/paper-statistics.tex\n", prog, out, out);
+  }
   lr_paperstats_free(&s);
   if (st)
     return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);

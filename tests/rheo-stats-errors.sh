@@ -31,6 +31,9 @@ fails "p out of range" "not a p-value" sh -c "printf 'p\n1.5\n' > '$tmp/p.csv'; 
 fails "three groups for a t-test" "3 group(s)" "$bin/rheo-stats" ttest "$data/plantgrowth.tsv" --value weight --by group
 fails "a repeated single-valued option is an error" "option --by given twice" \
   "$bin/rheo-stats" describe "$data/sleep.csv" --value extra --by group --by ID
+fails "rheo-sim: a repeated --seed is an error" "option --seed given twice" "$bin/rheo-sim" --seed 1 --seed 2 -o "$tmp/x.h5"
+fails "rheo-sim: a repeated -o is an error" "option --output given twice" "$bin/rheo-sim" -o "$tmp/x.h5" -o "$tmp/y.h5"
+fails "rheo-kin: a repeated --from is an error" "option --from given twice" "$bin/rheo-kin" "$tmp/x.h5" --from 1 --from 2
 fails "--where on an unknown column names the columns" "no column 'nope'" \
   "$bin/rheo-stats" describe "$data/sleep.csv" --value extra --where nope=1
 fails "--where no row matches" "no row has group=7" \

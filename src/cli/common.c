@@ -104,3 +104,23 @@ int lr_cli_split_names(const char *s, char **buf, const char **names, int max)
 }
 
 void lr_cli_init(void) { gsl_set_error_handler_off(); }
+
+int lr_cli_repeated(unsigned char *seen, int c, const int *repeatable, const struct option *list, lr_error *err)
+{
+  if (c < 0 || c >= 256 + LR_CLI_MAXOPTS || c == ':' || c == '?')
+    return 0;
+  for (; repeatable && *repeatable; repeatable++)
+    if (*repeatable == c)
+      return 0;
+  if (!seen[c]++)
+    return 0;
+  const char *name = NULL;
+  for (; list->name; list++)
+    if (list->val == c)
+      name = list->name;
+  if (name)
+    lr_error_set(err, LR_EUSAGE, "option --%s given twice", name);
+  else
+    lr_error_set(err, LR_EUSAGE, "option -%c given twice", c);
+  return 1;
+}

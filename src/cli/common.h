@@ -5,6 +5,7 @@
 #include "base/error.h"
 #include "stats/ttest.h"
 
+#include <getopt.h>
 #include <stdio.h>
 
 /* Exit codes of every program (documented in each --help). */
@@ -30,6 +31,12 @@ enum { LR_CLI_O_HELP = 1000, LR_CLI_O_VERSION };
    package name and version; getopt's ':' (a missing value) and anything else are usage
    errors naming the option. Returns the exit code to end with. */
 int lr_cli_standard_option(const char *prog, int c, char **argv, void (*usage)(FILE *));
+
+/* Whether option c (a getopt value below 256 + LR_CLI_MAXOPTS, or a short option) comes a
+   second time, counted in seen (zeroed, LR_CLI_MAXOPTS + 256 entries); repeatable lists the
+   codes that may repeat, ending with 0. Fills err with "option --NAME given twice". */
+#define LR_CLI_MAXOPTS 64
+int lr_cli_repeated(unsigned char *seen, int c, const int *repeatable, const struct option *list, lr_error *err);
 
 /* Prints "PROGRAM: message" on stderr and returns the exit code for status. */
 int lr_cli_fail(const char *prog, int status, const char *fmt, ...)

@@ -326,21 +326,11 @@ static int cmd_synth(int npos, const opts *o, lr_error *err)
   return st;
 }
 
-/* The long name of option code c. */
-static const char *option_name(const struct option *list, int c)
-{
-  for (; list->name; list++)
-    if (list->val == c)
-      return list->name;
-  return "?";
-}
-
 int main(int argc, char **argv)
 {
   lr_cli_init();
   enum { O_R = 256, O_RIN, O_ROUT, O_V, O_SIGMA, O_BY, O_LEVEL, O_CI, O_REPS, O_SEED, O_BAND,
-         O_DIAG, O_VA, O_MUA, O_JOINT, O_RADII, O_PER, O_NOISE, O_BAND_RANGE, O_JR, O_JRIN, O_JROUT, O_JV, O_JSIGMA,
-         O_LAST };
+         O_DIAG, O_VA, O_MUA, O_JOINT, O_RADII, O_PER, O_NOISE, O_BAND_RANGE, O_JR, O_JRIN, O_JROUT, O_JV, O_JSIGMA };
   static const struct option longopts[] = {
       {"r", required_argument, 0, O_R},         {"r-in", required_argument, 0, O_RIN},
       {"r-out", required_argument, 0, O_ROUT},  {"v", required_argument, 0, O_V},
@@ -369,10 +359,12 @@ int main(int argc, char **argv)
   const char *cmd = argv[1];
   optind = 2;
   opterr = 0;
-  int c, st = LR_OK, seen[O_LAST - 256] = {0};
+  int c, st = LR_OK;
+  unsigned char seen[256 + LR_CLI_MAXOPTS] = {0};
+  static const int repeatable[] = {0};
   while ((c = getopt_long(argc, argv, ":h", longopts, NULL)) != -1 && !st) {
-    if (c >= 256 && c < O_LAST && seen[c - 256]++) /* a second value would be dropped */
-      return lr_cli_fail(prog, LR_EXIT_USAGE, "option --%s given twice", option_name(longopts, c));
+    if (lr_cli_repeated(seen, c, repeatable, longopts, &err)) /* a second value would be dropped */
+      return lr_cli_fail(prog, LR_EXIT_USAGE, "%s", err.msg);
     switch (c) {
     case O_BAND_RANGE: {
       char *end;

@@ -203,7 +203,11 @@ int main(int argc, char **argv)
   lr_error err = {""};
   int c;
   opterr = 0;
+  unsigned char seen[256 + LR_CLI_MAXOPTS] = {0};
+  static const int repeatable[] = {O_AT, O_ICEPT, O_WRITE, 0};
   while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
+    if (lr_cli_repeated(seen, c, repeatable, longopts, &err))
+      return lr_cli_fail(prog, LR_EXIT_USAGE, "%s", err.msg);
     int st = LR_OK;
     switch (c) {
     case O_FROM: st = lr_cli_double("--from", optarg, &o.from_h, &err); break;

@@ -108,7 +108,11 @@ int main(int argc, char **argv)
   lr_error err = {""};
   lr_heap_keep();
   opterr = 0;
+  unsigned char seen[256 + LR_CLI_MAXOPTS] = {0};
+  static const int repeatable[] = {O_SET, O_QUIET, 0};
   while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
+    if (lr_cli_repeated(seen, c, repeatable, longopts, &err))
+      return lr_cli_fail(prog, LR_EXIT_USAGE, "%s", err.msg);
     switch (c) {
     case O_SET:
       if (nsets == 256)

@@ -490,20 +490,11 @@ static int cmd_adjust(const opts *o, lr_error *err)
   return st;
 }
 
-/* The long name of option code c. */
-static const char *option_name(const struct option *list, int c)
-{
-  for (; list->name; list++)
-    if (list->val == c)
-      return list->name;
-  return "?";
-}
-
 int main(int argc, char **argv)
 {
   lr_cli_init();
   enum { O_VALUE = 256, O_BY, O_GROUPS, O_WELCH, O_STUDENT, O_PAIRED, O_SUMMARY, O_STAT, O_METHOD,
-         O_LEVEL, O_REPS, O_SEED, O_P, O_P0 , O_WHERE, O_COUNT, O_LAST };
+         O_LEVEL, O_REPS, O_SEED, O_P, O_P0, O_WHERE, O_COUNT };
   static const struct option longopts[] = {
       {"value", required_argument, 0, O_VALUE},   {"by", required_argument, 0, O_BY},
       {"groups", required_argument, 0, O_GROUPS}, {"welch", no_argument, 0, O_WELCH},
@@ -526,10 +517,12 @@ int main(int argc, char **argv)
   const char *cmd = argv[1];
   optind = 2;
   opterr = 0;
-  int c, kinds = 0, seen[O_LAST - 256] = {0};
+  int c, kinds = 0;
+  unsigned char seen[256 + LR_CLI_MAXOPTS] = {0};
+  static const int repeatable[] = {O_WHERE, 0};
   while ((c = getopt_long(argc, argv, ":h", longopts, NULL)) != -1) {
-    if (c >= 256 && c < O_LAST && c != O_WHERE && seen[c - 256]++) /* a second value would be dropped */
-      return lr_cli_fail(prog, LR_EXIT_USAGE, "option --%s given twice", option_name(longopts, c));
+    if (lr_cli_repeated(seen, c, repeatable, longopts, &err)) /* a second value would be dropped */
+      return lr_cli_fail(prog, LR_EXIT_USAGE, "%s", err.msg);
     switch (c) {
     case O_WHERE:
       if (o.nwhere == 8)

@@ -45,17 +45,18 @@ static void test_forces(lr_geometry g, double r_in, double r_out, const char *wh
 {
   lr_sim *s = make(g, r_in, r_out, 1, 0.2);
   shake(s, 2.0);
-  s->mech.edge_tension = 3; /* line tension on the tissue edge too */
-  s->mech.l_short = 6, s->mech.k_short = 50;
+  s->p.edge_tension = 3; /* line tension on the tissue edge too */
+  s->p.t1_length_um = 12, s->p.k_short_edge = 50; /* short edges below 6 um */
+  lr_mechanics mech = lr_sim_mechanics(s);
   lr_mesh *m = s->mesh;
   int short_edges = 0;
   for (int e = 0; e < m->ne; e++) {
     const double *a = m->x + 2 * m->e[e].a, *b = m->x + 2 * m->e[e].b;
-    short_edges += hypot(b[0] - a[0], b[1] - a[1]) < s->mech.l_short;
+    short_edges += hypot(b[0] - a[0], b[1] - a[1]) < mech.l_short;
   }
   double *f = malloc((size_t)m->nv * 2 * sizeof *f), worst = 0;
   lr_force_work fw = {0};
-  lr_forces(m, &s->mech, &fw, f, NULL, 0);
+  lr_forces(m, &mech, &fw, f, NULL, 0);
   lr_force_work_free(&fw);
   int outside = 0, spread = 0;
   for (int v = 0; v < m->nv; v++) {
@@ -74,9 +75,9 @@ static void test_forces(lr_geometry g, double r_in, double r_out, const char *wh
       continue;
     double x = m->x[i], h = 1e-5;
     m->x[i] = x + h;
-    double ep = lr_energy(m, &s->mech);
+    double ep = lr_energy(m, &mech);
     m->x[i] = x - h;
-    double em = lr_energy(m, &s->mech);
+    double em = lr_energy(m, &mech);
     m->x[i] = x;
     double fd = -(ep - em) / (2 * h), err = fabs(fd - f[i]) / (fabs(fd) + 1);
     worst = err > worst ? err : worst;
@@ -107,6 +108,7 @@ static double wet_residual(const lr_mesh *m, const double *w, double xi, double 
 static void test_viscous(void)
 {
   lr_sim *s = make(LR_GEOM_DISK, 0, 50, 2, 0.7);
+  lr_mechanics mech = lr_sim_mechanics(s);
   lr_mesh *m = s->mesh;
   int n2 = 2 * m->nv;
   double *v = malloc((size_t)n2 * sizeof *v), *out = malloc((size_t)n2 * sizeof *out), worst = 0;
@@ -129,7 +131,7 @@ static void test_viscous(void)
   double *vd = malloc((size_t)n2 * sizeof *vd);
   shake(s, 1.0);
   lr_force_work fw = {0};
-  lr_forces(m, &s->mech, &fw, f, s->pol, 32.9);
+  lr_forces(m, &mech, &fw, f, s->pol, 32.9);
   lr_friction_weights(m, w);
   memset(v, 0, (size_t)n2 * sizeof *v);
   lr_wet_solver ws = {0};
@@ -141,7 +143,7 @@ static void test_viscous(void)
   double *keep = malloc((size_t)n2 * sizeof *keep);
   memcpy(keep, m->x, (size_t)n2 * sizeof *keep);
   shake(s, 1.0);
-  lr_forces(m, &s->mech, &fw, f, s->pol, 32.9);
+  lr_forces(m, &mech, &fw, f, s->pol, 32.9);
   int age = ws.age;
   memset(v, 0, (size_t)n2 * sizeof *v);
   TAP_OK(lr_velocity_wet(&ws, m, fw.edge_u, w, 1, 0.7, f, 1e-10, v) == 0);
@@ -171,7 +173,7 @@ static void test_viscous(void)
   free(exact);
   memcpy(m->x, keep, (size_t)n2 * sizeof *keep);
   free(keep);
-  lr_forces(m, &s->mech, &fw, f, s->pol, 32.9);
+  lr_forces(m, &mech, &fw, f, s->pol, 32.9);
   lr_velocity_dry(m, w, 1, f, vd);
   memset(v, 0, (size_t)n2 * sizeof *v);
   TAP_OK(lr_velocity_wet(&ws, m, fw.edge_u, w, 1, 0, f, 1e-13, v) == 0);
@@ -182,8 +184,8 @@ static void test_viscous(void)
   /* the traction (forces with traction minus without): F_a p_J / n_J from each cell J of a
      vertex, summed here over the cells' vertex lists */
   double *g = calloc((size_t)n2, sizeof *g), *want = calloc((size_t)n2, sizeof *want);
-  lr_forces(m, &s->mech, &fw, f, s->pol, 32.9);
-  lr_forces(m, &s->mech, &fw, g, NULL, 0);
+  lr_forces(m, &mech, &fw, f, s->pol, 32.9);
+  lr_forces(m, &mech, &fw, g, NULL, 0);
   for (int c = 0; c < m->nc; c++)
     for (int j = 0; j < m->cn[c]; j++) {
       int u = m->cv[(size_t)c * LR_MESH_MAXV + j];
@@ -197,7 +199,7 @@ static void test_viscous(void)
   /* a uniformly polarised free tissue (no stiffness, no confinement) moves at v_a = F_a / xi */
   for (int c = 0; c < m->nc; c++)
     s->pol[2 * c] = cos(0.3), s->pol[2 * c + 1] = sin(0.3);
-  lr_mechanics free_tissue = s->mech;
+  lr_mechanics free_tissue = mech;
   free_tissue.k_area = free_tissue.k_perimeter = free_tissue.edge_tension = 0;
   free_tissue.k_confine = free_tissue.k_spread = 0;
   lr_forces(m, &free_tissue, &fw, f, s->pol, 32.9);
@@ -221,13 +223,14 @@ static void test_relaxation(void)
   p.geometry = LR_GEOM_DISK, p.r_out_um = 50, p.v_a_um_per_h = 0, p.dt_h = 0.0002, p.k_area = 1;
   lr_error err;
   lr_sim *s = lr_sim_alloc(&p, 4, &err);
+  lr_mechanics mech = lr_sim_mechanics(s);
   shake(s, 0.3);
-  double e0 = lr_energy(s->mesh, &s->mech), prev = e0;
+  double e0 = lr_energy(s->mesh, &mech), prev = e0;
   int monotone = 1, skipped = 0;
   long t1s = 0, held = 0;
   for (int k = 0; k < 2000; k++) {
     lr_sim_step(s, &err);
-    double e = lr_energy(s->mesh, &s->mech);
+    double e = lr_energy(s->mesh, &mech);
     long now = s->n_t1[0] + s->n_t1[1] + s->n_t1[2] + s->n_t1[3] + s->n_t1[4] + s->holes_closed;
     /* a T1 is a jump between two energy landscapes, and a step the fold guard held back is
        constrained: neither is a step of the gradient flow */
@@ -275,7 +278,9 @@ static void test_stiffest_rate(void)
   lr_mesh_update_topology(m);
   double a0 = 1.5 * sqrt(3) * r * r, w[6];
   s.mesh = m, s.w = w;
-  s.mech = (lr_mechanics){&s.pattern, &a0, 6 * r, k_a, k_p, 0, 0, 0, 0, 0};
+  s.a0 = &a0; /* the mechanics from the parameters: P0 = 6 r, only K_A and K_P */
+  s.p.cell_area_um2 = 1, s.p.shape_index = 6 * r, s.p.k_area = k_a, s.p.k_perimeter = k_p;
+  s.p.edge_tension = s.p.k_confine = s.p.k_spread = s.p.k_short_edge = 0;
   lr_friction_weights(m, w);
   const double etas[2] = {0, 0.2};
   for (int k = 0; k < 2; k++) {
@@ -309,7 +314,10 @@ static void test_stiffest_rate_dense(void)
     a0[c] = 1.1 * lr_mesh_area(m, c), perimeter += lr_mesh_perimeter(m, c) / m->nc;
   lr_friction_weights(m, w);
   s.mesh = m, s.w = w;
-  s.mech = (lr_mechanics){&s.pattern, a0, 3 * perimeter, 0.3, 20, 0, 0, 0, 0, 0};
+  s.a0 = a0; /* P0 = 3 times the mean perimeter: a fluid tissue; only K_A and K_P */
+  s.p.cell_area_um2 = 1, s.p.shape_index = 3 * perimeter, s.p.k_area = 0.3, s.p.k_perimeter = 20;
+  s.p.edge_tension = s.p.k_confine = s.p.k_spread = s.p.k_short_edge = 0;
+  lr_mechanics mech = lr_sim_mechanics(&s);
   int n2 = 2 * m->nv;
   gsl_matrix *h = gsl_matrix_alloc(n2, n2), *a = gsl_matrix_alloc(n2, n2);
   gsl_vector *eval = gsl_vector_alloc(n2);
@@ -319,14 +327,14 @@ static void test_stiffest_rate_dense(void)
   lr_force_work fw = {0};
   for (int j = 0; j < n2; j++) { /* column j of H */
     m->x[j] = x[j] + 1e-5;
-    lr_forces(m, &s.mech, &fw, fp, NULL, 0);
+    lr_forces(m, &mech, &fw, fp, NULL, 0);
     m->x[j] = x[j] - 1e-5;
-    lr_forces(m, &s.mech, &fw, fm, NULL, 0);
+    lr_forces(m, &mech, &fw, fm, NULL, 0);
     m->x[j] = x[j];
     for (int i = 0; i < n2; i++)
       gsl_matrix_set(h, i, j, -(fp[i] - fm[i]) / 2e-5);
   }
-  lr_forces(m, &s.mech, &fw, fp, NULL, 0); /* edge units at the positions */
+  lr_forces(m, &mech, &fw, fp, NULL, 0); /* edge units at the positions */
   int fluid = 0;
   for (int k = 0; k < 2; k++) {
     double eta = k ? 0.2 : 0;
@@ -394,6 +402,7 @@ static void test_stiffest_rate_keeps_run(void)
 static void test_beyond_stability(void)
 {
   lr_sim *s = make(LR_GEOM_DOUBLE, 90, 100, 1, 0);
+  lr_mechanics mech = lr_sim_mechanics(s);
   lr_mesh *m = s->mesh;
   s->p.v_a_um_per_h = 0, s->p.mu_a_per_h = 0; /* passive from here on */
   double lambda = NAN;
@@ -410,7 +419,7 @@ static void test_beyond_stability(void)
   int k = 0;
   for (; k < 200 && !(end > 1e3 * start); k++) {
     memcpy(m->x, x, n2 * sizeof *x);
-    lr_forces(m, &s->mech, &fw, f, NULL, 0);
+    lr_forces(m, &mech, &fw, f, NULL, 0);
     lr_velocity_dry(m, s->w, s->p.xi, f, v);
     if (k == 0)
       start = rms_speed(m, v);
@@ -423,7 +432,7 @@ static void test_beyond_stability(void)
   memcpy(m->x, x0, n2 * sizeof *x0); /* the relaxed tissue again */
   lr_error err;
   s->p.dt_h = dt;
-  double e0 = lr_energy(m, &s->mech);
+  double e0 = lr_energy(m, &mech);
   int st = lr_sim_velocities(s, &err);
   start = rms_speed(m, s->v);
   for (k = 0; k < 400 && !st; k++)
@@ -431,7 +440,7 @@ static void test_beyond_stability(void)
   st = st ? st : lr_sim_velocities(s, &err);
   end = rms_speed(m, s->v);
   printf("# rheo-sim's steps: rms vertex speed %.3g -> %.3g um/h in 400 steps, %ld substeps\n", start, end, s->substeps);
-  double e1 = lr_energy(m, &s->mech);
+  double e1 = lr_energy(m, &mech);
   printf("# energy %.6g -> %.6g\n", e0, e1);
   tap_ok(!st && end < start && e1 < e0, "and the simulator's steps relax the tissue (its speed and energy fall)");
   lr_force_work_free(&fw);
@@ -900,6 +909,24 @@ static void test_margin(void)
          "a cell within its margin (convex, or concave and star-shaped) stays simple (fold guard's skip)");
 }
 
+/* One source for each parameter: a parameter changed in s->p after the allocation acts at the
+   next evaluation. With every force switched off there, nothing moves. */
+static void test_parameters_act(void)
+{
+  lr_sim *s = make(LR_GEOM_DOUBLE, 90, 100, 1, 0.2);
+  lr_error err;
+  s->p.v_a_um_per_h = 0, s->p.k_area = s->p.k_perimeter = s->p.k_confine = s->p.k_spread = 0;
+  s->p.k_contact_per_h = 0;
+  s->evaluated = 0;
+  double vmax = 0;
+  int st = lr_sim_velocities(s, &err);
+  for (int i = 0; i < 2 * s->mesh->nv && !st; i++)
+    if (!lr_mesh_vertex_free(s->mesh, i / 2))
+      vmax = fmax(vmax, fabs(s->v[i]));
+  tap_ok(st == 0 && vmax == 0, "parameters changed after allocation act: no force, no velocity");
+  lr_sim_free(s);
+}
+
 /* Each ring of a double ring turned rigidly at its own rate about its own centre: the ring's
    angular velocity is that rate, whatever the other ring does. */
 static void test_ring_omega(void)
@@ -1040,8 +1067,9 @@ static void test_lists_after_bulk_t1(void)
   size_t n2 = (size_t)m->nv * 2;
   double *f = calloc(n2, sizeof *f), *g = calloc(n2, sizeof *g);
   lr_force_work fresh = {0};
-  lr_forces(m, &s->mech, &s->fw, f, s->pol, 32.9); /* the kept confinement list */
-  lr_forces(m, &s->mech, &fresh, g, s->pol, 32.9);
+  lr_mechanics mech = lr_sim_mechanics(s);
+  lr_forces(m, &mech, &s->fw, f, s->pol, 32.9); /* the kept confinement list */
+  lr_forces(m, &mech, &fresh, g, s->pol, 32.9);
   int same_forces = memcmp(f, g, n2 * sizeof *f) == 0 && !s->fw.stale;
   lr_contact kept = s->contact, built = {.delta = kept.delta, .k = kept.k, .max_move = kept.max_move,
                                          .skin = kept.skin};
@@ -1079,6 +1107,7 @@ int main(void)
   test_stiffest_rate_keeps_run();
   test_beyond_stability();
   test_ring_omega();
+  test_parameters_act();
   test_determinism();
   test_stale_margins(0);
   test_stale_margins(1);

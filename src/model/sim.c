@@ -38,10 +38,24 @@ static void cell_velocities(lr_sim *s)
   }
 }
 
+/* The contact's parameters from s->p; a change rebuilds its pair list (the cut-off depends on
+   them). */
+static void contact_params(lr_sim *s)
+{
+  lr_contact *c = &s->contact;
+  const lr_params *p = &s->p;
+  if (c->delta == p->contact_range_um && c->k == p->k_contact_per_h && c->max_move == p->max_move_um)
+    return;
+  c->delta = p->contact_range_um, c->k = p->k_contact_per_h, c->max_move = p->max_move_um;
+  c->skin = 2 * p->max_move_um; /* rebuilt about every 2 max_move / (v dt) steps */
+  c->stale = 1;
+}
+
 int lr_sim_velocities(lr_sim *s, lr_error *err)
 {
   lr_mesh *m = s->mesh;
-  if (lr_forces(m, &s->mech, &s->fw, s->f, s->active ? s->pol : NULL, s->p.xi * s->p.v_a_um_per_h))
+  lr_mechanics k = lr_sim_mechanics(s);
+  if (lr_forces(m, &k, &s->fw, s->f, s->active ? s->pol : NULL, s->p.xi * s->p.v_a_um_per_h))
     return lr_error_set(err, LR_ENOMEM, "out of memory");
   const double *shape = s->fw.shape;
   for (int c = 0; c < m->nc; c++)
@@ -49,6 +63,7 @@ int lr_sim_velocities(lr_sim *s, lr_error *err)
       return lr_error_set(err, LR_ENUM, "step %ld (t = %.4f h): cell %d is %s (area %g)", s->step,
                           s->t, c, isnan(shape[2 * c]) ? "not a number" : "inverted or of zero area",
                           shape[2 * c]);
+  contact_params(s);
   if (lr_contact_forces(&s->contact, m, s->f, NULL))
     return lr_error_set(err, LR_ENOMEM, "out of memory");
   if (s->p.eta > 0) {
@@ -219,6 +234,13 @@ int lr_sim_step(lr_sim *s, lr_error *err)
   return LR_OK;
 }
 
+lr_mechanics lr_sim_mechanics(const lr_sim *s)
+{
+  const lr_params *p = &s->p;
+  return (lr_mechanics){&s->pattern, s->a0, p->shape_index * sqrt(p->cell_area_um2), p->k_area, p->k_perimeter,
+                        p->edge_tension, p->k_confine, p->k_spread, p->k_short_edge, 0.5 * p->t1_length_um};
+}
+
 double lr_sim_ring_omega(const lr_sim *s, int k)
 {
   const lr_mesh *m = s->mesh;
@@ -357,13 +379,7 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
       s->a0[c] = 0.2 * p->cell_area_um2;
     s->theta[c] = gsl_rng_uniform(s->rng) * 2 * M_PI - M_PI;
   }
-  s->contact.delta = p->contact_range_um;
-  s->contact.k = p->k_contact_per_h;
-  s->contact.max_move = p->max_move_um;
-  s->contact.skin = 2 * p->max_move_um; /* rebuilt about every 2 max_move / (v dt) steps */
-  s->mech = (lr_mechanics){&s->pattern, s->a0, p->shape_index * sqrt(p->cell_area_um2),
-                           p->k_area, p->k_perimeter, p->edge_tension, p->k_confine, p->k_spread,
-                           p->k_short_edge, 0.5 * p->t1_length_um};
+  contact_params(s);
   /* passive relaxation; its rearrangements are not logged */
   s->t = -p->t_relax_h;
   long nrelax = (long)ceil(p->t_relax_h / p->dt_h - 1e-9);

@@ -31,7 +31,6 @@ typedef struct {
   unsigned long seed;
   lr_pattern pattern;
   lr_mesh *mesh;
-  lr_mechanics mech;
   double *a0;       /* nc preferred areas */
   double *theta;    /* nc polarity angles */
   double *pol;      /* 2nc: (cos, sin) of theta, turned with it */
@@ -88,6 +87,10 @@ typedef struct {
    passively for t_relax_h. Same parameters and seed, same bits. */
 lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err);
 void lr_sim_free(lr_sim *s);
+
+/* The mechanics of the current parameters (s->p), cell areas and pattern: built at each force
+   evaluation, so a parameter changed in s->p acts from the next step on. */
+lr_mechanics lr_sim_mechanics(const lr_sim *s);
 
 /* One time step. Fails with the step and cell in err on a blow-up (NaN, an inverted or
    zero-area cell) or a wet solve that does not converge. */

@@ -19,7 +19,8 @@ static int forces_at(probe *p, double h, const double *u, double *f)
   lr_mesh *m = p->s->mesh;
   for (int i = 0; i < 2 * m->nv; i++)
     m->x[i] = p->x[i] + h * u[i];
-  if (lr_forces(m, &p->s->mech, &p->fw, f, NULL, 0))
+  lr_mechanics k = lr_sim_mechanics(p->s);
+  if (lr_forces(m, &k, &p->fw, f, NULL, 0))
     return LR_ENOMEM;
   return lr_contact_forces(&p->contact, m, f, NULL);
 }

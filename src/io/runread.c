@@ -36,14 +36,9 @@ static void *read_all(hid_t f, const char *name, hid_t type, size_t elem, size_t
 static int read_attr(hid_t loc, const char *obj, const char *name, hid_t type, void *out,
                      const char *path, lr_error *err)
 {
-  hid_t a = H5Aopen_by_name(loc, obj, name, H5P_DEFAULT, H5P_DEFAULT);
-  if (a < 0 || H5Aread(a, type, out) < 0) {
-    if (a >= 0)
-      H5Aclose(a);
-    return lr_error_set(err, LR_EINVAL, "%s: missing attribute '%s' of '%s'", path, name, obj);
-  }
-  H5Aclose(a);
-  return LR_OK;
+  return lr_h5_attr(loc, obj, name, type, out)
+             ? lr_error_set(err, LR_EINVAL, "%s: missing attribute '%s' of '%s'", path, name, obj)
+             : LR_OK;
 }
 
 void lr_run_free(lr_run *r)
@@ -58,18 +53,9 @@ void lr_run_free(lr_run *r)
 static int read_string_attr(hid_t f, const char *name, char *out, size_t size, const char *path,
                             lr_error *err)
 {
-  hid_t a = H5Aopen(f, name, H5P_DEFAULT), type = a < 0 ? -1 : H5Aget_type(a);
-  hid_t mem = type < 0 || H5Tget_class(type) != H5T_STRING ? -1 : H5Tcopy(H5T_C_S1);
-  int st = mem < 0 || H5Tget_size(type) >= size || H5Tset_size(mem, size) < 0 || H5Aread(a, mem, out) < 0;
-  if (mem >= 0)
-    H5Tclose(mem);
-  if (type >= 0)
-    H5Tclose(type);
-  if (a >= 0)
-    H5Aclose(a);
-  out[size - 1] = 0;
-  return st ? lr_error_set(err, LR_EINVAL, "%s: missing or too long string attribute '%s' of '/'", path, name)
-            : LR_OK;
+  return lr_h5_attr_string(f, "/", name, out, size)
+             ? lr_error_set(err, LR_EINVAL, "%s: missing or too long string attribute '%s' of '/'", path, name)
+             : LR_OK;
 }
 
 int lr_run_read(const char *path, lr_run *r, lr_error *err)

@@ -164,36 +164,12 @@ int lr_sweep_record_failure(const lr_sweep *sw, const char *dir, int run, const 
   return record_failure(failed, &res, print, err);
 }
 
-static int read_attr(hid_t f, const char *obj, const char *name, hid_t type, void *out)
-{
-  hid_t a = H5Aopen_by_name(f, obj, name, H5P_DEFAULT, H5P_DEFAULT);
-  int st = a < 0 || H5Aread(a, type, out) < 0;
-  if (a >= 0)
-    H5Aclose(a);
-  return st;
-}
-
-static int read_string(hid_t f, const char *obj, const char *name, char *out, size_t len)
-{
-  hid_t a = H5Aopen_by_name(f, obj, name, H5P_DEFAULT, H5P_DEFAULT), t = a < 0 ? -1 : H5Aget_type(a);
-  hid_t mem = t < 0 || H5Tget_class(t) != H5T_STRING ? -1 : H5Tcopy(H5T_C_S1);
-  int st = mem < 0 || H5Tget_size(t) >= len || H5Tset_size(mem, len) < 0 || H5Aread(a, mem, out) < 0;
-  if (mem >= 0)
-    H5Tclose(mem);
-  if (t >= 0)
-    H5Tclose(t);
-  if (a >= 0)
-    H5Aclose(a);
-  out[len - 1] = '\0';
-  return st;
-}
-
 /* The first parameter of the file that differs from p (its name and both values in why);
    0 when all agree. */
 static int differs(hid_t f, const lr_params *p, unsigned long seed, char *why, size_t len)
 {
   unsigned long long fseed;
-  if (read_attr(f, "/", "seed", H5T_NATIVE_ULLONG, &fseed) || fseed != seed) {
+  if (lr_h5_attr(f, "/", "seed", H5T_NATIVE_ULLONG, &fseed) || fseed != seed) {
     snprintf(why, len, "seed %llu in the file, %lu in the sweep", fseed, seed);
     return 1;
   }
@@ -203,11 +179,11 @@ static int differs(hid_t f, const lr_params *p, unsigned long seed, char *why, s
     char *base = (char *)&got + key->offset, text[32];
     int st;
     if (key->type == LR_KEY_REAL)
-      st = read_attr(f, "/parameters", key->name, H5T_NATIVE_DOUBLE, base);
+      st = lr_h5_attr(f, "/parameters", key->name, H5T_NATIVE_DOUBLE, base);
     else if (key->type == LR_KEY_INT)
-      st = read_attr(f, "/parameters", key->name, H5T_NATIVE_INT, base);
+      st = lr_h5_attr(f, "/parameters", key->name, H5T_NATIVE_INT, base);
     else
-      st = read_string(f, "/parameters", key->name, text, sizeof text) ||
+      st = lr_h5_attr_string(f, "/parameters", key->name, text, sizeof text) ||
            lr_paramfile_set_key(key->name, text, &got, NULL);
     char want[64], have[64];
     lr_paramfile_format(p, key, want, sizeof want);
@@ -230,15 +206,15 @@ static int read_run(const char *path, const lr_params *p, unsigned long seed, lr
     return LR_SWEEP_TODO;
   int complete = 0, state = LR_SWEEP_DONE;
   char geometry[16], why[512];
-  if (read_attr(f, "/", "complete", H5T_NATIVE_INT, &complete) || complete != 1 ||
-      read_string(f, "/", "geometry", geometry, sizeof geometry))
+  if (lr_h5_attr(f, "/", "complete", H5T_NATIVE_INT, &complete) || complete != 1 ||
+      lr_h5_attr_string(f, "/", "geometry", geometry, sizeof geometry))
     state = LR_SWEEP_TODO;
   for (int k = 0; state == LR_SWEEP_DONE && k < LR_ANALYSIS_NSUMMARY; k++)
-    if (read_attr(f, "/analysis", lr_analysis_summary_names[k], H5T_NATIVE_DOUBLE, &res->summary[k]))
+    if (lr_h5_attr(f, "/analysis", lr_analysis_summary_names[k], H5T_NATIVE_DOUBLE, &res->summary[k]))
       state = LR_SWEEP_TODO;
   if (state == LR_SWEEP_DONE && differs(f, p, seed, why, sizeof why))
     state = -1, lr_error_set(err, LR_EINVAL, "%s: %s (remove it to run it again)", path, why);
-  if (read_attr(f, "/numerics", "dt_times_stiffest_rate", H5T_NATIVE_DOUBLE, &res->dt_lambda))
+  if (lr_h5_attr(f, "/numerics", "dt_times_stiffest_rate", H5T_NATIVE_DOUBLE, &res->dt_lambda))
     res->dt_lambda = NAN;
   H5Fclose(f);
   H5Eclear2(H5E_DEFAULT);

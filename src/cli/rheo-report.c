@@ -69,7 +69,11 @@ int main(int argc, char **argv)
   optind = 2;
   opterr = 0;
   int c;
+  unsigned char seen[256 + LR_CLI_MAXOPTS] = {0};
+  lr_error err = {""};
   while ((c = getopt_long(argc, argv, ":ho:", longopts, NULL)) != -1) {
+    if (lr_cli_repeated(seen, c, NULL, longopts, &err))
+      return lr_cli_fail(prog, LR_EXIT_USAGE, "%s", err.msg);
     switch (c) {
     case 'd': data = optarg; break;
     case 'o': out = optarg; break;
@@ -78,7 +82,6 @@ int main(int argc, char **argv)
   }
   if (optind != argc)
     return lr_cli_fail(prog, LR_EXIT_USAGE, "unexpected argument '%s'", argv[optind]);
-  lr_error err = {""};
   lr_paper_stats s;
   int st = lr_paperstats_compute(data, &s, &err);
   if (st)
@@ -86,20 +89,20 @@ int main(int argc, char **argv)
   mkdir(out, 0755);
   st = write_both(&s, out, &err);
   if (!st) { /* the tally, verdicts in order of first appearance */
-    const char *seen[16];
+    const char *verdicts[16];
     int count[16], nv = 0;
     for (size_t i = 0; i < s.n; i++) {
       int k = 0;
-      while (k < nv && strcmp(seen[k], s.rows[i].verdict))
+      while (k < nv && strcmp(verdicts[k], s.rows[i].verdict))
         k++;
       if (k == nv && nv < 16)
-        seen[nv] = s.rows[i].verdict, count[nv++] = 0;
+        verdicts[nv] = s.rows[i].verdict, count[nv++] = 0;
       if (k < nv)
         count[k]++;
     }
     fprintf(stderr, "%s: %zu items:", prog, s.n);
     for (int k = 0; k < nv; k++)
-      fprintf(stderr, "%s %d %s", k ? "," : "", count[k], seen[k]);
+      fprintf(stderr, "%s %d %s", k ? "," : "", count[k], verdicts[k]);
     fprintf(stderr, "\n%s: wrote %s/paper-statistics.tsv and %s/paper-statistics.tex\n", prog, out, out);
   }
   lr_paperstats_free(&s);

@@ -41,6 +41,7 @@ src_libliverheo_a_SOURCES = \
 	src/kin/fields.c src/kin/fields.h \
 	src/kin/analysis.c src/kin/analysis.h \
 	src/kin/tracks.c src/kin/tracks.h \
+	src/kin/tracked.c src/kin/tracked.h \
 	src/fit/ringlaw.c src/fit/ringlaw.h \
 	src/fit/nls.c src/fit/nls.h \
 	src/fit/ringfit.c src/fit/ringfit.h \

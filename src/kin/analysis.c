@@ -84,14 +84,8 @@ int lr_analysis_run(const lr_run *r, const lr_analysis_options *o, lr_analysis *
   double tend = r->time[r->nf - 1];
   out->from_h = isnan(o->from_h) ? 0.5 * tend : o->from_h;
   out->to_h = isnan(o->to_h) ? tend : o->to_h;
-  int f0 = -1, f1 = -1;
-  for (int f = 0; f < r->nf; f++)
-    if (r->time[f] >= out->from_h - 1e-9 && r->time[f] <= out->to_h + 1e-9) {
-      if (f0 < 0)
-        f0 = f;
-      f1 = f;
-    }
-  if (f0 < 0 || f1 <= f0)
+  int f0, f1;
+  if (lr_kin_window(r->time, r->nf, out->from_h, out->to_h, &f0, &f1))
     return lr_error_set(err, LR_EINVAL, "the window %g to %g h holds fewer than 2 frames (run: 0 to %g h)",
                         out->from_h, out->to_h, tend);
   int nw = f1 - f0 + 1;

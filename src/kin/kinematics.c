@@ -125,3 +125,15 @@ lr_mode lr_kin_mode(const double *w0, const double *w1, size_t n)
     return s0 != s1 ? LR_MODE_ODR : LR_MODE_SDR;
   return (r0 >= 3 || r1 >= 3) ? LR_MODE_OSCILLATING : LR_MODE_UNSTABLE;
 }
+
+int lr_kin_window(const double *time, int nf, double from, double to, int *f0, int *f1)
+{
+  *f0 = *f1 = -1;
+  for (int f = 0; f < nf; f++)
+    if (time[f] >= from - 1e-9 && time[f] <= to + 1e-9) {
+      if (*f0 < 0)
+        *f0 = f;
+      *f1 = f;
+    }
+  return *f0 >= 0 && *f1 > *f0 ? 0 : -1;
+}

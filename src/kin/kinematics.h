@@ -42,6 +42,9 @@ double lr_kin_elongation(lr_sym2 i);
 double lr_kin_slope(const double *x, const double *y, size_t n, int intercept, double *r2,
                     double *icept);
 
+/* The frames f0..f1 of time[0..nf-1] inside [from, to] (to 1e-9 h); -1 when fewer than two. */
+int lr_kin_window(const double *time, int nf, double from, double to, int *f0, int *f1);
+
 typedef enum { LR_MODE_ODR, LR_MODE_SDR, LR_MODE_UNSTABLE, LR_MODE_OSCILLATING } lr_mode;
 
 const char *lr_mode_name(lr_mode m);

@@ -14,10 +14,10 @@ int lr_analysis_tracked(const char *cells, const char *links, double dt_min, dou
                         const lr_analysis_options *o, lr_analysis *a, lr_error *err)
 {
   lr_tracks t;
+  memset(a, 0, sizeof *a);
   int st = lr_tracks_read(cells, links, dt_min, um_px, &t, err);
   if (st)
     return st;
-  memset(a, 0, sizeof *a);
   a->from_h = isnan(o->from_h) ? t.time[0] : o->from_h;
   a->to_h = isnan(o->to_h) ? t.time[t.nf - 1] : o->to_h;
   int f0, f1;

@@ -50,7 +50,7 @@ static void rate(const char *name, lr_geometry g, double r_out, double eta, doub
   /* three rounds of `steps` steps; the fastest one is reported (the others show the noise of a
      shared machine) */
   double best = INFINITY;
-  long it0 = s->cg_iterations, rel0 = s->relaxations, sub0 = s->substeps, held0 = s->held_moves;
+  long it0 = lr_sim_counts_of(s)->cg_iterations, rel0 = lr_sim_counts_of(s)->relaxations, sub0 = lr_sim_counts_of(s)->substeps, held0 = lr_sim_counts_of(s)->held_moves;
   for (int round = 0; round < 3; round++) {
     double t0 = lr_clock_now();
     for (int k = 0; k < steps; k++)
@@ -70,9 +70,9 @@ static void rate(const char *name, lr_geometry g, double r_out, double eta, doub
   printf("%-24s %-3s dt %.4f h %6d cells %6d steps %6.3f s %9.3g cell-steps/s %5.1f CG it/step %6.1f relaxed/step %5.2f substeps/step "
          "%6.3f held/cell-step  dt lambda_max %s  peak RSS %.0f MB\n",
          name, eta > 0 ? "wet" : "dry", p.dt_h, s->mesh->nc, steps, best, (double)s->mesh->nc * steps / best,
-         (double)(s->cg_iterations - it0) / (3.0 * steps), (double)(s->relaxations - rel0) / (3.0 * steps),
-         (double)(s->substeps - sub0) / (3.0 * steps),
-         (double)(s->held_moves - held0) / (3.0 * steps * s->mesh->nc), stability, peak_mb());
+         (double)(lr_sim_counts_of(s)->cg_iterations - it0) / (3.0 * steps), (double)(lr_sim_counts_of(s)->relaxations - rel0) / (3.0 * steps),
+         (double)(lr_sim_counts_of(s)->substeps - sub0) / (3.0 * steps),
+         (double)(lr_sim_counts_of(s)->held_moves - held0) / (3.0 * steps * s->mesh->nc), stability, peak_mb());
   lr_sim_free(s);
 }
 
@@ -113,7 +113,7 @@ int main(void)
     printf("48 h double ring: %s\n", err.msg);
   else
     printf("48 h WT double ring (wet, %d cells, %ld steps, %ld frames): %.2f s wall, %ld substeps, dt lambda_max %.2f at the end\n",
-           s->mesh->nc, n, n / every + 1, lr_clock_now() - t0, s->substeps, p.dt_h * s->stiffest_rate);
+           s->mesh->nc, n, n / every + 1, lr_clock_now() - t0, lr_sim_counts_of(s)->substeps, p.dt_h * s->stiffest_rate);
   lr_sim_free(s);
   return 0;
 }

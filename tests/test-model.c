@@ -231,14 +231,14 @@ static void test_relaxation(void)
   for (int k = 0; k < 2000; k++) {
     lr_sim_step(s, &err);
     double e = lr_energy(s->mesh, &mech);
-    long now = s->n_t1[0] + s->n_t1[1] + s->n_t1[2] + s->n_t1[3] + s->n_t1[4] + s->holes_closed;
+    long now = s->count.n_t1[0] + s->count.n_t1[1] + s->count.n_t1[2] + s->count.n_t1[3] + s->count.n_t1[4] + s->count.holes_closed;
     /* a T1 is a jump between two energy landscapes, and a step the fold guard held back is
        constrained: neither is a step of the gradient flow */
-    if (now != t1s || s->held_moves != held)
+    if (now != t1s || s->count.held_moves != held)
       skipped++;
     else
       monotone &= e <= prev * (1 + 1e-12);
-    t1s = now, held = s->held_moves;
+    t1s = now, held = s->count.held_moves;
     prev = e;
   }
   printf("# %d of 2000 steps had a T1 or held moves and were not compared\n", skipped);
@@ -439,7 +439,7 @@ static void test_beyond_stability(void)
     st = lr_sim_step(s, &err);
   st = st ? st : lr_sim_velocities(s, &err);
   end = rms_speed(m, s->v);
-  printf("# rheo-sim's steps: rms vertex speed %.3g -> %.3g um/h in 400 steps, %ld substeps\n", start, end, s->substeps);
+  printf("# rheo-sim's steps: rms vertex speed %.3g -> %.3g um/h in 400 steps, %ld substeps\n", start, end, s->count.substeps);
   double e1 = lr_energy(m, &mech);
   printf("# energy %.6g -> %.6g\n", e0, e1);
   tap_ok(!st && end < start && e1 < e0, "and the simulator's steps relax the tissue (its speed and energy fall)");
@@ -515,7 +515,7 @@ static long most_held_in_an_hour(lr_sim *s, int hours, double *shortest)
   int nc = s->mesh->nc;
   *shortest = INFINITY;
   for (int hour = 0; hour < hours; hour++) {
-    long held0 = s->held_moves;
+    long held0 = s->count.held_moves;
     for (long k = steps; k > 0; k--)
       if (lr_sim_step(s, &err)) {
         printf("# %s\n", err.msg);
@@ -527,7 +527,7 @@ static long most_held_in_an_hour(lr_sim *s, int hours, double *shortest)
     }
     for (int e = 0; e < s->mesh->ne; e++)
       *shortest = fmin(*shortest, s->fw.edge_len[e]);
-    most = s->held_moves - held0 > most ? s->held_moves - held0 : most;
+    most = s->count.held_moves - held0 > most ? s->count.held_moves - held0 : most;
   }
   return most;
 }
@@ -550,7 +550,7 @@ static void test_collapsed_notch(void)
   double shortest = 0;
   long steps = lrint(1 / p.dt_h), most = s ? most_held_in_an_hour(s, 40, &shortest) : -1;
   printf("# shortest edge at the hourly checks %.3g um, %ld held moves (at most %ld in an hour of %ld "
-         "steps), %ld holes closed\n", shortest, s ? s->held_moves : -1, most, steps, s ? s->holes_closed : -1);
+         "steps), %ld holes closed\n", shortest, s ? s->count.held_moves : -1, most, steps, s ? s->count.holes_closed : -1);
   tap_ok(most >= 0 && shortest >= p.t1_length_um / 8 && most <= 2 * steps,
          "a faster double ring keeps no collapsed edge at its notch (40 h) and no stalled corner");
   lr_sim_free(s);
@@ -570,8 +570,8 @@ static void test_notch_closes(void)
   lr_sim *s = lr_sim_alloc(&p, 1, &err);
   double shortest = 0;
   long steps = lrint(1 / p.dt_h), most = s ? most_held_in_an_hour(s, 12, &shortest) : -1;
-  printf("# %ld held moves in 12 h (at most %ld in an hour), %ld joins\n", s ? s->held_moves : -1, most,
-         s ? s->n_t1[LR_T1_JOIN] : -1);
+  printf("# %ld held moves in 12 h (at most %ld in an hour), %ld joins\n", s ? s->count.held_moves : -1, most,
+         s ? s->count.n_t1[LR_T1_JOIN] : -1);
   tap_ok(most >= 0 && most <= 2 * steps,
          "the pressed notch of a fluid fast tissue closes: no stalled sides, a valid mesh every hour");
   lr_sim_free(s);
@@ -611,13 +611,13 @@ static void test_long_run(int rough)
     }
   }
   free(w);
-  long n = s->n_t1[0] + s->n_t1[1] + s->n_t1[2];
+  long n = s->count.n_t1[0] + s->count.n_t1[1] + s->count.n_t1[2];
   printf("# 8 h double ring%s: T1 bulk %ld, detach %ld, join %ld; zips %ld, splits %ld, holes closed %ld; "
-         "%ld held moves\n", what, s->n_t1[0], s->n_t1[1], s->n_t1[2], s->n_t1[LR_T1_ZIP],
-         s->n_t1[LR_T1_SPLIT], s->holes_closed, s->held_moves);
+         "%ld held moves\n", what, s->count.n_t1[0], s->count.n_t1[1], s->count.n_t1[2], s->count.n_t1[LR_T1_ZIP],
+         s->count.n_t1[LR_T1_SPLIT], s->count.holes_closed, s->count.held_moves);
   char name[160];
   snprintf(name, sizeof name, "vertex count: two more a zip, two fewer a split or a closed hole%s", what);
-  tap_ok(live_vertices(s->mesh) == live0 + 2 * (s->n_t1[LR_T1_ZIP] - s->n_t1[LR_T1_SPLIT] - s->holes_closed), name);
+  tap_ok(live_vertices(s->mesh) == live0 + 2 * (s->count.n_t1[LR_T1_ZIP] - s->count.n_t1[LR_T1_SPLIT] - s->count.holes_closed), name);
   snprintf(name, sizeof name, "mesh invariants hold every 0.2 h over 8 h of a double ring%s", what);
   tap_ok(ok && checks == 40, name);
   snprintf(name, sizeof name, "friction weights updated after each change equal fresh ones%s", what);
@@ -625,11 +625,11 @@ static void test_long_run(int rough)
   snprintf(name, sizeof name, "cell count conserved%s", what);
   tap_ok(s->mesh->nc == nc, name);
   if (rough) {
-    tap_ok(s->n_t1[LR_T1_ZIP] > 0 && s->n_t1[LR_T1_SPLIT] > 0 && s->holes_closed > 0,
+    tap_ok(s->count.n_t1[LR_T1_ZIP] > 0 && s->count.n_t1[LR_T1_SPLIT] > 0 && s->count.holes_closed > 0,
            "zips, splits and closing holes all happened (soft, no spreading)");
   } else {
     tap_ok(n > 0, "topological changes happened");
-    tap_ok(s->held_moves == 0, "the fold guard never held a vertex (default parameters)");
+    tap_ok(s->count.held_moves == 0, "the fold guard never held a vertex (default parameters)");
   }
   lr_sim_free(s);
 }
@@ -1021,9 +1021,9 @@ static void test_margins_after_t1(void)
   for (int j = 0; j < 2; j++)
     lr_cell_margin(m, cells[j], &s->margin[cells[j]]);
   int valid_before = s->margin[cells[0]] > 0 && s->margin[cells[1]] > 0;
-  long t1s = s->n_t1[0];
+  long t1s = s->count.n_t1[0];
   lr_remodel(s, 0);
-  tap_ok(valid_before && s->n_t1[0] == t1s + 1 && s->margin[cells[0]] == -INFINITY &&
+  tap_ok(valid_before && s->count.n_t1[0] == t1s + 1 && s->margin[cells[0]] == -INFINITY &&
              s->margin[cells[1]] == -INFINITY,
          "after a T1 the changed cells' margins are void (the fold guard checks them)");
   lr_sim_free(s);
@@ -1059,11 +1059,11 @@ static void test_lists_after_bulk_t1(void)
   }
   lr_sim_velocities(s, &err); /* builds both lists */
   long before[5], builds = s->contact.builds;
-  memcpy(before, s->n_t1, sizeof before);
+  memcpy(before, s->count.n_t1, sizeof before);
   lr_remodel(s, 0);
-  int flipped = s->n_t1[0] > before[0]; /* and nothing on the tissue edge */
+  int flipped = s->count.n_t1[0] > before[0]; /* and nothing on the tissue edge */
   for (int kind = 1; kind < 5; kind++)
-    flipped &= s->n_t1[kind] == before[kind];
+    flipped &= s->count.n_t1[kind] == before[kind];
   size_t n2 = (size_t)m->nv * 2;
   double *f = calloc(n2, sizeof *f), *g = calloc(n2, sizeof *g);
   lr_force_work fresh = {0};

@@ -178,15 +178,15 @@ int main(int argc, char **argv)
   if (!st) {
     /* warnings even with --quiet; the summary only without */
     char warning[LR_ERRLEN];
+    const lr_sim_counts *n = lr_sim_counts_of(s);
     if (!quiet)
       fprintf(stderr, "%s: %d cells, %ld steps in %.2f s; T1s bulk %ld, detach %ld, join %ld "
                       "(%ld refused); zips %ld, splits %ld, holes closed %ld; %ld substeps, %ld capped "
                       "and %ld held moves; %.1f CG iterations and %.0f local relaxations a step; "
                       "stiffest mode at the end %.0f /h, dt times it %.2f (stable below 2)\n",
-              prog, s->mesh->nc, nsteps, lr_clock_now() - t0, s->n_t1[0], s->n_t1[1], s->n_t1[2],
-              s->refused_t1, s->n_t1[LR_T1_ZIP], s->n_t1[LR_T1_SPLIT], s->holes_closed,
-              s->substeps, s->capped_moves, s->held_moves,
-              (double)s->cg_iterations / (nsteps + 1), (double)s->relaxations / (nsteps + 1),
+              prog, s->mesh->nc, nsteps, lr_clock_now() - t0, n->n_t1[0], n->n_t1[1], n->n_t1[2], n->refused_t1,
+              n->n_t1[LR_T1_ZIP], n->n_t1[LR_T1_SPLIT], n->holes_closed, n->substeps, n->capped_moves,
+              n->held_moves, (double)n->cg_iterations / (nsteps + 1), (double)n->relaxations / (nsteps + 1),
               s->stiffest_rate, s->stiffest_rate * p.dt_h);
     if (lr_sim_run_warning(s, warning, sizeof warning))
       fprintf(stderr, "%s: warning: %s\n", prog, warning);

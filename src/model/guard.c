@@ -88,7 +88,7 @@ int lr_guard_folds(lr_sim *s, lr_error *err)
         requeue(s, vs[j], next, &nnext);
       }
       if (s->active)
-        s->held_moves += 3;
+        s->count.held_moves += 3;
     }
     for (int i = 0; i < nlist; i++) {
       int c = list[i];
@@ -105,7 +105,7 @@ int lr_guard_folds(lr_sim *s, lr_error *err)
           x[0] = x0[0] + keep * (x[0] - x0[0]);
           x[1] = x0[1] + keep * (x[1] - x0[1]);
           if (keep == 0)
-            s->held[v] = 1, s->held_moves += s->active;
+            s->held[v] = 1, s->count.held_moves += s->active;
           requeue(s, v, next, &nnext);
         }
       }

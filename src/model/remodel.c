@@ -91,7 +91,7 @@ static int record(lr_sim *s, const int faces[4], const lr_t1 *t1)
   birth(s, t1);
   if (!s->active)
     return LR_OK;
-  s->n_t1[t1->kind]++;
+  s->count.n_t1[t1->kind]++;
   return log_event(s, t1);
 }
 
@@ -124,7 +124,7 @@ static int close_notch(lr_sim *s, int left, int a, int b, int *changed)
     return LR_OK;
   lr_t1_refusal why = lr_topo_t1(m, a, b, s->p.t1_length_um * s->p.t1_new_factor, &t1);
   if (why != LR_T1_OK) {
-    s->refused_t1++, s->refused_by[why]++;
+    s->count.refused_t1++, s->count.refused_by[why]++;
     return LR_OK;
   }
   *changed = 1;
@@ -162,14 +162,14 @@ static int do_zips(lr_sim *s, int *changed)
       continue;
     }
     if (why == LR_T1_FULL && s->active) /* no spare vertex slot, or a cell would be too long */
-      s->refused_t1++, s->refused_by[LR_T1_FULL]++;
+      s->count.refused_t1++, s->count.refused_by[LR_T1_FULL]++;
     if (why != LR_T1_OK)
       continue;
     touch(s, cells, 4);
     for (int k = 0; k < 2; k++) /* the junctions (v, n1) and (v, n2) */
       s->partner[z[k].vb] = v, s->born[z[k].vb] = s->t;
     if (s->active) {
-      s->n_t1[LR_T1_ZIP]++;
+      s->count.n_t1[LR_T1_ZIP]++;
       if (log_event(s, &z[0]) || log_event(s, &z[1]))
         return LR_ENOMEM;
     }
@@ -210,7 +210,7 @@ static void close_holes(lr_sim *s, int *changed)
       continue;
     touch(s, cells, 3);
     s->edge_next[a] = s->edge_next[b] = s->edge_next[c] = -1;
-    s->holes_closed++;
+    s->count.holes_closed++;
     *changed = 1;
   }
   for (int i = 0; i < nstart; i++)
@@ -250,8 +250,8 @@ int lr_remodel(lr_sim *s, double moved)
     if (touched_any(s, faces, 4))
       continue;
     if (len2 >= l2 / 16 && wound(s, e.left, e.a, e.b)) { /* a collapsed edge detaches: held, it stalls */
-      s->refused_t1++;
-      s->refused_by[0]++;
+      s->count.refused_t1++;
+      s->count.refused_by[0]++;
       continue;
     }
     lr_t1 t1;
@@ -259,8 +259,8 @@ int lr_remodel(lr_sim *s, double moved)
     if (why == LR_T1_SPLITS_TISSUE) /* a junction between two parts of the edge: cut it */
       why = lr_topo_split(m, e.a, e.b, &t1);
     if (why != LR_T1_OK) {
-      s->refused_t1++;
-      s->refused_by[why]++;
+      s->count.refused_t1++;
+      s->count.refused_by[why]++;
       continue;
     }
     changed = 1;

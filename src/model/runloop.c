@@ -46,14 +46,14 @@ int lr_sim_run_warning(const lr_sim *s, char *buf, size_t len)
     snprintf(buf, len, "the stiffest mode at the end relaxes %.0f times faster than the step "
                        "(lambda = %.3g /h): a near-degenerate edge or corner, not the time step; "
                        "with %ld held and %ld capped moves, trust the late frames less%s",
-             dt_rate, s->stiffest_rate, s->held_moves, s->capped_moves,
+             dt_rate, s->stiffest_rate, lr_sim_counts_of(s)->held_moves, lr_sim_counts_of(s)->capped_moves,
              s->p.k_short_edge > 0 ? "" : " (k_short_edge_per_h = 300 keeps edges whose T1 is refused from collapsing)");
     return 1;
   }
   if (dt_rate > 2) { /* the run leant on its halved steps */
     snprintf(buf, len, "dt_h = %g is past explicit Euler's stability limit for the stiffest mode at "
                        "the end (2 / lambda = %.2g h; %ld substeps kept the run bounded): use dt_h <= %.2g",
-             s->p.dt_h, 2 / s->stiffest_rate, s->substeps, 1.5 / s->stiffest_rate);
+             s->p.dt_h, 2 / s->stiffest_rate, lr_sim_counts_of(s)->substeps, 1.5 / s->stiffest_rate);
     return 1;
   }
   return 0;

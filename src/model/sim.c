@@ -75,8 +75,8 @@ int lr_sim_velocities(lr_sim *s, lr_error *err)
       lr_v2_set(guess, i, 3 * (lr_v2_get(s->v, i) - lr_v2_get(s->v_prev, i)) + lr_v2_get(guess, i));
     s->v_prev2 = s->v_prev, s->v_prev = s->v, s->v = guess;
     int st = lr_velocity_wet(&s->wet, m, s->fw.edge_u, s->w, s->p.xi, s->p.eta, s->f, s->p.cg_tol, s->v);
-    s->cg_iterations += s->wet.iterations;
-    s->relaxations += s->wet.relaxed;
+    s->count.cg_iterations += s->wet.iterations;
+    s->count.relaxations += s->wet.relaxed;
     if (st)
       return lr_error_set(err, LR_ENUM, "step %ld (t = %.4f h): the wet solve %s (residual %g)",
                           s->step, s->t, st == LR_ENOMEM ? "ran out of memory" : "did not converge",
@@ -159,7 +159,7 @@ static int advance(lr_sim *s, double h, lr_error *err)
       double d = sqrt(d2);
       dx *= cap / d, d2 = cap * cap;
       if (s->active)
-        s->capped_moves++;
+        s->count.capped_moves++;
     }
     moved2 = d2 > moved2 ? d2 : moved2;
     s->move2[i] = d2;
@@ -228,7 +228,7 @@ int lr_sim_step(lr_sim *s, lr_error *err)
       return st;
   }
   if (s->active)
-    s->substeps += n - 1;
+    s->count.substeps += n - 1;
   s->step++;
   s->t = s->active ? s->step * dt : t0 + dt;
   return LR_OK;
@@ -260,6 +260,8 @@ double lr_sim_ring_omega(const lr_sim *s, int k)
   }
   return n ? sum / n : NAN;
 }
+
+const lr_sim_counts *lr_sim_counts_of(const lr_sim *s) { return &s->count; }
 
 void lr_sim_clear_events(lr_sim *s) { s->nevents = 0; }
 
@@ -399,14 +401,6 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
   s->active = 1;
   s->t = 0;
   s->step = 0;
-  s->capped_moves = 0;
-  s->substeps = 0;
-  s->held_moves = 0;
-  s->refused_t1 = 0;
-  memset(s->refused_by, 0, sizeof s->refused_by);
-  s->cg_iterations = 0;
-  s->relaxations = 0;
-  memset(s->n_t1, 0, sizeof s->n_t1);
-  s->holes_closed = 0;
+  memset(&s->count, 0, sizeof s->count); /* t = 0: the relaxation is not counted */
   return s;
 }

@@ -23,6 +23,21 @@ typedef struct {
   double center[8]; /* lost_a, lost_b, gained_a, gained_b: x, y each */
 } lr_event;
 
+/* What a run did since t = 0: its topological changes and how hard the integration worked (the
+   run file's /numerics and rheo-sim's summary). */
+typedef struct {
+  long n_t1[5];       /* by lr_t1_kind (a zip counts once) */
+  long holes_closed;
+  long refused_t1;
+  long refused_by[6]; /* by lr_t1_refusal; [0]: detachments that would wound the tissue */
+  long capped_moves;
+  long substeps;      /* extra substeps: halved steps where a vertex's oscillation grew, and
+                         substeps where one oscillated beyond the cap */
+  long held_moves;    /* vertices held back because their move would fold a cell */
+  long cg_iterations;
+  long relaxations;   /* local relaxations of the wet solves (vertices) */
+} lr_sim_counts;
+
 #define LR_MAX_SUBSTEPS 64 /* most substeps one step is split into */
 #define LR_FLIPS_UNSTABLE 4 /* flips (see lr_sim) that mark a vertex oscillating unstably */
 
@@ -68,17 +83,8 @@ typedef struct {
   int active;       /* 0 during the passive relaxation */
   lr_event *events;
   int nevents, cap_events;
-  long n_t1[5];     /* counts by lr_t1_kind since t = 0 (a zip counts once) */
-  long holes_closed;
   int holes_seen;   /* three-edge holes open after the last hole search */
-  long refused_t1;
-  long refused_by[6]; /* by lr_t1_refusal; [0]: detachments that would wound the tissue */
-  long capped_moves;
-  long substeps;    /* extra substeps: halved steps where a vertex's oscillation grew, and
-                       substeps where one oscillated beyond the cap */
-  long held_moves;  /* vertices held back because their move would fold a cell */
-  long cg_iterations;
-  long relaxations;  /* local relaxations of the wet solves (vertices) */
+  lr_sim_counts count; /* what the run did since t = 0 (read it with lr_sim_counts_of) */
   double stiffest_rate; /* 1/h, the stiffest mode's relaxation rate where the caller measured it
                            (lr_stiffest_rate, the run file's /numerics); NaN until then */
 } lr_sim;
@@ -103,6 +109,9 @@ int lr_sim_velocities(lr_sim *s, lr_error *err);
 /* Angular velocity (rad/h) of ring k about its centre: mean over its cells of
    (r - c) x v / |r - c|^2, r the cell centre and v the cell velocity. */
 double lr_sim_ring_omega(const lr_sim *s, int k);
+
+/* The run's counts so far. */
+const lr_sim_counts *lr_sim_counts_of(const lr_sim *s);
 
 /* Removes the logged events (after they were written). */
 void lr_sim_clear_events(lr_sim *s);

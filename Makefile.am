@@ -47,6 +47,8 @@ src_libliverheo_a_SOURCES = \
 	src/fit/ringfit.c src/fit/ringfit.h \
 	src/fit/synth.c src/fit/synth.h \
 	src/report/paperstats.c src/report/paperstats.h \
+	src/report/plot.c src/report/plot.h \
+	src/report/sweepreport.c src/report/sweepreport.h \
 	src/sweep/sweepfile.c src/sweep/sweepfile.h \
 	src/sweep/sweeprun.c src/sweep/sweeprun.h \
 	src/sweep/sweeptable.c src/sweep/sweeptable.h \

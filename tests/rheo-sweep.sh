@@ -123,6 +123,31 @@ close "point 1: ODR fraction sd as rheo-stats fraction" "$(field "$tmp/j1/points
 check "rheo-stats ttest reads summary.tsv as it is" \
   "$bin/rheo-stats" ttest "$tmp/j1/summary.tsv" --value v_mean --by point --groups 0,1
 
+# the sweep's report: its numbers against rheo-stats on summary.tsv, its figures rendered
+"$bin/rheo-report" sweep "$tmp/j1" --out "$tmp/rep" 2> "$tmp/rep.err"
+"$bin/rheo-stats" describe "$tmp/j1/summary.tsv" --value tau_min --by mode 2>/dev/null > "$tmp/dm.tsv"
+want=$(awk -F'\t' '$1 == "ODR" { print $3 }' "$tmp/dm.tsv")
+got=$(awk -F'\t' '$1 == "tau_min" { print $3 }' "$tmp/rep/sweep-table.tsv")
+close "report: ODR tau mean as rheo-stats describe --by mode" "$got" "$want" 1e-9
+"$bin/rheo-stats" fraction "$tmp/j1/summary.tsv" --value mode --count ODR > "$tmp/share.tsv"
+got=$(awk -F'\t' '$1 == "ODR share" { print $3 }' "$tmp/rep/sweep-table.tsv")
+close "report: the ODR share as rheo-stats fraction --count ODR" "$got" "$(field "$tmp/share.tsv" 1 fraction)" 1e-12
+check "report: a standalone LaTeX document with a booktabs table" \
+  sh -c "grep -q 'documentclass' '$tmp/rep/sweep-table.tex' && grep -q 'toprule' '$tmp/rep/sweep-table.tex'"
+for fig in tau-by-mode omega-over-time maxwell; do
+  check "report: $fig.gp and $fig.dat" test -s "$tmp/rep/$fig.gp" -a -s "$tmp/rep/$fig.dat"
+  if command -v gnuplot >/dev/null; then
+    check "report: $fig.png rendered" sh -c "head -c 4 '$tmp/rep/$fig.png' | grep -q PNG"
+  else
+    echo "ok $((n = n + 1)) - report: $fig.png rendered # SKIP no gnuplot"
+  fi
+done
+mkdir "$tmp/nognuplot"
+for p in sh awk sed grep cat head; do ln -s "$(command -v $p)" "$tmp/nognuplot/$p"; done
+PATH="$tmp/nognuplot" "$bin/rheo-report" sweep "$tmp/j1" --out "$tmp/rep2" 2> "$tmp/rep2.err"; rc=$?
+check "report without gnuplot: exit 0, the scripts written, one line says so" \
+  sh -c "[ $rc -eq 0 ] && [ -s '$tmp/rep2/maxwell.gp' ] && grep -q 'gnuplot is not installed' '$tmp/rep2.err'"
+
 # usage and sweep-file errors
 fails "no -o" "give the output directory" "$bin/rheo-sweep" "$smoke"
 fails "--jobs 0" "option --jobs" "$bin/rheo-sweep" "$smoke" -o "$tmp/x" --jobs 0

@@ -1,15 +1,20 @@
 /* rheo-report: generated tables and figures. `paper-stats` recomputes the paper's reported
-   statistics from data/paper and writes paper-statistics.tsv and .tex. */
+   statistics from data/paper and writes paper-statistics.tsv and .tex; `sweep` reports a
+   rheo-sweep output directory as a table and gnuplot figures. */
 #include "config.h"
 
 #include "cli/common.h"
 #include "io/atomic.h"
 #include "report/paperstats.h"
+#include "report/plot.h"
+#include "report/sweepreport.h"
 
+#include <errno.h>
 #include <getopt.h>
 #include <stdio.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 static const char *prog = "rheo-report";
 
@@ -17,10 +22,17 @@ static void usage(FILE *fp)
 {
   fprintf(fp,
     "Usage: rheo-report paper-stats [--data DIR] [--out DIR]\n"
+    "       rheo-report sweep SWEEP_DIR [--out DIR]\n"
     "Recomputes every statistic the paper reports from the summaries it prints (DIR/groups.tsv,\n"
     "pooled.tsv, tests.tsv, fractions.tsv, fits.tsv) and writes OUT/paper-statistics.tsv and\n"
     "OUT/paper-statistics.tex: reported value, recomputed value, test used and a verdict\n"
     "(reproduced / within rounding / not reproducible from the summaries / ...).\n"
+    "\n"
+    "sweep reads a rheo-sweep output directory (summary.tsv, runs/) and writes OUT/sweep-table.tsv,\n"
+    "OUT/sweep-table.tex (standalone LaTeX, booktabs: ODR against SDR, Welch's test, the ODR share)\n"
+    "and gnuplot figures, each NAME.gp with NAME.dat, rendered to NAME.png when gnuplot is\n"
+    "installed: tau-by-mode, omega-over-time (an ODR and an SDR run), maxwell (strain against\n"
+    "rearrangement rate with tau). Without gnuplot the scripts are written and a line says so.\n"
     "\n"
     "  --data DIR   the paper's numbers (default: " DATADIR_DEFAULT ")\n"
     "  --out DIR    where to write (default: reports)\n"
@@ -50,6 +62,35 @@ static int write_both(const lr_paper_stats *s, const char *outdir, lr_error *err
   return lr_atomic_commit(&b, err);
 }
 
+/* rheo-report sweep: the table and the figures, rendered where gnuplot is. */
+static int report_sweep(const char *dir, const char *out)
+{
+  lr_error err = {""};
+  lr_sweep_report rep;
+  if (mkdir(out, 0755) && errno != EEXIST)
+    return lr_cli_fail(prog, LR_EXIT_IO, "%s: cannot create the directory: %s", out, strerror(errno));
+  int st = lr_sweep_report_write(dir, out, &rep, &err);
+  if (st)
+    return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
+  int rendered = 0, missing = 0;
+  for (const char *const *name = lr_sweep_report_figures; *name; name++) {
+    char gp[4200], why[LR_ERRLEN];
+    snprintf(gp, sizeof gp, "%s/%s.gp", out, *name);
+    if (access(gp, F_OK))
+      continue; /* no run to draw it from */
+    int r = missing ? 1 : lr_plot_render(out, *name, why, sizeof why);
+    if (r < 0)
+      return lr_cli_fail(prog, LR_EXIT_IO, "%s", why);
+    if (r > 0 && !missing++)
+      fprintf(stderr, "%s: %s\n", prog, why);
+    rendered += r == 0;
+  }
+  fprintf(stderr, "%s: %zu runs (%zu ok, %zu ODR): wrote %s/sweep-table.tsv, %s/sweep-table.tex and %d figure%s "
+                  "(PNG)%s\n", prog, rep.runs, rep.ok, rep.odr, out, out, rendered, rendered == 1 ? "" : "s",
+          missing ? "; the gnuplot scripts are there to render" : "");
+  return LR_EXIT_OK;
+}
+
 int main(int argc, char **argv)
 {
   lr_cli_init();
@@ -64,7 +105,8 @@ int main(int argc, char **argv)
     return puts(PACKAGE_STRING), LR_EXIT_OK;
   if (argc < 2)
     return usage(stderr), LR_EXIT_USAGE;
-  if (strcmp(argv[1], "paper-stats") != 0)
+  int sweep = strcmp(argv[1], "sweep") == 0;
+  if (strcmp(argv[1], "paper-stats") != 0 && !sweep)
     return lr_cli_fail(prog, LR_EXIT_USAGE, "unknown command '%s' (try --help)", argv[1]);
   optind = 2;
   opterr = 0;
@@ -80,6 +122,9 @@ int main(int argc, char **argv)
     default: return lr_cli_standard_option(prog, c, argv, usage);
     }
   }
+  if (sweep)
+    return argc - optind == 1 ? report_sweep(argv[optind], out)
+                              : lr_cli_fail(prog, LR_EXIT_USAGE, "sweep needs one SWEEP_DIR (try --help)");
   if (optind != argc)
     return lr_cli_fail(prog, LR_EXIT_USAGE, "unexpected argument '%s'", argv[optind]);
   lr_paper_stats s;

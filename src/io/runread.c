@@ -165,3 +165,19 @@ int lr_run_write_analysis(const char *path, const char *const *names, const doub
   H5Eclear2(H5E_DEFAULT); /* the library's record of a failure, freed */
   return st ? lr_error_set(err, LR_EIO, "%s: cannot write the analysis group", path) : LR_OK;
 }
+
+int lr_run_read_fields(const char *path, double **rows, int *nrows, lr_error *err)
+{
+  *rows = NULL, *nrows = 0;
+  lr_h5_setup();
+  hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0)
+    return lr_error_set(err, LR_EIO, "%s: cannot open the run file", path);
+  size_t n = 0;
+  *rows = read_all(f, "/analysis/fields", H5T_NATIVE_DOUBLE, sizeof(double), &n, path, err);
+  H5Fclose(f);
+  if (!*rows)
+    return LR_EINVAL;
+  *nrows = (int)(n / 7);
+  return LR_OK;
+}

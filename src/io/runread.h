@@ -36,4 +36,7 @@ void lr_run_free(lr_run *run);
 int lr_run_write_analysis(const char *path, const char *const *names, const double *values, int n,
                           const double *fields, int rows, int cols, lr_error *err);
 
+/* Reads /analysis/fields (rows x 7, as lr_run_write_analysis wrote them) into a new array. */
+int lr_run_read_fields(const char *path, double **rows, int *nrows, lr_error *err);
+
 #endif

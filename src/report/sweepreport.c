@@ -1,0 +1,341 @@
+/* A sweep's report: a table of ODR against SDR and three figures, from DIR/summary.tsv and the
+   run files. */
+#include "report/sweepreport.h"
+
+#include "io/atomic.h"
+#include "io/format.h"
+#include "io/runread.h"
+#include "io/table.h"
+#include "report/plot.h"
+#include "stats/describe.h"
+#include "stats/fraction.h"
+#include "stats/ttest.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const char *const modes[2] = {"ODR", "SDR"};
+static const struct {
+  const char *col, *label, *unit;
+} quantities[] = {{"v_mean", "velocity", "um/h"},
+                  {"tau_min", "tau", "min"},
+                  {"tau_r2", "R^2 of the Maxwell fit", "-"},
+                  {"elongation", "elongation", "-"}};
+enum { NQ = 4 };
+
+/* The summary table's columns that the report reads. */
+typedef struct {
+  lr_table *t;
+  size_t run_id, status, mode, q[NQ];
+} summary;
+
+static int read_summary(const char *dir, summary *s, lr_error *err)
+{
+  char path[4200];
+  snprintf(path, sizeof path, "%s/summary.tsv", dir);
+  int st = lr_table_read(path, &s->t, err);
+  if (st)
+    return st;
+  if (lr_table_column(s->t, "run_id", &s->run_id, err) || lr_table_column(s->t, "status", &s->status, err) ||
+      lr_table_column(s->t, "mode", &s->mode, err))
+    return LR_EINVAL;
+  for (int q = 0; q < NQ; q++)
+    if (lr_table_column(s->t, quantities[q].col, &s->q[q], err))
+      return LR_EINVAL;
+  return LR_OK;
+}
+
+/* The finite values of quantity q over the ok runs of mode m. */
+static size_t values(const summary *s, int q, const char *m, double *x)
+{
+  size_t n = 0;
+  for (size_t r = 0; r < lr_table_nrows(s->t); r++) {
+    double v;
+    if (strcmp(lr_table_cell(s->t, r, s->status), "ok") || strcmp(lr_table_cell(s->t, r, s->mode), m))
+      continue;
+    if (lr_table_number(s->t, r, s->q[q], &v, NULL) == LR_OK)
+      x[n++] = v;
+  }
+  return n;
+}
+
+/* The first ok run of mode m ("" when none). */
+static const char *first_run(const summary *s, const char *m)
+{
+  for (size_t r = 0; r < lr_table_nrows(s->t); r++)
+    if (!strcmp(lr_table_cell(s->t, r, s->status), "ok") && !strcmp(lr_table_cell(s->t, r, s->mode), m))
+      return lr_table_cell(s->t, r, s->run_id);
+  return "";
+}
+
+/* A number as the table prints it: 3 significant digits, "-" for NaN. */
+static void num(FILE *fp, double v)
+{
+  if (isnan(v))
+    fputs("-", fp);
+  else
+    fprintf(fp, "%.3g", v);
+}
+
+static int write_table(const summary *s, const char *out, lr_sweep_report *rep, lr_error *err)
+{
+  size_t nr = lr_table_nrows(s->t);
+  double *x[2] = {malloc((nr + 1) * sizeof(double)), malloc((nr + 1) * sizeof(double))};
+  char tsv[4200], tex[4200];
+  snprintf(tsv, sizeof tsv, "%s/sweep-table.tsv", out);
+  snprintf(tex, sizeof tex, "%s/sweep-table.tex", out);
+  lr_atomic a, b;
+  int st = !x[0] || !x[1] ? lr_error_set(err, LR_ENOMEM, "out of memory") : LR_OK;
+  if (!st && lr_atomic_open(&a, tsv, err))
+    st = LR_EIO;
+  if (!st && lr_atomic_open(&b, tex, err)) {
+    lr_atomic_abort(&a);
+    st = LR_EIO;
+  }
+  if (st) {
+    free(x[0]), free(x[1]);
+    return st;
+  }
+  fputs("quantity\tunit\tODR_mean\tODR_sd\tODR_n\tSDR_mean\tSDR_sd\tSDR_n\ttest\tp\n", a.fp);
+  fputs("\\documentclass{article}\n\\usepackage{booktabs}\n\\usepackage[margin=2cm]{geometry}\n"
+        "\\begin{document}\n\\begin{table}[h]\n\\centering\n"
+        "\\caption{Double rings of the sweep: ODR against SDR (mean $\\pm$ sd, $n$; Welch's t-test; "
+        "the ODR share with its binomial sd and 95\\% Wilson interval).}\n"
+        "\\begin{tabular}{llccc}\n\\toprule\nquantity & unit & ODR & SDR & $p$ (Welch) \\\\\n\\midrule\n",
+        b.fp);
+  for (int q = 0; q < NQ; q++) {
+    size_t n[2] = {values(s, q, modes[0], x[0]), values(s, q, modes[1], x[1])};
+    double mean[2], sd[2];
+    for (int m = 0; m < 2; m++)
+      mean[m] = n[m] ? lr_mean(x[m], n[m]) : NAN, sd[m] = lr_sd(x[m], n[m]);
+    lr_ttest_result t = {.p = NAN};
+    if (n[0] >= 2 && n[1] >= 2 && lr_ttest_samples(x[0], n[0], x[1], n[1], LR_TTEST_WELCH, 0.95, &t, NULL))
+      t.p = NAN;
+    fprintf(a.fp, "%s\t%s", quantities[q].col, quantities[q].unit);
+    for (int m = 0; m < 2; m++) {
+      double v[3] = {mean[m], sd[m], (double)n[m]};
+      for (int k = 0; k < 3; k++) {
+        fputc('\t', a.fp);
+        lr_fprint_num(a.fp, v[k]);
+      }
+    }
+    fputs("\twelch\t", a.fp);
+    lr_fprint_num(a.fp, t.p);
+    fputc('\n', a.fp);
+    fprintf(b.fp, "%s & %s", quantities[q].label, quantities[q].unit);
+    for (int m = 0; m < 2; m++) {
+      fputs(" & $", b.fp);
+      num(b.fp, mean[m]);
+      fputs(" \\pm ", b.fp);
+      num(b.fp, sd[m]);
+      fprintf(b.fp, "$ (%zu)", n[m]);
+    }
+    fputs(" & ", b.fp);
+    num(b.fp, t.p);
+    fputs(" \\\\\n", b.fp);
+  }
+  unsigned long k = 0, total = 0;
+  for (size_t r = 0; r < nr; r++)
+    if (!strcmp(lr_table_cell(s->t, r, s->status), "ok"))
+      total++, k += !strcmp(lr_table_cell(s->t, r, s->mode), "ODR");
+  lr_fraction_result f = {0};
+  if (total == 0 || lr_fraction(k, total, 0.95, 0.5, &f, NULL))
+    f.fraction = f.sd = f.wilson_low = f.wilson_high = f.p_binom = NAN;
+  rep->runs = nr, rep->ok = total, rep->odr = k;
+  fprintf(a.fp, "ODR share\t-\t");
+  double fv[3] = {f.fraction, f.sd, (double)total};
+  for (int j = 0; j < 3; j++) {
+    lr_fprint_num(a.fp, fv[j]);
+    fputc('\t', a.fp);
+  }
+  fputs("NaN\tNaN\tNaN\tbinomial vs 1/2\t", a.fp);
+  lr_fprint_num(a.fp, f.p_binom);
+  fputc('\n', a.fp);
+  fprintf(b.fp, "\\midrule\nODR share & - & \\multicolumn{2}{c}{%lu of %lu: $", k, total);
+  num(b.fp, f.fraction);
+  fputs(" \\pm ", b.fp);
+  num(b.fp, f.sd);
+  fputs("$ [", b.fp);
+  num(b.fp, f.wilson_low);
+  fputs(", ", b.fp);
+  num(b.fp, f.wilson_high);
+  fputs("]} & ", b.fp);
+  num(b.fp, f.p_binom);
+  fputs(" (binomial) \\\\\n\\bottomrule\n\\end{tabular}\n\\end{table}\n\\end{document}\n", b.fp);
+  free(x[0]), free(x[1]);
+  if (lr_atomic_commit(&a, err)) {
+    lr_atomic_abort(&b);
+    return LR_EIO;
+  }
+  return lr_atomic_commit(&b, err);
+}
+
+/* A growing text buffer for a figure's data. */
+typedef struct {
+  char *text;
+  size_t len;
+  FILE *fp;
+} buffer;
+
+static int buffer_open(buffer *b, lr_error *err)
+{
+  b->text = NULL, b->len = 0;
+  b->fp = open_memstream(&b->text, &b->len);
+  return b->fp ? LR_OK : lr_error_set(err, LR_ENOMEM, "out of memory");
+}
+
+static void buffer_close(buffer *b)
+{
+  fclose(b->fp);
+  b->fp = NULL;
+}
+
+/* tau of every ok run by mode, with each mode's mean and sd (the paper's Fig. 2H). */
+static int figure_tau(const summary *s, const char *out, lr_error *err)
+{
+  buffer d;
+  if (buffer_open(&d, err))
+    return LR_ENOMEM;
+  size_t nr = lr_table_nrows(s->t);
+  double *x = malloc((nr + 1) * sizeof *x);
+  fputs("# mode_index mode tau_min (one ok run per row), then mode_index mean sd n\n", d.fp);
+  for (int m = 0; m < 2 && x; m++) {
+    size_t n = values(s, 1, modes[m], x);
+    for (size_t i = 0; i < n; i++)
+      fprintf(d.fp, "%d %s %.10g\n", m, modes[m], x[i]);
+  }
+  fputs("\n\n", d.fp);
+  for (int m = 0; m < 2 && x; m++) {
+    size_t n = values(s, 1, modes[m], x);
+    fprintf(d.fp, "%d %.10g %.10g %zu\n", m, n ? lr_mean(x, n) : NAN, lr_sd(x, n), n);
+  }
+  buffer_close(&d);
+  free(x);
+  static const char script[] =
+      "# tau by flow mode: each run (points) and the mean +- sd of each mode\n"
+      "set terminal pngcairo size 600,450 font ',11'\nset output 'tau-by-mode.png'\n"
+      "set xrange [-0.6:1.6]\nset xtics ('ODR' 0, 'SDR' 1)\nset ylabel 'tau (min)'\nset xlabel 'flow mode'\n"
+      "set key top right\nset yrange [0:*]\n"
+      "plot 'tau-by-mode.dat' index 0 using ($1 + 0.15 * (rand(0) - 0.5)):3 with points pt 7 ps 0.8 "
+      "title 'runs', \\\n     '' index 1 using 1:2:3 with yerrorbars lw 2 pt 5 ps 1.5 title 'mean +- sd'\n";
+  int st = x ? lr_plot_write(out, "tau-by-mode", d.text, script, err) : lr_error_set(err, LR_ENOMEM, "out of memory");
+  free(d.text);
+  return st;
+}
+
+/* Both rings' angular velocity over time in the first ODR and the first SDR run (Fig. 1C). */
+static int figure_omega(const summary *s, const char *sweepdir, const char *out, lr_error *err)
+{
+  buffer d;
+  if (buffer_open(&d, err))
+    return LR_ENOMEM;
+  int st = LR_OK;
+  char title[2][64] = {"", ""};
+  for (int m = 0; m < 2 && !st; m++) {
+    const char *id = first_run(s, modes[m]);
+    fprintf(d.fp, "# %s run %s: t_h omega1 omega2 (rad/h)\n", modes[m], *id ? id : "(none)");
+    if (*id) {
+      char path[4200];
+      lr_run run;
+      snprintf(path, sizeof path, "%s/runs/%s.h5", sweepdir, id);
+      if (!(st = lr_run_read(path, &run, err))) {
+        for (int f = 0; f < run.nf && run.nr >= 2; f++)
+          fprintf(d.fp, "%.6g %.8g %.8g\n", run.time[f], run.omega[(size_t)f * run.nr],
+                  run.omega[(size_t)f * run.nr + 1]);
+        lr_run_free(&run);
+      }
+      snprintf(title[m], sizeof title[m], "%s (run %s)", modes[m], id);
+    } else
+      fputs("NaN NaN NaN\n", d.fp);
+    fputs("\n\n", d.fp);
+  }
+  buffer_close(&d);
+  char script[2048];
+  snprintf(script, sizeof script,
+           "# angular velocity of both rings over time, one ODR and one SDR run\n"
+           "set terminal pngcairo size 900,420 font ',11'\nset output 'omega-over-time.png'\n"
+           "set multiplot layout 1,2\nset xlabel 't (h)'\nset ylabel 'angular velocity (rad/h)'\n"
+           "set key bottom right\nset yrange [-0.4:0.4]\nset grid\n"
+           "set title '%s'\nplot 'omega-over-time.dat' index 0 using 1:2 with lines lw 2 title 'ring 1', "
+           "'' index 0 using 1:3 with lines lw 2 title 'ring 2'\n"
+           "set title '%s'\nplot 'omega-over-time.dat' index 1 using 1:2 with lines lw 2 title 'ring 1', "
+           "'' index 1 using 1:3 with lines lw 2 title 'ring 2'\nunset multiplot\n",
+           *title[0] ? title[0] : "ODR (none)", *title[1] ? title[1] : "SDR (none)");
+  if (!st)
+    st = lr_plot_write(out, "omega-over-time", d.text, script, err);
+  free(d.text);
+  return st;
+}
+
+/* eps_cell_dev against epsdot_r_dev, component by component, of the first ODR run, with the
+   fitted tau as a line (Fig. 2G). */
+static int figure_maxwell(const summary *s, const char *sweepdir, const char *out, lr_error *err)
+{
+  const char *id = first_run(s, modes[0]);
+  if (!*id)
+    id = first_run(s, modes[1]);
+  if (!*id)
+    return LR_OK; /* no run of either mode: nothing to draw */
+  char path[4200];
+  snprintf(path, sizeof path, "%s/runs/%s.h5", sweepdir, id);
+  double *rows, tau = NAN;
+  int n;
+  int st = lr_run_read_fields(path, &rows, &n, err);
+  if (st)
+    return st;
+  for (size_t r = 0; r < lr_table_nrows(s->t); r++)
+    if (!strcmp(lr_table_cell(s->t, r, s->run_id), id) &&
+        lr_table_number(s->t, r, s->q[1], &tau, NULL) != LR_OK)
+      tau = NAN;
+  buffer d;
+  if (buffer_open(&d, err)) {
+    free(rows);
+    return LR_ENOMEM;
+  }
+  static const char *const comp[3] = {"xx", "yy", "xy"};
+  fprintf(d.fp, "# run %s: epsdot_r_dev (1/h) eps_cell_dev, one block per component xx, yy, xy; tau %.6g min\n", id,
+          tau);
+  for (int c = 0; c < 3; c++) {
+    fprintf(d.fp, "# %s\n", comp[c]);
+    for (int i = 0; i < n; i++)
+      if ((int)rows[7 * i + 2] == c)
+        fprintf(d.fp, "%.8g %.8g\n", rows[7 * i + 4], rows[7 * i + 3]);
+    fputs("\n\n", d.fp);
+  }
+  buffer_close(&d);
+  free(rows);
+  char script[2048];
+  snprintf(script, sizeof script,
+           "# the Maxwell relation eps_cell_dev = tau epsdot_r_dev over the sample points of run %s\n"
+           "set terminal pngcairo size 600,500 font ',11'\nset output 'maxwell.png'\n"
+           "set termoption noenhanced\nset xlabel 'rearrangement rate epsdot_r_dev (1/h)'\n"
+           "set ylabel 'cell strain eps_cell_dev'\n"
+           "set key top left\nset grid\ntau_h = %.10g / 60.0\n"
+           "plot 'maxwell.dat' index 0 with points pt 7 title 'xx', '' index 1 with points pt 5 title 'yy', "
+           "'' index 2 with points pt 9 title 'xy', tau_h * x with lines lw 2 title sprintf('tau = %%.0f min', tau_h * 60)\n",
+           id, isnan(tau) ? 0 : tau);
+  st = lr_plot_write(out, "maxwell", d.text, script, err);
+  free(d.text);
+  return st;
+}
+
+int lr_sweep_report_write(const char *sweepdir, const char *out, lr_sweep_report *rep, lr_error *err)
+{
+  memset(rep, 0, sizeof *rep);
+  summary s = {0};
+  int st = read_summary(sweepdir, &s, err);
+  if (!st)
+    st = write_table(&s, out, rep, err);
+  if (!st)
+    st = figure_tau(&s, out, err);
+  if (!st)
+    st = figure_omega(&s, sweepdir, out, err);
+  if (!st)
+    st = figure_maxwell(&s, sweepdir, out, err);
+  lr_table_free(s.t);
+  return st;
+}
+
+const char *const lr_sweep_report_figures[] = {"tau-by-mode", "omega-over-time", "maxwell", NULL};

@@ -108,12 +108,14 @@ tests_bench_bootstrap_SOURCES = tests/bench-bootstrap.c
 tests_bench_sim_SOURCES = tests/bench-sim.c
 
 # --- the paper's statistics, recomputed from data/paper -------------------------------------
-reproduce: src/rheo-report src/rheo-sim src/rheo-kin
+reproduce: src/rheo-report src/rheo-sim src/rheo-kin src/rheo-sweep
 	$(MKDIR_P) reports
 	src/rheo-report paper-stats --data $(top_srcdir)/data/paper --out reports
 	src/rheo-sim $(top_srcdir)/data/params/default.ini --seed 1 -o reports/default-run.h5
 	src/rheo-kin reports/default-run.h5 -o reports/default-run-summary.tsv --fields reports/default-run-fields.tsv
 	@echo "wrote reports/default-run.h5 (48 h WT double ring) and its kinematics, reports/default-run-summary.tsv"
+	src/rheo-sweep $(top_srcdir)/data/sweeps/wt.ini -o reports/out/wt
+	src/rheo-report sweep reports/out/wt --out reports/out/wt-report
 
 bench: tests/bench-bootstrap tests/bench-sim src/rheo-sweep src/rheo-sim src/rheo-kin
 	tests/bench-bootstrap
@@ -123,6 +125,8 @@ bench: tests/bench-bootstrap tests/bench-sim src/rheo-sweep src/rheo-sim src/rhe
 .PHONY: reproduce bench
 CLEANFILES = reports/paper-statistics.tsv reports/paper-statistics.tex reports/default-run.h5 \
 	reports/default-run-summary.tsv reports/default-run-fields.tsv
+clean-local:
+	rm -rf reports/out
 
 paperdatadir = $(pkgdatadir)/paper
 dist_paperdata_DATA = data/paper/groups.tsv data/paper/pooled.tsv data/paper/tests.tsv \

@@ -16,6 +16,8 @@ sweep "$smoke" -o "$tmp/j1" --jobs 1
 sweep "$smoke" -o "$tmp/j2" --jobs 2
 check "six runs, six rows and a header" test "$(wc -l < "$tmp/j1/summary.tsv")" -eq 7
 check "every run ok" test "$(awk -F'\t' 'NR > 1 && $6 != "ok"' "$tmp/j1/summary.tsv" | wc -l)" -eq 0
+sweep "$smoke" -o "$tmp/deep/er/dir" --jobs 2
+same_tables "-o DIR creates its missing parents (the same tables)" "$tmp/deep/er/dir"
 check "two points" test "$(wc -l < "$tmp/j1/points.tsv")" -eq 3
 check "seeds 1..6 in run order (base seed 1 plus the run index)" \
   test "$(cut -f4 "$tmp/j1/summary.tsv" | tail -n +2 | tr '\n' ' ')" = "1 2 3 4 5 6 "

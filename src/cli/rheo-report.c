@@ -67,8 +67,8 @@ static int report_sweep(const char *dir, const char *out)
 {
   lr_error err = {""};
   lr_sweep_report rep;
-  if (mkdir(out, 0755) && errno != EEXIST)
-    return lr_cli_fail(prog, LR_EXIT_IO, "%s: cannot create the directory: %s", out, strerror(errno));
+  if (lr_cli_mkdir(out, &err))
+    return lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg);
   int st = lr_sweep_report_write(dir, out, &rep, &err);
   if (st)
     return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
@@ -131,8 +131,7 @@ int main(int argc, char **argv)
   int st = lr_paperstats_compute(data, &s, &err);
   if (st)
     return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
-  mkdir(out, 0755);
-  st = write_both(&s, out, &err);
+  st = lr_cli_mkdir(out, &err) ? LR_EIO : write_both(&s, out, &err);
   if (!st) { /* the tally, verdicts in order of first appearance */
     const char *verdicts[16];
     int count[16], nv = 0;

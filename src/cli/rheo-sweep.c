@@ -51,17 +51,6 @@ static void usage(FILE *fp)
     "bad sweep file, 2 usage error, 3 file error.\n");
 }
 
-/* A directory that exists afterwards. */
-static int make_dir(const char *path, lr_error *err)
-{
-  if (mkdir(path, 0777) && errno != EEXIST)
-    return lr_error_set(err, LR_EIO, "%s: cannot create the directory: %s", path, strerror(errno));
-  struct stat st;
-  if (stat(path, &st) || !S_ISDIR(st.st_mode))
-    return lr_error_set(err, LR_EIO, "%s: not a directory", path);
-  return LR_OK;
-}
-
 /* What the progress line counts. */
 typedef struct {
   int total, reused, done, failed, show;
@@ -373,7 +362,7 @@ int main(int argc, char **argv)
     return finish(lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg));
   char runs[4200];
   snprintf(runs, sizeof runs, "%s/runs", dir);
-  if (rank == 0 && (make_dir(dir, &err) || make_dir(runs, &err)))
+  if (rank == 0 && lr_cli_mkdir(runs, &err))
     return finish(lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg));
 #ifdef LR_WITH_MPI
   if (use_mpi)

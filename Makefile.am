@@ -115,7 +115,8 @@ reproduce: src/rheo-report src/rheo-sim src/rheo-kin src/rheo-sweep
 	src/rheo-kin reports/default-run.h5 -o reports/default-run-summary.tsv --fields reports/default-run-fields.tsv
 	@echo "wrote reports/default-run.h5 (48 h WT double ring) and its kinematics, reports/default-run-summary.tsv"
 	src/rheo-sweep $(top_srcdir)/data/sweeps/wt.ini -o reports/out/wt
-	src/rheo-report sweep reports/out/wt --out reports/out/wt-report
+	src/rheo-report sweep reports/out/wt --out reports/out/wt-report --data $(top_srcdir)/data/paper \
+	  --against "exp WT" --against "sim WT"
 
 bench: tests/bench-bootstrap tests/bench-sim src/rheo-sweep src/rheo-sim src/rheo-kin
 	tests/bench-bootstrap

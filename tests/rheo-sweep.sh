@@ -144,6 +144,15 @@ for fig in tau-by-mode omega-over-time maxwell; do
     echo "ok $((n = n + 1)) - report: $fig.png rendered # SKIP no gnuplot"
   fi
 done
+# the sweep against the paper's experiments: Welch's p as rheo-stats ttest --summary gives it
+"$bin/rheo-report" sweep "$tmp/j1" --out "$tmp/rep3" --against "exp WT" --data "$top_srcdir/data/paper" 2>/dev/null
+row=$(awk -F'\t' '$1 == "exp WT" && $2 == "tau_min" && $3 == "ODR"' "$tmp/rep3/sweep-vs-paper.tsv")
+ours=$(echo "$row" | awk -F'\t' '{ print $4 "," $5 "," $6 }')
+"$bin/rheo-stats" ttest --summary "$ours" 98,19,11 > "$tmp/tt.tsv"
+close "against 'exp WT': ODR tau's p as rheo-stats ttest --summary" "$(echo "$row" | cut -f12)" "$(field "$tmp/tt.tsv" 1 p)" 1e-6
+check "... beside the paper's 98 +- 19 (n 11)" test "$(echo "$row" | cut -f7-9 | tr '\t' ' ')" = "98 19 11"
+fails "an unknown condition is named" "no velocity, tau or elongation row of condition 'exp XX'" \
+  "$bin/rheo-report" sweep "$tmp/j1" --out "$tmp/rep4" --against "exp XX" --data "$top_srcdir/data/paper"
 mkdir "$tmp/nognuplot"
 for p in sh awk sed grep cat head; do ln -s "$(command -v $p)" "$tmp/nognuplot/$p"; done
 PATH="$tmp/nognuplot" "$bin/rheo-report" sweep "$tmp/j1" --out "$tmp/rep2" 2> "$tmp/rep2.err"; rc=$?

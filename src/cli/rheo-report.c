@@ -22,7 +22,7 @@ static void usage(FILE *fp)
 {
   fprintf(fp,
     "Usage: rheo-report paper-stats [--data DIR] [--out DIR]\n"
-    "       rheo-report sweep SWEEP_DIR [--out DIR]\n"
+    "       rheo-report sweep SWEEP_DIR [--out DIR] [--against CONDITION]... [--data DIR]\n"
     "Recomputes every statistic the paper reports from the summaries it prints (DIR/groups.tsv,\n"
     "pooled.tsv, tests.tsv, fractions.tsv, fits.tsv) and writes OUT/paper-statistics.tsv and\n"
     "OUT/paper-statistics.tex: reported value, recomputed value, test used and a verdict\n"
@@ -33,6 +33,9 @@ static void usage(FILE *fp)
     "and gnuplot figures, each NAME.gp with NAME.dat, rendered to NAME.png when gnuplot is\n"
     "installed: tau-by-mode, omega-over-time (an ODR and an SDR run), maxwell (strain against\n"
     "rearrangement rate with tau). Without gnuplot the scripts are written and a line says so.\n"
+    "--against CONDITION (repeatable; a condition of DIR/groups.tsv such as 'exp WT' or 'sim WT')\n"
+    "adds OUT/sweep-vs-paper.tsv and .tex: the sweep's velocity, tau and elongation by mode\n"
+    "beside the paper's, with Welch's p from the two summaries.\n"
     "\n"
     "  --data DIR   the paper's numbers (default: " DATADIR_DEFAULT ")\n"
     "  --out DIR    where to write (default: reports)\n"
@@ -63,7 +66,7 @@ static int write_both(const lr_paper_stats *s, const char *outdir, lr_error *err
 }
 
 /* rheo-report sweep: the table and the figures, rendered where gnuplot is. */
-static int report_sweep(const char *dir, const char *out)
+static int report_sweep(const char *dir, const char *out, const char *data, const char *const *against, int nagainst)
 {
   lr_error err = {""};
   lr_sweep_report rep;
@@ -71,6 +74,8 @@ static int report_sweep(const char *dir, const char *out)
     return lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg);
   int st = lr_sweep_report_write(dir, out, &rep, &err);
   if (st)
+    return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
+  if (nagainst > 0 && (st = lr_sweep_report_compare(dir, data, against, nagainst, out, &err)))
     return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
   int rendered = 0, missing = 0;
   for (const char *const *name = lr_sweep_report_figures; *name; name++) {
@@ -95,10 +100,12 @@ int main(int argc, char **argv)
 {
   lr_cli_init();
   static const struct option longopts[] = {{"data", required_argument, 0, 'd'},
+                                           {"against", required_argument, 0, 'a'},
                                            {"out", required_argument, 0, 'o'},
                                            LR_CLI_STANDARD_OPTIONS,
                                            {0, 0, 0, 0}};
-  const char *data = DATADIR_DEFAULT, *out = "reports";
+  const char *data = DATADIR_DEFAULT, *out = "reports", *against[8];
+  int nagainst = 0;
   if (argc >= 2 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0))
     return usage(stdout), LR_EXIT_OK;
   if (argc >= 2 && strcmp(argv[1], "--version") == 0)
@@ -114,16 +121,22 @@ int main(int argc, char **argv)
   unsigned char seen[256 + LR_CLI_MAXOPTS] = {0};
   lr_error err = {""};
   while ((c = getopt_long(argc, argv, ":ho:", longopts, NULL)) != -1) {
-    if (lr_cli_repeated(seen, c, NULL, longopts, &err))
+    static const int repeatable[] = {'a', 0};
+    if (lr_cli_repeated(seen, c, repeatable, longopts, &err))
       return lr_cli_fail(prog, LR_EXIT_USAGE, "%s", err.msg);
     switch (c) {
     case 'd': data = optarg; break;
+    case 'a':
+      if (nagainst == 8)
+        return lr_cli_fail(prog, LR_EXIT_USAGE, "at most 8 --against conditions");
+      against[nagainst++] = optarg;
+      break;
     case 'o': out = optarg; break;
     default: return lr_cli_standard_option(prog, c, argv, usage);
     }
   }
   if (sweep)
-    return argc - optind == 1 ? report_sweep(argv[optind], out)
+    return argc - optind == 1 ? report_sweep(argv[optind], out, data, against, nagainst)
                               : lr_cli_fail(prog, LR_EXIT_USAGE, "sweep needs one SWEEP_DIR (try --help)");
   if (optind != argc)
     return lr_cli_fail(prog, LR_EXIT_USAGE, "unexpected argument '%s'", argv[optind]);

@@ -338,4 +338,111 @@ int lr_sweep_report_write(const char *sweepdir, const char *out, lr_sweep_report
   return st;
 }
 
+/* The finite values of quantity q over the ok runs of group g (ODR, SDR or ODR+SDR). */
+static size_t group_values(const summary *s, int q, const char *g, double *x)
+{
+  if (strcmp(g, "ODR+SDR"))
+    return values(s, q, g, x);
+  size_t n = values(s, q, "ODR", x);
+  return n + values(s, q, "SDR", x + n);
+}
+
+int lr_sweep_report_compare(const char *sweepdir, const char *datadir, const char *const *conditions, int nc,
+                            const char *out, lr_error *err)
+{
+  static const char *const names[NQ] = {"velocity", "tau", "-", "elongation"}; /* groups.tsv's quantities */
+  summary s = {0};
+  lr_table *g = NULL;
+  char path[4200], tsv[4200], tex[4200];
+  snprintf(path, sizeof path, "%s/groups.tsv", datadir);
+  int st = read_summary(sweepdir, &s, err);
+  if (!st)
+    st = lr_table_read(path, &g, err);
+  size_t cq, cc, cg, cm, csd, cn;
+  if (!st && (lr_table_column(g, "quantity", &cq, err) || lr_table_column(g, "condition", &cc, err) ||
+              lr_table_column(g, "group", &cg, err) || lr_table_column(g, "mean", &cm, err) ||
+              lr_table_column(g, "sd", &csd, err) || lr_table_column(g, "n", &cn, err)))
+    st = LR_EINVAL;
+  double *x = st ? NULL : malloc((lr_table_nrows(s.t) + 1) * sizeof *x);
+  lr_atomic a, b;
+  snprintf(tsv, sizeof tsv, "%s/sweep-vs-paper.tsv", out);
+  snprintf(tex, sizeof tex, "%s/sweep-vs-paper.tex", out);
+  if (!st && !x)
+    st = lr_error_set(err, LR_ENOMEM, "out of memory");
+  if (!st && lr_atomic_open(&a, tsv, err))
+    st = LR_EIO;
+  if (!st && lr_atomic_open(&b, tex, err)) {
+    lr_atomic_abort(&a);
+    st = LR_EIO;
+  }
+  if (st) {
+    free(x), lr_table_free(g), lr_table_free(s.t);
+    return st;
+  }
+  fputs("condition\tquantity\tgroup\tours_mean\tours_sd\tours_n\tpaper_mean\tpaper_sd\tpaper_n\tdiff\ttest\tp\n", a.fp);
+  fputs("\\documentclass{article}\n\\usepackage{booktabs}\n\\usepackage[margin=2cm]{geometry}\n"
+        "\\begin{document}\n\\begin{table}[h]\n\\centering\n"
+        "\\caption{The sweep's runs against the paper's (mean $\\pm$ sd, $n$; Welch's t-test from the two "
+        "summaries).}\n\\begin{tabular}{lllccc}\n\\toprule\n"
+        "paper & quantity & mode & this sweep & paper & $p$ (Welch) \\\\\n\\midrule\n", b.fp);
+  for (int k = 0; k < nc && !st; k++) {
+    int found = 0;
+    for (size_t r = 0; r < lr_table_nrows(g) && !st; r++) {
+      if (strcmp(lr_table_cell(g, r, cc), conditions[k]))
+        continue;
+      int q = 0;
+      while (q < NQ && strcmp(names[q], lr_table_cell(g, r, cq)))
+        q++;
+      const char *grp = lr_table_cell(g, r, cg);
+      if (q == NQ || (strcmp(grp, "ODR") && strcmp(grp, "SDR") && strcmp(grp, "ODR+SDR")))
+        continue;
+      found = 1;
+      lr_summary theirs;
+      if (lr_table_number(g, r, cm, &theirs.mean, err) || lr_table_number(g, r, csd, &theirs.sd, err) ||
+          lr_table_number(g, r, cn, &theirs.n, err)) {
+        st = LR_EINVAL;
+        break;
+      }
+      size_t n = group_values(&s, q, grp, x);
+      lr_summary ours = {n ? lr_mean(x, n) : NAN, lr_sd(x, n), (double)n};
+      lr_ttest_result t = {.p = NAN};
+      if (n < 2 || lr_ttest_summary(&ours, &theirs, LR_TTEST_WELCH, 0.95, &t, NULL))
+        t.p = NAN;
+      fprintf(a.fp, "%s\t%s\t%s", conditions[k], quantities[q].col, grp);
+      double v[7] = {ours.mean, ours.sd, ours.n, theirs.mean, theirs.sd, theirs.n, ours.mean - theirs.mean};
+      for (int j = 0; j < 7; j++) {
+        fputc('\t', a.fp);
+        lr_fprint_num(a.fp, v[j]);
+      }
+      fputs("\twelch\t", a.fp);
+      lr_fprint_num(a.fp, t.p);
+      fputc('\n', a.fp);
+      fprintf(b.fp, "%s & %s (%s) & %s & $", conditions[k], quantities[q].label, quantities[q].unit, grp);
+      num(b.fp, ours.mean);
+      fputs(" \\pm ", b.fp);
+      num(b.fp, ours.sd);
+      fprintf(b.fp, "$ (%zu) & $", n);
+      num(b.fp, theirs.mean);
+      fputs(" \\pm ", b.fp);
+      num(b.fp, theirs.sd);
+      fprintf(b.fp, "$ (%.0f) & ", theirs.n);
+      num(b.fp, t.p);
+      fputs(" \\\\\n", b.fp);
+    }
+    if (!st && !found)
+      st = lr_error_set(err, LR_EINVAL, "%s: no velocity, tau or elongation row of condition '%s'", path, conditions[k]);
+  }
+  fputs("\\bottomrule\n\\end{tabular}\n\\end{table}\n\\end{document}\n", b.fp);
+  free(x), lr_table_free(g), lr_table_free(s.t);
+  if (st) {
+    lr_atomic_abort(&a), lr_atomic_abort(&b);
+    return st;
+  }
+  if (lr_atomic_commit(&a, err)) {
+    lr_atomic_abort(&b);
+    return LR_EIO;
+  }
+  return lr_atomic_commit(&b, err);
+}
+
 const char *const lr_sweep_report_figures[] = {"tau-by-mode", "omega-over-time", "maxwell", NULL};

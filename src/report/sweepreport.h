@@ -18,6 +18,13 @@ typedef struct {
 /* Writes the table and the figures' .dat and .gp files into out (which must exist). */
 int lr_sweep_report_write(const char *sweepdir, const char *out, lr_sweep_report *rep, lr_error *err);
 
+/* Writes out/sweep-vs-paper.tsv and .tex: for each of the conditions of datadir/groups.tsv
+   (e.g. "exp WT", "sim WT") and each of its velocity, tau and elongation rows (group ODR, SDR
+   or ODR+SDR), the sweep's runs of that mode (mean, sd, n) beside the paper's, with the
+   difference and Welch's two-sided p from the two summaries. */
+int lr_sweep_report_compare(const char *sweepdir, const char *datadir, const char *const *conditions, int n,
+                            const char *out, lr_error *err);
+
 /* The figures' names, NULL-terminated (NAME.gp, NAME.dat, NAME.png). */
 extern const char *const lr_sweep_report_figures[];
 

@@ -529,63 +529,71 @@ lr_mesh *lr_mesh_merge(lr_mesh *const *parts, int n)
   return m;
 }
 
-lr_mesh *lr_mesh_voronoi(const double *pts, const int *real, const int *ring, int n, lr_error *err)
+/* The Delaunay triangles of the n points (qhull, joggled), three point indices each, in a new
+   *tri. qhull's messages go to a memory stream: the library prints nothing, and a failure quotes
+   qhull's first line. */
+static int delaunay(const double *pts, int n, int **tri, int *ntri, lr_error *err)
 {
   qhT qh_qh, *qh = &qh_qh;
   coordT *coords = malloc((size_t)n * 2 * sizeof *coords);
-  int *cell_of = malloc((size_t)n * sizeof *cell_of);
-  int ntri = 0, *tri = NULL, *vid = NULL, nc = 0;
-  double *cc = NULL;
-  lr_mesh *m = NULL;
-  fan_item *fan = NULL;
-  int *fan_n = NULL, *fan_items = NULL;
-  FILE *qerr = NULL;
   char *qmsg = NULL;
   size_t qlen = 0;
-  if (!coords || !cell_of) {
-    lr_error_set(err, LR_ENOMEM, "out of memory");
-    goto done;
+  FILE *qerr = coords ? open_memstream(&qmsg, &qlen) : NULL;
+  *tri = NULL, *ntri = 0;
+  if (!qerr) {
+    free(coords);
+    return lr_error_set(err, LR_ENOMEM, "out of memory");
   }
   memcpy(coords, pts, (size_t)n * 2 * sizeof *coords);
-  for (int i = 0; i < n; i++)
-    cell_of[i] = real[i] ? nc++ : LR_OUT;
-  /* qhull's messages go to a buffer: the library prints nothing, a failure quotes them */
-  if (!(qerr = open_memstream(&qmsg, &qlen))) {
-    lr_error_set(err, LR_ENOMEM, "out of memory");
-    goto done;
-  }
   qh_zero(qh, qerr);
   char cmd[] = "qhull d Qbb QJ Pp";
+  int st = LR_OK;
   if (qh_new_qhull(qh, 2, n, coords, False, cmd, NULL, qerr)) {
     fflush(qerr);
     size_t first = qmsg ? strcspn(qmsg, "\n") : 0;
-    lr_error_set(err, LR_ENUM, "qhull could not triangulate the %d seed points%s%.*s", n, first ? ": " : "",
-                 (int)(first < 200 ? first : 200), qmsg ? qmsg : "");
-    qh_freeqhull(qh, !qh_ALL);
-    goto done;
-  }
-  facetT *facet;
-  vertexT *vertex, **vertexp;
-  FORALLfacets
-    if (!facet->upperdelaunay)
-      ntri++;
-  tri = malloc((size_t)ntri * 3 * sizeof *tri);
-  if (!tri) {
-    lr_error_set(err, LR_ENOMEM, "out of memory");
-    qh_freeqhull(qh, !qh_ALL);
-    goto done;
-  }
-  int t = 0;
-  FORALLfacets {
-    if (facet->upperdelaunay)
-      continue;
-    int k = 0;
-    FOREACHvertex_(facet->vertices) tri[3 * t + k++] = qh_pointid(qh, vertex->point);
-    t++;
+    st = lr_error_set(err, LR_ENUM, "qhull could not triangulate the %d seed points%s%.*s", n, first ? ": " : "",
+                      (int)(first < 200 ? first : 200), qmsg ? qmsg : "");
+  } else {
+    facetT *facet;
+    vertexT *vertex, **vertexp;
+    FORALLfacets
+      if (!facet->upperdelaunay)
+        (*ntri)++;
+    if (!(*tri = malloc((size_t)*ntri * 3 * sizeof **tri)))
+      st = lr_error_set(err, LR_ENOMEM, "out of memory");
+    int t = 0;
+    FORALLfacets {
+      if (facet->upperdelaunay || !*tri)
+        continue;
+      int k = 0;
+      FOREACHvertex_(facet->vertices) (*tri)[3 * t + k++] = qh_pointid(qh, vertex->point);
+      t++;
+    }
   }
   qh_freeqhull(qh, !qh_ALL);
   int curlong, totlong;
   qh_memfreeshort(qh, &curlong, &totlong);
+  fclose(qerr);
+  free(qmsg), free(coords);
+  return st;
+}
+
+lr_mesh *lr_mesh_voronoi(const double *pts, const int *real, const int *ring, int n, lr_error *err)
+{
+  int *cell_of = malloc((size_t)n * sizeof *cell_of);
+  int ntri = 0, *tri = NULL, *vid = NULL, nc = 0, t;
+  double *cc = NULL;
+  lr_mesh *m = NULL;
+  fan_item *fan = NULL;
+  int *fan_n = NULL, *fan_items = NULL;
+  if (!cell_of) {
+    lr_error_set(err, LR_ENOMEM, "out of memory");
+    goto done;
+  }
+  for (int i = 0; i < n; i++)
+    cell_of[i] = real[i] ? nc++ : LR_OUT;
+  if (delaunay(pts, n, &tri, &ntri, err))
+    goto done;
 
   /* one vertex per triangle with >= 2 real corners; 1-real triangles are dropped (pruning) */
   vid = malloc((size_t)ntri * sizeof *vid);
@@ -702,9 +710,6 @@ lr_mesh *lr_mesh_voronoi(const double *pts, const int *real, const int *ring, in
     m = NULL;
   }
 done:
-  if (qerr)
-    fclose(qerr);
-  free(qmsg);
-  free(coords), free(cell_of), free(tri), free(vid), free(cc), free(fan), free(fan_n), free(fan_items);
+  free(cell_of), free(tri), free(vid), free(cc), free(fan), free(fan_n), free(fan_items);
   return m;
 }

@@ -275,9 +275,8 @@ int lr_sweep_read(const char *path, lr_sweep *sw, lr_error *err)
     if (slash)
       snprintf(sw->base, sizeof sw->base, "%.*s/%.*s", (int)(slash - path), path, 4000, rel);
   }
-  lr_params p;
-  lr_params_default(&p);
-  if (sw->base[0] && lr_paramfile_read(sw->base, &p, err)) {
+  lr_params_default(&sw->base_params);
+  if (sw->base[0] && lr_paramfile_read(sw->base, &sw->base_params, err)) {
     char msg[LR_ERRLEN];
     snprintf(msg, sizeof msg, "%s", err->msg);
     return lr_error_set(err, LR_EINVAL, "%s:%d: base: %s", path, find_line(path, "sweep", "base"), msg);
@@ -299,9 +298,7 @@ void lr_sweep_point_index(const lr_sweep *sw, int point, int *idx)
 
 int lr_sweep_point_params(const lr_sweep *sw, int point, lr_params *p, lr_error *err)
 {
-  lr_params_default(p);
-  if (sw->base[0] && lr_paramfile_read(sw->base, p, err))
-    return LR_EIO;
+  *p = sw->base_params;
   for (int k = 0; k < sw->nfixed; k++)
     if (lr_paramfile_set_key(sw->fixed_key[k], sw->fixed_value[k], p, err))
       return LR_EINVAL;

@@ -21,6 +21,7 @@ typedef struct {
   char path[4096];  /* the sweep file */
   char base[4096];  /* the base parameter file, relative to the working directory; "" for the
                        built-in defaults */
+  lr_params base_params; /* the base file's values over the defaults, read once */
   int zip;          /* 0: every combination of the axes (the last varies fastest); 1: the k-th
                        values of every axis together */
   int replicates;
@@ -42,8 +43,9 @@ int lr_sweep_nruns(const lr_sweep *sw);
 /* The value index of each axis at point k (idx[naxes]). */
 void lr_sweep_point_index(const lr_sweep *sw, int point, int *idx);
 
-/* The parameters of a point: the base file, then [set], then the point's values. An
-   impossible point (r_in above r_out, ...) fails with the reason; p then holds the values. */
+/* The parameters of a point: the base file's (as read by lr_sweep_read), then [set], then the
+   point's values. An impossible point (r_in above r_out, ...) fails with the reason; p then
+   holds the values. */
 int lr_sweep_point_params(const lr_sweep *sw, int point, lr_params *p, lr_error *err);
 
 /* The seed of run r: the base seed plus r. */

@@ -133,8 +133,6 @@ int lr_sweep_run_one(const lr_sweep *sw, const char *dir, int run, const char *v
   lr_error fail = {""};
   int st = lr_sweep_point_params(sw, run / sw->replicates, &p, &fail);
   fingerprint(&p, seed, print, sizeof print);
-  if (st == LR_EIO) /* the base file went away */
-    return lr_error_set(err, LR_EIO, "%s", fail.msg);
   if (!st)
     st = simulate(sw, &p, seed, part, version, res, &fail);
   if (st == LR_EIO)

@@ -192,10 +192,7 @@ static int write_band(const lr_ringfit *f, const points *p, const opts *o, int v
       if (v2)
         fprintf(a.fp, "%s\t", p->modes[g]);
       lr_fprint_num(a.fp, r);
-      for (int c = 0; c < 5; c++) {
-        fputc('\t', a.fp);
-        lr_fprint_num(a.fp, y[c]);
-      }
+      lr_fprint_fields(a.fp, y, 5);
       fputc('\n', a.fp);
     }
   return lr_atomic_commit(&a, err);

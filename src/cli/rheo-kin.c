@@ -67,12 +67,7 @@ static void summary(FILE *fp, const lr_analysis *a)
   lr_analysis_summary(a, v);
   for (int k = 0; k < LR_ANALYSIS_NSUMMARY; k++)
     fprintf(fp, "%s%s", lr_analysis_summary_names[k], k + 1 < LR_ANALYSIS_NSUMMARY ? "\t" : "\n");
-  fputs(lr_analysis_mode_text(a), fp);
-  for (int k = 1; k < LR_ANALYSIS_NSUMMARY; k++) {
-    fputc('\t', fp);
-    lr_fprint_num(fp, v[k]);
-  }
-  fputc('\n', fp);
+  lr_fprint_row(fp, lr_analysis_mode_text(a), v + 1, LR_ANALYSIS_NSUMMARY - 1);
 }
 
 static int write_fields(const char *path, const lr_analysis *a, lr_error *err)

@@ -337,10 +337,7 @@ static int fraction_compare(const opts *o, lr_error *err)
   lr_fprint_num(stdout, (double)v[0] / v[1]);
   printf("\t%lu\t%lu", v[2], v[3]);
   double x[] = {(double)v[2] / v[3], r.diff, r.ci_low, r.ci_high, r.chisq, r.p_chisq, r.p_fisher};
-  for (int i = 0; i < 7; i++) {
-    putchar('\t');
-    lr_fprint_num(stdout, x[i]);
-  }
+  lr_fprint_fields(stdout, x, 7);
   putchar('\n');
   return LR_OK;
 }
@@ -351,10 +348,7 @@ static void fraction_row(const char *lead, unsigned long k, unsigned long n, con
     printf("%s\t", lead);
   printf("%lu\t%lu", k, n);
   double v[] = {r->fraction, r->sd, r->wilson_low, r->wilson_high, r->cp_low, r->cp_high, r->p_binom};
-  for (int i = 0; i < 7; i++) {
-    putchar('\t');
-    lr_fprint_num(stdout, v[i]);
-  }
+  lr_fprint_fields(stdout, v, 7);
   putchar('\n');
 }
 

@@ -13,14 +13,22 @@ void lr_fprint_num(FILE *fp, double v)
     fprintf(fp, "%.12g", v);
 }
 
+void lr_fprint_fields(FILE *fp, const double *v, int n)
+{
+  for (int i = 0; i < n; i++) {
+    fputc('\t', fp);
+    lr_fprint_num(fp, v[i]);
+  }
+}
+
 void lr_fprint_row(FILE *fp, const char *lead, const double *v, int n)
 {
-  if (lead)
+  if (lead) {
     fputs(lead, fp);
-  for (int i = 0; i < n; i++) {
-    if (lead || i)
-      fputc('\t', fp);
-    lr_fprint_num(fp, v[i]);
+    lr_fprint_fields(fp, v, n);
+  } else if (n > 0) {
+    lr_fprint_num(fp, v[0]);
+    lr_fprint_fields(fp, v + 1, n - 1);
   }
   fputc('\n', fp);
 }

@@ -79,6 +79,16 @@ static void num(FILE *fp, double v)
     fprintf(fp, "%.3g", v);
 }
 
+/* A LaTeX cell "$mean \pm sd$ (n)". */
+static void tex_mean_sd(FILE *fp, double mean, double sd, double n)
+{
+  fputc('$', fp);
+  num(fp, mean);
+  fputs(" \\pm ", fp);
+  num(fp, sd);
+  fprintf(fp, "$ (%.0f)", n);
+}
+
 static int write_table(const summary *s, const char *out, lr_sweep_report *rep, lr_error *err)
 {
   size_t nr = lr_table_nrows(s->t);
@@ -114,23 +124,15 @@ static int write_table(const summary *s, const char *out, lr_sweep_report *rep, 
     if (n[0] >= 2 && n[1] >= 2 && lr_ttest_samples(x[0], n[0], x[1], n[1], LR_TTEST_WELCH, 0.95, &t, NULL))
       t.p = NAN;
     fprintf(a.fp, "%s\t%s", quantities[q].col, quantities[q].unit);
-    for (int m = 0; m < 2; m++) {
-      double v[3] = {mean[m], sd[m], (double)n[m]};
-      for (int k = 0; k < 3; k++) {
-        fputc('\t', a.fp);
-        lr_fprint_num(a.fp, v[k]);
-      }
-    }
+    for (int m = 0; m < 2; m++)
+      lr_fprint_fields(a.fp, (double[3]){mean[m], sd[m], (double)n[m]}, 3);
     fputs("\twelch\t", a.fp);
     lr_fprint_num(a.fp, t.p);
     fputc('\n', a.fp);
     fprintf(b.fp, "%s & %s", quantities[q].label, quantities[q].unit);
     for (int m = 0; m < 2; m++) {
-      fputs(" & $", b.fp);
-      num(b.fp, mean[m]);
-      fputs(" \\pm ", b.fp);
-      num(b.fp, sd[m]);
-      fprintf(b.fp, "$ (%zu)", n[m]);
+      fputs(" & ", b.fp);
+      tex_mean_sd(b.fp, mean[m], sd[m], (double)n[m]);
     }
     fputs(" & ", b.fp);
     num(b.fp, t.p);
@@ -410,22 +412,15 @@ int lr_sweep_report_compare(const char *sweepdir, const char *datadir, const cha
         t.p = NAN;
       fprintf(a.fp, "%s\t%s\t%s", conditions[k], quantities[q].col, grp);
       double v[7] = {ours.mean, ours.sd, ours.n, theirs.mean, theirs.sd, theirs.n, ours.mean - theirs.mean};
-      for (int j = 0; j < 7; j++) {
-        fputc('\t', a.fp);
-        lr_fprint_num(a.fp, v[j]);
-      }
+      lr_fprint_fields(a.fp, v, 7);
       fputs("\twelch\t", a.fp);
       lr_fprint_num(a.fp, t.p);
       fputc('\n', a.fp);
-      fprintf(b.fp, "%s & %s (%s) & %s & $", conditions[k], quantities[q].label, quantities[q].unit, grp);
-      num(b.fp, ours.mean);
-      fputs(" \\pm ", b.fp);
-      num(b.fp, ours.sd);
-      fprintf(b.fp, "$ (%zu) & $", n);
-      num(b.fp, theirs.mean);
-      fputs(" \\pm ", b.fp);
-      num(b.fp, theirs.sd);
-      fprintf(b.fp, "$ (%.0f) & ", theirs.n);
+      fprintf(b.fp, "%s & %s (%s) & %s & ", conditions[k], quantities[q].label, quantities[q].unit, grp);
+      tex_mean_sd(b.fp, ours.mean, ours.sd, ours.n);
+      fputs(" & ", b.fp);
+      tex_mean_sd(b.fp, theirs.mean, theirs.sd, theirs.n);
+      fputs(" & ", b.fp);
       num(b.fp, t.p);
       fputs(" \\\\\n", b.fp);
     }

@@ -31,12 +31,8 @@ int lr_sweep_write_summary(const lr_sweep *sw, const lr_sweep_result *res, const
     for (int k = 0; k < sw->naxes; k++)
       fprintf(a.fp, "\t%s", sw->axis[k].values[idx[k]]);
     fprintf(a.fp, "\t%s\t%s", res[r].ok ? "ok" : res[r].error, res[r].mode);
-    for (int k = 1; k < LR_ANALYSIS_NSUMMARY; k++) {
-      fputc('\t', a.fp);
-      lr_fprint_num(a.fp, res[r].summary[k]);
-    }
-    fputc('\t', a.fp);
-    lr_fprint_num(a.fp, res[r].dt_lambda);
+    lr_fprint_fields(a.fp, res[r].summary + 1, LR_ANALYSIS_NSUMMARY - 1);
+    lr_fprint_fields(a.fp, &res[r].dt_lambda, 1);
     fputc('\n', a.fp);
   }
   return lr_atomic_commit(&a, err);
@@ -55,11 +51,7 @@ static void describe(const lr_sweep_result *res, int n, int q, const char *mode,
   for (int r = 0; r < n; r++)
     if (res[r].ok && (!mode || !strcmp(res[r].mode, mode)) && isfinite(res[r].summary[q]))
       x[m++] = res[r].summary[q];
-  double v[3] = {m ? lr_mean(x, m) : NAN, lr_sd(x, m), (double)m};
-  for (int k = 0; k < 3; k++) {
-    fputc('\t', fp);
-    lr_fprint_num(fp, v[k]);
-  }
+  lr_fprint_fields(fp, (double[3]){m ? lr_mean(x, m) : NAN, lr_sd(x, m), (double)m}, 3);
 }
 
 int lr_sweep_write_points(const lr_sweep *sw, const lr_sweep_result *res, const char *path, lr_error *err)
@@ -105,10 +97,7 @@ int lr_sweep_write_points(const lr_sweep *sw, const lr_sweep_result *res, const 
       if (ok > 0 && lr_fraction(k, (unsigned long)ok, 0.95, 0.5, &f, NULL) == LR_OK)
         v[0] = f.fraction, v[1] = f.sd, v[2] = f.wilson_low, v[3] = f.wilson_high;
       fprintf(a.fp, "\t%lu", k);
-      for (int j = 0; j < 4; j++) {
-        fputc('\t', a.fp);
-        lr_fprint_num(a.fp, v[j]);
-      }
+      lr_fprint_fields(a.fp, v, 4);
     }
     for (int q = 0; q < NQ; q++) {
       describe(pr, n, quantity_column[q], NULL, x, a.fp);

@@ -72,14 +72,14 @@ static void show(const progress *p)
 /* testing: the whole process group dies by SIGKILL once this many runs are done (0: never) */
 static unsigned long kill_after = 0;
 
-/* After run r finished: its result from disk, its failure reported. */
-static void finished(const lr_sweep *sw, const char *dir, int r, progress *p)
+/* After run r finished (ok: it succeeded): a failure is reported with its recorded error. */
+static void finished(const lr_sweep *sw, const char *dir, int r, int ok, progress *p)
 {
   lr_sweep_result res;
   lr_error err;
   if (++p->done == (int)kill_after)
     kill(0, SIGKILL);
-  if (lr_sweep_run_state(sw, dir, r, &res, &err) == LR_SWEEP_DONE && !res.ok) {
+  if (!ok && lr_sweep_run_state(sw, dir, r, &res, &err) == LR_SWEEP_DONE && !res.ok) {
     char id[32];
     lr_sweep_run_id(sw, r, id, sizeof id);
     p->failed++;
@@ -114,7 +114,7 @@ static int run_local(const lr_sweep *sw, const char *dir, const int *todo, int n
         int cst = lr_sweep_run_one(sw, dir, todo[next], PACKAGE_VERSION, &res, &e);
         if (cst)
           fprintf(stderr, "\n%s: %s\n", prog, e.msg);
-        _exit(cst ? LR_EXIT_IO : LR_EXIT_OK);
+        _exit(cst ? LR_EXIT_IO : res.ok ? LR_EXIT_OK : LR_EXIT_DATA); /* DATA: a failure, recorded */
       }
       pid[k] = c, slot_run[k] = todo[next++], running++;
     }
@@ -135,9 +135,9 @@ static int run_local(const lr_sweep *sw, const char *dir, const int *todo, int n
         snprintf(msg, sizeof msg, "the run's process was killed by signal %d", WTERMSIG(status));
         if (lr_sweep_record_failure(sw, dir, slot_run[k], msg, err))
           st = LR_EIO;
-      } else if (WEXITSTATUS(status) != LR_EXIT_OK && !st)
+      } else if (WEXITSTATUS(status) != LR_EXIT_OK && WEXITSTATUS(status) != LR_EXIT_DATA && !st)
         st = lr_error_set(err, LR_EIO, "a run could not write its files (see above)");
-      finished(sw, dir, slot_run[k], p);
+      finished(sw, dir, slot_run[k], WIFEXITED(status) && WEXITSTATUS(status) == LR_EXIT_OK, p);
     }
   }
   free(pid), free(slot_run);
@@ -166,7 +166,7 @@ static int run_mpi(const lr_sweep *sw, const char *dir, const int *todo, int n, 
     lr_sweep_result res;
     if ((st = lr_sweep_run_one(sw, dir, todo[got], PACKAGE_VERSION, &res, err)))
       break;
-    finished(sw, dir, todo[got], p);
+    finished(sw, dir, todo[got], res.ok, p);
   }
   MPI_Win_unlock_all(win);
   MPI_Win_free(&win);

@@ -186,7 +186,7 @@ static int parse_shard(const char *s, int *k, int *n)
 }
 
 /* Whether an MPI launcher started this process (Open MPI's mpirun, a PMI or PMIx one such as
-   MPICH's or srun): a singleton MPI_Init costs 0.4 s and gives nothing to a local sweep. */
+   MPICH's or srun): a local sweep has no use for a singleton MPI_Init, which is slow. */
 static int launched_by_mpi(void)
 {
   return getenv("OMPI_COMM_WORLD_SIZE") || getenv("PMI_SIZE") || getenv("PMIX_RANK");

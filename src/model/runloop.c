@@ -32,8 +32,7 @@ int lr_sim_run(lr_sim *s, const lr_run_hooks *h, lr_error *err)
     if (h->on_frame)
       st = h->on_frame(s, h->user, err);
   }
-  /* how close dt came to explicit Euler's limit, at the end: 100 iterations, within ~1% (a 1e3-cell
-     wet disk: 1532 and 1548 /h after 50 and 200, the same after 1000), 5 ms on the double ring */
+  /* how close dt came to explicit Euler's limit, at the end (100 power iterations: within ~1%) */
   if (!st)
     st = lr_stiffest_rate(s, 100, &s->stiffest_rate, err);
   return st;

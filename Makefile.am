@@ -51,6 +51,7 @@ src_libliverheo_a_SOURCES = \
 	src/report/sweepreport.c src/report/sweepreport.h \
 	src/sweep/sweepfile.c src/sweep/sweepfile.h \
 	src/sweep/sweeprun.c src/sweep/sweeprun.h \
+	src/sweep/sweeplocal.c src/sweep/sweeplocal.h \
 	src/sweep/sweeptable.c src/sweep/sweeptable.h \
 	src/cli/common.c src/cli/common.h
 

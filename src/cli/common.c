@@ -126,23 +126,3 @@ int lr_cli_repeated(unsigned char *seen, int c, const int *repeatable, const str
   return 1;
 }
 
-int lr_cli_mkdir(const char *path, lr_error *err)
-{
-  char buf[4096];
-  size_t n = strlen(path);
-  if (n == 0 || n >= sizeof buf)
-    return lr_error_set(err, LR_EIO, "'%s': not a directory name", path);
-  memcpy(buf, path, n + 1);
-  for (size_t i = 1; i <= n; i++)
-    if (buf[i] == '/' || buf[i] == '\0') {
-      char c = buf[i];
-      buf[i] = '\0';
-      if (mkdir(buf, 0777) && errno != EEXIST)
-        return lr_error_set(err, LR_EIO, "%s: cannot create the directory: %s", buf, strerror(errno));
-      buf[i] = c;
-    }
-  struct stat st;
-  if (stat(path, &st) || !S_ISDIR(st.st_mode))
-    return lr_error_set(err, LR_EIO, "%s: not a directory", path);
-  return LR_OK;
-}

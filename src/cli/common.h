@@ -38,9 +38,6 @@ int lr_cli_standard_option(const char *prog, int c, char **argv, void (*usage)(F
 #define LR_CLI_MAXOPTS 64
 int lr_cli_repeated(unsigned char *seen, int c, const int *repeatable, const struct option *list, lr_error *err);
 
-/* Creates directory path and its missing parents (as mkdir -p); an existing one is fine. */
-int lr_cli_mkdir(const char *path, lr_error *err);
-
 /* Prints "PROGRAM: message" on stderr and returns the exit code for status. */
 int lr_cli_fail(const char *prog, int status, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));

@@ -70,7 +70,7 @@ static int report_sweep(const char *dir, const char *out, const char *data, cons
 {
   lr_error err = {""};
   lr_sweep_report rep;
-  if (lr_cli_mkdir(out, &err))
+  if (lr_mkdir_p(out, &err))
     return lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg);
   int st = lr_sweep_report_write(dir, out, &rep, &err);
   if (st)
@@ -144,7 +144,7 @@ int main(int argc, char **argv)
   int st = lr_paperstats_compute(data, &s, &err);
   if (st)
     return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
-  st = lr_cli_mkdir(out, &err) ? LR_EIO : write_both(&s, out, &err);
+  st = lr_mkdir_p(out, &err) ? LR_EIO : write_both(&s, out, &err);
   if (!st) { /* the tally, verdicts in order of first appearance */
     const char *verdicts[16];
     int count[16], nv = 0;

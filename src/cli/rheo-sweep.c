@@ -5,6 +5,8 @@
 #include "base/clock.h"
 #include "base/heap.h"
 #include "cli/common.h"
+#include "io/atomic.h"
+#include "sweep/sweeplocal.h"
 #include "sweep/sweeptable.h"
 
 #include <errno.h>
@@ -88,60 +90,17 @@ static void finished(const lr_sweep *sw, const char *dir, int r, int ok, progres
   show(p);
 }
 
-/* The runs in todo[0..n-1], at most jobs at once, each in a child process. */
-static int run_local(const lr_sweep *sw, const char *dir, const int *todo, int n, int jobs, progress *p,
-                     lr_error *err)
+/* lr_sweep_run_local's callback */
+typedef struct {
+  const lr_sweep *sw;
+  const char *dir;
+  progress *p;
+} local_context;
+
+static void finished_local(int run, int ok, void *user)
 {
-  pid_t *pid = calloc((size_t)jobs, sizeof *pid);
-  int *slot_run = calloc((size_t)jobs, sizeof *slot_run), next = 0, running = 0, st = LR_OK;
-  if (!pid || !slot_run) {
-    free(pid), free(slot_run);
-    return lr_error_set(err, LR_ENOMEM, "out of memory");
-  }
-  fflush(NULL);
-  while (running > 0 || (next < n && !st)) {
-    for (int k = 0; k < jobs && next < n && !st; k++) {
-      if (pid[k])
-        continue;
-      pid_t c = fork();
-      if (c < 0) {
-        st = lr_error_set(err, LR_EIO, "cannot start a run: fork: %s", strerror(errno));
-        break;
-      }
-      if (c == 0) {
-        lr_sweep_result res;
-        lr_error e;
-        int cst = lr_sweep_run_one(sw, dir, todo[next], PACKAGE_VERSION, &res, &e);
-        if (cst)
-          fprintf(stderr, "\n%s: %s\n", prog, e.msg);
-        _exit(cst ? LR_EXIT_IO : res.ok ? LR_EXIT_OK : LR_EXIT_DATA); /* DATA: a failure, recorded */
-      }
-      pid[k] = c, slot_run[k] = todo[next++], running++;
-    }
-    if (!running)
-      break;
-    int status;
-    pid_t c = wait(&status);
-    if (c < 0) {
-      st = lr_error_set(err, LR_EIO, "wait: %s", strerror(errno));
-      break;
-    }
-    for (int k = 0; k < jobs; k++) {
-      if (pid[k] != c)
-        continue;
-      pid[k] = 0, running--;
-      if (WIFSIGNALED(status)) {
-        char msg[64];
-        snprintf(msg, sizeof msg, "the run's process was killed by signal %d", WTERMSIG(status));
-        if (lr_sweep_record_failure(sw, dir, slot_run[k], msg, err))
-          st = LR_EIO;
-      } else if (WEXITSTATUS(status) != LR_EXIT_OK && WEXITSTATUS(status) != LR_EXIT_DATA && !st)
-        st = lr_error_set(err, LR_EIO, "a run could not write its files (see above)");
-      finished(sw, dir, slot_run[k], WIFEXITED(status) && WEXITSTATUS(status) == LR_EXIT_OK, p);
-    }
-  }
-  free(pid), free(slot_run);
-  return st;
+  local_context *c = user;
+  finished(c->sw, c->dir, run, ok, c->p);
 }
 
 #ifdef LR_WITH_MPI
@@ -220,18 +179,10 @@ static int sweep(const lr_sweep *sw, const char *dir, int jobs, int shard_k, int
   int nruns = lr_sweep_nruns(sw), ntodo = 0, mine = 0, st;
   char commands[4200];
   progress pr = {0, 0, 0, 0, !quiet && rank == 0 && isatty(STDERR_FILENO), lr_clock_now()};
-  for (int r = 0; r < nruns; r++) {
-    if (r % shard_n != shard_k - 1 && !merge)
-      continue;
-    mine++;
-    int s = lr_sweep_run_state(sw, dir, r, &res[r], &err);
-    if (s < 0)
-      return lr_cli_fail(prog, LR_EXIT_DATA, "%s", err.msg);
-    if (s == LR_SWEEP_TODO)
-      todo[ntodo++] = r;
-    else
-      pr.reused++, pr.failed += !res[r].ok;
-  }
+  if (lr_sweep_pending(sw, dir, merge ? 1 : shard_k, merge ? 1 : shard_n, res, todo, &ntodo, &mine, &pr.failed,
+                       &err))
+    return lr_cli_fail(prog, LR_EXIT_DATA, "%s", err.msg);
+  pr.reused = mine - ntodo;
   pr.total = mine;
   if (merge && ntodo > 0) {
     char id[32];
@@ -252,7 +203,8 @@ static int sweep(const lr_sweep *sw, const char *dir, int jobs, int shard_k, int
       st = lr_error_set(&err, LR_EIO, "another rank could not write its files");
 #endif
   } else
-    st = run_local(sw, dir, todo, ntodo, jobs, &pr, &err);
+    st = lr_sweep_run_local(sw, dir, todo, ntodo, jobs, PACKAGE_VERSION, finished_local,
+                            &(local_context){sw, dir, &pr}, &err);
   if (pr.show)
     fputc('\n', stderr);
   if (st)
@@ -264,19 +216,7 @@ static int sweep(const lr_sweep *sw, const char *dir, int jobs, int shard_k, int
   /* the tables, from the files: the same whichever way the runs were made */
   int failed = 0;
   if (shard_n == 1) {
-    for (int r = 0; r < nruns; r++) {
-      if (lr_sweep_run_state(sw, dir, r, &res[r], &err) != LR_SWEEP_DONE) {
-        char id[32];
-        lr_sweep_run_id(sw, r, id, sizeof id);
-        return lr_cli_fail(prog, LR_EXIT_IO, "run %s: no finished run file after it ran%s%s", id,
-                           err.msg[0] ? ": " : "", err.msg);
-      }
-      failed += !res[r].ok;
-    }
-    char summary[4200], points[4200];
-    snprintf(summary, sizeof summary, "%s/summary.tsv", dir);
-    snprintf(points, sizeof points, "%s/points.tsv", dir);
-    if (lr_sweep_write_summary(sw, res, summary, &err) || lr_sweep_write_points(sw, res, points, &err))
+    if (lr_sweep_write_tables(sw, dir, res, &failed, &err))
       return lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg);
   } else
     failed = pr.failed;
@@ -362,7 +302,7 @@ int main(int argc, char **argv)
     return finish(lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg));
   char runs[4200];
   snprintf(runs, sizeof runs, "%s/runs", dir);
-  if (rank == 0 && lr_cli_mkdir(runs, &err))
+  if (rank == 0 && lr_mkdir_p(runs, &err))
     return finish(lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg));
 #ifdef LR_WITH_MPI
   if (use_mpi)

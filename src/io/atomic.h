@@ -21,4 +21,7 @@ int lr_atomic_commit(lr_atomic *a, lr_error *err);
 /* Closes and removes the temporary file; path is left as it was. */
 void lr_atomic_abort(lr_atomic *a);
 
+/* Creates directory path and its missing parents (as mkdir -p); an existing one is fine. */
+int lr_mkdir_p(const char *path, lr_error *err);
+
 #endif

@@ -45,6 +45,7 @@ src_libliverheo_a_SOURCES = \
 	src/fit/ringlaw.c src/fit/ringlaw.h \
 	src/fit/nls.c src/fit/nls.h \
 	src/fit/ringfit.c src/fit/ringfit.h \
+	src/fit/ringdata.c src/fit/ringdata.h \
 	src/fit/synth.c src/fit/synth.h \
 	src/report/paperstats.c src/report/paperstats.h \
 	src/report/plot.c src/report/plot.h \

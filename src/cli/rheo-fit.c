@@ -3,8 +3,7 @@
 #include "config.h"
 
 #include "cli/common.h"
-#include "fit/ringfit.h"
-#include "fit/ringlaw.h"
+#include "fit/ringdata.h"
 #include "fit/synth.h"
 #include "io/atomic.h"
 #include "io/format.h"
@@ -66,141 +65,26 @@ typedef struct {
   unsigned long reps, seed, per_radius;
 } opts;
 
-/* Columns of one table: radius (or rms of r_in, r_out), velocity, optional sigma, optional mode. */
-typedef struct {
-  lr_table *t;
-  size_t n;
-  double *r, *v, *s;
-  int *mode;
-  char **modes;
-  int nmodes;
-} points;
-
-static void points_free(points *p)
-{
-  lr_table_free(p->t);
-  free(p->r), free(p->v), free(p->s), free(p->mode);
-  for (int i = 0; i < p->nmodes; i++)
-    free(p->modes[i]);
-  free(p->modes);
-  memset(p, 0, sizeof *p);
-}
-
-static int read_points(const char *file, const opts *o, int with_mode, points *p, lr_error *err)
+/* The columns the options name for one table. */
+static int read_points(const char *file, const opts *o, int with_mode, lr_ring_points *p, lr_error *err)
 {
   memset(p, 0, sizeof *p);
   if (!o->vcol || (!o->rcol && !(o->rin && o->rout)))
     return lr_error_set(err, LR_EUSAGE, "give --v COL and --r COL (or --r-in COL --r-out COL)");
   if (o->rcol && (o->rin || o->rout))
     return lr_error_set(err, LR_EUSAGE, "give either --r COL or --r-in COL --r-out COL, not both");
-  int rst = lr_table_read(file, &p->t, err);
-  if (rst)
-    return rst;
-  size_t n = lr_table_nrows(p->t), cr = 0, ci = 0, co = 0, cv, cs = 0, cm = 0;
-  if ((o->rcol ? lr_table_column(p->t, o->rcol, &cr, err)
-               : lr_table_column(p->t, o->rin, &ci, err) || lr_table_column(p->t, o->rout, &co, err)) ||
-      lr_table_column(p->t, o->vcol, &cv, err) || (o->sigma && lr_table_column(p->t, o->sigma, &cs, err)) ||
-      (with_mode && lr_table_column(p->t, o->by, &cm, err)))
-    return LR_EINVAL;
-  p->n = n;
-  p->r = malloc((n + 1) * sizeof *p->r);
-  p->v = malloc((n + 1) * sizeof *p->v);
-  p->s = o->sigma ? malloc((n + 1) * sizeof *p->s) : NULL;
-  p->mode = malloc((n + 1) * sizeof *p->mode);
-  p->modes = calloc(n + 1, sizeof *p->modes);
-  if (!p->r || !p->v || (o->sigma && !p->s) || !p->mode || !p->modes)
-    return lr_error_set(err, LR_ENOMEM, "out of memory");
-  for (size_t i = 0; i < n; i++) {
-    const char *rname = o->rcol ? o->rcol : o->rout;
-    if (o->rcol) {
-      if (lr_table_number(p->t, i, cr, &p->r[i], err))
-        return LR_EINVAL;
-    } else {
-      double a, b;
-      if (lr_table_number(p->t, i, ci, &a, err) || lr_table_number(p->t, i, co, &b, err))
-        return LR_EINVAL;
-      if (!(a >= 0 && b > a))
-        return lr_error_set(err, LR_EINVAL, "%s:%zu: column '%s': need 0 <= R_in < R_out (got %g, %g)",
-                            file, lr_table_line(p->t, i), o->rin, a, b);
-      p->r[i] = lr_ringlaw_rms_radius(a, b);
-    }
-    if (!(p->r[i] > 0))
-      return lr_error_set(err, LR_EINVAL, "%s:%zu: column '%s': radius %g is not > 0", file,
-                          lr_table_line(p->t, i), rname, p->r[i]);
-    if (lr_table_number(p->t, i, cv, &p->v[i], err))
-      return LR_EINVAL;
-    if (o->sigma) {
-      if (lr_table_number(p->t, i, cs, &p->s[i], err))
-        return LR_EINVAL;
-      if (!(p->s[i] > 0))
-        return lr_error_set(err, LR_EINVAL, "%s:%zu: column '%s': sigma %g is not > 0", file,
-                            lr_table_line(p->t, i), o->sigma, p->s[i]);
-    }
-    if (with_mode) {
-      const char *m = lr_table_cell(p->t, i, cm);
-      int k = 0;
-      while (k < p->nmodes && strcmp(p->modes[k], m) != 0)
-        k++;
-      if (k == p->nmodes) {
-        if (m[0] == '\0')
-          return lr_error_set(err, LR_EINVAL, "%s:%zu: column '%s': empty mode", file,
-                              lr_table_line(p->t, i), o->by);
-        if (!(p->modes[p->nmodes++] = strdup(m)))
-          return lr_error_set(err, LR_ENOMEM, "out of memory");
-      }
-      p->mode[i] = k;
-    }
-  }
-  return LR_OK;
+  lr_ring_columns c = {o->rcol, o->rin, o->rout, o->vcol, o->sigma, with_mode ? o->by : NULL};
+  return lr_ring_points_read(file, &c, p, err);
 }
 
-/* The parameter table: name, numbers, then the interval method. */
-static void print_table(const lr_ringfit *f, const opts *o)
+static lr_ringfit_options fit_options(const opts *o)
 {
-  puts("param\testimate\tse\tci_low\tci_high\tlevel\tmethod");
-  for (size_t j = 0; j < f->np; j++) {
-    const lr_ringfit_param *p = &f->p[j];
-    double v[] = {p->estimate, p->se, p->ci_low, p->ci_high, o->level};
-    fputs(p->name, stdout);
-    for (int k = 0; k < 5; k++) {
-      putchar('\t');
-      lr_fprint_num(stdout, v[k]);
-    }
-    printf("\t%s\n", lr_ci_method_name(o->ci));
-  }
+  return (lr_ringfit_options){o->level, o->ci, o->reps, o->seed};
 }
 
-static int write_band(const lr_ringfit *f, const points *p, const opts *o, int v2, lr_error *err)
+static int report(const lr_ringfit *f, const lr_ring_points *p, const opts *o, int v2, lr_error *err)
 {
-  lr_atomic a;
-  if (lr_atomic_open(&a, o->band, err))
-    return LR_EIO;
-  double r0 = o->band_from, r1 = o->band_to;
-  if (isnan(r0)) { /* the data's radii */
-    r0 = INFINITY, r1 = -INFINITY;
-    for (size_t i = 0; i < p->n; i++)
-      r0 = p->r[i] < r0 ? p->r[i] : r0, r1 = p->r[i] > r1 ? p->r[i] : r1;
-  }
-  int nb = o->band_points;
-  fputs(v2 ? "mode\tr\tfit\tlow\thigh\tpred_low\tpred_high\n" : "r\tfit\tlow\thigh\tpred_low\tpred_high\n",
-        a.fp);
-  int ng = v2 ? p->nmodes : 1;
-  for (int g = 0; g < ng; g++)
-    for (int k = 0; k < nb; k++) {
-      double r = nb > 1 ? r0 + (r1 - r0) * k / (nb - 1) : r0, y[5];
-      lr_ringfit_band(f, r, v2 ? g : 0, o->level, &y[0], &y[1], &y[2], &y[3], &y[4]);
-      if (v2)
-        fprintf(a.fp, "%s\t", p->modes[g]);
-      lr_fprint_num(a.fp, r);
-      lr_fprint_fields(a.fp, y, 5);
-      fputc('\n', a.fp);
-    }
-  return lr_atomic_commit(&a, err);
-}
-
-static int report(const lr_ringfit *f, const points *p, const opts *o, int v2, lr_error *err)
-{
-  if (o->band && write_band(f, p, o, v2, err))
+  if (o->band && lr_ringfit_write_band(o->band, f, p, v2, o->band_from, o->band_to, o->band_points, o->level, err))
     return LR_EIO;
   FILE *dfp = stderr;
   lr_atomic a;
@@ -227,20 +111,16 @@ static int report(const lr_ringfit *f, const points *p, const opts *o, int v2, l
   if (o->ci == LR_CI_BOOTSTRAP && f->boot_failed)
     fprintf(stderr, "%s: %zu bootstrap resamples could not be fitted and were skipped\n", prog,
             f->boot_failed);
-  print_table(f, o);
+  lr_ringfit_options fo = fit_options(o);
+  lr_ringfit_print(stdout, f, &fo);
   return LR_OK;
-}
-
-static lr_ringfit_options fit_options(const opts *o)
-{
-  return (lr_ringfit_options){o->level, o->ci, o->reps, o->seed};
 }
 
 static int cmd_v1(int npos, char **pos, const opts *o, lr_error *err)
 {
   if (npos != 1)
     return lr_error_set(err, LR_EUSAGE, "v1 needs one FILE");
-  points p;
+  lr_ring_points p;
   lr_ringfit f;
   lr_ringfit_options fo = fit_options(o);
   int st = read_points(pos[0], o, 0, &p, err);
@@ -248,7 +128,7 @@ static int cmd_v1(int npos, char **pos, const opts *o, lr_error *err)
     st = lr_ringfit_v1(p.r, p.v, p.s, p.n, &fo, &f, err);
   if (!st)
     st = report(&f, &p, o, 0, err);
-  points_free(&p);
+  lr_ring_points_free(&p);
   return st;
 }
 
@@ -260,7 +140,7 @@ static int cmd_v2(int npos, char **pos, const opts *o, lr_error *err)
     return lr_error_set(err, LR_EUSAGE, "v2 needs --by MODE_COL");
   if (!o->joint == !(o->have_va && o->have_mua) || (o->joint && (o->have_va || o->have_mua)))
     return lr_error_set(err, LR_EUSAGE, "v2 needs either --va X --mua Y or --joint SINGLE_RING_FILE");
-  points p, s = {0};
+  lr_ring_points p, s = {0};
   lr_ringfit f;
   lr_ringfit_options fo = fit_options(o);
   int st = read_points(pos[0], o, 1, &p, err);
@@ -277,8 +157,8 @@ static int cmd_v2(int npos, char **pos, const opts *o, lr_error *err)
                        o->mua, o->joint ? s.r : NULL, s.v, s.s, s.n, &fo, &f, err);
   if (!st)
     st = report(&f, &p, o, 1, err);
-  points_free(&p);
-  points_free(&s);
+  lr_ring_points_free(&p);
+  lr_ring_points_free(&s);
   return st;
 }
 

@@ -50,19 +50,25 @@ src_libliverheo_a_SOURCES = \
 	src/report/paperstats.c src/report/paperstats.h \
 	src/report/plot.c src/report/plot.h \
 	src/report/sweepreport.c src/report/sweepreport.h \
+	src/report/external.c src/report/external.h \
+	src/report/comparison.c src/report/comparison.h \
+	src/report/mutantreport.c src/report/mutantreport.h \
+	src/pipeline/mutantfile.c src/pipeline/mutantfile.h \
+	src/pipeline/pipeline.c src/pipeline/pipeline.h \
 	src/sweep/sweepfile.c src/sweep/sweepfile.h \
 	src/sweep/sweeprun.c src/sweep/sweeprun.h \
 	src/sweep/sweeplocal.c src/sweep/sweeplocal.h \
 	src/sweep/sweeptable.c src/sweep/sweeptable.h \
 	src/cli/common.c src/cli/common.h
 
-bin_PROGRAMS = src/rheo-stats src/rheo-report src/rheo-fit src/rheo-sim src/rheo-kin src/rheo-sweep
+bin_PROGRAMS = src/rheo-stats src/rheo-report src/rheo-fit src/rheo-sim src/rheo-kin src/rheo-sweep src/rheo-pipeline
 src_rheo_stats_SOURCES = src/cli/rheo-stats.c
 src_rheo_report_SOURCES = src/cli/rheo-report.c
 src_rheo_fit_SOURCES = src/cli/rheo-fit.c
 src_rheo_sim_SOURCES = src/cli/rheo-sim.c
 src_rheo_kin_SOURCES = src/cli/rheo-kin.c
 src_rheo_sweep_SOURCES = src/cli/rheo-sweep.c
+src_rheo_pipeline_SOURCES = src/cli/rheo-pipeline.c
 src_rheo_sweep_CPPFLAGS = $(AM_CPPFLAGS) $(MPI_CFLAGS)
 src_rheo_sweep_LDADD = $(LDADD) $(MPI_LIBS)
 

@@ -131,3 +131,12 @@ void lr_paramfile_format(const lr_params *p, const lr_param_key *k, char *buf, s
   else
     snprintf(buf, len, "%.15g", *(const double *)base);
 }
+
+void lr_paramfile_write(FILE *fp, const lr_params *p)
+{
+  for (int k = 0; k < lr_param_nkeys; k++) {
+    char buf[64];
+    lr_paramfile_format(p, &lr_param_keys[k], buf, sizeof buf);
+    fprintf(fp, "# %s\n%s = %s\n", lr_param_keys[k].doc, lr_param_keys[k].name, buf);
+  }
+}

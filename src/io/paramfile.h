@@ -21,4 +21,8 @@ int lr_paramfile_set_key(const char *key, const char *value, lr_params *p, lr_er
 /* The value of a key as text (for attributes and echoing). */
 void lr_paramfile_format(const lr_params *p, const lr_param_key *k, char *buf, size_t len);
 
+/* Writes every key of p as a parameter file lr_paramfile_read reads back to the same values:
+   "key = value" lines, each after a comment with the key's meaning. */
+void lr_paramfile_write(FILE *fp, const lr_params *p);
+
 #endif

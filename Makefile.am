@@ -88,7 +88,7 @@ unit_tests = tests/test-describe tests/test-ttest tests/test-anova tests/test-fr
 	tests/test-ringlaw tests/test-ringfit tests/test-mesh tests/test-model \
 	tests/test-kinematics tests/test-vec2 tests/test-runrecord tests/test-sweepfile tests/test-error
 check_PROGRAMS = $(unit_tests) tests/bench-bootstrap tests/bench-sim
-program_tests = tests/rheo-stats.sh tests/rheo-stats-errors.sh tests/paper-stats.sh tests/rheo-fit.sh tests/rheo-sim.sh tests/rheo-kin.sh tests/rheo-sweep.sh tests/readme.sh
+program_tests = tests/rheo-stats.sh tests/rheo-stats-errors.sh tests/paper-stats.sh tests/rheo-fit.sh tests/rheo-sim.sh tests/rheo-kin.sh tests/rheo-sweep.sh tests/rheo-pipeline.sh tests/readme.sh
 TESTS = $(unit_tests) $(program_tests)
 noinst_HEADERS = tests/tap.h tests/meshes.h
 dist_doc_DATA = README.md src/DESIGN.md src/io/runfile-schema.md

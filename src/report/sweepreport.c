@@ -21,7 +21,7 @@ static const struct {
   const char *col, *label, *unit;
 } quantities[] = {{"v_mean", "velocity", "um/h"},
                   {"tau_min", "tau", "min"},
-                  {"tau_r2", "R^2 of the Maxwell fit", "-"},
+                  {"tau_r2", "$R^2$ of the Maxwell fit", "-"},
                   {"elongation", "elongation", "-"}};
 enum { NQ = 4 };
 
@@ -254,17 +254,20 @@ static int figure_omega(const summary *s, const char *sweepdir, const char *out,
     fputs("\n\n", d.fp);
   }
   buffer_close(&d);
-  char script[2048];
+  char script[2048], panel[2][512];
+  for (int m = 0; m < 2; m++) /* a mode without a run gets an empty panel that says so */
+    if (*title[m])
+      snprintf(panel[m], sizeof panel[m], "set title '%s'\nset autoscale x\nplot 'omega-over-time.dat' index %d "
+               "using 1:2 with lines lw 2 title 'ring 1', '' index %d using 1:3 with lines lw 2 title 'ring 2'\n",
+               title[m], m, m);
+    else
+      snprintf(panel[m], sizeof panel[m], "set title '%s: no run of this mode'\nset xrange [0:1]\n"
+               "plot NaN notitle\n", modes[m]);
   snprintf(script, sizeof script,
            "# angular velocity of both rings over time, one ODR and one SDR run\n"
            "set terminal pngcairo size 900,420 font ',11'\nset output 'omega-over-time.png'\n"
            "set multiplot layout 1,2\nset xlabel 't (h)'\nset ylabel 'angular velocity (rad/h)'\n"
-           "set key bottom right\nset yrange [-0.4:0.4]\nset grid\n"
-           "set title '%s'\nplot 'omega-over-time.dat' index 0 using 1:2 with lines lw 2 title 'ring 1', "
-           "'' index 0 using 1:3 with lines lw 2 title 'ring 2'\n"
-           "set title '%s'\nplot 'omega-over-time.dat' index 1 using 1:2 with lines lw 2 title 'ring 1', "
-           "'' index 1 using 1:3 with lines lw 2 title 'ring 2'\nunset multiplot\n",
-           *title[0] ? title[0] : "ODR (none)", *title[1] ? title[1] : "SDR (none)");
+           "set key bottom right\nset yrange [-0.4:0.4]\nset grid\n%s%sunset multiplot\n", panel[0], panel[1]);
   if (!st)
     st = lr_plot_write(out, "omega-over-time", d.text, script, err);
   free(d.text);

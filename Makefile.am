@@ -72,7 +72,7 @@ src_rheo_pipeline_SOURCES = src/cli/rheo-pipeline.c
 src_rheo_sweep_CPPFLAGS = $(AM_CPPFLAGS) $(MPI_CFLAGS)
 src_rheo_sweep_LDADD = $(LDADD) $(MPI_LIBS)
 
-dist_man_MANS = src/cli/rheo-stats.1 src/cli/rheo-report.1 src/cli/rheo-fit.1 src/cli/rheo-sim.1 src/cli/rheo-kin.1 src/cli/rheo-sweep.1
+dist_man_MANS = src/cli/rheo-stats.1 src/cli/rheo-report.1 src/cli/rheo-fit.1 src/cli/rheo-sim.1 src/cli/rheo-kin.1 src/cli/rheo-sweep.1 src/cli/rheo-pipeline.1
 
 # --- tests: C unit tests and shell program tests, all printing TAP --------------------------
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/tap-driver.sh
@@ -116,22 +116,32 @@ tests_bench_bootstrap_SOURCES = tests/bench-bootstrap.c
 tests_bench_sim_SOURCES = tests/bench-sim.c
 
 # --- the paper's statistics, recomputed from data/paper -------------------------------------
-reproduce: src/rheo-report src/rheo-sim src/rheo-kin src/rheo-sweep
-	$(MKDIR_P) reports
+reproduce_programs = src/rheo-report src/rheo-sim src/rheo-kin src/rheo-sweep src/rheo-pipeline
+# reproduce-steps SWEEP=...: the paper's statistics, one default run, a WT sweep and its report,
+# the worked mutant example (progress on stderr)
+reproduce-steps:
+	@$(MKDIR_P) reports/out
 	src/rheo-report paper-stats --data $(top_srcdir)/data/paper --out reports
-	src/rheo-sim $(top_srcdir)/data/params/default.ini --seed 1 -o reports/default-run.h5
+	src/rheo-sim $(top_srcdir)/data/params/default.ini --seed 1 $(RUN_SET) -o reports/default-run.h5
 	src/rheo-kin reports/default-run.h5 -o reports/default-run-summary.tsv --fields reports/default-run-fields.tsv
-	@echo "wrote reports/default-run.h5 (48 h WT double ring) and its kinematics, reports/default-run-summary.tsv"
-	src/rheo-sweep $(top_srcdir)/data/sweeps/wt.ini -o reports/out/wt
-	src/rheo-report sweep reports/out/wt --out reports/out/wt-report --data $(top_srcdir)/data/paper \
-	  --against "exp WT" --against "sim WT"
+	src/rheo-sweep $(SWEEP) -o reports/out/$(SWEEP_NAME)
+	src/rheo-report sweep reports/out/$(SWEEP_NAME) --out reports/out/$(SWEEP_NAME)-report \
+	  --data $(top_srcdir)/data/paper --against "exp WT" --against "sim WT"
+	src/rheo-pipeline $(top_srcdir)/data/examples/mutant/ShX.ini -o reports/out/ShX
+reproduce: $(reproduce_programs)
+	@t0=$$(date +%s); $(MAKE) --no-print-directory reproduce-steps SWEEP=$(top_srcdir)/data/sweeps/wt.ini SWEEP_NAME=wt && \
+	echo "make reproduce: done in $$(( $$(date +%s) - t0 )) s: reports/paper-statistics.tsv, reports/out/wt-report/, reports/out/ShX/report.pdf"
+reproduce-quick: $(reproduce_programs)
+	@t0=$$(date +%s); $(MAKE) --no-print-directory reproduce-steps SWEEP=$(top_srcdir)/data/sweeps/wt-quick.ini \
+	  SWEEP_NAME=wt-quick RUN_SET="--set t_end_h=24" && \
+	echo "make reproduce-quick: done in $$(( $$(date +%s) - t0 )) s: reports/paper-statistics.tsv, reports/out/wt-quick-report/, reports/out/ShX/report.pdf"
 
 bench: tests/bench-bootstrap tests/bench-sim src/rheo-sweep src/rheo-sim src/rheo-kin
 	tests/bench-bootstrap
 	tests/bench-sim
 	top_srcdir='$(top_srcdir)' top_builddir='$(top_builddir)' MPIRUN='$(MPIRUN)' $(SHELL) $(top_srcdir)/tests/bench-sweep.sh
 
-.PHONY: reproduce bench
+.PHONY: reproduce reproduce-quick reproduce-steps bench
 CLEANFILES = reports/paper-statistics.tsv reports/paper-statistics.tex reports/default-run.h5 \
 	reports/default-run-summary.tsv reports/default-run-fields.tsv
 clean-local:
@@ -142,7 +152,9 @@ dist_paperdata_DATA = data/paper/groups.tsv data/paper/pooled.tsv data/paper/tes
 	data/paper/fractions.tsv data/paper/fits.tsv data/paper/geometry.tsv data/paper/README.md
 examplesdir = $(pkgdatadir)/examples
 dist_examples_DATA = data/examples/tracked-cells.csv data/examples/tracked-links.csv data/examples/wt-summary.tsv data/examples/README.md
+mutantexampledir = $(pkgdatadir)/examples/mutant
+dist_mutantexample_DATA = data/examples/mutant/ShX.ini data/examples/mutant/rings.csv data/examples/mutant/doubles.csv data/examples/mutant/make-example.sh
 paramsdir = $(pkgdatadir)/params
 dist_params_DATA = data/params/default.ini
 sweepsdir = $(pkgdatadir)/sweeps
-dist_sweeps_DATA = data/sweeps/smoke.ini data/sweeps/wt.ini data/sweeps/slurm-array.sh
+dist_sweeps_DATA = data/sweeps/smoke.ini data/sweeps/wt.ini data/sweeps/wt-quick.ini data/sweeps/slurm-array.sh

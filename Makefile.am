@@ -86,7 +86,7 @@ endif
 unit_tests = tests/test-describe tests/test-ttest tests/test-anova tests/test-fraction \
 	tests/test-pool tests/test-adjust tests/test-bootstrap tests/test-table tests/test-roundoff \
 	tests/test-ringlaw tests/test-ringfit tests/test-mesh tests/test-model \
-	tests/test-kinematics tests/test-vec2 tests/test-runrecord tests/test-sweepfile tests/test-error
+	tests/test-kinematics tests/test-vec2 tests/test-runrecord tests/test-sweepfile tests/test-error tests/test-fields
 check_PROGRAMS = $(unit_tests) tests/bench-bootstrap tests/bench-sim
 program_tests = tests/rheo-stats.sh tests/rheo-stats-errors.sh tests/paper-stats.sh tests/rheo-fit.sh tests/rheo-sim.sh tests/rheo-kin.sh tests/rheo-sweep.sh tests/rheo-pipeline.sh tests/readme.sh
 TESTS = $(unit_tests) $(program_tests)
@@ -112,6 +112,7 @@ tests_test_vec2_SOURCES = tests/test-vec2.c
 tests_test_runrecord_SOURCES = tests/test-runrecord.c
 tests_test_sweepfile_SOURCES = tests/test-sweepfile.c
 tests_test_error_SOURCES = tests/test-error.c
+tests_test_fields_SOURCES = tests/test-fields.c
 tests_bench_bootstrap_SOURCES = tests/bench-bootstrap.c
 tests_bench_sim_SOURCES = tests/bench-sim.c
 

@@ -55,8 +55,10 @@ static void usage(FILE *fp)
     "Summary columns: mode omega1 omega2 v1 v2 v_mean tau_min tau_r2 n_points elongation n_t1\n"
     "from_h to_h tau_indirect_min (omega in rad/h, v in um/h; NaN with the reason on stderr when\n"
     "undefined). FIELDS also gives epsdot_total_dev (the flow's strain rate: symmetric part of the\n"
-    "kernel-weighted least-squares velocity gradient) and epsdot_r_indirect_dev = total - d eps/dt\n"
-    "(the indirect estimate of Tlili et al. 2020), so one estimator can check the other; every\n"
+    "kernel-weighted least-squares velocity gradient) and epsdot_r_indirect_dev = total - D eps/Dt\n"
+    "(the indirect estimate of Tlili et al. 2020; D eps/Dt, the rate along the cells' paths, is the\n"
+    "strain's slope in time at the point plus its advection v . grad eps), so one estimator can\n"
+    "check the other (tau_indirect_min from it); every\n"
     "rate column (epsdot_*) is in 1/h, the strain eps_cell_dev has no unit, tau = strain / rate.\n"
     "Exit status: 0 success, 1 bad input data, 2 usage error, 3 file error.\n");
 }

@@ -47,6 +47,19 @@ static int velocity_gradient(const lr_kin_frame *fr, double px, double py, doubl
   return 1;
 }
 
+/* The frame's advection of the kernel-averaged strain, v . grad eps, which the material rate of
+   change D eps/Dt = d eps/dt + v . grad eps adds to the rate at the point: grad eps =
+   sum_c grad w_c (e_c - eps) / sum_c w_c with grad w_c = (r_c - p) w_c / sigma^2 (Gaussian). */
+static lr_sym2 advection(lr_sym2 se, lr_sym2 sdx, lr_sym2 sdy, double sw, const double *swd, const double *swv,
+                         double sigma)
+{
+  lr_sym2 e = lr_sym2_scale(se, 1 / sw);
+  double s2 = sigma * sigma, vx = swv[0] / sw, vy = swv[1] / sw;
+  lr_sym2 gx = lr_sym2_scale(lr_sym2_add(sdx, lr_sym2_scale(e, -swd[0])), 1 / (s2 * sw));
+  lr_sym2 gy = lr_sym2_scale(lr_sym2_add(sdy, lr_sym2_scale(e, -swd[1])), 1 / (s2 * sw));
+  return lr_sym2_add(lr_sym2_scale(gx, vx), lr_sym2_scale(gy, vy));
+}
+
 int lr_kin_fields_compute(const lr_kin_frame *frames, int nf, double duration, const lr_kin_link *links,
                           long nl, const double *pts, int np, const lr_kin_field_options *o,
                           lr_kin_fields *out, lr_error *err)
@@ -64,9 +77,11 @@ int lr_kin_fields_compute(const lr_kin_frame *frames, int nf, double duration, c
   /* per point: summed velocity gradients, and sums for the slope of eps in time */
   double *grad = calloc((size_t)np * 4, sizeof *grad), *ts = calloc((size_t)np * 9, sizeof *ts);
   int *seen_g = calloc((size_t)np, sizeof *seen_g);
+  lr_sym2 *conv = calloc((size_t)np, sizeof *conv); /* frame sums of v . grad eps */
+  int *seen_c = calloc((size_t)np, sizeof *seen_c);
   int st = LR_OK;
   if (!eps || !M || !I || !T || !nlink || !x || !y || !seen || !seen_i || !out->eps_dev || !out->rate_dev ||
-      !out->total_dev || !out->indirect_dev || !grad || !ts || !seen_g) {
+      !out->total_dev || !out->indirect_dev || !grad || !ts || !seen_g || !conv || !seen_c) {
     st = lr_error_set(err, LR_ENOMEM, "out of memory");
     goto done;
   }
@@ -75,8 +90,8 @@ int lr_kin_fields_compute(const lr_kin_frame *frames, int nf, double duration, c
   for (int f = 0; f < nf; f++) {
     const lr_kin_frame *fr = &frames[f];
     for (int p = 0; p < np; p++) {
-      lr_sym2 se = {0, 0, 0}, sm = {0, 0, 0}, si = {0, 0, 0};
-      double sw = 0, swi = 0, sl = 0;
+      lr_sym2 se = {0, 0, 0}, sm = {0, 0, 0}, si = {0, 0, 0}, sdx = {0, 0, 0}, sdy = {0, 0, 0};
+      double sw = 0, swi = 0, sl = 0, swd[2] = {0, 0}, swv[2] = {0, 0};
       for (int c = 0; c < fr->n; c++) {
         const double *rc = fr->xy + 2 * c;
         int nn = fr->nb_ptr[c + 1] - fr->nb_ptr[c];
@@ -94,8 +109,13 @@ int lr_kin_fields_compute(const lr_kin_frame *frames, int nf, double duration, c
           int d = fr->nb[fr->nb_ptr[c] + k];
           nbxy[2 * k] = fr->xy[2 * d], nbxy[2 * k + 1] = fr->xy[2 * d + 1];
         }
-        lr_sym2 mj = lr_kin_texture(rc[0], rc[1], nbxy, m);
-        se = lr_sym2_add(se, lr_sym2_scale(lr_kin_strain(mj, o->m0), wc));
+        lr_sym2 mj = lr_kin_texture(rc[0], rc[1], nbxy, m), ec = lr_kin_strain(mj, o->m0);
+        double dx = rc[0] - pts[2 * p], dy = rc[1] - pts[2 * p + 1];
+        se = lr_sym2_add(se, lr_sym2_scale(ec, wc));
+        sdx = lr_sym2_add(sdx, lr_sym2_scale(ec, wc * dx)), sdy = lr_sym2_add(sdy, lr_sym2_scale(ec, wc * dy));
+        swd[0] += wc * dx, swd[1] += wc * dy;
+        if (fr->v)
+          swv[0] += wc * fr->v[2 * c], swv[1] += wc * fr->v[2 * c + 1];
         sm = lr_sym2_add(sm, lr_sym2_scale(mj, wc));
         sw += wc;
         if (fr->poly_ptr) {
@@ -121,6 +141,11 @@ int lr_kin_fields_compute(const lr_kin_frame *frames, int nf, double duration, c
         for (int k = 0; k < 4; k++)
           grad[4 * p + k] += g[k];
         seen_g[p]++;
+        if (sw > 0) {
+          lr_sym2 c = advection(se, sdx, sdy, sw, swd, swv, o->sigma);
+          conv[p] = lr_sym2_add(conv[p], c);
+          seen_c[p]++;
+        }
       }
       if (swi > 0) {
         I[p] = lr_sym2_add(I[p], lr_sym2_scale(si, 1 / swi));
@@ -150,7 +175,7 @@ int lr_kin_fields_compute(const lr_kin_frame *frames, int nf, double duration, c
       if (isfinite(ev[c]) && isfinite(rv[c]))
         x[n] = rv[c], y[n] = ev[c], n++;
     }
-    /* indirect: total strain rate sym(G) minus d eps_cell / dt */
+    /* indirect: total strain rate sym(G) minus D eps_cell / Dt (time slope plus advection) */
     lr_sym2 tot = {NAN, NAN, NAN}, ind = {NAN, NAN, NAN};
     if (seen_g[p]) {
       const double *g = grad + 4 * p;
@@ -160,6 +185,10 @@ int lr_kin_fields_compute(const lr_kin_frame *frames, int nf, double duration, c
       for (int j = 0; j < 3; j++)
         de[j] = den > 0 ? (q[0] * q[6 + j] - q[1] * q[3 + j]) / den : NAN;
       ind = (lr_sym2){tot.xx - de[0], tot.xy - de[1], tot.yy - de[2]};
+      if (seen_c[p]) {
+        lr_sym2 c = lr_sym2_scale(conv[p], 1.0 / seen_c[p]);
+        ind = (lr_sym2){ind.xx - c.xx, ind.xy - c.xy, ind.yy - c.yy};
+      }
     }
     lr_sym2 td = lr_sym2_dev(tot), id = lr_sym2_dev(ind);
     double tv[3] = {td.xx, td.yy, td.xy}, iv[3] = {id.xx, id.yy, id.xy};
@@ -190,7 +219,7 @@ int lr_kin_fields_compute(const lr_kin_frame *frames, int nf, double duration, c
     snprintf(out->note, sizeof out->note, "no cell outlines: the elongation is undefined");
 done:
   free(eps), free(M), free(I), free(T), free(nlink), free(x), free(y), free(seen), free(seen_i);
-  free(grad), free(ts), free(seen_g);
+  free(grad), free(ts), free(seen_g), free(conv), free(seen_c);
   if (st)
     lr_kin_fields_free(out);
   return st;

@@ -1,0 +1,113 @@
+/* Kinematic fields by closed forms: a lattice that is not deformed uniformly, translated rigidly
+   at speed V, has no strain rate, no rearrangement and no change of strain along the cells'
+   paths, so the indirect rearrangement rate (total - D eps/Dt) must vanish, although the strain
+   at a fixed point changes at V d eps/dx; a lattice at rest with a fixed strain has zero rates;
+   a lattice stretched uniformly has the total strain rate of the stretch. */
+#include "kin/fields.h"
+#include "kin/kinematics.h"
+#include "tap.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+enum { N = 30, NF = 11 };
+static const double A = 10; /* lattice spacing, um */
+
+/* A square lattice of N x N cells with 4 neighbours each (CSR). */
+static void lattice_links(int *ptr, int *nb)
+{
+  int k = 0;
+  for (int i = 0; i < N; i++)
+    for (int j = 0; j < N; j++) {
+      ptr[i * N + j] = k;
+      int di[4] = {1, -1, 0, 0}, dj[4] = {0, 0, 1, -1};
+      for (int d = 0; d < 4; d++) {
+        int a = i + di[d], b = j + dj[d];
+        if (a >= 0 && a < N && b >= 0 && b < N)
+          nb[k++] = a * N + b;
+      }
+    }
+  ptr[N * N] = k;
+}
+
+/* Frame f: x = X + ux(X, t), y = Y (1 + c X) scaled by (1 + rate t) along x; velocities exact. */
+static void place(double *xy, double *v, double t, double V, double c, double rate)
+{
+  for (int i = 0; i < N; i++)
+    for (int j = 0; j < N; j++) {
+      double X = i * A, Y = j * A, s = 1 + rate * t;
+      xy[2 * (i * N + j)] = X * s + V * t;
+      xy[2 * (i * N + j) + 1] = Y * (1 + c * X);
+      v[2 * (i * N + j)] = V + rate * X, v[2 * (i * N + j) + 1] = 0;
+    }
+}
+
+/* The fields at the lattice's centre (shifted by dx along x) over NF frames in one hour. */
+static lr_kin_fields fields_at(double V, double c, double rate, double *xy, double *v, int *ptr, int *nb, double dx)
+{
+  lr_kin_frame fr[NF];
+  for (int f = 0; f < NF; f++) {
+    double t = f / (NF - 1.0);
+    place(xy + 2 * N * N * f, v + 2 * N * N * f, t, V, c, rate);
+    fr[f] = (lr_kin_frame){N * N, xy + 2 * N * N * f, ptr, nb, NULL, NULL, v + 2 * N * N * f, t};
+  }
+  double pt[2] = {N * A / 2 + dx, N * A / 2 * (1 + c * N * A / 2)};
+  lr_kin_field_options o = {A, 3 * A, A * A, 0};
+  lr_kin_fields out;
+  lr_error err;
+  if (lr_kin_fields_compute(fr, NF, 1, NULL, 0, pt, 1, &o, &out, &err))
+    printf("# lr_kin_fields_compute: %s\n", err.msg), exit(1);
+  return out;
+}
+
+static lr_kin_fields fields(double V, double c, double rate, double *xy, double *v, int *ptr, int *nb)
+{
+  return fields_at(V, c, rate, xy, v, ptr, nb, 0);
+}
+
+int main(void)
+{
+  double *xy = malloc(sizeof(double) * 2 * N * N * NF), *v = malloc(sizeof(double) * 2 * N * N * NF);
+  int *ptr = malloc(sizeof(int) * (N * N + 1)), *nb = malloc(sizeof(int) * 4 * N * N);
+  lattice_links(ptr, nb);
+  double V = 20, c = 0.004;
+
+  /* the strain of the lattice at rest, and its x-gradient by finite differences of the field */
+  lr_kin_fields rest = fields(0, c, 0, xy, v, ptr, nb);
+  static const char *const at_rest[3][2] = {{"at rest: total xx = 0", "at rest: indirect xx = 0"},
+                                             {"at rest: total yy = 0", "at rest: indirect yy = 0"},
+                                             {"at rest: total xy = 0", "at rest: indirect xy = 0"}};
+  for (int k = 0; k < 3; k++) {
+    tap_close(rest.total_dev[k], 0, 1e-12, at_rest[k][0]);
+    tap_close(rest.indirect_dev[k], 0, 1e-12, at_rest[k][1]);
+  }
+  tap_ok(fabs(rest.eps_dev[0]) > 1e-2, "the lattice is strained (|eps_dev xx| > 0.01)");
+  /* d eps_dev,xx / dx at the point, by central differences of the field at rest */
+  double h = 0.5 * A;
+  lr_kin_fields left = fields_at(0, c, 0, xy, v, ptr, nb, -h), right = fields_at(0, c, 0, xy, v, ptr, nb, h);
+  double dedx = (right.eps_dev[0] - left.eps_dev[0]) / (2 * h);
+  lr_kin_fields_free(&left), lr_kin_fields_free(&right);
+
+  /* translated rigidly: the strain at the fixed point changes at about V d eps/dx, yet the
+     cells' strain does not change along their paths */
+  lr_kin_fields moving = fields(V, c, 0, xy, v, ptr, nb);
+  tap_close(moving.total_dev[0], 0, 1e-9, "rigid translation: total xx = 0");
+  tap_close(moving.total_dev[2], 0, 1e-9, "rigid translation: total xy = 0");
+  tap_ok(fabs(V * dedx) > 1e-3, "the strain at the fixed point changes (|V d eps_xx/dx| > 1e-3 1/h)");
+  tap_close(moving.indirect_dev[0], 0, 0.1 * fabs(V * dedx), "rigid translation: indirect xx = 0 to 10% of V d eps/dx");
+  tap_close(moving.indirect_dev[2], 0, 0.1 * fabs(V * dedx), "rigid translation: indirect xy = 0 to 10% of V d eps/dx");
+  lr_kin_fields_free(&rest), lr_kin_fields_free(&moving);
+
+  /* uniform stretch x = X (1 + r t) of a lattice without gradient (c = 0): dv_x/dx = r / (1 + r t),
+     so the frames' mean deviatoric xx is the mean of r / (2 (1 + r t)) */
+  double r = 0.1, want = 0;
+  for (int f = 0; f < NF; f++)
+    want += r / (2 * (1 + r * f / (NF - 1.0))) / NF;
+  lr_kin_fields stretch = fields(0, 0, r, xy, v, ptr, nb);
+  tap_close(stretch.total_dev[0], want, 1e-9, "uniform stretch: total_dev xx = mean r / (2 (1 + r t))");
+  tap_close(stretch.total_dev[1], -want, 1e-9, "uniform stretch: total_dev yy = -total_dev xx");
+  lr_kin_fields_free(&stretch);
+  free(xy), free(v), free(ptr), free(nb);
+  return tap_done();
+}

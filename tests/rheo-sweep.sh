@@ -151,6 +151,14 @@ ours=$(echo "$row" | awk -F'\t' '{ print $4 "," $5 "," $6 }')
 "$bin/rheo-stats" ttest --summary "$ours" 98,19,11 > "$tmp/tt.tsv"
 close "against 'exp WT': ODR tau's p as rheo-stats ttest --summary" "$(echo "$row" | cut -f12)" "$(field "$tmp/tt.tsv" 1 p)" 1e-6
 check "... beside the paper's 98 +- 19 (n 11)" test "$(echo "$row" | cut -f7-9 | tr '\t' ' ')" = "98 19 11"
+row=$(awk -F'\t' '$1 == "exp WT" && $2 == "odr_share"' "$tmp/rep3/sweep-vs-paper.tsv")
+k=$(awk -F'\t' '$6 == "ok" && $7 == "ODR"' "$tmp/j1/summary.tsv" | wc -l)
+m=$(awk -F'\t' '$6 == "ok" && ($7 == "ODR" || $7 == "SDR")' "$tmp/j1/summary.tsv" | wc -l)
+"$bin/rheo-stats" fraction "$k" "$m" 47 93 > "$tmp/fr.tsv"
+close "against 'exp WT': the ODR share's Fisher p as rheo-stats fraction $k $m 47 93 (Fig. 1D's counts)" \
+  "$(echo "$row" | cut -f12)" "$(field "$tmp/fr.tsv" 1 p_fisher)" 1e-12
+check "... with a verdict column" test -n "$(echo "$row" | cut -f13)"
+check "sweep-vs-paper.tex compiles" sh -c "! command -v pdflatex >/dev/null || (cd '$tmp/rep3' && pdflatex -interaction=nonstopmode -halt-on-error sweep-vs-paper.tex)"
 fails "an unknown condition is named" "no velocity, tau or elongation row of condition 'exp XX'" \
   "$bin/rheo-report" sweep "$tmp/j1" --out "$tmp/rep4" --against "exp XX" --data "$top_srcdir/data/paper"
 mkdir "$tmp/nognuplot"

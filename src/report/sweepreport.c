@@ -11,10 +11,12 @@
 #include "stats/fraction.h"
 #include "stats/ttest.h"
 
+#include <ctype.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 static const char *const modes[2] = {"ODR", "SDR"};
 static const struct {
@@ -68,6 +70,12 @@ static const char *first_run(const summary *s, const char *m)
     if (!strcmp(lr_table_cell(s->t, r, s->status), "ok") && !strcmp(lr_table_cell(s->t, r, s->mode), m))
       return lr_table_cell(s->t, r, s->run_id);
   return "";
+}
+
+/* A comparison's verdict at the 5% level. */
+static const char *verdict(double p)
+{
+  return isnan(p) ? "no test" : p < 0.05 ? "differs (p < 0.05)" : "consistent";
 }
 
 /* A number as the table prints it: 3 significant digits, "-" for NaN. */
@@ -352,6 +360,60 @@ static size_t group_values(const summary *s, int q, const char *g, double *x)
   return n + values(s, q, "SDR", x + n);
 }
 
+/* Ours against a count of data/paper/fractions.tsv (NULL when absent): ODR among the stable runs
+   (id SLUG_odr) and stable among all runs (id SLUG_unstable, counted the other way), by Fisher's
+   exact test. SLUG is the condition in lower case with '_' for ' '. */
+static int fraction_rows(const summary *s, const lr_table *f, const char *condition, FILE *tsv, FILE *tex,
+                         lr_error *err)
+{
+  size_t cid, ck, cn;
+  if (!f)
+    return LR_OK;
+  if (lr_table_column(f, "id", &cid, err) || lr_table_column(f, "k", &ck, err) || lr_table_column(f, "n", &cn, err))
+    return LR_EINVAL;
+  char slug[64];
+  size_t len = 0;
+  for (const char *c = condition; *c && len + 1 < sizeof slug; c++)
+    slug[len++] = *c == ' ' ? '_' : (char)tolower((unsigned char)*c);
+  slug[len] = '\0';
+  unsigned long odr = 0, stable = 0, total = 0;
+  for (size_t r = 0; r < lr_table_nrows(s->t); r++) {
+    if (strcmp(lr_table_cell(s->t, r, s->status), "ok"))
+      continue;
+    const char *m = lr_table_cell(s->t, r, s->mode);
+    total++, stable += !strcmp(m, "ODR") || !strcmp(m, "SDR"), odr += !strcmp(m, "ODR");
+  }
+  static const char *const suffix[2] = {"_odr", "_unstable"}, *const what[2] = {"ODR share", "stable share"};
+  for (int k = 0; k < 2; k++)
+    for (size_t r = 0; r < lr_table_nrows(f); r++) {
+      char id[80];
+      snprintf(id, sizeof id, "%s%s", slug, suffix[k]);
+      if (strcmp(lr_table_cell(f, r, cid), id))
+        continue;
+      double kp, np;
+      if (lr_table_number(f, r, ck, &kp, err) || lr_table_number(f, r, cn, &np, err))
+        return LR_EINVAL;
+      if (k == 1)
+        kp = np - kp; /* stable = all - unstable */
+      unsigned long ko = k ? stable : odr, no = k ? total : stable;
+      lr_fraction_comparison fc = {.p_fisher = NAN};
+      if (no == 0 || lr_fraction_compare(ko, no, (unsigned long)kp, (unsigned long)np, 0.95, &fc, NULL))
+        fc.p_fisher = NAN;
+      double fo = no ? (double)ko / no : NAN, fp = np > 0 ? kp / np : NAN;
+      fprintf(tsv, "%s\t%s\t%s", condition, k ? "stable_share" : "odr_share", k ? "all" : "ODR+SDR");
+      lr_fprint_fields(tsv, (double[7]){fo, sqrt(fo * (1 - fo) / no), (double)no, fp, sqrt(fp * (1 - fp) / np), np,
+                                        fo - fp}, 7);
+      fprintf(tsv, "\tfisher\t");
+      lr_fprint_num(tsv, fc.p_fisher);
+      fprintf(tsv, "\t%s\n", verdict(fc.p_fisher));
+      fprintf(tex, "%s & %s & %s & %lu of %lu & %.0f of %.0f & ", condition, what[k], k ? "all" : "ODR+SDR", ko, no,
+              kp, np);
+      num(tex, fc.p_fisher);
+      fprintf(tex, " (Fisher) & %s \\\\\n", verdict(fc.p_fisher));
+    }
+  return LR_OK;
+}
+
 int lr_sweep_report_compare(const char *sweepdir, const char *datadir, const char *const *conditions, int nc,
                             const char *out, lr_error *err)
 {
@@ -363,6 +425,11 @@ int lr_sweep_report_compare(const char *sweepdir, const char *datadir, const cha
   int st = read_summary(sweepdir, &s, err);
   if (!st)
     st = lr_table_read(path, &g, err);
+  lr_table *fr = NULL; /* the mode counts, when the data directory has them */
+  snprintf(path, sizeof path, "%s/fractions.tsv", datadir);
+  if (!st && access(path, R_OK) == 0)
+    st = lr_table_read(path, &fr, err);
+  snprintf(path, sizeof path, "%s/groups.tsv", datadir);
   size_t cq, cc, cg, cm, csd, cn;
   if (!st && (lr_table_column(g, "quantity", &cq, err) || lr_table_column(g, "condition", &cc, err) ||
               lr_table_column(g, "group", &cg, err) || lr_table_column(g, "mean", &cm, err) ||
@@ -381,15 +448,17 @@ int lr_sweep_report_compare(const char *sweepdir, const char *datadir, const cha
     st = LR_EIO;
   }
   if (st) {
-    free(x), lr_table_free(g), lr_table_free(s.t);
+    free(x), lr_table_free(g), lr_table_free(fr), lr_table_free(s.t);
     return st;
   }
-  fputs("condition\tquantity\tgroup\tours_mean\tours_sd\tours_n\tpaper_mean\tpaper_sd\tpaper_n\tdiff\ttest\tp\n", a.fp);
+  fputs("condition\tquantity\tgroup\tours_mean\tours_sd\tours_n\tpaper_mean\tpaper_sd\tpaper_n\tdiff\ttest\tp\tverdict\n",
+        a.fp);
   fputs("\\documentclass{article}\n\\usepackage{booktabs}\n\\usepackage[margin=2cm]{geometry}\n"
         "\\begin{document}\n\\begin{table}[h]\n\\centering\n"
         "\\caption{The sweep's runs against the paper's (mean $\\pm$ sd, $n$; Welch's t-test from the two "
-        "summaries).}\n\\begin{tabular}{lllccc}\n\\toprule\n"
-        "paper & quantity & mode & this sweep & paper & $p$ (Welch) \\\\\n\\midrule\n", b.fp);
+        "summaries; the mode shares by Fisher's exact test; a verdict at the 5\\% level).}\n"
+        "\\begin{tabular}{lllcccl}\n\\toprule\n"
+        "paper & quantity & mode & this sweep & paper & $p$ & verdict \\\\\n\\midrule\n", b.fp);
   for (int k = 0; k < nc && !st; k++) {
     int found = 0;
     for (size_t r = 0; r < lr_table_nrows(g) && !st; r++) {
@@ -418,20 +487,22 @@ int lr_sweep_report_compare(const char *sweepdir, const char *datadir, const cha
       lr_fprint_fields(a.fp, v, 7);
       fputs("\twelch\t", a.fp);
       lr_fprint_num(a.fp, t.p);
-      fputc('\n', a.fp);
+      fprintf(a.fp, "\t%s\n", verdict(t.p));
       fprintf(b.fp, "%s & %s (%s) & %s & ", conditions[k], quantities[q].label, quantities[q].unit, grp);
       tex_mean_sd(b.fp, ours.mean, ours.sd, ours.n);
       fputs(" & ", b.fp);
       tex_mean_sd(b.fp, theirs.mean, theirs.sd, theirs.n);
       fputs(" & ", b.fp);
       num(b.fp, t.p);
-      fputs(" \\\\\n", b.fp);
+      fprintf(b.fp, " (Welch) & %s \\\\\n", verdict(t.p));
     }
+    if (!st)
+      st = fraction_rows(&s, fr, conditions[k], a.fp, b.fp, err);
     if (!st && !found)
       st = lr_error_set(err, LR_EINVAL, "%s: no velocity, tau or elongation row of condition '%s'", path, conditions[k]);
   }
   fputs("\\bottomrule\n\\end{tabular}\n\\end{table}\n\\end{document}\n", b.fp);
-  free(x), lr_table_free(g), lr_table_free(s.t);
+  free(x), lr_table_free(g), lr_table_free(fr), lr_table_free(s.t);
   if (st) {
     lr_atomic_abort(&a), lr_atomic_abort(&b);
     return st;

@@ -159,6 +159,15 @@ close "against 'exp WT': the ODR share's Fisher p as rheo-stats fraction $k $m 4
   "$(echo "$row" | cut -f12)" "$(field "$tmp/fr.tsv" 1 p_fisher)" 1e-12
 check "... with a verdict column" test -n "$(echo "$row" | cut -f13)"
 check "sweep-vs-paper.tex compiles" sh -c "! command -v pdflatex >/dev/null || (cd '$tmp/rep3' && pdflatex -interaction=nonstopmode -halt-on-error sweep-vs-paper.tex)"
+# trend figure: the data file carries points.tsv's means, sorted by the varied key
+"$bin/rheo-report" trend "$tmp/j1" --x eta --out "$tmp/trend" 2>/dev/null
+check "trend: writes trend-eta.gp and .dat" test -s "$tmp/trend/trend-eta.gp" -a -s "$tmp/trend/trend-eta.dat"
+got=$(awk '!/^#/ && NF && $1 == 0.5 { print $8 }' "$tmp/trend/trend-eta.dat")
+close "trend: tau's mean at eta 0.5 is points.tsv's" "$got" "$(field "$tmp/j1/points.tsv" 2 tau_min_mean)" 1e-12
+if command -v gnuplot > /dev/null; then check "trend: gnuplot renders it" test -s "$tmp/trend/trend-eta.png"
+else ok "# SKIP gnuplot is not installed"; fi
+fails "trend: an unknown key" "column 'etaa'" "$bin/rheo-report" trend "$tmp/j1" --x etaa --out "$tmp/trend"
+fails "trend without --x" "trend needs --x KEY" "$bin/rheo-report" trend "$tmp/j1" --out "$tmp/trend"
 fails "an unknown condition is named" "no velocity, tau or elongation row of condition 'exp XX'" \
   "$bin/rheo-report" sweep "$tmp/j1" --out "$tmp/rep4" --against "exp XX" --data "$top_srcdir/data/paper"
 mkdir "$tmp/nognuplot"

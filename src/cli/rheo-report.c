@@ -8,6 +8,7 @@
 #include "report/paperstats.h"
 #include "report/plot.h"
 #include "report/sweepreport.h"
+#include "report/trend.h"
 
 #include <errno.h>
 #include <getopt.h>
@@ -23,6 +24,7 @@ static void usage(FILE *fp)
   fprintf(fp,
     "Usage: rheo-report paper-stats [--data DIR] [--out DIR]\n"
     "       rheo-report sweep SWEEP_DIR [--out DIR] [--against CONDITION]... [--data DIR]\n"
+    "       rheo-report trend SWEEP_DIR --x KEY [--by KEY] [--inverse] [--out DIR]\n"
     "Recomputes every statistic the paper reports from the summaries it prints (DIR/groups.tsv,\n"
     "pooled.tsv, tests.tsv, fractions.tsv, fits.tsv) and writes OUT/paper-statistics.tsv and\n"
     "OUT/paper-statistics.tex: reported value, recomputed value, test used and a verdict\n"
@@ -38,6 +40,11 @@ static void usage(FILE *fp)
     "beside the paper's, with Welch's p from the two summaries, the ODR share among stable rings\n"
     "and the stable share against DIR/fractions.tsv's counts (Fisher's exact test), and a verdict\n"
     "(consistent, or differs at p < 0.05).\n"
+    "\n"
+    "trend reads a sweep's DIR/points.tsv and draws OUT/trend-KEY.png (.gp, .dat): velocity and tau\n"
+    "(all stable runs, ODR, SDR), R^2 and elongation, mean +- sd over each point's runs, against\n"
+    "the varied --x KEY (1/KEY with --inverse), one line per value of --by KEY (the paper's\n"
+    "Fig. 3H-J, 3L-N, 5D-E).\n"
     "\n"
     "  --data DIR   the paper's numbers (default: " DATADIR_DEFAULT ")\n"
     "  --out DIR    where to write (default: reports)\n"
@@ -98,12 +105,36 @@ static int report_sweep(const char *dir, const char *out, const char *data, cons
   return LR_EXIT_OK;
 }
 
+/* rheo-report trend: one figure, rendered where gnuplot is. */
+static int report_trend(const char *dir, const char *out, const lr_trend_options *o)
+{
+  lr_error err = {""};
+  char name[256], why[LR_ERRLEN];
+  if (!o->x)
+    return lr_cli_fail(prog, LR_EXIT_USAGE, "trend needs --x KEY (a varied key of the sweep)");
+  if (lr_mkdir_p(out, &err))
+    return lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg);
+  int st = lr_trend_write(dir, o, out, name, sizeof name, &err);
+  if (st)
+    return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
+  int r = lr_plot_render(out, name, why, sizeof why);
+  if (r < 0)
+    return lr_cli_fail(prog, LR_EXIT_IO, "%s", why);
+  if (r > 0)
+    fprintf(stderr, "%s: %s\n", prog, why);
+  fprintf(stderr, "%s: wrote %s/%s.gp and .dat%s\n", prog, out, name, r ? "" : " and .png");
+  return LR_EXIT_OK;
+}
+
 int main(int argc, char **argv)
 {
   lr_cli_init();
   static const struct option longopts[] = {{"data", required_argument, 0, 'd'},
                                            {"against", required_argument, 0, 'a'},
                                            {"out", required_argument, 0, 'o'},
+                                           {"x", required_argument, 0, 'x'},
+                                           {"by", required_argument, 0, 'b'},
+                                           {"inverse", no_argument, 0, 'i'},
                                            LR_CLI_STANDARD_OPTIONS,
                                            {0, 0, 0, 0}};
   const char *data = DATADIR_DEFAULT, *out = "reports", *against[8];
@@ -114,8 +145,9 @@ int main(int argc, char **argv)
     return puts(PACKAGE_STRING), LR_EXIT_OK;
   if (argc < 2)
     return usage(stderr), LR_EXIT_USAGE;
-  int sweep = strcmp(argv[1], "sweep") == 0;
-  if (strcmp(argv[1], "paper-stats") != 0 && !sweep)
+  int sweep = strcmp(argv[1], "sweep") == 0, trend = strcmp(argv[1], "trend") == 0;
+  lr_trend_options to = {NULL, NULL, 0};
+  if (strcmp(argv[1], "paper-stats") != 0 && !sweep && !trend)
     return lr_cli_fail(prog, LR_EXIT_USAGE, "unknown command '%s' (try --help)", argv[1]);
   optind = 2;
   opterr = 0;
@@ -134,9 +166,17 @@ int main(int argc, char **argv)
       against[nagainst++] = optarg;
       break;
     case 'o': out = optarg; break;
+    case 'x': to.x = optarg; break;
+    case 'b': to.by = optarg; break;
+    case 'i': to.inverse = 1; break;
     default: return lr_cli_standard_option(prog, c, argv, usage);
     }
   }
+  if ((to.x || to.by || to.inverse) && !trend)
+    return lr_cli_fail(prog, LR_EXIT_USAGE, "--x, --by and --inverse belong to trend");
+  if (trend)
+    return argc - optind == 1 ? report_trend(argv[optind], out, &to)
+                              : lr_cli_fail(prog, LR_EXIT_USAGE, "trend needs one SWEEP_DIR (try --help)");
   if (sweep)
     return argc - optind == 1 ? report_sweep(argv[optind], out, data, against, nagainst)
                               : lr_cli_fail(prog, LR_EXIT_USAGE, "sweep needs one SWEEP_DIR (try --help)");

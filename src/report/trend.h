@@ -1,0 +1,21 @@
+/* Trend figures of a parameter sweep (the paper's Fig. 3H-J, 3L-N, 5D-E): velocity, tau, R^2 of
+   the Maxwell fit and elongation (mean +- sd over each point's stable runs) against a varied
+   parameter, one line per value of a second one, from rheo-sweep's DIR/points.tsv. */
+#ifndef LR_TREND_H
+#define LR_TREND_H
+
+#include "base/error.h"
+
+#include <stddef.h>
+
+typedef struct {
+  const char *x;  /* the varied key on the x axis */
+  const char *by; /* NULL, or a second varied key: one line per value */
+  int inverse;    /* plot 1/x (e.g. 1/mu_a, the alignment time) */
+} lr_trend_options;
+
+/* Writes OUT/NAME.dat and OUT/NAME.gp, NAME = trend-X[-by-BY] (its name in name). */
+int lr_trend_write(const char *sweepdir, const lr_trend_options *o, const char *out, char *name, size_t len,
+                   lr_error *err);
+
+#endif

@@ -77,6 +77,18 @@ if command -v pdflatex > /dev/null; then
 else
   ok "# SKIP pdflatex is not installed: the report is not compiled"
 fi
+# rheo-report groups on the same two sweeps: the rows of comparison.tsv against WT (the values
+# now read back from summary.tsv's text)
+"$bin/rheo-report" groups WT="$o/base" ShX="$o/mutant" --out "$tmp/groups" --data "$top_srcdir/data/paper" 2>/dev/null
+for q in velocity_um_per_h tau_min tau_r2 elongation ODR_share; do
+  got=$(awk -F'\t' -v q=$q '$1 == q { print $11 }' "$tmp/groups/groups.tsv")
+  close "groups: $q's p is comparison.tsv's" "$got" "$(row $q "sim WT" 11)" 1e-9
+done
+if command -v pdflatex > /dev/null; then
+  check "groups.tex compiles" sh -c "cd '$tmp/groups' && pdflatex -interaction=nonstopmode -halt-on-error groups.tex"
+else ok "# SKIP pdflatex is not installed"; fi
+fails "groups: one group is not a comparison" "groups needs 2 to 8" "$bin/rheo-report" groups WT="$o/base" --out "$tmp/groups"
+fails "groups: NAME=DIR" "is not NAME=SWEEP_DIR" "$bin/rheo-report" groups WT="$o/base" "$o/mutant" --out "$tmp/groups"
 cp "$o/comparison.tsv" "$tmp/comparison-1.tsv"
 check "run again, it reuses the runs and gives the same comparison" pipe "$tmp/in/ShX.ini" -o "$o"
 check "the same comparison.tsv, byte for byte" cmp "$tmp/comparison-1.tsv" "$o/comparison.tsv"

@@ -8,6 +8,7 @@
 #include "report/paperstats.h"
 #include "report/plot.h"
 #include "report/sweepreport.h"
+#include "report/groups.h"
 #include "report/trend.h"
 
 #include <errno.h>
@@ -25,6 +26,7 @@ static void usage(FILE *fp)
     "Usage: rheo-report paper-stats [--data DIR] [--out DIR]\n"
     "       rheo-report sweep SWEEP_DIR [--out DIR] [--against CONDITION]... [--data DIR]\n"
     "       rheo-report trend SWEEP_DIR --x KEY [--by KEY] [--inverse] [--out DIR]\n"
+    "       rheo-report groups NAME=SWEEP_DIR NAME=SWEEP_DIR... [--out DIR] [--data DIR]\n"
     "Recomputes every statistic the paper reports from the summaries it prints (DIR/groups.tsv,\n"
     "pooled.tsv, tests.tsv, fractions.tsv, fits.tsv) and writes OUT/paper-statistics.tsv and\n"
     "OUT/paper-statistics.tex: reported value, recomputed value, test used and a verdict\n"
@@ -45,6 +47,11 @@ static void usage(FILE *fp)
     "(all stable runs, ODR, SDR), R^2 and elongation, mean +- sd over each point's runs, against\n"
     "the varied --x KEY (1/KEY with --inverse), one line per value of --by KEY (the paper's\n"
     "Fig. 3H-J, 3L-N, 5D-E).\n"
+    "\n"
+    "groups compares ensembles with the first (e.g. WT=wt ShIIA=shiia ShIIB=shiib): velocity, tau,\n"
+    "R^2, elongation over the stable runs (Welch) and the ODR share (Fisher), Holm-adjusted over\n"
+    "the table, into OUT/groups.tsv (rheo-pipeline's comparison columns) and OUT/groups.tex, with\n"
+    "the paper's single-ring fits of the groups' names (DIR/fits.tsv).\n"
     "\n"
     "  --data DIR   the paper's numbers (default: " DATADIR_DEFAULT ")\n"
     "  --out DIR    where to write (default: reports)\n"
@@ -105,6 +112,32 @@ static int report_sweep(const char *dir, const char *out, const char *data, cons
   return LR_EXIT_OK;
 }
 
+/* rheo-report groups: NAME=DIR arguments, the first the reference. */
+static int report_groups(int n, char **args, const char *out, const char *data)
+{
+  lr_group_source g[LR_GROUPS_MAX];
+  lr_error err = {""};
+  char fits[4200];
+  if (n < 2 || n > LR_GROUPS_MAX)
+    return lr_cli_fail(prog, LR_EXIT_USAGE, "groups needs 2 to %d NAME=SWEEP_DIR arguments", LR_GROUPS_MAX);
+  for (int k = 0; k < n; k++) {
+    char *eq = strchr(args[k], '=');
+    if (!eq || eq == args[k] || !eq[1])
+      return lr_cli_fail(prog, LR_EXIT_USAGE, "'%s' is not NAME=SWEEP_DIR", args[k]);
+    *eq = '\0';
+    g[k] = (lr_group_source){args[k], eq + 1};
+  }
+  snprintf(fits, sizeof fits, "%s/fits.tsv", data);
+  if (lr_mkdir_p(out, &err))
+    return lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg);
+  int st = lr_groups_write(g, n, access(fits, R_OK) ? NULL : fits, out, &err);
+  if (st)
+    return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
+  fprintf(stderr, "%s: wrote %s/groups.tsv and %s/groups.tex (%d groups against %s)\n", prog, out, out, n - 1,
+          g[0].name);
+  return LR_EXIT_OK;
+}
+
 /* rheo-report trend: one figure, rendered where gnuplot is. */
 static int report_trend(const char *dir, const char *out, const lr_trend_options *o)
 {
@@ -146,8 +179,9 @@ int main(int argc, char **argv)
   if (argc < 2)
     return usage(stderr), LR_EXIT_USAGE;
   int sweep = strcmp(argv[1], "sweep") == 0, trend = strcmp(argv[1], "trend") == 0;
+  int groups = strcmp(argv[1], "groups") == 0;
   lr_trend_options to = {NULL, NULL, 0};
-  if (strcmp(argv[1], "paper-stats") != 0 && !sweep && !trend)
+  if (strcmp(argv[1], "paper-stats") != 0 && !sweep && !trend && !groups)
     return lr_cli_fail(prog, LR_EXIT_USAGE, "unknown command '%s' (try --help)", argv[1]);
   optind = 2;
   opterr = 0;
@@ -174,6 +208,8 @@ int main(int argc, char **argv)
   }
   if ((to.x || to.by || to.inverse) && !trend)
     return lr_cli_fail(prog, LR_EXIT_USAGE, "--x, --by and --inverse belong to trend");
+  if (groups)
+    return report_groups(argc - optind, argv + optind, out, data);
   if (trend)
     return argc - optind == 1 ? report_trend(argv[optind], out, &to)
                               : lr_cli_fail(prog, LR_EXIT_USAGE, "trend needs one SWEEP_DIR (try --help)");

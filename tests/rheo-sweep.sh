@@ -134,9 +134,17 @@ close "report: ODR tau mean as rheo-stats describe --by mode" "$got" "$want" 1e-
 "$bin/rheo-stats" fraction "$tmp/j1/summary.tsv" --value mode --count ODR > "$tmp/share.tsv"
 got=$(awk -F'\t' '$1 == "ODR share" { print $3 }' "$tmp/rep/sweep-table.tsv")
 close "report: the ODR share as rheo-stats fraction --count ODR" "$got" "$(field "$tmp/share.tsv" 1 fraction)" 1e-12
+# the snapshot: a closed outline (first vertex repeated) per cell of the run, n_cells blocks
+id=$(awk -F'\t' '$7 == "SDR" { print $1; exit }' "$tmp/j1/summary.tsv")
+[ -n "$id" ] || id=$(awk -F'\t' '$7 == "ODR" { print $1; exit }' "$tmp/j1/summary.tsv")
+ncells=$(h5dump -a /n_cells "$tmp/j1/runs/$id.h5" | awk '/\(0\)/ { print $2 }')
+check "report: the snapshot has one block per cell of run $id ($ncells)" \
+  test "$(awk '!/^#/ && NF == 0' "$tmp/rep/snapshot.dat" | wc -l)" -eq "$ncells"
+check "report: each outline is closed" awk '!/^#/ && NF { if (!have) { fx = $1; fy = $2; have = 1 } lx = $1; ly = $2; next }
+  /^$/ { if (have && (lx != fx || ly != fy)) bad = 1; have = 0 } END { exit bad }' "$tmp/rep/snapshot.dat"
 check "report: a standalone LaTeX document with a booktabs table" \
   sh -c "grep -q 'documentclass' '$tmp/rep/sweep-table.tex' && grep -q 'toprule' '$tmp/rep/sweep-table.tex'"
-for fig in tau-by-mode omega-over-time maxwell; do
+for fig in tau-by-mode omega-over-time maxwell snapshot; do
   check "report: $fig.gp and $fig.dat" test -s "$tmp/rep/$fig.gp" -a -s "$tmp/rep/$fig.dat"
   if command -v gnuplot >/dev/null; then
     check "report: $fig.png rendered" sh -c "head -c 4 '$tmp/rep/$fig.png' | grep -q PNG"

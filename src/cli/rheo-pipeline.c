@@ -41,7 +41,7 @@ static void usage(FILE *fp)
     "                          p_adjusted (Welch's t-test; Fisher's exact test for the ODR share;\n"
     "                          Holm's adjustment over the table)\n"
     "  sweep-table.tsv/.tex    the mutant's ODR against SDR (rheo-report sweep)\n"
-    "  *.gp, *.dat, *.png      figures: v1-fit, tau-by-mode, omega-over-time, maxwell\n"
+    "  *.gp, *.dat, *.png      figures: v1-fit, tau-by-mode, omega-over-time, maxwell, snapshot\n"
     "  report.tex, report.pdf  the report (PNG and PDF when gnuplot and pdflatex are installed)\n"
     "Started again with the same command it reuses the finished runs.\n"
     "\n"
@@ -94,7 +94,7 @@ static int run_sweep(const char *dir, const char *name, int jobs, int quiet, lr_
 static int report(const char *dir, const lr_pipeline *pl, const lr_comparison *rows, int nrows, int quiet,
                   lr_error *err)
 {
-  static const char *const figures[] = {"v1-fit", "tau-by-mode", "omega-over-time", "maxwell", NULL};
+  static const char *const figures[] = {"v1-fit", "tau-by-mode", "omega-over-time", "maxwell", "snapshot", NULL};
   char sweepdir[4200], why[1024];
   lr_sweep_report rep;
   snprintf(sweepdir, sizeof sweepdir, "%s/mutant", dir);

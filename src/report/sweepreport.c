@@ -7,6 +7,7 @@
 #include "io/runread.h"
 #include "io/table.h"
 #include "report/plot.h"
+#include "report/snapshot.h"
 #include "stats/describe.h"
 #include "stats/fraction.h"
 #include "stats/ttest.h"
@@ -334,6 +335,19 @@ static int figure_maxwell(const summary *s, const char *sweepdir, const char *ou
   return st;
 }
 
+/* The tissue of the first SDR run (the contact in simple shear), else of the first ODR run. */
+static int figure_snapshot(const summary *s, const char *sweepdir, const char *out, lr_error *err)
+{
+  const char *id = first_run(s, modes[1]);
+  if (!*id)
+    id = first_run(s, modes[0]);
+  if (!*id)
+    return LR_OK;
+  char path[4200];
+  snprintf(path, sizeof path, "%s/runs/%s.h5", sweepdir, id);
+  return lr_snapshot_write(path, out, "snapshot", 2, err);
+}
+
 int lr_sweep_report_write(const char *sweepdir, const char *out, lr_sweep_report *rep, lr_error *err)
 {
   memset(rep, 0, sizeof *rep);
@@ -347,6 +361,8 @@ int lr_sweep_report_write(const char *sweepdir, const char *out, lr_sweep_report
     st = figure_omega(&s, sweepdir, out, err);
   if (!st)
     st = figure_maxwell(&s, sweepdir, out, err);
+  if (!st)
+    st = figure_snapshot(&s, sweepdir, out, err);
   lr_table_free(s.t);
   return st;
 }
@@ -514,4 +530,4 @@ int lr_sweep_report_compare(const char *sweepdir, const char *datadir, const cha
   return lr_atomic_commit(&b, err);
 }
 
-const char *const lr_sweep_report_figures[] = {"tau-by-mode", "omega-over-time", "maxwell", NULL};
+const char *const lr_sweep_report_figures[] = {"tau-by-mode", "omega-over-time", "maxwell", "snapshot", NULL};

@@ -3,7 +3,8 @@
    ODR against SDR with Welch's test, and the ODR share with its sd and Wilson interval), and
    gnuplot figures with their data: tau-by-mode (Fig. 2H of the paper), omega-over-time (both
    rings of the first ODR and the first SDR run, Fig. 1C) and maxwell (eps_cell_dev against
-   epsdot_r_dev of the first ODR run with its tau, Fig. 2G). */
+   epsdot_r_dev of the first ODR run with its tau, Fig. 2G) and snapshot (the tissue of the first
+   SDR run at its end, cells coloured by elongation and by recent rearrangements, Fig. 3D-E). */
 #ifndef LR_SWEEPREPORT_H
 #define LR_SWEEPREPORT_H
 

@@ -9,6 +9,7 @@
 #include "report/plot.h"
 #include "report/sweepreport.h"
 #include "report/groups.h"
+#include "report/rings.h"
 #include "report/trend.h"
 
 #include <errno.h>
@@ -27,6 +28,7 @@ static void usage(FILE *fp)
     "       rheo-report sweep SWEEP_DIR [--out DIR] [--against CONDITION]... [--data DIR]\n"
     "       rheo-report trend SWEEP_DIR --x KEY [--by KEY] [--inverse] [--out DIR]\n"
     "       rheo-report groups NAME=SWEEP_DIR NAME=SWEEP_DIR... [--out DIR] [--data DIR]\n"
+    "       rheo-report rings NAME=SWEEP_DIR... [--out DIR]\n"
     "Recomputes every statistic the paper reports from the summaries it prints (DIR/groups.tsv,\n"
     "pooled.tsv, tests.tsv, fractions.tsv, fits.tsv) and writes OUT/paper-statistics.tsv and\n"
     "OUT/paper-statistics.tex: reported value, recomputed value, test used and a verdict\n"
@@ -53,6 +55,11 @@ static void usage(FILE *fp)
     "R^2, elongation over the stable runs (Welch) and the ODR share (Fisher), Holm-adjusted over\n"
     "the table, into OUT/groups.tsv (rheo-pipeline's comparison columns) and OUT/groups.tex, with\n"
     "the paper's single-ring fits of the groups' names (DIR/fits.tsv).\n"
+    "\n"
+    "rings reads sweeps of concentric rings (the single-ring assay) and fits V1 to every ring's\n"
+    "speed against its rms radius, per sweep: OUT/rings-fit.tsv (group param estimate se ci_low\n"
+    "ci_high level method input; input is the set's own v_a or mu_a) and the figure v1-bands\n"
+    "(the rings, the fits and their 80%% bands; the paper's Fig. 3C, 4B).\n"
     "\n"
     "  --data DIR   the paper's numbers (default: " DATADIR_DEFAULT ")\n"
     "  --out DIR    where to write (default: reports)\n"
@@ -113,21 +120,33 @@ static int report_sweep(const char *dir, const char *out, const char *data, cons
   return LR_EXIT_OK;
 }
 
-/* rheo-report groups: NAME=DIR arguments, the first the reference. */
+/* NAME=SWEEP_DIR arguments into g; -1 (with the message printed) when one is not. */
+static int parse_groups(int n, char **args, int min, const char *cmd, lr_group_source *g)
+{
+  if (n < min || n > LR_GROUPS_MAX) {
+    lr_cli_fail(prog, LR_EXIT_USAGE, "%s needs %d to %d NAME=SWEEP_DIR arguments", cmd, min, LR_GROUPS_MAX);
+    return -1;
+  }
+  for (int k = 0; k < n; k++) {
+    char *eq = strchr(args[k], '=');
+    if (!eq || eq == args[k] || !eq[1]) {
+      lr_cli_fail(prog, LR_EXIT_USAGE, "'%s' is not NAME=SWEEP_DIR", args[k]);
+      return -1;
+    }
+    *eq = '\0';
+    g[k] = (lr_group_source){args[k], eq + 1};
+  }
+  return 0;
+}
+
+/* rheo-report groups: the first group is the reference. */
 static int report_groups(int n, char **args, const char *out, const char *data)
 {
   lr_group_source g[LR_GROUPS_MAX];
   lr_error err = {""};
   char fits[4200];
-  if (n < 2 || n > LR_GROUPS_MAX)
-    return lr_cli_fail(prog, LR_EXIT_USAGE, "groups needs 2 to %d NAME=SWEEP_DIR arguments", LR_GROUPS_MAX);
-  for (int k = 0; k < n; k++) {
-    char *eq = strchr(args[k], '=');
-    if (!eq || eq == args[k] || !eq[1])
-      return lr_cli_fail(prog, LR_EXIT_USAGE, "'%s' is not NAME=SWEEP_DIR", args[k]);
-    *eq = '\0';
-    g[k] = (lr_group_source){args[k], eq + 1};
-  }
+  if (parse_groups(n, args, 2, "groups", g))
+    return LR_EXIT_USAGE;
   snprintf(fits, sizeof fits, "%s/fits.tsv", data);
   if (lr_mkdir_p(out, &err))
     return lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg);
@@ -136,6 +155,28 @@ static int report_groups(int n, char **args, const char *out, const char *data)
     return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
   fprintf(stderr, "%s: wrote %s/groups.tsv and %s/groups.tex (%d groups against %s)\n", prog, out, out, n - 1,
           g[0].name);
+  return LR_EXIT_OK;
+}
+
+/* rheo-report rings: V1 fits of simulated single-ring assays, and their figure. */
+static int report_rings(int n, char **args, const char *out)
+{
+  lr_group_source g[LR_GROUPS_MAX];
+  lr_error err = {""};
+  char why[LR_ERRLEN];
+  if (parse_groups(n, args, 1, "rings", g))
+    return LR_EXIT_USAGE;
+  if (lr_mkdir_p(out, &err))
+    return lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg);
+  int st = lr_rings_write(g, n, out, &err);
+  if (st)
+    return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
+  int r = lr_plot_render(out, "v1-bands", why, sizeof why);
+  if (r < 0)
+    return lr_cli_fail(prog, LR_EXIT_IO, "%s", why);
+  if (r > 0)
+    fprintf(stderr, "%s: %s\n", prog, why);
+  fprintf(stderr, "%s: wrote %s/rings-fit.tsv and the figure v1-bands\n", prog, out);
   return LR_EXIT_OK;
 }
 
@@ -180,9 +221,9 @@ int main(int argc, char **argv)
   if (argc < 2)
     return usage(stderr), LR_EXIT_USAGE;
   int sweep = strcmp(argv[1], "sweep") == 0, trend = strcmp(argv[1], "trend") == 0;
-  int groups = strcmp(argv[1], "groups") == 0;
+  int groups = strcmp(argv[1], "groups") == 0, rings = strcmp(argv[1], "rings") == 0;
   lr_trend_options to = {NULL, NULL, 0};
-  if (strcmp(argv[1], "paper-stats") != 0 && !sweep && !trend && !groups)
+  if (strcmp(argv[1], "paper-stats") != 0 && !sweep && !trend && !groups && !rings)
     return lr_cli_fail(prog, LR_EXIT_USAGE, "unknown command '%s' (try --help)", argv[1]);
   optind = 2;
   opterr = 0;
@@ -211,6 +252,8 @@ int main(int argc, char **argv)
     return lr_cli_fail(prog, LR_EXIT_USAGE, "--x, --by and --inverse belong to trend");
   if (groups)
     return report_groups(argc - optind, argv + optind, out, data);
+  if (rings)
+    return report_rings(argc - optind, argv + optind, out);
   if (trend)
     return argc - optind == 1 ? report_trend(argv[optind], out, &to)
                               : lr_cli_fail(prog, LR_EXIT_USAGE, "trend needs one SWEEP_DIR (try --help)");

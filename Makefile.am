@@ -55,6 +55,7 @@ src_libliverheo_a_SOURCES = \
 	src/report/trend.c src/report/trend.h \
 	src/report/groups.c src/report/groups.h \
 	src/report/snapshot.c src/report/snapshot.h \
+	src/report/latex.c src/report/latex.h \
 	src/report/rings.c src/report/rings.h \
 	src/report/mutantreport.c src/report/mutantreport.h \
 	src/pipeline/mutantfile.c src/pipeline/mutantfile.h \

@@ -4,6 +4,7 @@
 #include "io/atomic.h"
 #include "io/table.h"
 #include "report/comparison.h"
+#include "report/latex.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -51,14 +52,6 @@ static int read_group(const lr_group_source *g, group_data *d, lr_error *err)
   }
   lr_table_free(t);
   return st;
-}
-
-static void num(FILE *fp, double v, const char *fmt)
-{
-  if (isfinite(v))
-    fprintf(fp, fmt, v);
-  else
-    fputs("--", fp);
 }
 
 /* The paper's fits of the groups' conditions, as printed: estimate +- error. */
@@ -122,14 +115,11 @@ static int write_tex(const char *out, const lr_group_source *g, int ng, const lr
       const lr_comparison *c = &rows[(size_t)(k ? k - 1 : 0) * (NQ + 1) + (size_t)q];
       double mean = k ? c->mean_a : c->mean_b, sd = k ? c->sd_a : c->sd_b;
       size_t n = k ? c->n_a : c->n_b;
-      fputs(" & $", fp);
-      num(fp, mean, "%.3g");
-      fputs(" \\pm ", fp);
-      num(fp, sd, "%.2g");
-      fprintf(fp, "$ (%zu)", n);
+      fputs(" & ", fp);
+      lr_tex_mean_sd(fp, mean, sd, n);
       if (k) {
         fputs(" & ", fp);
-        num(fp, c->p_adjusted, "%.2g");
+        lr_tex_num(fp, c->p_adjusted, "%.2g");
       }
     }
     fputs(" \\\\\n", fp);

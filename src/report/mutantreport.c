@@ -2,6 +2,7 @@
 #include "report/mutantreport.h"
 
 #include "io/atomic.h"
+#include "report/latex.h"
 #include "report/plot.h"
 
 #include <math.h>
@@ -46,24 +47,6 @@ int lr_mutant_report_figure(const char *dir, const char *name, const lr_ring_poi
   return st;
 }
 
-static void num(FILE *fp, double v, const char *fmt)
-{
-  if (isfinite(v))
-    fprintf(fp, fmt, v);
-  else
-    fputs("--", fp);
-}
-
-/* A name for LaTeX: '_' and '%' escaped. */
-static void tex_text(FILE *fp, const char *s)
-{
-  for (; *s; s++) {
-    if (*s == '_' || *s == '%' || *s == '&' || *s == '#')
-      fputc('\\', fp);
-    fputc(*s, fp);
-  }
-}
-
 int lr_mutant_report_tex(const char *dir, const char *name, const lr_ringfit *fit, double level,
                          const lr_comparison *rows, size_t nrows, const char *const *figures, lr_error *err)
 {
@@ -75,7 +58,7 @@ int lr_mutant_report_tex(const char *dir, const char *name, const lr_ringfit *fi
   FILE *fp = a.fp;
   fputs("\\documentclass{article}\n\\usepackage{booktabs}\n\\usepackage{graphicx}\n"
         "\\usepackage[margin=2cm]{geometry}\n\\begin{document}\n\\section*{", fp);
-  tex_text(fp, name);
+  lr_tex_text(fp, name);
   fputs(": single rings and simulated double rings (rheo-pipeline)}\n", fp);
   fprintf(fp, "\\begin{table}[h]\n\\centering\n\\caption{Single-ring fit of $V_1(r) = v_a \\mu_a r / "
               "\\sqrt{\\mu_a^2 r^2 + v_a^2}$: estimate, standard error and %.0f\\%% profile-likelihood "
@@ -84,13 +67,13 @@ int lr_mutant_report_tex(const char *dir, const char *name, const lr_ringfit *fi
   static const char *const units[] = {"$v_a$ ($\\mu$m/h)", "$\\mu_a$ (1/h)"};
   for (size_t j = 0; j < fit->np && j < 2; j++) {
     fprintf(fp, "%s & ", units[j]);
-    num(fp, fit->p[j].estimate, "%.4g");
+    lr_tex_num(fp, fit->p[j].estimate, "%.4g");
     fputs(" & ", fp);
-    num(fp, fit->p[j].se, "%.3g");
+    lr_tex_num(fp, fit->p[j].se, "%.3g");
     fputs(" & [", fp);
-    num(fp, fit->p[j].ci_low, "%.4g");
+    lr_tex_num(fp, fit->p[j].ci_low, "%.4g");
     fputs(", ", fp);
-    num(fp, fit->p[j].ci_high, "%.4g");
+    lr_tex_num(fp, fit->p[j].ci_high, "%.4g");
     fputs("] \\\\\n", fp);
   }
   fputs("\\bottomrule\n\\end{tabular}\n\\end{table}\n", fp);
@@ -100,25 +83,21 @@ int lr_mutant_report_tex(const char *dir, const char *name, const lr_ringfit *fi
         "quantity & group $a$ & group $b$ & test & $p$ & $p_{\\mathrm{Holm}}$ \\\\\n\\midrule\n", fp);
   for (size_t i = 0; i < nrows; i++) {
     const lr_comparison *c = &rows[i];
-    tex_text(fp, c->quantity);
+    lr_tex_text(fp, c->quantity);
     fputs(" & ", fp);
-    tex_text(fp, c->group_a);
-    fputs(": $", fp);
-    num(fp, c->mean_a, "%.3g");
-    fputs(" \\pm ", fp);
-    num(fp, c->sd_a, "%.2g");
-    fprintf(fp, "$ (%zu) & ", c->n_a);
-    tex_text(fp, c->group_b);
-    fputs(": $", fp);
-    num(fp, c->mean_b, "%.3g");
-    fputs(" \\pm ", fp);
-    num(fp, c->sd_b, "%.2g");
-    fprintf(fp, "$ (%zu) & ", c->n_b);
-    tex_text(fp, c->test);
+    lr_tex_text(fp, c->group_a);
+    fputs(": ", fp);
+    lr_tex_mean_sd(fp, c->mean_a, c->sd_a, c->n_a);
     fputs(" & ", fp);
-    num(fp, c->p, "%.2g");
+    lr_tex_text(fp, c->group_b);
+    fputs(": ", fp);
+    lr_tex_mean_sd(fp, c->mean_b, c->sd_b, c->n_b);
     fputs(" & ", fp);
-    num(fp, c->p_adjusted, "%.2g");
+    lr_tex_text(fp, c->test);
+    fputs(" & ", fp);
+    lr_tex_num(fp, c->p, "%.2g");
+    fputs(" & ", fp);
+    lr_tex_num(fp, c->p_adjusted, "%.2g");
     fputs(" \\\\\n", fp);
   }
   fputs("\\bottomrule\n\\end{tabular}\n\\end{table}\n", fp);

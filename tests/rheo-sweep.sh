@@ -191,6 +191,15 @@ want=$(awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next } $c["sta
 got=$(awk 'NR > 1 && /^$/ { exit } !/^#/ && NF { printf "%.6g ", $2 }' "$tmp/rings/v1-bands.dat" | cut -d' ' -f1-$(echo "$want" | wc -w))
 check "rings: the first run's plotted speeds are rheo-kin --rings' stable rings ($want)" test "$got " = "$want"
 fails "rings: double rings (one radius) cannot be fitted" "the V1 fit failed: every point is at one radius" "$bin/rheo-report" rings X="$tmp/j1" --out "$tmp/rings2"
+# command-line overrides: --replicates and --set (as [set]), in the tables and in commands.sh
+sweep "$smoke" -o "$tmp/ov" --replicates 1 --set cell_area_um2=90 --jobs 2
+check "--replicates 1: two runs" test "$(wc -l < "$tmp/ov/summary.tsv")" -eq 3
+check "--set reaches the runs: commands.sh sets cell_area_um2=90" grep -q -- '--set cell_area_um2=90' "$tmp/ov/commands.sh"
+check "--set reaches the runs: the run file's cell_area_um2 is 90" \
+  sh -c "h5dump -a /parameters/cell_area_um2 '$tmp/ov/runs/p000-r000.h5' | grep -q '(0): 90'"
+fails "--set of a varied key" "key 'eta': the sweep varies it" "$bin/rheo-sweep" "$smoke" -o "$tmp/ov2" --set eta=1
+fails "--set of an unknown key" "did you mean 'eta'" "$bin/rheo-sweep" "$smoke" -o "$tmp/ov2" --set etta=1
+fails "--replicates 0" "option --replicates" "$bin/rheo-sweep" "$smoke" -o "$tmp/ov2" --replicates 0
 fails "an unknown condition is named" "no velocity, tau or elongation row of condition 'exp XX'" \
   "$bin/rheo-report" sweep "$tmp/j1" --out "$tmp/rep4" --against "exp XX" --data "$top_srcdir/data/paper"
 mkdir "$tmp/nognuplot"

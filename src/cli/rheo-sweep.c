@@ -29,6 +29,7 @@ static void usage(FILE *fp)
 {
   fprintf(fp,
     "Usage: rheo-sweep SWEEP.ini -o DIR [--jobs N] [--shard K/N | --merge] [--quiet]\n"
+    "                  [--replicates N] [--set KEY=VALUE]...\n"
     "Runs every run of a sweep (points x replicates of rheo-sim, each with rheo-kin's analysis)\n"
     "and writes one table per ensemble. The sweep file's format: rheo-sweep(1).\n"
     "\n"
@@ -40,6 +41,8 @@ static void usage(FILE *fp)
     "                    write no tables\n"
     "  --merge           run nothing: write the tables once every run of every shard is there\n"
     "  --quiet           no progress line and no final line (failures are still reported)\n"
+    "  --replicates N    replicates per point instead of the sweep file's (a quick look)\n"
+    "  --set KEY=VALUE   a parameter fixed for every run, over [set] (repeatable; not a varied key)\n"
     "  --help, --version\n"
     "\n"
     "Run r (from 0) is point r / replicates, replicate r %% replicates, with seed = base seed + r:\n"
@@ -234,11 +237,12 @@ static int sweep(const lr_sweep *sw, const char *dir, int jobs, int shard_k, int
 int main(int argc, char **argv)
 {
   lr_cli_init();
-  enum { O_JOBS = 256, O_SHARD, O_MERGE, O_QUIET, O_KILL };
+  enum { O_JOBS = 256, O_SHARD, O_MERGE, O_QUIET, O_KILL, O_REPLICATES, O_SET };
   static const struct option longopts[] = {
       {"output", required_argument, 0, 'o'}, {"jobs", required_argument, 0, O_JOBS},
       {"shard", required_argument, 0, O_SHARD}, {"merge", no_argument, 0, O_MERGE},
       {"quiet", no_argument, 0, O_QUIET},    {"kill-after-runs", required_argument, 0, O_KILL},
+      {"replicates", required_argument, 0, O_REPLICATES}, {"set", required_argument, 0, O_SET},
       LR_CLI_STANDARD_OPTIONS,
       {0, 0, 0, 0}};
   int rank = 0, ranks = 1;
@@ -259,7 +263,9 @@ int main(int argc, char **argv)
   const char *dir = NULL;
   long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
   unsigned long jobs = ncpu > 0 ? (unsigned long)ncpu : 1;
-  int shard_k = 1, shard_n = 1, merge = 0, quiet = 0, c, seen_jobs = 0, seen_shard = 0;
+  int shard_k = 1, shard_n = 1, merge = 0, quiet = 0, c, seen_jobs = 0, seen_shard = 0, seen_replicates = 0, nsets = 0;
+  unsigned long replicates = 0;
+  const char *sets[16];
   lr_error err = {""};
   lr_heap_keep(); /* as rheo-sim */
   opterr = 0;
@@ -286,6 +292,17 @@ int main(int argc, char **argv)
         return finish(lr_cli_fail(prog, LR_EXIT_USAGE, "%s", err.msg));
       break;
     case O_QUIET: quiet = 1; break;
+    case O_REPLICATES:
+      if (seen_replicates++ || lr_cli_ulong("--replicates", optarg, &replicates, &err) || replicates < 1 ||
+          replicates > 100000)
+        return finish(lr_cli_fail(prog, LR_EXIT_USAGE, "option --replicates: '%s' %s", optarg,
+                                  seen_replicates > 1 ? "given twice" : "is not an integer in [1, 100000]"));
+      break;
+    case O_SET:
+      if (nsets == 16)
+        return finish(lr_cli_fail(prog, LR_EXIT_USAGE, "at most 16 --set options"));
+      sets[nsets++] = optarg;
+      break;
     default: return finish(lr_cli_standard_option(prog, c, argv, usage));
     }
   }
@@ -300,6 +317,17 @@ int main(int argc, char **argv)
   int st = lr_sweep_read(argv[optind], &sw, &err);
   if (st)
     return finish(lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg));
+  for (int k = 0; k < nsets; k++) {
+    char key[64];
+    const char *eq = strchr(sets[k], '=');
+    if (!eq || eq == sets[k] || (size_t)(eq - sets[k]) >= sizeof key)
+      return finish(lr_cli_fail(prog, LR_EXIT_USAGE, "option --set: '%s' is not KEY=VALUE", sets[k]));
+    snprintf(key, sizeof key, "%.*s", (int)(eq - sets[k]), sets[k]);
+    if (lr_sweep_set(&sw, key, eq + 1, &err))
+      return finish(lr_cli_fail(prog, LR_EXIT_USAGE, "option --set: %s", err.msg));
+  }
+  if (replicates)
+    sw.replicates = (int)replicates;
   char runs[4200];
   snprintf(runs, sizeof runs, "%s/runs", dir);
   if (rank == 0 && lr_mkdir_p(runs, &err))

@@ -284,6 +284,33 @@ int lr_sweep_read(const char *path, lr_sweep *sw, lr_error *err)
   return LR_OK;
 }
 
+int lr_sweep_set(lr_sweep *sw, const char *key, const char *value, lr_error *err)
+{
+  lr_params trial;
+  lr_params_default(&trial);
+  if (!lr_param_find(key)) {
+    const char *near = lr_param_nearest(key);
+    return lr_error_set(err, LR_EINVAL, "key '%s': unknown parameter key%s%s%s", key, near ? " (did you mean '" : "",
+                        near ? near : "", near ? "'?)" : "");
+  }
+  for (int k = 0; k < sw->naxes; k++)
+    if (!strcmp(sw->axis[k].key, key))
+      return lr_error_set(err, LR_EINVAL, "key '%s': the sweep varies it", key);
+  if (strlen(value) >= sizeof sw->fixed_value[0])
+    return lr_error_set(err, LR_EINVAL, "key '%s': value too long", key);
+  if (lr_paramfile_set_key(key, value, &trial, err))
+    return LR_EINVAL;
+  int k = 0;
+  while (k < sw->nfixed && strcmp(sw->fixed_key[k], key))
+    k++;
+  if (k == LR_SWEEP_MAXKEYS)
+    return lr_error_set(err, LR_EINVAL, "key '%s': more than %d fixed keys", key, LR_SWEEP_MAXKEYS);
+  snprintf(sw->fixed_key[k], sizeof sw->fixed_key[0], "%s", key);
+  snprintf(sw->fixed_value[k], sizeof sw->fixed_value[0], "%s", value);
+  sw->nfixed += k == sw->nfixed;
+  return LR_OK;
+}
+
 int lr_sweep_nruns(const lr_sweep *sw) { return sw->npoints * sw->replicates; }
 
 void lr_sweep_point_index(const lr_sweep *sw, int point, int *idx)

@@ -37,6 +37,10 @@ typedef struct {
    bad base is reported here. */
 int lr_sweep_read(const char *path, lr_sweep *sw, lr_error *err);
 
+/* Adds (or replaces) a fixed value as [set] would, from the command line: a key that the sweep
+   varies is an error, as is an unknown key or a bad value ("key 'K': ..."). */
+int lr_sweep_set(lr_sweep *sw, const char *key, const char *value, lr_error *err);
+
 /* Total runs: points x replicates. Run r is point r / replicates, replicate r % replicates. */
 int lr_sweep_nruns(const lr_sweep *sw);
 

@@ -56,6 +56,7 @@ src_libliverheo_a_SOURCES = \
 	src/report/groups.c src/report/groups.h \
 	src/report/snapshot.c src/report/snapshot.h \
 	src/report/latex.c src/report/latex.h \
+	src/report/document.c src/report/document.h \
 	src/report/rings.c src/report/rings.h \
 	src/report/mutantreport.c src/report/mutantreport.h \
 	src/pipeline/mutantfile.c src/pipeline/mutantfile.h \

@@ -200,6 +200,17 @@ check "--set reaches the runs: the run file's cell_area_um2 is 90" \
 fails "--set of a varied key" "key 'eta': the sweep varies it" "$bin/rheo-sweep" "$smoke" -o "$tmp/ov2" --set eta=1
 fails "--set of an unknown key" "did you mean 'eta'" "$bin/rheo-sweep" "$smoke" -o "$tmp/ov2" --set etta=1
 fails "--replicates 0" "option --replicates" "$bin/rheo-sweep" "$smoke" -o "$tmp/ov2" --replicates 0
+# document: the report's tables and figures in one LaTeX file
+parts="$tmp/rep/sweep-table.tex $tmp/rep3/sweep-vs-paper.tex"
+! command -v gnuplot > /dev/null || parts="$parts $tmp/rep/tau-by-mode.png"
+"$bin/rheo-report" document --out "$tmp/doc/all.tex" --title "smoke" $parts 2>/dev/null
+check "document: holds the sweep table's rows" grep -q 'ODR share & - &' "$tmp/doc/all.tex"
+check "document: one preamble" test "$(grep -c 'documentclass' "$tmp/doc/all.tex")" -eq 1
+if command -v pdflatex > /dev/null; then check "document: compiled (all.pdf)" test -s "$tmp/doc/all.pdf"
+else ok "# SKIP pdflatex is not installed"; fi
+fails "document: a part that is neither .tex nor .png" "a part is a generated .tex table or a .png figure" \
+  "$bin/rheo-report" document --out "$tmp/doc/bad.tex" "$tmp/j1/summary.tsv"
+check "document: nothing written after a bad part" test ! -e "$tmp/doc/bad.tex"
 fails "an unknown condition is named" "no velocity, tau or elongation row of condition 'exp XX'" \
   "$bin/rheo-report" sweep "$tmp/j1" --out "$tmp/rep4" --against "exp XX" --data "$top_srcdir/data/paper"
 mkdir "$tmp/nognuplot"

@@ -8,6 +8,8 @@
 #include "report/paperstats.h"
 #include "report/plot.h"
 #include "report/sweepreport.h"
+#include "report/document.h"
+#include "report/external.h"
 #include "report/groups.h"
 #include "report/rings.h"
 #include "report/trend.h"
@@ -29,6 +31,7 @@ static void usage(FILE *fp)
     "       rheo-report trend SWEEP_DIR --x KEY [--by KEY] [--inverse] [--out DIR]\n"
     "       rheo-report groups NAME=SWEEP_DIR NAME=SWEEP_DIR... [--out DIR] [--data DIR]\n"
     "       rheo-report rings NAME=SWEEP_DIR... [--out DIR]\n"
+    "       rheo-report document --out FILE.tex [--title TEXT] PART...\n"
     "Recomputes every statistic the paper reports from the summaries it prints (DIR/groups.tsv,\n"
     "pooled.tsv, tests.tsv, fractions.tsv, fits.tsv) and writes OUT/paper-statistics.tsv and\n"
     "OUT/paper-statistics.tex: reported value, recomputed value, test used and a verdict\n"
@@ -60,6 +63,10 @@ static void usage(FILE *fp)
     "speed against its rms radius, per sweep: OUT/rings-fit.tsv (group param estimate se ci_low\n"
     "ci_high level method input; input is the set's own v_a or mu_a) and the figure v1-bands\n"
     "(the rings, the fits and their 80%% bands; the paper's Fig. 3C, 4B).\n"
+    "\n"
+    "document puts generated parts into one LaTeX document, FILE.tex (and FILE.pdf with pdflatex):\n"
+    "each PART a table (.tex: a standalone document's body, or a bare tabular) or a rendered\n"
+    "figure (.png, captioned by its .gp's first comment line), in the order given.\n"
     "\n"
     "  --data DIR   the paper's numbers (default: " DATADIR_DEFAULT ")\n"
     "  --out DIR    where to write (default: reports)\n"
@@ -180,6 +187,31 @@ static int report_rings(int n, char **args, const char *out)
   return LR_EXIT_OK;
 }
 
+/* rheo-report document: the parts into one LaTeX file, compiled where pdflatex is. */
+static int report_document(int n, char **parts, const char *out, const char *title)
+{
+  lr_error err = {""};
+  char why[LR_ERRLEN], dir[4200], name[4200];
+  if (n < 1)
+    return lr_cli_fail(prog, LR_EXIT_USAGE, "document needs at least one PART (.tex or .png)");
+  size_t len = strlen(out);
+  if (len < 5 || strcmp(out + len - 4, ".tex"))
+    return lr_cli_fail(prog, LR_EXIT_USAGE, "document: --out names the .tex file to write (got '%s')", out);
+  const char *slash = strrchr(out, '/');
+  snprintf(dir, sizeof dir, "%.*s", slash ? (int)(slash - out) : 1, slash ? out : ".");
+  snprintf(name, sizeof name, "%.*s", (int)(len - 4 - (slash ? (size_t)(slash + 1 - out) : 0)), slash ? slash + 1 : out);
+  if (lr_mkdir_p(dir, &err))
+    return lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg);
+  int st = lr_document_write(out, title, (const char *const *)parts, n, &err);
+  if (st)
+    return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
+  int r = lr_latex_render(dir, name, why, sizeof why);
+  if (r)
+    fprintf(stderr, "%s: %s\n", prog, why);
+  fprintf(stderr, "%s: wrote %s%s%s/%s.pdf\n", prog, out, r ? "" : " and ", r ? "" : dir, r ? "" : name);
+  return r < 0 ? LR_EXIT_IO : LR_EXIT_OK;
+}
+
 /* rheo-report trend: one figure, rendered where gnuplot is. */
 static int report_trend(const char *dir, const char *out, const lr_trend_options *o)
 {
@@ -210,6 +242,7 @@ int main(int argc, char **argv)
                                            {"x", required_argument, 0, 'x'},
                                            {"by", required_argument, 0, 'b'},
                                            {"inverse", no_argument, 0, 'i'},
+                                           {"title", required_argument, 0, 't'},
                                            LR_CLI_STANDARD_OPTIONS,
                                            {0, 0, 0, 0}};
   const char *data = DATADIR_DEFAULT, *out = "reports", *against[8];
@@ -222,8 +255,10 @@ int main(int argc, char **argv)
     return usage(stderr), LR_EXIT_USAGE;
   int sweep = strcmp(argv[1], "sweep") == 0, trend = strcmp(argv[1], "trend") == 0;
   int groups = strcmp(argv[1], "groups") == 0, rings = strcmp(argv[1], "rings") == 0;
+  int document = strcmp(argv[1], "document") == 0;
+  const char *title = "liverheo report";
   lr_trend_options to = {NULL, NULL, 0};
-  if (strcmp(argv[1], "paper-stats") != 0 && !sweep && !trend && !groups && !rings)
+  if (strcmp(argv[1], "paper-stats") != 0 && !sweep && !trend && !groups && !rings && !document)
     return lr_cli_fail(prog, LR_EXIT_USAGE, "unknown command '%s' (try --help)", argv[1]);
   optind = 2;
   opterr = 0;
@@ -245,6 +280,7 @@ int main(int argc, char **argv)
     case 'x': to.x = optarg; break;
     case 'b': to.by = optarg; break;
     case 'i': to.inverse = 1; break;
+    case 't': title = optarg; break;
     default: return lr_cli_standard_option(prog, c, argv, usage);
     }
   }
@@ -254,6 +290,8 @@ int main(int argc, char **argv)
     return report_groups(argc - optind, argv + optind, out, data);
   if (rings)
     return report_rings(argc - optind, argv + optind, out);
+  if (document)
+    return report_document(argc - optind, argv + optind, out, title);
   if (trend)
     return argc - optind == 1 ? report_trend(argv[optind], out, &to)
                               : lr_cli_fail(prog, LR_EXIT_USAGE, "trend needs one SWEEP_DIR (try --help)");

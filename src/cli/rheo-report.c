@@ -12,6 +12,7 @@
 #include "report/external.h"
 #include "report/groups.h"
 #include "report/rings.h"
+#include "report/snapshot.h"
 #include "report/trend.h"
 
 #include <errno.h>
@@ -32,6 +33,7 @@ static void usage(FILE *fp)
     "       rheo-report groups NAME=SWEEP_DIR NAME=SWEEP_DIR... [--out DIR] [--data DIR]\n"
     "       rheo-report rings NAME=SWEEP_DIR... [--out DIR]\n"
     "       rheo-report document --out FILE.tex [--title TEXT] PART...\n"
+    "       rheo-report snapshot RUN.h5 [--out DIR]\n"
     "Recomputes every statistic the paper reports from the summaries it prints (DIR/groups.tsv,\n"
     "pooled.tsv, tests.tsv, fractions.tsv, fits.tsv) and writes OUT/paper-statistics.tsv and\n"
     "OUT/paper-statistics.tex: reported value, recomputed value, test used and a verdict\n"
@@ -67,6 +69,9 @@ static void usage(FILE *fp)
     "document puts generated parts into one LaTeX document, FILE.tex (and FILE.pdf with pdflatex):\n"
     "each PART a table (.tex: a standalone document's body, or a bare tabular) or a rendered\n"
     "figure (.png, captioned by its .gp's first comment line), in the order given.\n"
+    "\n"
+    "snapshot draws a run's last frame: cells coloured by elongation and by the topological\n"
+    "changes they took part in over the last 2 h (OUT/snapshot.gp, .dat, .png).\n"
     "\n"
     "  --data DIR   the paper's numbers (default: " DATADIR_DEFAULT ")\n"
     "  --out DIR    where to write (default: reports)\n"
@@ -212,6 +217,27 @@ static int report_document(int n, char **parts, const char *out, const char *tit
   return r < 0 ? LR_EXIT_IO : LR_EXIT_OK;
 }
 
+/* rheo-report snapshot: one run's tissue at its end. */
+static int report_snapshot(int n, char **args, const char *out)
+{
+  lr_error err = {""};
+  char why[LR_ERRLEN];
+  if (n != 1)
+    return lr_cli_fail(prog, LR_EXIT_USAGE, "snapshot needs one RUN.h5");
+  if (lr_mkdir_p(out, &err))
+    return lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg);
+  int st = lr_snapshot_write(args[0], out, "snapshot", 2, &err);
+  if (st)
+    return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
+  int r = lr_plot_render(out, "snapshot", why, sizeof why);
+  if (r < 0)
+    return lr_cli_fail(prog, LR_EXIT_IO, "%s", why);
+  if (r > 0)
+    fprintf(stderr, "%s: %s\n", prog, why);
+  fprintf(stderr, "%s: wrote %s/snapshot.gp and .dat%s\n", prog, out, r ? "" : " and .png");
+  return LR_EXIT_OK;
+}
+
 /* rheo-report trend: one figure, rendered where gnuplot is. */
 static int report_trend(const char *dir, const char *out, const lr_trend_options *o)
 {
@@ -255,10 +281,11 @@ int main(int argc, char **argv)
     return usage(stderr), LR_EXIT_USAGE;
   int sweep = strcmp(argv[1], "sweep") == 0, trend = strcmp(argv[1], "trend") == 0;
   int groups = strcmp(argv[1], "groups") == 0, rings = strcmp(argv[1], "rings") == 0;
-  int document = strcmp(argv[1], "document") == 0;
+  int document = strcmp(argv[1], "document") == 0, snapshot = strcmp(argv[1], "snapshot") == 0;
   const char *title = "liverheo report";
   lr_trend_options to = {NULL, NULL, 0};
-  if (strcmp(argv[1], "paper-stats") != 0 && !sweep && !trend && !groups && !rings && !document)
+  if (strcmp(argv[1], "paper-stats") != 0 && !sweep && !trend && !groups && !rings && !document &&
+      !snapshot)
     return lr_cli_fail(prog, LR_EXIT_USAGE, "unknown command '%s' (try --help)", argv[1]);
   optind = 2;
   opterr = 0;
@@ -290,6 +317,8 @@ int main(int argc, char **argv)
     return report_groups(argc - optind, argv + optind, out, data);
   if (rings)
     return report_rings(argc - optind, argv + optind, out);
+  if (snapshot)
+    return report_snapshot(argc - optind, argv + optind, out);
   if (document)
     return report_document(argc - optind, argv + optind, out, title);
   if (trend)

@@ -98,7 +98,7 @@ program_tests = tests/rheo-stats.sh tests/rheo-stats-errors.sh tests/paper-stats
 TESTS = $(unit_tests) $(program_tests)
 noinst_HEADERS = tests/tap.h tests/meshes.h
 dist_doc_DATA = README.md src/DESIGN.md src/io/runfile-schema.md
-EXTRA_DIST = autogen.sh $(program_tests) tests/lib.sh tests/bench-sweep.sh tests/data .ci data reports/README.md
+EXTRA_DIST = autogen.sh $(program_tests) tests/lib.sh tests/bench-sweep.sh tests/data .ci data reports/README.md reports/reproduce.sh
 
 tests_test_describe_SOURCES = tests/test-describe.c
 tests_test_ttest_SOURCES = tests/test-ttest.c
@@ -124,35 +124,19 @@ tests_bench_sim_SOURCES = tests/bench-sim.c
 
 # --- the paper's statistics, recomputed from data/paper -------------------------------------
 reproduce_programs = src/rheo-report src/rheo-sim src/rheo-kin src/rheo-sweep src/rheo-pipeline
-# reproduce-steps SWEEP=...: the paper's statistics, one default run, a WT sweep and its report,
-# the worked mutant example (progress on stderr)
-reproduce-steps:
-	@$(MKDIR_P) reports/out
-	src/rheo-report paper-stats --data $(top_srcdir)/data/paper --out reports
-	src/rheo-sim $(top_srcdir)/data/params/default.ini --seed 1 $(RUN_SET) -o reports/default-run.h5
-	src/rheo-kin reports/default-run.h5 -o reports/default-run-summary.tsv --fields reports/default-run-fields.tsv
-	src/rheo-sweep $(SWEEP) -o reports/out/$(SWEEP_NAME)
-	src/rheo-report sweep reports/out/$(SWEEP_NAME) --out reports/out/$(SWEEP_NAME)-report \
-	  --data $(top_srcdir)/data/paper --against "exp WT" --against "sim WT"
-	src/rheo-pipeline $(top_srcdir)/data/examples/mutant/ShX.ini -o reports/out/ShX
 reproduce: $(reproduce_programs)
-	@t0=$$(date +%s); $(MAKE) --no-print-directory reproduce-steps SWEEP=$(top_srcdir)/data/sweeps/wt.ini SWEEP_NAME=wt && \
-	echo "make reproduce: done in $$(( $$(date +%s) - t0 )) s: reports/paper-statistics.tsv, reports/out/wt-report/, reports/out/ShX/report.pdf"
+	$(SHELL) $(top_srcdir)/reports/reproduce.sh src $(top_srcdir) reports/out
 reproduce-quick: $(reproduce_programs)
-	@t0=$$(date +%s); $(MAKE) --no-print-directory reproduce-steps SWEEP=$(top_srcdir)/data/sweeps/wt-quick.ini \
-	  SWEEP_NAME=wt-quick RUN_SET="--set t_end_h=24" && \
-	echo "make reproduce-quick: done in $$(( $$(date +%s) - t0 )) s: reports/paper-statistics.tsv, reports/out/wt-quick-report/, reports/out/ShX/report.pdf"
+	$(SHELL) $(top_srcdir)/reports/reproduce.sh src $(top_srcdir) reports/out-quick quick
 
 bench: tests/bench-bootstrap tests/bench-sim src/rheo-sweep src/rheo-sim src/rheo-kin
 	tests/bench-bootstrap
 	tests/bench-sim
 	top_srcdir='$(top_srcdir)' top_builddir='$(top_builddir)' MPIRUN='$(MPIRUN)' $(SHELL) $(top_srcdir)/tests/bench-sweep.sh
 
-.PHONY: reproduce reproduce-quick reproduce-steps bench
-CLEANFILES = reports/paper-statistics.tsv reports/paper-statistics.tex reports/default-run.h5 \
-	reports/default-run-summary.tsv reports/default-run-fields.tsv
+.PHONY: reproduce reproduce-quick bench
 clean-local:
-	rm -rf reports/out
+	rm -rf reports/out reports/out-quick
 
 paperdatadir = $(pkgdatadir)/paper
 dist_paperdata_DATA = data/paper/groups.tsv data/paper/pooled.tsv data/paper/tests.tsv \
@@ -162,6 +146,8 @@ dist_examples_DATA = data/examples/tracked-cells.csv data/examples/tracked-links
 mutantexampledir = $(pkgdatadir)/examples/mutant
 dist_mutantexample_DATA = data/examples/mutant/ShX.ini data/examples/mutant/rings.csv data/examples/mutant/doubles.csv data/examples/mutant/make-example.sh
 paramsdir = $(pkgdatadir)/params
-dist_params_DATA = data/params/default.ini
+dist_params_DATA = data/params/default.ini data/params/shiia.ini data/params/shiib.ini
 sweepsdir = $(pkgdatadir)/sweeps
-dist_sweeps_DATA = data/sweeps/smoke.ini data/sweeps/wt.ini data/sweeps/wt-quick.ini data/sweeps/slurm-array.sh
+dist_sweeps_DATA = data/sweeps/smoke.ini data/sweeps/wt.ini data/sweeps/shiia.ini data/sweeps/shiib.ini \
+	data/sweeps/rings-wt.ini data/sweeps/rings-shiia.ini data/sweeps/rings-shiib.ini data/sweeps/trend-eta.ini \
+	data/sweeps/trend-p0-dry.ini data/sweeps/trend-activity.ini data/sweeps/slurm-array.sh

@@ -92,11 +92,12 @@ endif
 unit_tests = tests/test-describe tests/test-ttest tests/test-anova tests/test-fraction \
 	tests/test-pool tests/test-adjust tests/test-bootstrap tests/test-table tests/test-roundoff \
 	tests/test-ringlaw tests/test-ringfit tests/test-mesh tests/test-model \
-	tests/test-kinematics tests/test-vec2 tests/test-runrecord tests/test-sweepfile tests/test-error tests/test-fields
+	tests/test-kinematics tests/test-vec2 tests/test-runrecord tests/test-sweepfile tests/test-error tests/test-fields tests/test-forces tests/test-stiffness tests/test-contact \
+	tests/test-pattern
 check_PROGRAMS = $(unit_tests) tests/bench-bootstrap tests/bench-sim
 program_tests = tests/rheo-stats.sh tests/rheo-stats-errors.sh tests/paper-stats.sh tests/rheo-fit.sh tests/rheo-sim.sh tests/rheo-kin.sh tests/rheo-sweep.sh tests/rheo-pipeline.sh tests/readme.sh
 TESTS = $(unit_tests) $(program_tests)
-noinst_HEADERS = tests/tap.h tests/meshes.h
+noinst_HEADERS = tests/tap.h tests/meshes.h tests/simtest.h
 dist_doc_DATA = README.md src/DESIGN.md src/io/runfile-schema.md
 EXTRA_DIST = autogen.sh $(program_tests) tests/lib.sh tests/bench-sweep.sh tests/data .ci data reports/README.md reports/reproduce.sh
 
@@ -119,6 +120,10 @@ tests_test_runrecord_SOURCES = tests/test-runrecord.c
 tests_test_sweepfile_SOURCES = tests/test-sweepfile.c
 tests_test_error_SOURCES = tests/test-error.c
 tests_test_fields_SOURCES = tests/test-fields.c
+tests_test_forces_SOURCES = tests/test-forces.c
+tests_test_stiffness_SOURCES = tests/test-stiffness.c
+tests_test_contact_SOURCES = tests/test-contact.c
+tests_test_pattern_SOURCES = tests/test-pattern.c
 tests_bench_bootstrap_SOURCES = tests/bench-bootstrap.c
 tests_bench_sim_SOURCES = tests/bench-sim.c
 

@@ -1,0 +1,192 @@
+/* Forces and dissipation by their laws: forces against central differences of the energy on a
+   shaken tissue, viscous forces that vanish for rigid motions, eta = 0 giving the dry velocities,
+   and the wet solve's residual. */
+#include "simtest.h"
+
+#include "meshes.h"
+#include "tap.h"
+
+/* |f - A v| / |f| for the wet operator A v = xi w v - eta sum_j t_ij (t_ij . (v_j - v_i)), with
+   the viscous part from lr_viscous_force (edge units taken from the positions), not from the
+   solver's own edge loop. */
+static double wet_residual(const lr_mesh *m, const double *w, double xi, double eta, const double *v,
+                           const double *f)
+{
+  size_t n2 = (size_t)m->nv * 2;
+  double *visc = malloc(n2 * sizeof *visc), rn = 0, fn = 0;
+  lr_viscous_force(m, eta, v, visc);
+  for (size_t i = 0; i < n2; i++) {
+    double r = f[i] - (xi * w[i / 2] * v[i] - visc[i]);
+    rn += r * r, fn += f[i] * f[i];
+  }
+  free(visc);
+  return sqrt(rn / fn);
+}
+
+/* Forces against central differences of the energy on a shaken tissue: vertices outside the
+   pattern (confinement), edge vertices inside it (spreading), a line tension on the edge,
+   edges below the short-edge length (6 um here, so that many are). */
+static void test_forces(lr_geometry g, double r_in, double r_out, const char *what)
+{
+  lr_sim *s = make(g, r_in, r_out, 1, 0.2);
+  shake(s, 2.0);
+  s->p.edge_tension = 3; /* line tension on the tissue edge too */
+  s->p.t1_length_um = 12, s->p.k_short_edge = 50; /* short edges below 6 um */
+  lr_mechanics mech = lr_sim_mechanics(s);
+  lr_mesh *m = s->mesh;
+  int short_edges = 0;
+  for (int e = 0; e < m->ne; e++) {
+    const double *a = m->x + 2 * m->e[e].a, *b = m->x + 2 * m->e[e].b;
+    short_edges += hypot(b[0] - a[0], b[1] - a[1]) < mech.l_short;
+  }
+  double *f = malloc((size_t)m->nv * 2 * sizeof *f), worst = 0;
+  lr_force_work fw = {0};
+  lr_forces(m, &mech, &fw, f, NULL, 0);
+  lr_force_work_free(&fw);
+  int outside = 0, spread = 0;
+  for (int v = 0; v < m->nv; v++) {
+    if (lr_mesh_vertex_free(m, v))
+      continue;
+    double gx, gy, d = lr_pattern_distance(&s->pattern, lr_mesh_vertex_ring(m, v), m->x[2 * v], m->x[2 * v + 1], &gx, &gy);
+    outside += d > 0;
+    spread += d < 0 && lr_vertex_on_edge(m, v);
+  }
+  char name[160];
+  snprintf(name, sizeof name, "%s: vertices outside the pattern (%d), edge vertices inside it (%d), short edges (%d)",
+           what, outside, spread, short_edges);
+  tap_ok(outside > 10 && spread > 10 && short_edges > 10, name);
+  for (int i = 0; i < 2 * m->nv; i++) {
+    if (lr_mesh_vertex_free(m, i / 2))
+      continue;
+    double x = m->x[i], h = 1e-5;
+    m->x[i] = x + h;
+    double ep = lr_energy(m, &mech);
+    m->x[i] = x - h;
+    double em = lr_energy(m, &mech);
+    m->x[i] = x;
+    double fd = -(ep - em) / (2 * h), err = fabs(fd - f[i]) / (fabs(fd) + 1);
+    worst = err > worst ? err : worst;
+  }
+  snprintf(name, sizeof name, "%s: forces = -grad E by central differences (area, perimeter, confinement, spreading, tension, short edges)", what);
+  tap_close(worst, 0, 1e-5, name);
+  free(f);
+  lr_sim_free(s);
+}
+
+static void test_viscous(void)
+{
+  lr_sim *s = make(LR_GEOM_DISK, 0, 50, 2, 0.7);
+  lr_mechanics mech = lr_sim_mechanics(s);
+  lr_mesh *m = s->mesh;
+  int n2 = 2 * m->nv;
+  double *v = malloc((size_t)n2 * sizeof *v), *out = malloc((size_t)n2 * sizeof *out), worst = 0;
+  for (int i = 0; i < m->nv; i++) /* translation + rotation about (3, -2) */
+    v[2 * i] = 5 - 0.7 * (m->x[2 * i + 1] + 2), v[2 * i + 1] = -2 + 0.7 * (m->x[2 * i] - 3);
+  lr_viscous_force(m, 0.7, v, out);
+  for (int i = 0; i < n2; i++)
+    worst = fabs(out[i]) > worst ? fabs(out[i]) : worst;
+  tap_close(worst, 0, 1e-10, "no viscous force for rigid translation plus rotation");
+  for (int i = 0; i < m->nv; i++) /* a shear does dissipate */
+    v[2 * i] = 0.5 * m->x[2 * i + 1], v[2 * i + 1] = 0;
+  lr_viscous_force(m, 0.7, v, out);
+  worst = 0;
+  for (int i = 0; i < n2; i++)
+    worst = fabs(out[i]) > worst ? fabs(out[i]) : worst;
+  tap_ok(worst > 0.1, "a shear flow feels junctional viscosity");
+
+  /* the wet solve: residual below tolerance; eta = 0 reproduces the dry velocities */
+  double *f = malloc((size_t)n2 * sizeof *f), *w = malloc((size_t)m->nv * sizeof *w);
+  double *vd = malloc((size_t)n2 * sizeof *vd);
+  shake(s, 1.0);
+  lr_force_work fw = {0};
+  lr_forces(m, &mech, &fw, f, s->pol, 32.9);
+  lr_friction_weights(m, w);
+  memset(v, 0, (size_t)n2 * sizeof *v);
+  lr_wet_solver ws = {0};
+  TAP_OK(lr_velocity_wet(&ws, m, fw.edge_u, w, 1, 0.7, f, 1e-10, v) == 0);
+  tap_ok(wet_residual(m, w, 1, 0.7, v, f) <= 1e-10, "wet solve residual |F - A v| / |F| below its tolerance");
+  printf("# CG iterations from rest: %d\n", ws.iterations);
+  /* the preconditioner kept from that geometry (it is refreshed every LR_WET_REFRESH solves)
+     on a shaken one: still to tolerance */
+  double *keep = malloc((size_t)n2 * sizeof *keep);
+  memcpy(keep, m->x, (size_t)n2 * sizeof *keep);
+  shake(s, 1.0);
+  lr_forces(m, &mech, &fw, f, s->pol, 32.9);
+  int age = ws.age;
+  memset(v, 0, (size_t)n2 * sizeof *v);
+  TAP_OK(lr_velocity_wet(&ws, m, fw.edge_u, w, 1, 0.7, f, 1e-10, v) == 0);
+  tap_ok(age == 1 && ws.age == 2 && wet_residual(m, w, 1, 0.7, v, f) <= 1e-10,
+         "with the preconditioner of another geometry the residual is still below its tolerance");
+  /* a guess wrong at one vertex only (as after a T1): the local relaxation mends it without
+     iterating over the whole mesh; the same guess without it takes CG iterations */
+  double *exact = malloc((size_t)n2 * sizeof *exact);
+  memcpy(exact, v, (size_t)n2 * sizeof *exact);
+  int bad = m->nv / 2, its[2];
+  long relaxed[2];
+  double res[2];
+  for (int k = 0; k < 2; k++) {
+    memcpy(v, exact, (size_t)n2 * sizeof *v);
+    v[2 * bad] += 0.3, v[2 * bad + 1] -= 0.2;
+    ws.no_relax = k;
+    TAP_OK(lr_velocity_wet(&ws, m, fw.edge_u, w, 1, 0.7, f, 1e-8, v) == 0);
+    its[k] = ws.iterations, relaxed[k] = ws.relaxed;
+    res[k] = wet_residual(m, w, 1, 0.7, v, f);
+  }
+  ws.no_relax = 0;
+  printf("# one wrong vertex: %d CG iterations after %ld local relaxations; %d without; residuals %g %g\n",
+         its[0], relaxed[0], its[1], res[0], res[1]);
+  tap_ok(res[0] <= 1e-8 && res[1] <= 1e-8, "one wrong vertex: the residual is below tolerance with and without local relaxation");
+  tap_ok(its[0] == 0 && relaxed[0] > 0 && relaxed[0] < 10 && its[1] > 0,
+         "one wrong vertex: mended by a few local relaxations, no CG iteration (CG alone iterates)");
+  free(exact);
+  memcpy(m->x, keep, (size_t)n2 * sizeof *keep);
+  free(keep);
+  lr_forces(m, &mech, &fw, f, s->pol, 32.9);
+  lr_velocity_dry(m, w, 1, f, vd);
+  memset(v, 0, (size_t)n2 * sizeof *v);
+  TAP_OK(lr_velocity_wet(&ws, m, fw.edge_u, w, 1, 0, f, 1e-13, v) == 0);
+  worst = 0;
+  for (int i = 0; i < n2; i++)
+    worst = fmax(worst, fabs(v[i] - vd[i]) / (fabs(vd[i]) + 1));
+  tap_close(worst, 0, 1e-11, "eta = 0 gives exactly the dry velocities");
+  /* the traction (forces with traction minus without): F_a p_J / n_J from each cell J of a
+     vertex, summed here over the cells' vertex lists */
+  double *g = calloc((size_t)n2, sizeof *g), *want = calloc((size_t)n2, sizeof *want);
+  lr_forces(m, &mech, &fw, f, s->pol, 32.9);
+  lr_forces(m, &mech, &fw, g, NULL, 0);
+  for (int c = 0; c < m->nc; c++)
+    for (int j = 0; j < m->cn[c]; j++) {
+      int u = m->cv[(size_t)c * LR_MESH_MAXV + j];
+      want[2 * u] += 32.9 * s->pol[2 * c] / m->cn[c], want[2 * u + 1] += 32.9 * s->pol[2 * c + 1] / m->cn[c];
+    }
+  worst = 0;
+  for (int i = 0; i < n2; i++)
+    worst = fmax(worst, fabs(f[i] - g[i] - want[i]));
+  tap_close(worst, 0, 1e-9, "traction: F_a p_J / n_J on each vertex of each cell J");
+  free(g), free(want);
+  /* a uniformly polarised free tissue (no stiffness, no confinement) moves at v_a = F_a / xi */
+  for (int c = 0; c < m->nc; c++)
+    s->pol[2 * c] = cos(0.3), s->pol[2 * c + 1] = sin(0.3);
+  lr_mechanics free_tissue = mech;
+  free_tissue.k_area = free_tissue.k_perimeter = free_tissue.edge_tension = 0;
+  free_tissue.k_confine = free_tissue.k_spread = 0;
+  lr_forces(m, &free_tissue, &fw, f, s->pol, 32.9);
+  lr_velocity_dry(m, w, 1, f, vd);
+  tap_close(vd[0], 32.9 * cos(0.3), 1e-12, "free speed of a polarised tissue is v_a (x)");
+  int last = m->nv - 1;
+  while (lr_mesh_vertex_free(m, last)) /* spare slots (for zips) sit at the end */
+    last--;
+  tap_close(vd[2 * last + 1], 32.9 * sin(0.3), 1e-12, "free speed of a polarised tissue is v_a (y)");
+  lr_wet_solver_free(&ws);
+  lr_force_work_free(&fw);
+  free(v), free(out), free(f), free(w), free(vd);
+  lr_sim_free(s);
+}
+
+int main(void)
+{
+  test_forces(LR_GEOM_SINGLE, 70, 100, "single ring");
+  test_forces(LR_GEOM_DOUBLE, 90, 100, "double ring");
+  test_viscous();
+  return tap_done();
+}

@@ -1,0 +1,73 @@
+/* Parameter files: a file's values over the defaults, sections that only group, overrides; errors
+   that name the file, the line and the key (an unknown key with its nearest name, a value out of
+   range, a malformed line); and lr_paramfile_write's file read back to the same values, key for
+   key (the round trip the pipeline's mutant.ini relies on). */
+#include "io/paramfile.h"
+#include "tap.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+static const char *write_file(const char *text)
+{
+  static char path[64];
+  snprintf(path, sizeof path, "/tmp/test-paramfile-%d.ini", (int)getpid());
+  FILE *fp = fopen(path, "w");
+  fputs(text, fp);
+  fclose(fp);
+  return path;
+}
+
+int main(void)
+{
+  lr_params p, q;
+  lr_error err;
+  lr_params_default(&p);
+  const char *path = write_file("# a comment\n[cells]\ncell_area_um2 = 64\n[anything]\neta = 0.7\n");
+  TAP_OK(lr_paramfile_read(path, &p, &err) == LR_OK);
+  tap_close(p.cell_area_um2, 64, 0, "a value in [cells] is read");
+  tap_close(p.eta, 0.7, 0, "sections only group: eta in [anything] is read");
+  tap_close(p.v_a_um_per_h, 32.9, 0, "a key not in the file keeps its default (32.9)");
+  TAP_OK(lr_paramfile_set("mu_a_per_h=0.5", &p, &err) == LR_OK);
+  tap_close(p.mu_a_per_h, 0.5, 0, "an override sets its key");
+
+  path = write_file("[cells]\ncell_area_um2 = 64\ncel_area_um2 = 60\n");
+  lr_params_default(&q);
+  tap_ok(lr_paramfile_read(path, &q, &err) != LR_OK && strstr(err.msg, ":3: key 'cel_area_um2'") &&
+             strstr(err.msg, "cell_area_um2"),
+         "an unknown key: FILE:3: key 'cel_area_um2', with the nearest key named");
+  path = write_file("eta = -1\n");
+  tap_ok(lr_paramfile_read(path, &q, &err) != LR_OK && strstr(err.msg, ":1: key 'eta'"),
+         "a value out of range: FILE:1: key 'eta'");
+  path = write_file("eta 0.2\n");
+  tap_ok(lr_paramfile_read(path, &q, &err) != LR_OK && strstr(err.msg, ":1"), "a line without '=': FILE:1");
+  tap_ok(lr_paramfile_read("/nonexistent/p.ini", &q, &err) != LR_OK && strstr(err.msg, "/nonexistent/p.ini"),
+         "a missing file is named");
+  tap_ok(lr_paramfile_set("eta", &q, &err) != LR_OK, "an override without '=' is refused");
+
+  /* the round trip: every key of a changed set, written and read back over the defaults */
+  p.geometry = LR_GEOM_CONCENTRIC, p.n_rings = 3, p.dt_h = 0.000123456789012345, p.shape_index = 3.7;
+  char buf[1 << 14];
+  FILE *fp = fmemopen(buf, sizeof buf, "w");
+  lr_paramfile_write(fp, &p);
+  fclose(fp);
+  path = write_file(buf);
+  lr_params_default(&q);
+  TAP_OK(lr_paramfile_read(path, &q, &err) == LR_OK);
+  int same = 1;
+  for (int k = 0; k < lr_param_nkeys; k++) {
+    char a[64], b[64];
+    lr_paramfile_format(&p, &lr_param_keys[k], a, sizeof a);
+    lr_paramfile_format(&q, &lr_param_keys[k], b, sizeof b);
+    if (strcmp(a, b)) {
+      printf("# %s: wrote %s, read %s\n", lr_param_keys[k].name, a, b);
+      same = 0;
+    }
+  }
+  tap_ok(same, "lr_paramfile_write: every key reads back to the value written");
+  tap_ok(q.geometry == LR_GEOM_CONCENTRIC && q.n_rings == 3, "... the geometry and an integer key too");
+  remove(path);
+  return tap_done();
+}

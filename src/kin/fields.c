@@ -60,167 +60,171 @@ static lr_sym2 advection(lr_sym2 se, lr_sym2 sdx, lr_sym2 sdy, double sw, const 
   return lr_sym2_add(lr_sym2_scale(gx, vx), lr_sym2_scale(gy, vy));
 }
 
+/* One sample point's sums over the frames (and the link changes). */
+typedef struct {
+  lr_sym2 eps, M, I, T, conv; /* strain, texture, outline moment, link changes, v . grad eps */
+  double nlink;               /* mean kernel-weighted number of links */
+  double grad[4];             /* velocity gradients */
+  double ts[9];               /* for the strain's slope in time: n, sum t, sum t^2, sum e_k, sum e_k t */
+  int seen, seen_i, seen_g, seen_c;
+} point_sums;
+
+/* Adds frame fr's kernel averages about pt to ps (nf frames in all). */
+static void frame_sums(const lr_kin_frame *fr, const double *pt, const lr_kin_field_options *o, int nf,
+                       point_sums *ps)
+{
+  double nbxy[2 * 64];
+  lr_sym2 se = {0, 0, 0}, sm = {0, 0, 0}, si = {0, 0, 0}, sdx = {0, 0, 0}, sdy = {0, 0, 0};
+  double sw = 0, swi = 0, sl = 0, swd[2] = {0, 0}, swv[2] = {0, 0};
+  for (int c = 0; c < fr->n; c++) {
+    const double *rc = fr->xy + 2 * c;
+    int nn = fr->nb_ptr[c + 1] - fr->nb_ptr[c];
+    for (int k = 0; k < nn; k++) { /* each link once, at its midpoint */
+      int d = fr->nb[fr->nb_ptr[c] + k];
+      if (d > c)
+        sl += lr_kin_kernel(0.5 * (rc[0] + fr->xy[2 * d]) - pt[0], 0.5 * (rc[1] + fr->xy[2 * d + 1]) - pt[1], o->sigma,
+                            o->cutoff);
+    }
+    double wc = lr_kin_kernel(rc[0] - pt[0], rc[1] - pt[1], o->sigma, o->cutoff);
+    if (wc == 0 || nn == 0)
+      continue;
+    int m = nn < 64 ? nn : 64;
+    for (int k = 0; k < m; k++) {
+      int d = fr->nb[fr->nb_ptr[c] + k];
+      nbxy[2 * k] = fr->xy[2 * d], nbxy[2 * k + 1] = fr->xy[2 * d + 1];
+    }
+    lr_sym2 mj = lr_kin_texture(rc[0], rc[1], nbxy, m), ec = lr_kin_strain(mj, o->m0);
+    double dx = rc[0] - pt[0], dy = rc[1] - pt[1];
+    se = lr_sym2_add(se, lr_sym2_scale(ec, wc));
+    sdx = lr_sym2_add(sdx, lr_sym2_scale(ec, wc * dx)), sdy = lr_sym2_add(sdy, lr_sym2_scale(ec, wc * dy));
+    swd[0] += wc * dx, swd[1] += wc * dy;
+    if (fr->v)
+      swv[0] += wc * fr->v[2 * c], swv[1] += wc * fr->v[2 * c + 1];
+    sm = lr_sym2_add(sm, lr_sym2_scale(mj, wc));
+    sw += wc;
+    if (fr->poly_ptr) {
+      int a = fr->poly_ptr[c], len = fr->poly_ptr[c + 1] - a;
+      si = lr_sym2_add(si, lr_sym2_scale(lr_kin_boundary_moment(fr->poly_xy + 2 * a, len, rc[0], rc[1]), wc));
+      swi += wc;
+    }
+  }
+  ps->nlink += sl / nf;
+  if (sw > 0) {
+    lr_sym2 ef = lr_sym2_scale(se, 1 / sw);
+    ps->eps = lr_sym2_add(ps->eps, ef);
+    ps->M = lr_sym2_add(ps->M, lr_sym2_scale(sm, 1 / sw));
+    ps->seen++;
+    double *q = ps->ts, e3[3] = {ef.xx, ef.xy, ef.yy};
+    q[0] += 1, q[1] += fr->t, q[2] += fr->t * fr->t;
+    for (int k = 0; k < 3; k++)
+      q[3 + k] += e3[k], q[6 + k] += e3[k] * fr->t;
+  }
+  double g[4];
+  if (fr->v && velocity_gradient(fr, pt[0], pt[1], o->sigma, o->cutoff, g)) {
+    for (int k = 0; k < 4; k++)
+      ps->grad[k] += g[k];
+    ps->seen_g++;
+    if (sw > 0) {
+      ps->conv = lr_sym2_add(ps->conv, advection(se, sdx, sdy, sw, swd, swv, o->sigma));
+      ps->seen_c++;
+    }
+  }
+  if (swi > 0) {
+    ps->I = lr_sym2_add(ps->I, lr_sym2_scale(si, 1 / swi));
+    ps->seen_i++;
+  }
+}
+
+/* Point p's fields from its sums: strain, rearrangement rate, total and indirect rates. */
+static void point_fields(const point_sums *ps, double duration, int p, lr_kin_fields *out)
+{
+  double k = ps->seen ? 1.0 / ps->seen : NAN;
+  lr_sym2 ed = lr_sym2_dev(lr_sym2_scale(ps->eps, k));
+  lr_sym2 rate = ps->nlink > 0 && duration > 0
+                     ? lr_kin_rearrangement_rate(lr_sym2_scale(ps->M, k), lr_sym2_scale(ps->T, 1 / (duration * ps->nlink)))
+                     : (lr_sym2){NAN, NAN, NAN};
+  lr_sym2 rd = lr_sym2_dev(rate);
+  double ev[3] = {ed.xx, ed.yy, ed.xy}, rv[3] = {rd.xx, rd.yy, rd.xy};
+  /* indirect: total strain rate sym(G) minus D eps_cell / Dt (time slope plus advection) */
+  lr_sym2 tot = {NAN, NAN, NAN}, ind = {NAN, NAN, NAN};
+  if (ps->seen_g) {
+    const double *g = ps->grad, *q = ps->ts;
+    tot = lr_sym2_scale((lr_sym2){g[0], 0.5 * (g[1] + g[2]), g[3]}, 1.0 / ps->seen_g);
+    double den = q[0] * q[2] - q[1] * q[1], de[3];
+    for (int j = 0; j < 3; j++)
+      de[j] = den > 0 ? (q[0] * q[6 + j] - q[1] * q[3 + j]) / den : NAN;
+    ind = (lr_sym2){tot.xx - de[0], tot.xy - de[1], tot.yy - de[2]};
+    if (ps->seen_c) {
+      lr_sym2 c = lr_sym2_scale(ps->conv, 1.0 / ps->seen_c);
+      ind = (lr_sym2){ind.xx - c.xx, ind.xy - c.xy, ind.yy - c.yy};
+    }
+  }
+  lr_sym2 td = lr_sym2_dev(tot), id = lr_sym2_dev(ind);
+  double tv[3] = {td.xx, td.yy, td.xy}, iv[3] = {id.xx, id.yy, id.xy};
+  for (int c = 0; c < 3; c++) {
+    out->eps_dev[3 * p + c] = ev[c], out->rate_dev[3 * p + c] = rv[c];
+    out->total_dev[3 * p + c] = tv[c], out->indirect_dev[3 * p + c] = iv[c];
+  }
+}
+
+/* tau through the components where strain and rate (rates: rate, e.g. out->rate_dev) are
+   finite, in minutes; NaN with fewer than 2; *n the count, x and y room for 3 np values. */
+static double tau_of(const lr_kin_fields *out, const double *rates, int np, int intercept, double *r2, int *n,
+                     double *x, double *y)
+{
+  double b;
+  *n = 0;
+  for (int p = 0; p < np; p++)
+    for (int c = 0; c < 3; c++)
+      if (isfinite(out->eps_dev[3 * p + c]) && isfinite(rates[3 * p + c]))
+        x[*n] = rates[3 * p + c], y[*n] = out->eps_dev[3 * p + c], ++*n;
+  return *n >= 2 ? 60 * lr_kin_slope(x, y, (size_t)*n, intercept, r2, &b) : NAN;
+}
+
 int lr_kin_fields_compute(const lr_kin_frame *frames, int nf, double duration, const lr_kin_link *links,
                           long nl, const double *pts, int np, const lr_kin_field_options *o,
                           lr_kin_fields *out, lr_error *err)
 {
   memset(out, 0, sizeof *out);
-  lr_sym2 *eps = calloc((size_t)np, sizeof *eps), *M = calloc((size_t)np, sizeof *M);
-  lr_sym2 *I = calloc((size_t)np, sizeof *I), *T = calloc((size_t)np, sizeof *T);
-  double *nlink = calloc((size_t)np, sizeof *nlink), *x = malloc((size_t)np * 3 * sizeof *x);
-  double *y = malloc((size_t)np * 3 * sizeof *y);
-  int *seen = calloc((size_t)np, sizeof *seen), *seen_i = calloc((size_t)np, sizeof *seen_i);
-  out->eps_dev = malloc((size_t)np * 3 * sizeof *out->eps_dev);
-  out->rate_dev = malloc((size_t)np * 3 * sizeof *out->rate_dev);
-  out->total_dev = malloc((size_t)np * 3 * sizeof *out->total_dev);
-  out->indirect_dev = malloc((size_t)np * 3 * sizeof *out->indirect_dev);
-  /* per point: summed velocity gradients, and sums for the slope of eps in time */
-  double *grad = calloc((size_t)np * 4, sizeof *grad), *ts = calloc((size_t)np * 9, sizeof *ts);
-  int *seen_g = calloc((size_t)np, sizeof *seen_g);
-  lr_sym2 *conv = calloc((size_t)np, sizeof *conv); /* frame sums of v . grad eps */
-  int *seen_c = calloc((size_t)np, sizeof *seen_c);
-  int st = LR_OK;
-  if (!eps || !M || !I || !T || !nlink || !x || !y || !seen || !seen_i || !out->eps_dev || !out->rate_dev ||
-      !out->total_dev || !out->indirect_dev || !grad || !ts || !seen_g || !conv || !seen_c) {
-    st = lr_error_set(err, LR_ENOMEM, "out of memory");
-    goto done;
+  point_sums *ps = calloc((size_t)np + 1, sizeof *ps);
+  double *x = malloc((size_t)np * 3 * sizeof *x + 1), *y = malloc((size_t)np * 3 * sizeof *y + 1);
+  out->eps_dev = malloc((size_t)np * 3 * sizeof *out->eps_dev + 1);
+  out->rate_dev = malloc((size_t)np * 3 * sizeof *out->rate_dev + 1);
+  out->total_dev = malloc((size_t)np * 3 * sizeof *out->total_dev + 1);
+  out->indirect_dev = malloc((size_t)np * 3 * sizeof *out->indirect_dev + 1);
+  if (!ps || !x || !y || !out->eps_dev || !out->rate_dev || !out->total_dev || !out->indirect_dev) {
+    free(ps), free(x), free(y);
+    lr_kin_fields_free(out);
+    return lr_error_set(err, LR_ENOMEM, "out of memory");
   }
   out->nsample = np;
-  double nbxy[2 * 64];
-  for (int f = 0; f < nf; f++) {
-    const lr_kin_frame *fr = &frames[f];
-    for (int p = 0; p < np; p++) {
-      lr_sym2 se = {0, 0, 0}, sm = {0, 0, 0}, si = {0, 0, 0}, sdx = {0, 0, 0}, sdy = {0, 0, 0};
-      double sw = 0, swi = 0, sl = 0, swd[2] = {0, 0}, swv[2] = {0, 0};
-      for (int c = 0; c < fr->n; c++) {
-        const double *rc = fr->xy + 2 * c;
-        int nn = fr->nb_ptr[c + 1] - fr->nb_ptr[c];
-        for (int k = 0; k < nn; k++) { /* each link once, at its midpoint */
-          int d = fr->nb[fr->nb_ptr[c] + k];
-          if (d > c)
-            sl += lr_kin_kernel(0.5 * (rc[0] + fr->xy[2 * d]) - pts[2 * p],
-                                0.5 * (rc[1] + fr->xy[2 * d + 1]) - pts[2 * p + 1], o->sigma, o->cutoff);
-        }
-        double wc = lr_kin_kernel(rc[0] - pts[2 * p], rc[1] - pts[2 * p + 1], o->sigma, o->cutoff);
-        if (wc == 0 || nn == 0)
-          continue;
-        int m = nn < 64 ? nn : 64;
-        for (int k = 0; k < m; k++) {
-          int d = fr->nb[fr->nb_ptr[c] + k];
-          nbxy[2 * k] = fr->xy[2 * d], nbxy[2 * k + 1] = fr->xy[2 * d + 1];
-        }
-        lr_sym2 mj = lr_kin_texture(rc[0], rc[1], nbxy, m), ec = lr_kin_strain(mj, o->m0);
-        double dx = rc[0] - pts[2 * p], dy = rc[1] - pts[2 * p + 1];
-        se = lr_sym2_add(se, lr_sym2_scale(ec, wc));
-        sdx = lr_sym2_add(sdx, lr_sym2_scale(ec, wc * dx)), sdy = lr_sym2_add(sdy, lr_sym2_scale(ec, wc * dy));
-        swd[0] += wc * dx, swd[1] += wc * dy;
-        if (fr->v)
-          swv[0] += wc * fr->v[2 * c], swv[1] += wc * fr->v[2 * c + 1];
-        sm = lr_sym2_add(sm, lr_sym2_scale(mj, wc));
-        sw += wc;
-        if (fr->poly_ptr) {
-          int a = fr->poly_ptr[c], len = fr->poly_ptr[c + 1] - a;
-          si = lr_sym2_add(si, lr_sym2_scale(lr_kin_boundary_moment(fr->poly_xy + 2 * a, len, rc[0], rc[1]), wc));
-          swi += wc;
-        }
-      }
-      nlink[p] += sl / nf;
-      if (sw > 0) {
-        lr_sym2 ef = lr_sym2_scale(se, 1 / sw);
-        eps[p] = lr_sym2_add(eps[p], ef);
-        M[p] = lr_sym2_add(M[p], lr_sym2_scale(sm, 1 / sw));
-        seen[p]++;
-        double *q = ts + 9 * p; /* n, sum t, sum t^2, sum e_k, sum e_k t (k = xx, xy, yy) */
-        double e3[3] = {ef.xx, ef.xy, ef.yy};
-        q[0] += 1, q[1] += fr->t, q[2] += fr->t * fr->t;
-        for (int k = 0; k < 3; k++)
-          q[3 + k] += e3[k], q[6 + k] += e3[k] * fr->t;
-      }
-      double g[4];
-      if (fr->v && velocity_gradient(fr, pts[2 * p], pts[2 * p + 1], o->sigma, o->cutoff, g)) {
-        for (int k = 0; k < 4; k++)
-          grad[4 * p + k] += g[k];
-        seen_g[p]++;
-        if (sw > 0) {
-          lr_sym2 c = advection(se, sdx, sdy, sw, swd, swv, o->sigma);
-          conv[p] = lr_sym2_add(conv[p], c);
-          seen_c[p]++;
-        }
-      }
-      if (swi > 0) {
-        I[p] = lr_sym2_add(I[p], lr_sym2_scale(si, 1 / swi));
-        seen_i[p]++;
-      }
-    }
-  }
+  for (int f = 0; f < nf; f++)
+    for (int p = 0; p < np; p++)
+      frame_sums(&frames[f], pts + 2 * p, o, nf, &ps[p]);
   for (long e = 0; e < nl; e++) {
     lr_sym2 d = lr_sym2_scale(lr_sym2_outer(links[e].lx, links[e].ly), links[e].appeared ? 1 : -1);
     for (int p = 0; p < np; p++)
-      T[p] = lr_sym2_add(T[p], lr_sym2_scale(d, lr_kin_kernel(links[e].x - pts[2 * p], links[e].y - pts[2 * p + 1],
-                                                              o->sigma, o->cutoff)));
+      ps[p].T = lr_sym2_add(ps[p].T, lr_sym2_scale(d, lr_kin_kernel(links[e].x - pts[2 * p], links[e].y - pts[2 * p + 1],
+                                                                    o->sigma, o->cutoff)));
   }
   out->n_links = nl;
-  int n = 0, nel = 0;
-  double el = 0;
+  int nel = 0, ni;
+  double el = 0, r2i;
   for (int p = 0; p < np; p++) {
-    double k = seen[p] ? 1.0 / seen[p] : NAN;
-    lr_sym2 ed = lr_sym2_dev(lr_sym2_scale(eps[p], k));
-    lr_sym2 rate = nlink[p] > 0 && duration > 0
-                       ? lr_kin_rearrangement_rate(lr_sym2_scale(M[p], k), lr_sym2_scale(T[p], 1 / (duration * nlink[p])))
-                       : (lr_sym2){NAN, NAN, NAN};
-    lr_sym2 rd = lr_sym2_dev(rate);
-    double ev[3] = {ed.xx, ed.yy, ed.xy}, rv[3] = {rd.xx, rd.yy, rd.xy};
-    for (int c = 0; c < 3; c++) {
-      out->eps_dev[3 * p + c] = ev[c], out->rate_dev[3 * p + c] = rv[c];
-      if (isfinite(ev[c]) && isfinite(rv[c]))
-        x[n] = rv[c], y[n] = ev[c], n++;
-    }
-    /* indirect: total strain rate sym(G) minus D eps_cell / Dt (time slope plus advection) */
-    lr_sym2 tot = {NAN, NAN, NAN}, ind = {NAN, NAN, NAN};
-    if (seen_g[p]) {
-      const double *g = grad + 4 * p;
-      tot = lr_sym2_scale((lr_sym2){g[0], 0.5 * (g[1] + g[2]), g[3]}, 1.0 / seen_g[p]);
-      const double *q = ts + 9 * p;
-      double den = q[0] * q[2] - q[1] * q[1], de[3];
-      for (int j = 0; j < 3; j++)
-        de[j] = den > 0 ? (q[0] * q[6 + j] - q[1] * q[3 + j]) / den : NAN;
-      ind = (lr_sym2){tot.xx - de[0], tot.xy - de[1], tot.yy - de[2]};
-      if (seen_c[p]) {
-        lr_sym2 c = lr_sym2_scale(conv[p], 1.0 / seen_c[p]);
-        ind = (lr_sym2){ind.xx - c.xx, ind.xy - c.xy, ind.yy - c.yy};
-      }
-    }
-    lr_sym2 td = lr_sym2_dev(tot), id = lr_sym2_dev(ind);
-    double tv[3] = {td.xx, td.yy, td.xy}, iv[3] = {id.xx, id.yy, id.xy};
-    for (int c = 0; c < 3; c++)
-      out->total_dev[3 * p + c] = tv[c], out->indirect_dev[3 * p + c] = iv[c];
-    if (seen_i[p])
-      el += lr_kin_elongation(lr_sym2_scale(I[p], 1.0 / seen_i[p])), nel++;
+    point_fields(&ps[p], duration, p, out);
+    if (ps[p].seen_i)
+      el += lr_kin_elongation(lr_sym2_scale(ps[p].I, 1.0 / ps[p].seen_i)), nel++;
   }
-  out->n_points = n;
   out->elongation = nel ? el / nel : NAN;
-  out->tau_min = out->tau_r2 = NAN;
-  double b;
-  if (nl == 0)
-    snprintf(out->note, sizeof out->note, "no topological change in the window: tau is undefined");
-  else if (n < 2)
-    snprintf(out->note, sizeof out->note, "fewer than 2 sample components: tau is undefined");
-  else
-    out->tau_min = 60 * lr_kin_slope(x, y, (size_t)n, o->intercept, &out->tau_r2, &b);
-  /* tau from the indirect estimate, over the same components */
-  int ni = 0;
-  for (int p = 0; p < np; p++)
-    for (int c = 0; c < 3; c++)
-      if (isfinite(out->indirect_dev[3 * p + c]) && isfinite(out->eps_dev[3 * p + c]))
-        x[ni] = out->indirect_dev[3 * p + c], y[ni] = out->eps_dev[3 * p + c], ni++;
-  double r2i;
-  out->tau_indirect_min = ni >= 2 ? 60 * lr_kin_slope(x, y, (size_t)ni, o->intercept, &r2i, &b) : NAN;
+  out->tau_min = tau_of(out, out->rate_dev, np, o->intercept, &out->tau_r2, &out->n_points, x, y);
+  if (nl == 0 || out->n_points < 2) {
+    out->tau_min = out->tau_r2 = NAN;
+    snprintf(out->note, sizeof out->note, nl == 0 ? "no topological change in the window: tau is undefined"
+                                                  : "fewer than 2 sample components: tau is undefined");
+  }
+  out->tau_indirect_min = tau_of(out, out->indirect_dev, np, o->intercept, &r2i, &ni, x, y);
   if (nel == 0 && !out->note[0])
     snprintf(out->note, sizeof out->note, "no cell outlines: the elongation is undefined");
-done:
-  free(eps), free(M), free(I), free(T), free(nlink), free(x), free(y), free(seen), free(seen_i);
-  free(grad), free(ts), free(seen_g), free(conv), free(seen_c);
-  if (st)
-    lr_kin_fields_free(out);
-  return st;
+  free(ps), free(x), free(y);
+  return LR_OK;
 }

@@ -430,27 +430,82 @@ static int fraction_rows(const summary *s, const lr_table *f, const char *condit
   return LR_OK;
 }
 
+/* The paper's summaries (data/paper/groups.tsv) and the columns read from them. */
+typedef struct {
+  lr_table *t;
+  size_t quantity, condition, group, mean, sd, n;
+  const char *path;
+} paper_groups;
+
+/* Rows of condition's velocity, tau and elongation summaries against the sweep's runs of the
+   same mode (x: room for every run); *found says whether the condition has any. */
+static int summary_rows(const summary *s, const paper_groups *g, const char *condition, double *x, FILE *tsv,
+                        FILE *tex, int *found, lr_error *err)
+{
+  static const char *const names[NQ] = {"velocity", "tau", "-", "elongation"}; /* groups.tsv's quantities */
+  *found = 0;
+  for (size_t r = 0; r < lr_table_nrows(g->t); r++) {
+    if (strcmp(lr_table_cell(g->t, r, g->condition), condition))
+      continue;
+    int q = 0;
+    while (q < NQ && strcmp(names[q], lr_table_cell(g->t, r, g->quantity)))
+      q++;
+    const char *grp = lr_table_cell(g->t, r, g->group);
+    if (q == NQ || (strcmp(grp, "ODR") && strcmp(grp, "SDR") && strcmp(grp, "ODR+SDR")))
+      continue;
+    *found = 1;
+    lr_summary theirs;
+    if (lr_table_number(g->t, r, g->mean, &theirs.mean, err) || lr_table_number(g->t, r, g->sd, &theirs.sd, err) ||
+        lr_table_number(g->t, r, g->n, &theirs.n, err))
+      return LR_EINVAL;
+    size_t n = group_values(s, q, grp, x);
+    lr_summary ours = {n ? lr_mean(x, n) : NAN, lr_sd(x, n), (double)n};
+    lr_ttest_result t = {.p = NAN};
+    if (n < 2 || lr_ttest_summary(&ours, &theirs, LR_TTEST_WELCH, 0.95, &t, NULL))
+      t.p = NAN;
+    fprintf(tsv, "%s\t%s\t%s", condition, quantities[q].col, grp);
+    double v[7] = {ours.mean, ours.sd, ours.n, theirs.mean, theirs.sd, theirs.n, ours.mean - theirs.mean};
+    lr_fprint_fields(tsv, v, 7);
+    fputs("\twelch\t", tsv);
+    lr_fprint_num(tsv, t.p);
+    fprintf(tsv, "\t%s\n", verdict(t.p));
+    fprintf(tex, "%s & %s (%s) & %s & ", condition, quantities[q].label, quantities[q].unit, grp);
+    tex_mean_sd(tex, ours.mean, ours.sd, ours.n);
+    fputs(" & ", tex);
+    tex_mean_sd(tex, theirs.mean, theirs.sd, theirs.n);
+    fputs(" & ", tex);
+    num(tex, t.p);
+    fprintf(tex, " (Welch) & %s \\\\\n", verdict(t.p));
+  }
+  return LR_OK;
+}
+
+/* Reads datadir's groups.tsv (required) and fractions.tsv (when there). */
+static int read_paper(const char *datadir, char *path, size_t len, paper_groups *g, lr_table **fr, lr_error *err)
+{
+  snprintf(path, len, "%s/fractions.tsv", datadir);
+  if (access(path, R_OK) == 0 && lr_table_read(path, fr, err))
+    return LR_EINVAL;
+  snprintf(path, len, "%s/groups.tsv", datadir);
+  g->path = path;
+  int st = lr_table_read(path, &g->t, err);
+  if (!st && (lr_table_column(g->t, "quantity", &g->quantity, err) || lr_table_column(g->t, "condition", &g->condition, err) ||
+              lr_table_column(g->t, "group", &g->group, err) || lr_table_column(g->t, "mean", &g->mean, err) ||
+              lr_table_column(g->t, "sd", &g->sd, err) || lr_table_column(g->t, "n", &g->n, err)))
+    st = LR_EINVAL;
+  return st;
+}
+
 int lr_sweep_report_compare(const char *sweepdir, const char *datadir, const char *const *conditions, int nc,
                             const char *out, lr_error *err)
 {
-  static const char *const names[NQ] = {"velocity", "tau", "-", "elongation"}; /* groups.tsv's quantities */
   summary s = {0};
-  lr_table *g = NULL;
+  paper_groups g = {0};
+  lr_table *fr = NULL; /* the mode counts, when the data directory has them */
   char path[4200], tsv[4200], tex[4200];
-  snprintf(path, sizeof path, "%s/groups.tsv", datadir);
   int st = read_summary(sweepdir, &s, err);
   if (!st)
-    st = lr_table_read(path, &g, err);
-  lr_table *fr = NULL; /* the mode counts, when the data directory has them */
-  snprintf(path, sizeof path, "%s/fractions.tsv", datadir);
-  if (!st && access(path, R_OK) == 0)
-    st = lr_table_read(path, &fr, err);
-  snprintf(path, sizeof path, "%s/groups.tsv", datadir);
-  size_t cq, cc, cg, cm, csd, cn;
-  if (!st && (lr_table_column(g, "quantity", &cq, err) || lr_table_column(g, "condition", &cc, err) ||
-              lr_table_column(g, "group", &cg, err) || lr_table_column(g, "mean", &cm, err) ||
-              lr_table_column(g, "sd", &csd, err) || lr_table_column(g, "n", &cn, err)))
-    st = LR_EINVAL;
+    st = read_paper(datadir, path, sizeof path, &g, &fr, err);
   double *x = st ? NULL : malloc((lr_table_nrows(s.t) + 1) * sizeof *x);
   lr_atomic a, b;
   snprintf(tsv, sizeof tsv, "%s/sweep-vs-paper.tsv", out);
@@ -464,7 +519,7 @@ int lr_sweep_report_compare(const char *sweepdir, const char *datadir, const cha
     st = LR_EIO;
   }
   if (st) {
-    free(x), lr_table_free(g), lr_table_free(fr), lr_table_free(s.t);
+    free(x), lr_table_free(g.t), lr_table_free(fr), lr_table_free(s.t);
     return st;
   }
   fputs("condition\tquantity\tgroup\tours_mean\tours_sd\tours_n\tpaper_mean\tpaper_sd\tpaper_n\tdiff\ttest\tp\tverdict\n",
@@ -476,49 +531,16 @@ int lr_sweep_report_compare(const char *sweepdir, const char *datadir, const cha
         "\\begin{tabular}{lllcccl}\n\\toprule\n"
         "paper & quantity & mode & this sweep & paper & $p$ & verdict \\\\\n\\midrule\n", b.fp);
   for (int k = 0; k < nc && !st; k++) {
-    int found = 0;
-    for (size_t r = 0; r < lr_table_nrows(g) && !st; r++) {
-      if (strcmp(lr_table_cell(g, r, cc), conditions[k]))
-        continue;
-      int q = 0;
-      while (q < NQ && strcmp(names[q], lr_table_cell(g, r, cq)))
-        q++;
-      const char *grp = lr_table_cell(g, r, cg);
-      if (q == NQ || (strcmp(grp, "ODR") && strcmp(grp, "SDR") && strcmp(grp, "ODR+SDR")))
-        continue;
-      found = 1;
-      lr_summary theirs;
-      if (lr_table_number(g, r, cm, &theirs.mean, err) || lr_table_number(g, r, csd, &theirs.sd, err) ||
-          lr_table_number(g, r, cn, &theirs.n, err)) {
-        st = LR_EINVAL;
-        break;
-      }
-      size_t n = group_values(&s, q, grp, x);
-      lr_summary ours = {n ? lr_mean(x, n) : NAN, lr_sd(x, n), (double)n};
-      lr_ttest_result t = {.p = NAN};
-      if (n < 2 || lr_ttest_summary(&ours, &theirs, LR_TTEST_WELCH, 0.95, &t, NULL))
-        t.p = NAN;
-      fprintf(a.fp, "%s\t%s\t%s", conditions[k], quantities[q].col, grp);
-      double v[7] = {ours.mean, ours.sd, ours.n, theirs.mean, theirs.sd, theirs.n, ours.mean - theirs.mean};
-      lr_fprint_fields(a.fp, v, 7);
-      fputs("\twelch\t", a.fp);
-      lr_fprint_num(a.fp, t.p);
-      fprintf(a.fp, "\t%s\n", verdict(t.p));
-      fprintf(b.fp, "%s & %s (%s) & %s & ", conditions[k], quantities[q].label, quantities[q].unit, grp);
-      tex_mean_sd(b.fp, ours.mean, ours.sd, ours.n);
-      fputs(" & ", b.fp);
-      tex_mean_sd(b.fp, theirs.mean, theirs.sd, theirs.n);
-      fputs(" & ", b.fp);
-      num(b.fp, t.p);
-      fprintf(b.fp, " (Welch) & %s \\\\\n", verdict(t.p));
-    }
+    int found;
+    st = summary_rows(&s, &g, conditions[k], x, a.fp, b.fp, &found, err);
     if (!st)
       st = fraction_rows(&s, fr, conditions[k], a.fp, b.fp, err);
     if (!st && !found)
-      st = lr_error_set(err, LR_EINVAL, "%s: no velocity, tau or elongation row of condition '%s'", path, conditions[k]);
+      st = lr_error_set(err, LR_EINVAL, "%s: no velocity, tau or elongation row of condition '%s'", g.path,
+                        conditions[k]);
   }
   fputs("\\bottomrule\n\\end{tabular}\n\\end{table}\n\\end{document}\n", b.fp);
-  free(x), lr_table_free(g), lr_table_free(fr), lr_table_free(s.t);
+  free(x), lr_table_free(g.t), lr_table_free(fr), lr_table_free(s.t);
   if (st) {
     lr_atomic_abort(&a), lr_atomic_abort(&b);
     return st;

@@ -78,18 +78,10 @@ static double *default_points(const lr_run *r, double L, int *n)
   return pts;
 }
 
-int lr_analysis_run(const lr_run *r, const lr_analysis_options *o, lr_analysis *out, lr_error *err)
+/* Ring velocities over frames f0..f1 (nw of them) and the double ring's mode. */
+static int ring_velocities(const lr_run *r, int f0, int f1, lr_analysis *out, lr_error *err)
 {
-  memset(out, 0, sizeof *out);
-  double tend = r->time[r->nf - 1];
-  out->from_h = isnan(o->from_h) ? 0.5 * tend : o->from_h;
-  out->to_h = isnan(o->to_h) ? tend : o->to_h;
-  int f0, f1;
-  if (lr_kin_window(r->time, r->nf, out->from_h, out->to_h, &f0, &f1))
-    return lr_error_set(err, LR_EINVAL, "the window %g to %g h holds fewer than 2 frames (run: 0 to %g h)",
-                        out->from_h, out->to_h, tend);
   int nw = f1 - f0 + 1;
-  /* ring velocities and mode */
   double *w = malloc((size_t)nw * (r->nr > 2 ? r->nr : 2) * sizeof *w);
   out->rings = malloc((size_t)(r->nr > 0 ? r->nr : 1) * 6 * sizeof *out->rings);
   if (!w || !out->rings) {
@@ -117,48 +109,54 @@ int lr_analysis_run(const lr_run *r, const lr_analysis_options *o, lr_analysis *
   if (out->has_mode)
     out->mode = lr_kin_mode(w, w + nw, (size_t)nw);
   free(w);
+  return LR_OK;
+}
 
-  /* the window's frames: centres, neighbours (cells sharing an edge) and outlines */
-  double L = sqrt(r->cell_area);
-  lr_kin_field_options fo = {o->sigma_cells * L, o->cutoff_sigmas * o->sigma_cells * L,
-                             lr_kin_hex_m0(r->cell_area), o->intercept};
-  double *pts;
-  int np;
-  if (o->npts > 0) {
-    np = o->npts;
-    pts = malloc((size_t)np * 2 * sizeof *pts);
-    if (pts)
-      memcpy(pts, o->pts, (size_t)np * 2 * sizeof *pts);
-  } else
-    pts = default_points(r, L, &np);
-  lr_kin_frame *fr = calloc((size_t)nw, sizeof *fr);
-  int *nbp = malloc((size_t)nw * (r->nc + 1) * sizeof *nbp), *nb = malloc((size_t)nw * r->nc * 24 * sizeof *nb);
-  int *vc = malloc((size_t)r->nv * 3 * sizeof *vc), *pp = malloc((size_t)nw * (r->nc + 1) * sizeof *pp);
-  long total = 0;
+/* The window's frames for the fields: centres, neighbours (cells sharing an edge), outlines. */
+typedef struct {
+  lr_kin_frame *fr;
+  int *nbp, *nb, *vc, *pp;
+  double *poly;
+} window_frames;
+
+static void window_free(window_frames *w)
+{
+  free(w->fr), free(w->nbp), free(w->nb), free(w->vc), free(w->pp), free(w->poly);
+}
+
+static int window_build(const lr_run *r, int f0, int f1, window_frames *w, lr_error *err)
+{
+  int nw = f1 - f0 + 1;
+  long total = 0, used = 0;
   for (int f = f0; f <= f1; f++)
     total += r->ptr[(size_t)f * (r->nc + 1) + r->nc];
-  double *poly = malloc((size_t)(total + 1) * 2 * sizeof *poly);
-  lr_kin_link *links = malloc((size_t)(2 * r->ne + 1) * sizeof *links);
-  if (!pts || !fr || !nbp || !nb || !vc || !pp || !poly || !links) {
-    free(pts), free(fr), free(nbp), free(nb), free(vc), free(pp), free(poly), free(links);
+  w->fr = calloc((size_t)nw, sizeof *w->fr);
+  w->nbp = malloc((size_t)nw * (r->nc + 1) * sizeof *w->nbp), w->nb = malloc((size_t)nw * r->nc * 24 * sizeof *w->nb);
+  w->vc = malloc((size_t)r->nv * 3 * sizeof *w->vc), w->pp = malloc((size_t)nw * (r->nc + 1) * sizeof *w->pp);
+  w->poly = malloc((size_t)(total + 1) * 2 * sizeof *w->poly);
+  if (!w->fr || !w->nbp || !w->nb || !w->vc || !w->pp || !w->poly)
     return lr_error_set(err, LR_ENOMEM, "out of memory");
-  }
-  long used = 0;
   for (int f = f0; f <= f1; f++) {
-    int i = f - f0, *fnbp = nbp + (size_t)i * (r->nc + 1), *fnb = nb + (size_t)i * r->nc * 24;
-    int *fpp = pp + (size_t)i * (r->nc + 1);
-    neighbours(r, f, fnbp, fnb, vc);
+    int i = f - f0, *fnbp = w->nbp + (size_t)i * (r->nc + 1), *fnb = w->nb + (size_t)i * r->nc * 24;
+    int *fpp = w->pp + (size_t)i * (r->nc + 1);
+    neighbours(r, f, fnbp, fnb, w->vc);
     const int *ptr = r->ptr + (size_t)f * (r->nc + 1), *idx = r->index + r->start[f];
     const double *vx = r->vertex + (size_t)f * r->nv * 2;
     for (int c = 0; c <= r->nc; c++)
       fpp[c] = ptr[c];
     for (int k = 0; k < ptr[r->nc]; k++)
-      poly[2 * (used + k)] = vx[2 * idx[k]], poly[2 * (used + k) + 1] = vx[2 * idx[k] + 1];
-    fr[i] = (lr_kin_frame){r->nc, r->center + (size_t)f * r->nc * 2, fnbp, fnb, fpp, poly + 2 * used,
-                           r->velocity + (size_t)f * r->nc * 2, r->time[f]};
+      w->poly[2 * (used + k)] = vx[2 * idx[k]], w->poly[2 * (used + k) + 1] = vx[2 * idx[k] + 1];
+    w->fr[i] = (lr_kin_frame){r->nc, r->center + (size_t)f * r->nc * 2, fnbp, fnb, fpp, w->poly + 2 * used,
+                              r->velocity + (size_t)f * r->nc * 2, r->time[f]};
     used += ptr[r->nc];
   }
-  /* link changes of the window's events, placed at the mean of the cells' centres */
+  return LR_OK;
+}
+
+/* The link changes of the window's events (into links, room for 2 ne), placed at the mean of
+   the cells' centres; counts the events in out->n_t1. Returns the number of links. */
+static long window_links(const lr_run *r, int f0, int f1, lr_kin_link *links, lr_analysis *out)
+{
   long nl = 0;
   out->n_t1 = 0;
   for (int e = 0; e < r->ne; e++) {
@@ -179,9 +177,40 @@ int lr_analysis_run(const lr_run *r, const lr_analysis_options *o, lr_analysis *
     if (cc[2] >= 0 && cc[3] >= 0)
       links[nl++] = (lr_kin_link){ex / nce, ey / nce, xy[6] - xy[4], xy[7] - xy[5], 1};
   }
+  return nl;
+}
+
+int lr_analysis_run(const lr_run *r, const lr_analysis_options *o, lr_analysis *out, lr_error *err)
+{
+  memset(out, 0, sizeof *out);
+  double tend = r->time[r->nf - 1];
+  out->from_h = isnan(o->from_h) ? 0.5 * tend : o->from_h;
+  out->to_h = isnan(o->to_h) ? tend : o->to_h;
+  int f0, f1;
+  if (lr_kin_window(r->time, r->nf, out->from_h, out->to_h, &f0, &f1))
+    return lr_error_set(err, LR_EINVAL, "the window %g to %g h holds fewer than 2 frames (run: 0 to %g h)",
+                        out->from_h, out->to_h, tend);
+  int st = ring_velocities(r, f0, f1, out, err);
+  if (st)
+    return st;
+  double L = sqrt(r->cell_area);
+  lr_kin_field_options fo = {o->sigma_cells * L, o->cutoff_sigmas * o->sigma_cells * L,
+                             lr_kin_hex_m0(r->cell_area), o->intercept};
+  int np = o->npts;
+  double *pts = np > 0 ? malloc((size_t)np * 2 * sizeof *pts) : default_points(r, L, &np);
+  if (pts && o->npts > 0)
+    memcpy(pts, o->pts, (size_t)np * 2 * sizeof *pts);
+  window_frames w = {0};
+  lr_kin_link *links = malloc((size_t)(2 * r->ne + 1) * sizeof *links);
+  if (!pts || !links)
+    st = lr_error_set(err, LR_ENOMEM, "out of memory");
+  if (!st)
+    st = window_build(r, f0, f1, &w, err);
   lr_kin_fields kf;
-  int st = lr_kin_fields_compute(fr, nw, r->time[f1] - r->time[f0], links, nl, pts, np, &fo, &kf, err);
-  free(fr), free(nbp), free(nb), free(vc), free(pp), free(poly), free(links);
+  if (!st)
+    st = lr_kin_fields_compute(w.fr, f1 - f0 + 1, r->time[f1] - r->time[f0], links, window_links(r, f0, f1, links, out),
+                               pts, np, &fo, &kf, err);
+  window_free(&w), free(links);
   if (st) {
     free(pts);
     return st;
@@ -194,8 +223,6 @@ int lr_analysis_run(const lr_run *r, const lr_analysis_options *o, lr_analysis *
   out->elongation = kf.elongation;
   out->total_dev = kf.total_dev, out->indirect_dev = kf.indirect_dev, out->tau_indirect_min = kf.tau_indirect_min;
   snprintf(out->note, sizeof out->note, "%s", kf.note);
-  if (!out->eps_dev || !out->rate_dev)
-    return lr_error_set(err, LR_ENOMEM, "out of memory");
   return LR_OK;
 }
 

@@ -98,6 +98,68 @@ static void tex_mean_sd(FILE *fp, double mean, double sd, double n)
   fprintf(fp, "$ (%.0f)", n);
 }
 
+/* The rows of the quantities: ODR against SDR, Welch's test (x: two arrays of room for every run). */
+static void quantity_rows(const summary *s, double *const x[2], FILE *tsv, FILE *tex)
+{
+  for (int q = 0; q < NQ; q++) {
+    size_t n[2] = {values(s, q, modes[0], x[0]), values(s, q, modes[1], x[1])};
+    double mean[2], sd[2];
+    for (int m = 0; m < 2; m++)
+      mean[m] = n[m] ? lr_mean(x[m], n[m]) : NAN, sd[m] = lr_sd(x[m], n[m]);
+    lr_ttest_result t = {.p = NAN};
+    if (n[0] >= 2 && n[1] >= 2 && lr_ttest_samples(x[0], n[0], x[1], n[1], LR_TTEST_WELCH, 0.95, &t, NULL))
+      t.p = NAN;
+    fprintf(tsv, "%s\t%s", quantities[q].col, quantities[q].unit);
+    for (int m = 0; m < 2; m++)
+      lr_fprint_fields(tsv, (double[3]){mean[m], sd[m], (double)n[m]}, 3);
+    fputs("\twelch\t", tsv);
+    lr_fprint_num(tsv, t.p);
+    fputc('\n', tsv);
+    fprintf(tex, "%s & %s", quantities[q].label, quantities[q].unit);
+    for (int m = 0; m < 2; m++) {
+      fputs(" & ", tex);
+      tex_mean_sd(tex, mean[m], sd[m], (double)n[m]);
+    }
+    fputs(" & ", tex);
+    num(tex, t.p);
+    fputs(" \\\\\n", tex);
+  }
+}
+
+/* The ODR share among the ok runs, with its sd, Wilson interval and the binomial test of 1/2. */
+static void share_row(const summary *s, FILE *tsv, FILE *tex, lr_sweep_report *rep)
+{
+  size_t nr = lr_table_nrows(s->t);
+  unsigned long k = 0, total = 0;
+  for (size_t r = 0; r < nr; r++)
+    if (!strcmp(lr_table_cell(s->t, r, s->status), "ok"))
+      total++, k += !strcmp(lr_table_cell(s->t, r, s->mode), "ODR");
+  lr_fraction_result f = {0};
+  if (total == 0 || lr_fraction(k, total, 0.95, 0.5, &f, NULL))
+    f.fraction = f.sd = f.wilson_low = f.wilson_high = f.p_binom = NAN;
+  rep->runs = nr, rep->ok = total, rep->odr = k;
+  fprintf(tsv, "ODR share\t-\t");
+  double fv[3] = {f.fraction, f.sd, (double)total};
+  for (int j = 0; j < 3; j++) {
+    lr_fprint_num(tsv, fv[j]);
+    fputc('\t', tsv);
+  }
+  fputs("NaN\tNaN\tNaN\tbinomial vs 1/2\t", tsv);
+  lr_fprint_num(tsv, f.p_binom);
+  fputc('\n', tsv);
+  fprintf(tex, "\\midrule\nODR share & - & \\multicolumn{2}{c}{%lu of %lu: $", k, total);
+  num(tex, f.fraction);
+  fputs(" \\pm ", tex);
+  num(tex, f.sd);
+  fputs("$ [", tex);
+  num(tex, f.wilson_low);
+  fputs(", ", tex);
+  num(tex, f.wilson_high);
+  fputs("]} & ", tex);
+  num(tex, f.p_binom);
+  fputs(" (binomial) \\\\\n", tex);
+}
+
 static int write_table(const summary *s, const char *out, lr_sweep_report *rep, lr_error *err)
 {
   size_t nr = lr_table_nrows(s->t);
@@ -124,57 +186,9 @@ static int write_table(const summary *s, const char *out, lr_sweep_report *rep, 
         "the ODR share with its binomial sd and 95\\% Wilson interval).}\n"
         "\\begin{tabular}{llccc}\n\\toprule\nquantity & unit & ODR & SDR & $p$ (Welch) \\\\\n\\midrule\n",
         b.fp);
-  for (int q = 0; q < NQ; q++) {
-    size_t n[2] = {values(s, q, modes[0], x[0]), values(s, q, modes[1], x[1])};
-    double mean[2], sd[2];
-    for (int m = 0; m < 2; m++)
-      mean[m] = n[m] ? lr_mean(x[m], n[m]) : NAN, sd[m] = lr_sd(x[m], n[m]);
-    lr_ttest_result t = {.p = NAN};
-    if (n[0] >= 2 && n[1] >= 2 && lr_ttest_samples(x[0], n[0], x[1], n[1], LR_TTEST_WELCH, 0.95, &t, NULL))
-      t.p = NAN;
-    fprintf(a.fp, "%s\t%s", quantities[q].col, quantities[q].unit);
-    for (int m = 0; m < 2; m++)
-      lr_fprint_fields(a.fp, (double[3]){mean[m], sd[m], (double)n[m]}, 3);
-    fputs("\twelch\t", a.fp);
-    lr_fprint_num(a.fp, t.p);
-    fputc('\n', a.fp);
-    fprintf(b.fp, "%s & %s", quantities[q].label, quantities[q].unit);
-    for (int m = 0; m < 2; m++) {
-      fputs(" & ", b.fp);
-      tex_mean_sd(b.fp, mean[m], sd[m], (double)n[m]);
-    }
-    fputs(" & ", b.fp);
-    num(b.fp, t.p);
-    fputs(" \\\\\n", b.fp);
-  }
-  unsigned long k = 0, total = 0;
-  for (size_t r = 0; r < nr; r++)
-    if (!strcmp(lr_table_cell(s->t, r, s->status), "ok"))
-      total++, k += !strcmp(lr_table_cell(s->t, r, s->mode), "ODR");
-  lr_fraction_result f = {0};
-  if (total == 0 || lr_fraction(k, total, 0.95, 0.5, &f, NULL))
-    f.fraction = f.sd = f.wilson_low = f.wilson_high = f.p_binom = NAN;
-  rep->runs = nr, rep->ok = total, rep->odr = k;
-  fprintf(a.fp, "ODR share\t-\t");
-  double fv[3] = {f.fraction, f.sd, (double)total};
-  for (int j = 0; j < 3; j++) {
-    lr_fprint_num(a.fp, fv[j]);
-    fputc('\t', a.fp);
-  }
-  fputs("NaN\tNaN\tNaN\tbinomial vs 1/2\t", a.fp);
-  lr_fprint_num(a.fp, f.p_binom);
-  fputc('\n', a.fp);
-  fprintf(b.fp, "\\midrule\nODR share & - & \\multicolumn{2}{c}{%lu of %lu: $", k, total);
-  num(b.fp, f.fraction);
-  fputs(" \\pm ", b.fp);
-  num(b.fp, f.sd);
-  fputs("$ [", b.fp);
-  num(b.fp, f.wilson_low);
-  fputs(", ", b.fp);
-  num(b.fp, f.wilson_high);
-  fputs("]} & ", b.fp);
-  num(b.fp, f.p_binom);
-  fputs(" (binomial) \\\\\n\\bottomrule\n\\end{tabular}\n\\end{table}\n\\end{document}\n", b.fp);
+  quantity_rows(s, x, a.fp, b.fp);
+  share_row(s, a.fp, b.fp, rep);
+  fputs("\\bottomrule\n\\end{tabular}\n\\end{table}\n\\end{document}\n", b.fp);
   free(x[0]), free(x[1]);
   if (lr_atomic_commit(&a, err)) {
     lr_atomic_abort(&b);

@@ -162,6 +162,51 @@ static lr_paper_row *new_row(lr_paper_stats *s)
 
 #define SET(field, ...) snprintf(row->field, sizeof row->field, __VA_ARGS__)
 
+/* The recomputed p of a test between two resolved sides: Student's and Welch's, each with its
+   range over the summaries' printed precision, and the verdict against the reported value. */
+static void test_verdict(const side *a, const side *b, const char *rep, const char *rel, lr_paper_row *row)
+{
+  int unreported = strcmp(rep, "-") == 0;
+  double reported = unreported ? NAN : strtod(rep, NULL), h = unreported ? NAN : lr_halfunit(rep);
+  long corners = 1L << (2 * (a->k + b->k));
+  lr_ttest_kind kinds[2] = {LR_TTEST_STUDENT, LR_TTEST_WELCH};
+  double p[2], lo[2], hi[2];
+  lr_ttest_result res[2];
+  for (int k = 0; k < 2; k++) {
+    p[k] = pvalue(a, b, kinds[k], -1, &res[k]);
+    lo[k] = INFINITY;
+    hi[k] = -INFINITY;
+    for (long c = 0; c < corners; c++) {
+      double q = pvalue(a, b, kinds[k], c, NULL);
+      lo[k] = q < lo[k] ? q : lo[k];
+      hi[k] = q > hi[k] ? q : hi[k];
+    }
+  }
+  int pick = 0;
+  const char *verdict = LR_VERDICT_NOT;
+  if (unreported) {
+    pick = 1; /* Welch, R's default */
+    verdict = LR_VERDICT_UNREPORTED;
+  } else if (strcmp(rel, "<") == 0) {
+    pick = p[0] < reported ? 0 : 1;
+    verdict = p[pick] < reported ? LR_VERDICT_BOUND : LR_VERDICT_NOT;
+  } else if (lr_rounds_to(p[0], rep) || lr_rounds_to(p[1], rep)) {
+    pick = lr_rounds_to(p[0], rep) ? 0 : 1;
+    verdict = LR_VERDICT_REPRODUCED;
+  } else {
+    for (int k = 1; k >= 0; k--)
+      if (lo[k] <= reported + h && hi[k] >= reported - h) {
+        pick = k;
+        verdict = LR_VERDICT_ROUNDING;
+      }
+  }
+  SET(recomputed, "p = %.4g (t = %.3f, df = %.4g)", p[pick], res[pick].t, res[pick].df);
+  SET(test, "%s", lr_ttest_name(kinds[pick]));
+  SET(verdict, "%s", verdict);
+  SET(note, "student p = %.4g [%.3g, %.3g over printed precision]; welch p = %.4g [%.3g, %.3g]", p[0], lo[0], hi[0],
+      p[1], lo[1], hi[1]);
+}
+
 static int do_tests(const tables *tb, lr_paper_stats *out, lr_error *err)
 {
   static const char *const cols[] = {"id", "source", "quantity", "a", "b", "relation",
@@ -202,44 +247,7 @@ static int do_tests(const tables *tb, lr_paper_stats *out, lr_error *err)
     side a, b;
     if (resolve(tb, cell(t, i, "a"), &a, err) || resolve(tb, cell(t, i, "b"), &b, err))
       return LR_EINVAL;
-    double reported = unreported ? NAN : strtod(rep, NULL), h = unreported ? NAN : lr_halfunit(rep);
-    long corners = 1L << (2 * (a.k + b.k));
-    lr_ttest_kind kinds[2] = {LR_TTEST_STUDENT, LR_TTEST_WELCH};
-    double p[2], lo[2], hi[2];
-    lr_ttest_result res[2];
-    for (int k = 0; k < 2; k++) {
-      p[k] = pvalue(&a, &b, kinds[k], -1, &res[k]);
-      lo[k] = INFINITY;
-      hi[k] = -INFINITY;
-      for (long c = 0; c < corners; c++) {
-        double q = pvalue(&a, &b, kinds[k], c, NULL);
-        lo[k] = q < lo[k] ? q : lo[k];
-        hi[k] = q > hi[k] ? q : hi[k];
-      }
-    }
-    int pick = 0;
-    const char *verdict = LR_VERDICT_NOT;
-    if (unreported) {
-      pick = 1; /* Welch, R's default */
-      verdict = LR_VERDICT_UNREPORTED;
-    } else if (strcmp(rel, "<") == 0) {
-      pick = p[0] < reported ? 0 : 1;
-      verdict = p[pick] < reported ? LR_VERDICT_BOUND : LR_VERDICT_NOT;
-    } else if (lr_rounds_to(p[0], rep) || lr_rounds_to(p[1], rep)) {
-      pick = lr_rounds_to(p[0], rep) ? 0 : 1;
-      verdict = LR_VERDICT_REPRODUCED;
-    } else {
-      for (int k = 1; k >= 0; k--)
-        if (lo[k] <= reported + h && hi[k] >= reported - h) {
-          pick = k;
-          verdict = LR_VERDICT_ROUNDING;
-        }
-    }
-    SET(recomputed, "p = %.4g (t = %.3f, df = %.4g)", p[pick], res[pick].t, res[pick].df);
-    SET(test, "%s", lr_ttest_name(kinds[pick]));
-    SET(verdict, "%s", verdict);
-    SET(note, "student p = %.4g [%.3g, %.3g over printed precision]; welch p = %.4g [%.3g, %.3g]",
-        p[0], lo[0], hi[0], p[1], lo[1], hi[1]);
+    test_verdict(&a, &b, rep, rel, row);
   }
   return LR_OK;
 }

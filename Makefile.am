@@ -61,13 +61,16 @@ src_libliverheo_a_SOURCES = \
 	src/report/mutantreport.c src/report/mutantreport.h \
 	src/pipeline/mutantfile.c src/pipeline/mutantfile.h \
 	src/pipeline/pipeline.c src/pipeline/pipeline.h \
+	src/calib/calibfile.c src/calib/calibfile.h \
+	src/calib/calibrate.c src/calib/calibrate.h \
 	src/sweep/sweepfile.c src/sweep/sweepfile.h \
 	src/sweep/sweeprun.c src/sweep/sweeprun.h \
 	src/sweep/sweeplocal.c src/sweep/sweeplocal.h \
 	src/sweep/sweeptable.c src/sweep/sweeptable.h \
 	src/cli/common.c src/cli/common.h
 
-bin_PROGRAMS = src/rheo-stats src/rheo-report src/rheo-fit src/rheo-sim src/rheo-kin src/rheo-sweep src/rheo-pipeline
+bin_PROGRAMS = src/rheo-stats src/rheo-report src/rheo-fit src/rheo-sim src/rheo-kin src/rheo-sweep src/rheo-pipeline \
+	src/rheo-calibrate
 src_rheo_stats_SOURCES = src/cli/rheo-stats.c
 src_rheo_report_SOURCES = src/cli/rheo-report.c
 src_rheo_fit_SOURCES = src/cli/rheo-fit.c
@@ -75,10 +78,11 @@ src_rheo_sim_SOURCES = src/cli/rheo-sim.c
 src_rheo_kin_SOURCES = src/cli/rheo-kin.c
 src_rheo_sweep_SOURCES = src/cli/rheo-sweep.c
 src_rheo_pipeline_SOURCES = src/cli/rheo-pipeline.c
+src_rheo_calibrate_SOURCES = src/cli/rheo-calibrate.c
 src_rheo_sweep_CPPFLAGS = $(AM_CPPFLAGS) $(MPI_CFLAGS)
 src_rheo_sweep_LDADD = $(LDADD) $(MPI_LIBS)
 
-dist_man_MANS = src/cli/rheo-stats.1 src/cli/rheo-report.1 src/cli/rheo-fit.1 src/cli/rheo-sim.1 src/cli/rheo-kin.1 src/cli/rheo-sweep.1 src/cli/rheo-pipeline.1
+dist_man_MANS = src/cli/rheo-stats.1 src/cli/rheo-report.1 src/cli/rheo-fit.1 src/cli/rheo-sim.1 src/cli/rheo-kin.1 src/cli/rheo-sweep.1 src/cli/rheo-pipeline.1 src/cli/rheo-calibrate.1
 
 # --- tests: C unit tests and shell program tests, all printing TAP --------------------------
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/tap-driver.sh
@@ -95,7 +99,7 @@ unit_tests = tests/test-describe tests/test-ttest tests/test-anova tests/test-fr
 	tests/test-kinematics tests/test-vec2 tests/test-runrecord tests/test-sweepfile tests/test-error tests/test-fields tests/test-forces tests/test-stiffness tests/test-contact \
 	tests/test-pattern tests/test-nls tests/test-paramfile
 check_PROGRAMS = $(unit_tests) tests/bench-bootstrap tests/bench-sim
-program_tests = tests/rheo-stats.sh tests/rheo-stats-errors.sh tests/paper-stats.sh tests/rheo-fit.sh tests/rheo-sim.sh tests/rheo-kin.sh tests/rheo-sweep.sh tests/rheo-pipeline.sh tests/readme.sh
+program_tests = tests/rheo-stats.sh tests/rheo-stats-errors.sh tests/paper-stats.sh tests/rheo-fit.sh tests/rheo-sim.sh tests/rheo-kin.sh tests/rheo-sweep.sh tests/rheo-pipeline.sh tests/rheo-calibrate.sh tests/readme.sh
 TESTS = $(unit_tests) $(program_tests)
 noinst_HEADERS = tests/tap.h tests/meshes.h tests/simtest.h
 dist_doc_DATA = README.md src/DESIGN.md src/io/runfile-schema.md
@@ -154,6 +158,8 @@ mutantexampledir = $(pkgdatadir)/examples/mutant
 dist_mutantexample_DATA = data/examples/mutant/ShX.ini data/examples/mutant/rings.csv data/examples/mutant/doubles.csv data/examples/mutant/make-example.sh
 paramsdir = $(pkgdatadir)/params
 dist_params_DATA = data/params/default.ini data/params/shiia.ini data/params/shiib.ini
+calibrationdir = $(pkgdatadir)/calibration
+dist_calibration_DATA = data/calibration/wt.ini
 sweepsdir = $(pkgdatadir)/sweeps
 dist_sweeps_DATA = data/sweeps/smoke.ini data/sweeps/wt.ini data/sweeps/shiia.ini data/sweeps/shiib.ini \
 	data/sweeps/rings-wt.ini data/sweeps/rings-shiia.ini data/sweeps/rings-shiib.ini data/sweeps/trend-eta.ini \

@@ -1,0 +1,47 @@
+/* Calibration files of rheo-calibrate: the single-ring table of step 1 and the simulation
+   settings ([calibration]), the parameters to search with their bounds ([parameters]) and the
+   double-ring targets with their sd and n ([targets]). The format is in rheo-calibrate(1). */
+#ifndef LR_CALIBFILE_H
+#define LR_CALIBFILE_H
+
+#include "base/error.h"
+
+#define LR_CALIB_MAXPARAMS 8
+#define LR_CALIB_MAXTARGETS 16
+
+/* A target quantity: an ensemble statistic of the simulated double rings. */
+typedef enum {
+  LR_TARGET_MEAN,  /* mean of a summary column over the stable runs of a mode (or of all) */
+  LR_TARGET_SHARE  /* the share of ODR among the stable runs */
+} lr_target_kind;
+
+typedef struct {
+  char name[48];    /* as in the file: v_mean, v_mean_ODR, tau_min_SDR, elongation, frac_ODR, ... */
+  lr_target_kind kind;
+  char column[32];  /* the summary column (LR_TARGET_MEAN) */
+  char mode[16];    /* "ODR", "SDR" or "" (every stable run; for single rings every run) */
+  double mean, sd, n;
+} lr_target;
+
+typedef struct {
+  char key[64];
+  double low, high, start;
+} lr_calib_param;
+
+typedef struct {
+  char path[4096];
+  char single_ring[4096]; /* "" when not given: v_a and mu_a stay the base set's */
+  char base[4096];        /* "" for the built-in defaults */
+  int replicates;         /* per evaluation (default 8) */
+  double t_end_h;         /* default 48 */
+  unsigned long seed;     /* the same seeds for every candidate (common random numbers); 1 */
+  int evaluations;        /* the search's budget of ensembles (default 30) */
+  int nparams, ntargets;
+  lr_calib_param param[LR_CALIB_MAXPARAMS];
+  lr_target target[LR_CALIB_MAXTARGETS];
+} lr_calibration;
+
+/* Reads and checks path; errors "FILE:LINE: key 'K': ...". */
+int lr_calibration_read(const char *path, lr_calibration *c, lr_error *err);
+
+#endif

@@ -1,0 +1,99 @@
+/* rheo-calibrate: the paper's two-step calibration as a program (single-ring fit, then a search
+   of the deformability parameters against double-ring targets by replicate ensembles). */
+#include "config.h"
+
+#include "base/clock.h"
+#include "base/heap.h"
+#include "calib/calibrate.h"
+#include "cli/common.h"
+
+#include <getopt.h>
+#include <stdio.h>
+#include <unistd.h>
+
+static const char *prog = "rheo-calibrate";
+
+static void usage(FILE *fp)
+{
+  fprintf(fp,
+    "Usage: rheo-calibrate CALIBRATION.ini -o DIR [--jobs N] [--quiet]\n"
+    "Step 1 fits V1 (v_a, mu_a) to [calibration] single_ring (columns r_in_um, r_out_um,\n"
+    "v_um_per_h), when given. Step 2 searches the [parameters] (KEY = LOW:HIGH[:START]) for the\n"
+    "double-ring ensemble (replicates runs of t_end_h, the same seeds for every candidate) closest\n"
+    "to the [targets] (NAME = MEAN, SD, N; NAME a summary column v_mean, v1, v2, tau_min, tau_r2,\n"
+    "elongation or tau_indirect_min, alone or with _ODR or _SDR, or frac_ODR): the distance is\n"
+    "sum z^2, z = (sim - target) / sqrt(sd_t^2/n_t + sd_sim^2/n_sim), searched by NLopt's COBYLA\n"
+    "within [calibration] evaluations ensembles. Format: rheo-calibrate(1). Writes into DIR:\n"
+    "  best.ini        every key of the best set (rheo-sim reads it)\n"
+    "  targets.tsv     target against the best ensemble: z, Welch's or Fisher's p, a verdict\n"
+    "  history.tsv     every evaluation: the parameters, the distance, the simulated targets\n"
+    "  neighbours.tsv  the distance at best +- 10%% of each range (how sharply it is pinned)\n"
+    "  evals/eNNN.ini and evals/eNNN/   each candidate's sweep file and rheo-sweep output\n"
+    "Started again with the same command, it retraces the search and reuses the finished runs.\n"
+    "\n"
+    "  -o, --output DIR  where to write (created)\n"
+    "  --jobs N          simulations at once (default: the number of cores)\n"
+    "  --quiet           no progress on stderr\n"
+    "  --help, --version\n"
+    "\n"
+    "Exit status: 0 success, 1 bad input data, 2 usage error, 3 file error.\n");
+}
+
+int main(int argc, char **argv)
+{
+  lr_cli_init();
+  enum { O_JOBS = 256, O_QUIET };
+  static const struct option longopts[] = {{"output", required_argument, 0, 'o'},
+                                           {"jobs", required_argument, 0, O_JOBS},
+                                           {"quiet", no_argument, 0, O_QUIET},
+                                           LR_CLI_STANDARD_OPTIONS,
+                                           {0, 0, 0, 0}};
+  const char *dir = NULL;
+  long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
+  unsigned long jobs = ncpu > 0 ? (unsigned long)ncpu : 1;
+  int quiet = 0, c;
+  unsigned char seen[LR_CLI_MAXOPTS + 256] = {0};
+  lr_error err = {""};
+  lr_heap_keep();
+  opterr = 0;
+  while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
+    if (lr_cli_repeated(seen, c, (const int[]){0}, longopts, &err))
+      return lr_cli_fail(prog, LR_EXIT_USAGE, "%s", err.msg);
+    switch (c) {
+    case 'o': dir = optarg; break;
+    case O_JOBS:
+      if (lr_cli_ulong("--jobs", optarg, &jobs, &err) || jobs < 1 || jobs > 4096)
+        return lr_cli_fail(prog, LR_EXIT_USAGE, "option --jobs: '%s' is not an integer in [1, 4096]", optarg);
+      break;
+    case O_QUIET: quiet = 1; break;
+    default: return lr_cli_standard_option(prog, c, argv, usage);
+    }
+  }
+  if (argc - optind != 1)
+    return lr_cli_fail(prog, LR_EXIT_USAGE, argc == optind ? "give one CALIBRATION.ini (try --help)"
+                                                           : "unexpected argument '%s'", argv[optind + 1]);
+  if (!dir)
+    return lr_cli_fail(prog, LR_EXIT_USAGE, "give the output directory with -o DIR");
+  static lr_calibrator k;
+  double t0 = lr_clock_now();
+  int st = lr_calibrate_prepare(argv[optind], dir, (int)jobs, PACKAGE_VERSION, quiet, &k, &err);
+  if (!st && k.fitted && !quiet)
+    fprintf(stderr, "%s: step 1, V1 fit of %zu single rings: v_a %.4g um/h, mu_a %.4g 1/h\n", prog, k.rings.n,
+            k.fit.p[0].estimate, k.fit.p[1].estimate);
+  if (!st)
+    st = lr_calibrate_search(&k, &err);
+  if (!st)
+    st = lr_calibrate_report(&k, &err);
+  lr_calibrate_free(&k);
+  if (st)
+    return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
+  if (!quiet) {
+    fprintf(stderr, "%s: best of %d evaluations, distance %.4g over %d targets:", prog, k.nsearch, k.best_distance,
+            k.cal.ntargets);
+    for (int j = 0; j < k.cal.nparams; j++)
+      fprintf(stderr, " %s = %.4g", k.cal.param[j].key, k.best[j]);
+    fprintf(stderr, "\n%s: wrote %s/best.ini, targets.tsv, history.tsv, neighbours.tsv in %.0f s\n", prog, dir,
+            lr_clock_now() - t0);
+  }
+  return LR_EXIT_OK;
+}

@@ -1,0 +1,61 @@
+#!/bin/sh
+# rheo-calibrate: it recovers a known parameter from targets simulated with it (single rings,
+# 3 replicates of 4 h: v_a = 32.9 um/h searched in 20-45); step 1's activity is rheo-fit v1's;
+# a second run retraces the search; bad calibration files stop it with FILE:LINE and the key.
+. "${top_srcdir:-.}/tests/lib.sh"
+
+bin=$(cd "$bin" && pwd) top_srcdir=$(cd "$top_srcdir" && pwd)
+cd "$tmp"
+printf 'geometry = single\n' > single.ini
+printf '[sweep]\nbase = single.ini\nreplicates = 3\nseed = 1\n[set]\nt_end_h = 4\n' > truth.ini
+"$bin/rheo-sweep" truth.ini -o truth --quiet
+"$bin/rheo-stats" describe truth/summary.tsv --value v_mean > truth.tsv 2>/dev/null
+target="$(field truth.tsv 1 mean), $(field truth.tsv 1 sd), 3"
+cal() { # cal FILE [EXTRA [calibration] LINES] [PARAMETERS LINE] [TARGETS LINE]
+  printf '[calibration]\nbase = single.ini\nreplicates = 3\nt_end_h = 4\nseed = 1\nevaluations = 12\n%s\n[parameters]\n%s\n[targets]\n%s\n' \
+    "${2:-}" "${3:-v_a_um_per_h = 20:45}" "${4:-v_mean = $target}" > "$1"
+}
+cal c.ini
+check "the calibration runs" "$bin/rheo-calibrate" c.ini -o c1 --jobs 2 --quiet
+best=$(awk '$1 == "v_a_um_per_h" { print $3 }' c1/best.ini)
+close "it recovers v_a = 32.9 um/h (the set the targets were simulated with) to 1%: $best" "$best" 32.9 0.01
+check "targets.tsv: the best ensemble is consistent with the target" \
+  test "$(field c1/targets.tsv 1 verdict)" = consistent
+check "history.tsv: one row per search evaluation, at most the budget of 12" \
+  sh -c "n=\$(tail -n +2 c1/history.tsv | wc -l); [ \$n -ge 3 ] && [ \$n -le 12 ]"
+check "neighbours.tsv: best +- 10% of the range, both further from the targets" \
+  awk -F'\t' 'NR > 1 { n++; if (!($4 > 0)) bad = 1 } END { exit bad || n != 2 }' c1/neighbours.tsv
+check "rheo-sim reads best.ini" "$bin/rheo-sim" c1/best.ini --set t_end_h=0.2 --quiet -o b.h5
+cp c1/history.tsv history-1.tsv
+check "run again: the same search, reusing the runs" "$bin/rheo-calibrate" c.ini -o c1 --jobs 2 --quiet
+check "... the same history, byte for byte" cmp history-1.tsv c1/history.tsv
+# step 1: the single-ring fit gives the activity of every candidate
+cp "$top_srcdir/data/examples/mutant/rings.csv" rings.csv
+cal s1.ini "single_ring = rings.csv" "shape_index = 3.7:4.0" "v_mean = $target"
+sed -i 's/^evaluations = 12/evaluations = 2/' s1.ini
+"$bin/rheo-calibrate" s1.ini -o s1 --quiet
+"$bin/rheo-fit" v1 rings.csv --r-in r_in_um --r-out r_out_um --v v_um_per_h > fit.tsv 2>/dev/null
+check "step 1: best.ini's v_a is rheo-fit v1's on the single rings" \
+  test "$(awk '$1 == "v_a_um_per_h" { print substr($3, 1, 10) }' s1/best.ini)" = "$(field fit.tsv 1 estimate | cut -c1-10)"
+check "step 1: the candidates were simulated with it" grep -q "^v_a_um_per_h = $(field fit.tsv 1 estimate | cut -c1-8)" s1/evals/e000.ini
+# bad files
+bad() { fails "$1" "$2" "$bin/rheo-calibrate" "$3" -o badout; }
+cal b1.ini "" "etaa = 0:1"
+bad "an unknown parameter, with its nearest key" "b1.ini:9: key 'etaa': unknown parameter key (did you mean 'eta'?)" b1.ini
+cal b2.ini "" "eta = 1:0"
+bad "bounds out of order" "b2.ini:9: key 'eta': '1:0' is not LOW:HIGH" b2.ini
+cal b3.ini "" "eta = -1:1"
+bad "bounds outside the key's range" "b3.ini:9: key 'eta': bounds -1:1 leave the key's range" b3.ini
+cal b4.ini "" "" "speed = 1, 1, 3"
+bad "an unknown target" "b4.ini:11: key 'speed': not a target" b4.ini
+cal b5.ini "" "" "v_mean = 13, 2"
+bad "a target without n" "b5.ini:11: key 'v_mean': '13, 2' is not MEAN, SD, N" b5.ini
+cal b6.ini "replicate = 3"
+bad "an unknown [calibration] key" "b6.ini:7: key 'replicate': unknown key in \[calibration\]" b6.ini
+cal b7.ini "single_ring = gone.csv"
+bad "a missing single-ring table" "gone.csv" b7.ini
+printf '[calibration]\nreplicates = 3\n[parameters]\neta = 0:1\n' > b8.ini
+bad "no targets" "needs at least one \[parameters\] key and one \[targets\] key" b8.ini
+check "nothing was simulated for a bad file" test ! -e badout/evals
+fails "no -o" "give the output directory" "$bin/rheo-calibrate" c.ini
+done_testing

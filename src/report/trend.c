@@ -72,7 +72,7 @@ static int write_data(const lr_table *t, const lr_trend_options *o, size_t cx, c
     if (o->by)
       snprintf(titles + used, tlen - used, "%s%s=%s", k ? " " : "", o->by, groups[k]);
     else
-      snprintf(titles + used, tlen - used, "runs");
+      snprintf(titles + used, tlen - used, "stable_runs");
   }
   *nblocks = (int)ng;
   free(p), free(groups);
@@ -118,9 +118,9 @@ int lr_trend_write(const char *sweepdir, const lr_trend_options *o, const char *
            "titles = '%s'\nn = %d\nset multiplot layout 2,2\nset xlabel '%s' noenhanced\nset key top left noenhanced\n"
            "set grid\nset offsets graph 0.05, graph 0.05, 0, 0\n"
            "set ylabel 'ring velocity (um/h)'\n"
-           "plot for [i=0:n-1] '%s.dat' index i using 1:2:3 with yerrorlines lw 2 title word(titles, i+1).' all'%s\n"
+           "plot for [i=0:n-1] '%s.dat' index i using 1:2:3 with yerrorlines lw 2 title word(titles, i+1)%s\n"
            "set ylabel 'tau (min)'\n"
-           "plot for [i=0:n-1] '%s.dat' index i using 1:8:9 with yerrorlines lw 2 title word(titles, i+1).' all'%s\n"
+           "plot for [i=0:n-1] '%s.dat' index i using 1:8:9 with yerrorlines lw 2 title word(titles, i+1)%s\n"
            "set ylabel 'R^2 of the Maxwell fit'\nset yrange [0:1]\n"
            "plot for [i=0:n-1] '%s.dat' index i using 1:14:15 with yerrorlines lw 2 title word(titles, i+1)\n"
            "set ylabel 'elongation'\nset yrange [0:*]\n"

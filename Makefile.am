@@ -1,7 +1,8 @@
 # liverheo: one non-recursive build. The library holds everything; programs are thin mains.
 ACLOCAL_AMFLAGS = -I m4
 AM_CPPFLAGS = -I$(top_srcdir)/src -I$(top_builddir) -DDATADIR_DEFAULT='"$(pkgdatadir)/paper"' $(GSL_CFLAGS) $(NLOPT_CFLAGS) $(HDF5_CFLAGS) $(QHULL_CFLAGS) $(INIH_CFLAGS)
-AM_CFLAGS = -std=c11 -D_DEFAULT_SOURCE -fno-math-errno -Wall -Wextra -Wshadow -Wno-unused-parameter $(SANITIZER_FLAGS)
+AM_CFLAGS = -std=c11 -D_DEFAULT_SOURCE -fno-math-errno -Wall -Wextra -Wshadow -Wno-unused-parameter \
+	-Werror=implicit-function-declaration -Werror=int-conversion $(SANITIZER_FLAGS)
 AM_LDFLAGS = $(SANITIZER_FLAGS)
 LDADD = src/libliverheo.a $(NLOPT_LIBS) $(HDF5_LIBS) $(QHULL_LIBS) $(INIH_LIBS) $(GSL_LIBS) -lm
 
@@ -25,6 +26,8 @@ src_libliverheo_a_SOURCES = \
 	src/io/runread.c src/io/runread.h src/io/h5setup.h \
 	src/io/runrecord.c src/io/runrecord.h \
 	src/mesh/mesh.c src/mesh/mesh.h \
+	src/mesh/meshcheck.c src/mesh/meshcheck.h \
+	src/mesh/voronoi.c src/mesh/voronoi.h \
 	src/mesh/topo.c src/mesh/topo.h \
 	src/mesh/pattern.c src/mesh/pattern.h \
 	src/model/params.c src/model/params.h \

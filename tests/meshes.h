@@ -3,6 +3,8 @@
 #define LR_TEST_MESHES_H
 
 #include "mesh/mesh.h"
+#include "mesh/meshcheck.h"
+#include "mesh/voronoi.h"
 
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>

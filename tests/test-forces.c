@@ -1,6 +1,7 @@
 /* Forces and dissipation by their laws: forces against central differences of the energy on a
    shaken tissue, viscous forces that vanish for rigid motions, eta = 0 giving the dry velocities,
    and the wet solve's residual. */
+#include "mesh/meshcheck.h"
 #include "simtest.h"
 
 #include "meshes.h"

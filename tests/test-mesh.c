@@ -5,6 +5,8 @@
    placements of the new edge and the rollback of refused ones); on random zips and one whose
    geometry fails after the change (its rollback); and the polygon check. */
 #include "mesh/mesh.h"
+#include "mesh/meshcheck.h"
+#include "mesh/voronoi.h"
 #include "mesh/pattern.h"
 #include "mesh/topo.h"
 #include "model/params.h"

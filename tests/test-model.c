@@ -2,6 +2,7 @@
    guard on collapsed notches, invariants over a long run and across topological changes, the
    single-ring law V1(r) = v_a mu_a r / sqrt(mu_a^2 r^2 + v_a^2) (paper Eq. vfinal), both flow
    modes on double rings, parameters that act and the same bits for the same seed. */
+#include "mesh/meshcheck.h"
 #include "simtest.h"
 #include "model/guard.h"
 #include "model/remodel.h"

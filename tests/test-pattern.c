@@ -1,5 +1,6 @@
 /* Patterns: inside tests, the distance gradient against finite differences, the double ring's
    distance and the margins. */
+#include "mesh/meshcheck.h"
 #include "simtest.h"
 
 #include "model/guard.h"

@@ -1,6 +1,8 @@
 /* T1 transitions on the vertex mesh, bulk and tissue edge, with validity checks and rollback. */
 #include "mesh/topo.h"
 
+#include "mesh/meshcheck.h"
+
 #include <math.h>
 #include <string.h>
 

@@ -4,6 +4,7 @@
 #include "base/error.h"
 #include "base/grow.h"
 #include "base/vec2.h"
+#include "mesh/meshcheck.h"
 
 #include <math.h>
 #include <stdlib.h>

@@ -1,6 +1,7 @@
 /* The fold guard: moves that would make a cell non-simple or pass the tissue edge through
    itself are halved, then undone. */
 #include "model/guard.h"
+#include "mesh/meshcheck.h"
 
 #include <math.h>
 #include <string.h>

@@ -1,6 +1,7 @@
 /* The run loop shared by rheo-sim, the sweep runner and the benchmark. */
 #include "model/runloop.h"
 
+#include "mesh/meshcheck.h"
 #include "model/stiffness.h"
 
 #include <math.h>

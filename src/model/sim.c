@@ -3,6 +3,7 @@
 #include "model/sim.h"
 
 #include "base/vec2.h"
+#include "mesh/voronoi.h"
 #include "model/guard.h"
 #include "model/remodel.h"
 

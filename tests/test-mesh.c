@@ -208,8 +208,8 @@ static void test_random_zips(void)
          accepted, broken, refused, changed, shortest);
   tap_ok(valid && accepted > 20 && broken == 0, "zips between two jittered patches leave a valid mesh, two vertices more");
   /* a junction below a quarter of the T1 length (0.125 um at the default 0.5) flips at once,
-     cooldown or not, and the zip and the split then alternated step after step (the old floor,
-     a tenth of the new length: 0.075 um); the zip keeps a quarter of the new length */
+     cooldown or not, so a zip and a split would alternate step after step: the zip keeps a
+     quarter of the new length */
   tap_ok(shortest >= 0.25 * 0.75 * (1 - 1e-12), "no zip's junction is born shorter than a quarter of the new length");
   tap_ok(refused > 20 && changed == 0, "a refused zip leaves the mesh exactly as it was");
 }

@@ -132,9 +132,7 @@ static long most_held_in_an_hour(lr_sim *s, int hours, double *shortest)
    remodelling rules flip or close every edge below the T1 length, so none may stay collapsed
    and stall the steps: checked every hour for 40 h, no edge below an eighth of the T1 length,
    and in no hour more than two held moves a step (a stalled corner holds its three to five
-   vertices at every step; the old rules: 1e-4 um edges from 36 h, 1e5 held moves an hour; a
-   rule refusing to detach collapsed edges where the tissue edge receded: 7e-4 um from 12 h,
-   1e4 an hour). */
+   vertices at every step). */
 static void test_collapsed_notch(void)
 {
   lr_params p;
@@ -173,9 +171,8 @@ static void test_notch_closes(void)
 }
 
 /* 8 h of a double ring, the mesh checked every 0.2 h. `rough`: softer cells that do not spread
-   to the border, so that cracks open and zip, junctions split and holes close (all three in
-   seed 27, as in 3 of seeds 1-40: most notches now close by a join, and zipped junctions are
-   not split again within the cooldown). */
+   to the border, so that cracks open and zip, junctions split and holes close (all three happen
+   in seed 27). */
 static void test_long_run(int rough)
 {
   lr_params p;

@@ -21,10 +21,10 @@ src_libliverheo_a_SOURCES = \
 	src/io/columns.c src/io/columns.h \
 	src/io/format.c src/io/format.h \
 	src/io/atomic.c src/io/atomic.h \
-	src/io/paramfile.c src/io/paramfile.h \
-	src/io/runfile.c src/io/runfile.h \
-	src/io/runread.c src/io/runread.h src/io/h5setup.h \
-	src/io/runrecord.c src/io/runrecord.h \
+	src/runio/paramfile.c src/runio/paramfile.h \
+	src/runio/runfile.c src/runio/runfile.h \
+	src/runio/runread.c src/runio/runread.h src/runio/h5setup.h \
+	src/runio/runrecord.c src/runio/runrecord.h \
 	src/mesh/mesh.c src/mesh/mesh.h \
 	src/mesh/meshcheck.c src/mesh/meshcheck.h \
 	src/mesh/voronoi.c src/mesh/voronoi.h \
@@ -105,7 +105,7 @@ check_PROGRAMS = $(unit_tests) tests/bench-bootstrap tests/bench-sim
 program_tests = tests/rheo-stats.sh tests/rheo-stats-errors.sh tests/paper-stats.sh tests/rheo-fit.sh tests/rheo-sim.sh tests/rheo-kin.sh tests/rheo-sweep.sh tests/rheo-pipeline.sh tests/rheo-calibrate.sh tests/readme.sh
 TESTS = $(unit_tests) $(program_tests)
 noinst_HEADERS = tests/tap.h tests/meshes.h tests/simtest.h
-dist_doc_DATA = README.md src/DESIGN.md src/io/runfile-schema.md
+dist_doc_DATA = README.md src/DESIGN.md src/runio/runfile-schema.md
 EXTRA_DIST = autogen.sh $(program_tests) tests/lib.sh tests/bench-sweep.sh tests/data .ci data reports/README.md reports/reproduce.sh
 
 tests_test_describe_SOURCES = tests/test-describe.c

@@ -5,7 +5,7 @@
    stable below 2) and the process's peak memory so far. Prints numbers only. */
 #include "base/clock.h"
 #include "base/heap.h"
-#include "io/runfile.h"
+#include "runio/runfile.h"
 #include "model/runloop.h"
 #include "model/stiffness.h"
 

@@ -2,7 +2,7 @@
    that name the file, the line and the key (an unknown key with its nearest name, a value out of
    range, a malformed line); and lr_paramfile_write's file read back to the same values, key for
    key (the round trip the pipeline's mutant.ini relies on). */
-#include "io/paramfile.h"
+#include "runio/paramfile.h"
 #include "tap.h"
 
 #include <stdio.h>

@@ -1,7 +1,7 @@
 /* The in-memory run record against the run file: the same frames and events, bit for bit, as
    lr_run_read gives back from the file written alongside it. */
-#include "io/runfile.h"
-#include "io/runrecord.h"
+#include "runio/runfile.h"
+#include "runio/runrecord.h"
 #include "model/runloop.h"
 #include "tap.h"
 

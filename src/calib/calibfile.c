@@ -1,7 +1,7 @@
 /* Calibration files through inih; parameter keys and bounds are checked against the key table. */
 #include "calib/calibfile.h"
 
-#include "io/paramfile.h"
+#include "runio/paramfile.h"
 #include "kin/analysis.h"
 #include "model/params.h"
 

@@ -3,7 +3,7 @@
 
 #include "io/atomic.h"
 #include "io/format.h"
-#include "io/paramfile.h"
+#include "runio/paramfile.h"
 #include "kin/analysis.h"
 #include "stats/describe.h"
 #include "stats/fraction.h"

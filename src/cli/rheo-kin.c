@@ -5,7 +5,7 @@
 #include "cli/common.h"
 #include "io/atomic.h"
 #include "io/format.h"
-#include "io/runread.h"
+#include "runio/runread.h"
 #include "kin/analysis.h"
 #include "kin/tracked.h"
 

@@ -4,8 +4,8 @@
 #include "base/clock.h"
 #include "base/heap.h"
 #include "cli/common.h"
-#include "io/paramfile.h"
-#include "io/runfile.h"
+#include "runio/paramfile.h"
+#include "runio/runfile.h"
 #include "model/runloop.h"
 
 #include <getopt.h>
@@ -25,7 +25,7 @@ static void usage(FILE *fp)
     "Simulates an active vertex model of a confined epithelium (dry: substrate friction; wet:\n"
     "plus junctional viscosity eta) on a single ring, concentric rings, a double ring or a disk\n"
     "and writes frames every t_out_h and every topological change to RUN.h5 (HDF5; schema in\n"
-    "src/io/runfile-schema.md of the sources, installed as share/doc/liverheo/runfile-schema.md).\n"
+    "src/runio/runfile-schema.md of the sources, installed as share/doc/liverheo/runfile-schema.md).\n"
     "\n"
     "  CONFIG.ini       parameters (default: the built-in values of data/params/default.ini)\n"
     "  --set key=value  override one parameter (repeatable; applied after CONFIG.ini)\n"

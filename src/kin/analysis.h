@@ -4,7 +4,7 @@
 #define LR_ANALYSIS_H
 
 #include "base/error.h"
-#include "io/runread.h"
+#include "runio/runread.h"
 #include "kin/kinematics.h"
 
 typedef struct {

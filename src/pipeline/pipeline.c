@@ -2,7 +2,7 @@
 #include "pipeline/pipeline.h"
 
 #include "io/atomic.h"
-#include "io/paramfile.h"
+#include "runio/paramfile.h"
 #include "io/table.h"
 #include "kin/analysis.h"
 

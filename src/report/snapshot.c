@@ -1,7 +1,7 @@
 /* Snapshot figures: polygons with a value per cell, drawn with gnuplot's filled curves. */
 #include "report/snapshot.h"
 
-#include "io/runread.h"
+#include "runio/runread.h"
 #include "kin/kinematics.h"
 #include "report/plot.h"
 

@@ -4,7 +4,7 @@
 
 #include "io/atomic.h"
 #include "io/format.h"
-#include "io/runread.h"
+#include "runio/runread.h"
 #include "io/table.h"
 #include "report/plot.h"
 #include "report/snapshot.h"

@@ -1,7 +1,7 @@
 /* Sweep files through inih; values are checked against the parameter table as they are read. */
 #include "sweep/sweepfile.h"
 
-#include "io/paramfile.h"
+#include "runio/paramfile.h"
 
 #include <ctype.h>
 #include <errno.h>

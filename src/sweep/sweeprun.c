@@ -2,10 +2,10 @@
 #include "sweep/sweeprun.h"
 
 #include "io/atomic.h"
-#include "io/h5setup.h"
-#include "io/paramfile.h"
-#include "io/runfile.h"
-#include "io/runrecord.h"
+#include "runio/h5setup.h"
+#include "runio/paramfile.h"
+#include "runio/runfile.h"
+#include "runio/runrecord.h"
 #include "model/runloop.h"
 
 #include <errno.h>

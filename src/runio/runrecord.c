@@ -1,5 +1,5 @@
 /* In-memory run records: the frames and events that lr_runfile writes, as the reader lays them out. */
-#include "io/runrecord.h"
+#include "runio/runrecord.h"
 
 #include <stdlib.h>
 #include <string.h>

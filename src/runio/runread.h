@@ -1,4 +1,4 @@
-/* Reading run files (HDF5, schema in src/io/runfile-schema.md) back for the kinematics. */
+/* Reading run files (HDF5, schema in src/runio/runfile-schema.md) back for the kinematics. */
 #ifndef LR_RUNREAD_H
 #define LR_RUNREAD_H
 

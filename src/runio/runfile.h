@@ -1,4 +1,4 @@
-/* Run files: the simulator's HDF5 output (schema in src/io/runfile-schema.md). Frames are
+/* Run files: the simulator's HDF5 output (schema in src/runio/runfile-schema.md). Frames are
    appended and the file flushed after the first frame and then at most every half second, so a
    run killed part-way leaves a readable file (holding the frames of its last flush) whose root
    attribute `complete` is 0. */

@@ -1,7 +1,7 @@
 /* Reading run files back. */
-#include "io/runread.h"
+#include "runio/runread.h"
 
-#include "io/h5setup.h"
+#include "runio/h5setup.h"
 
 #include <errno.h>
 #include <hdf5.h>

@@ -2,12 +2,12 @@
    The simulation's thread packs each frame and a writer thread compresses and appends it, so
    the run does not wait for zlib and HDF5 (the other core does it); only the writer calls
    HDF5 between lr_runfile_create and lr_runfile_close. */
-#include "io/runfile.h"
+#include "runio/runfile.h"
 
 #include "base/clock.h"
 #include "base/grow.h"
-#include "io/h5setup.h"
-#include "io/paramfile.h"
+#include "runio/h5setup.h"
+#include "runio/paramfile.h"
 
 #include <errno.h>
 #include <hdf5.h>

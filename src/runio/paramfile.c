@@ -1,5 +1,5 @@
 /* Parameter files: INI parsing through inih, with range checks from the key table. */
-#include "io/paramfile.h"
+#include "runio/paramfile.h"
 
 #include <errno.h>
 #include <ini.h>

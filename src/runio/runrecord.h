@@ -3,7 +3,7 @@
 #ifndef LR_RUNRECORD_H
 #define LR_RUNRECORD_H
 
-#include "io/runread.h"
+#include "runio/runread.h"
 #include "model/sim.h"
 
 typedef struct {

@@ -373,7 +373,7 @@ static void test_stale_margins(int one_push)
   int c = m->nc / 2, v = m->cv[(size_t)c * LR_MESH_MAXV];
   double margin;
   lr_cell_margin(m, c, &margin);
-  s->margin[c] = margin; /* taken now, kept unless checked */
+  s->guard.margin[c] = margin; /* taken now, kept unless checked */
   double cx, cy;
   lr_mesh_center(m, c, &cx, &cy);
   double dx = cx - m->x[2 * v], dy = cy - m->x[2 * v + 1], dist = hypot(dx, dy);
@@ -381,10 +381,10 @@ static void test_stale_margins(int one_push)
   int moves = 0, simple = 1;
   double x0 = m->x[2 * v], y0 = m->x[2 * v + 1], done = 0;
   for (; done < 2.5 * dist; done += step, moves++) {
-    memcpy(s->x_old, m->x, (size_t)m->nv * 2 * sizeof *m->x);
+    memcpy(s->guard.x_old, m->x, (size_t)m->nv * 2 * sizeof *m->x);
     m->x[2 * v] += step * dx / dist, m->x[2 * v + 1] += step * dy / dist;
     for (int i = 0; i < m->nv; i++)
-      s->move2[i] = i == v ? step * step : 0;
+      s->guard.move2[i] = i == v ? step * step : 0;
     if (lr_guard_folds(s, &err))
       simple = 0;
     for (int k = 0; k < 3; k++)
@@ -416,12 +416,12 @@ static void test_margins_after_t1(void)
   }
   lr_sim_velocities(s, &err); /* edge lengths of the shrunk mesh */
   for (int j = 0; j < 2; j++)
-    lr_cell_margin(m, cells[j], &s->margin[cells[j]]);
-  int valid_before = s->margin[cells[0]] > 0 && s->margin[cells[1]] > 0;
+    lr_cell_margin(m, cells[j], &s->guard.margin[cells[j]]);
+  int valid_before = s->guard.margin[cells[0]] > 0 && s->guard.margin[cells[1]] > 0;
   long t1s = s->count.n_t1[0];
   lr_remodel(s, 0);
-  tap_ok(valid_before && s->count.n_t1[0] == t1s + 1 && s->margin[cells[0]] == -INFINITY &&
-             s->margin[cells[1]] == -INFINITY,
+  tap_ok(valid_before && s->count.n_t1[0] == t1s + 1 && s->guard.margin[cells[0]] == -INFINITY &&
+             s->guard.margin[cells[1]] == -INFINITY,
          "after a T1 the changed cells' margins are void (the fold guard checks them)");
   lr_sim_free(s);
 }

@@ -49,30 +49,30 @@ static void requeue(lr_sim *s, int v, int *next, int *nnext)
 {
   for (int k = 0; k < 3; k++) {
     int c = s->mesh->vf[3 * v + k];
-    if (c >= 0 && !s->queued[c])
-      s->queued[c] = 1, next[(*nnext)++] = c;
+    if (c >= 0 && !s->guard.queued[c])
+      s->guard.queued[c] = 1, next[(*nnext)++] = c;
   }
 }
 
 int lr_guard_folds(lr_sim *s, lr_error *err)
 {
   lr_mesh *m = s->mesh;
-  memset(s->held, 0, (size_t)m->nv);
-  memset(s->queued, 0, (size_t)m->nc);
+  memset(s->guard.held, 0, (size_t)m->nv);
+  memset(s->guard.queued, 0, (size_t)m->nc);
   /* the first pass checks the cells whose largest vertex move (the tick) reaches what is left
      of their margin; later passes the cells whose vertices the last pass moved. Every cell's
      margin then loses its tick, a checked cell's too (it was retaken at the positions of its
      check, and a later pass moves a vertex back by at most its move). Cell by cell, as the
      largest move of the whole mesh grows with its size. */
-  int *list = s->guard_list, *next = s->guard_list + m->nc, nlist = 0, nnext = 0;
-  double *tick = s->cell_move;
+  int *list = s->guard.guard_list, *next = s->guard.guard_list + m->nc, nlist = 0, nnext = 0;
+  double *tick = s->guard.cell_move;
   for (int c = 0; c < m->nc; c++) {
     const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
     double big = 0;
     for (int j = 0; j < m->cn[c]; j++)
-      big = s->move2[l[j]] > big ? s->move2[l[j]] : big;
+      big = s->guard.move2[l[j]] > big ? s->guard.move2[l[j]] : big;
     tick[c] = sqrt(big);
-    if (!(tick[c] < s->margin[c]))
+    if (!(tick[c] < s->guard.margin[c]))
       list[nlist++] = c;
   }
   for (int pass = 0; nlist > 0 || pass == 0; pass++) { /* restores only move towards the valid old state */
@@ -80,12 +80,12 @@ int lr_guard_folds(lr_sim *s, lr_error *err)
       return lr_error_set(err, LR_ENUM, "step %ld (t = %.4f h): the mesh could not be kept planar",
                           s->step, s->t);
     int vs[3];
-    while (lr_contact_crossing(&s->contact, m, s->x_old, vs)) {
+    while (lr_contact_crossing(&s->contact, m, s->guard.x_old, vs)) {
       /* an edge vertex went through an edge-edge: hold all three where they were */
       for (int j = 0; j < 3; j++) {
-        m->x[2 * vs[j]] = s->x_old[2 * vs[j]];
-        m->x[2 * vs[j] + 1] = s->x_old[2 * vs[j] + 1];
-        s->held[vs[j]] = 1;
+        m->x[2 * vs[j]] = s->guard.x_old[2 * vs[j]];
+        m->x[2 * vs[j] + 1] = s->guard.x_old[2 * vs[j] + 1];
+        s->guard.held[vs[j]] = 1;
         requeue(s, vs[j], next, &nnext);
       }
       if (s->active)
@@ -93,7 +93,7 @@ int lr_guard_folds(lr_sim *s, lr_error *err)
     }
     for (int i = 0; i < nlist; i++) {
       int c = list[i];
-      if (lr_cell_margin(m, c, &s->margin[c]))
+      if (lr_cell_margin(m, c, &s->guard.margin[c]))
         continue;
       /* the first passes halve the move of the cell's vertices (a short step may be valid and
          lets a squeezed cell go on deforming); then they are held */
@@ -101,12 +101,12 @@ int lr_guard_folds(lr_sim *s, lr_error *err)
       const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
       for (int j = 0; j < m->cn[c]; j++) {
         int v = l[j];
-        double *x = m->x + 2 * v, *x0 = s->x_old + 2 * v;
+        double *x = m->x + 2 * v, *x0 = s->guard.x_old + 2 * v;
         if (x[0] != x0[0] || x[1] != x0[1]) {
           x[0] = x0[0] + keep * (x[0] - x0[0]);
           x[1] = x0[1] + keep * (x[1] - x0[1]);
           if (keep == 0)
-            s->held[v] = 1, s->count.held_moves += s->active;
+            s->guard.held[v] = 1, s->count.held_moves += s->active;
           requeue(s, v, next, &nnext);
         }
       }
@@ -114,10 +114,10 @@ int lr_guard_folds(lr_sim *s, lr_error *err)
     int *t = list;
     list = next, next = t, nlist = nnext, nnext = 0;
     for (int i = 0; i < nlist; i++)
-      s->queued[list[i]] = 0;
+      s->guard.queued[list[i]] = 0;
   }
   for (int c = 0; c < m->nc; c++)
-    s->margin[c] -= tick[c]; /* held and halved moves are shorter */
+    s->guard.margin[c] -= tick[c]; /* held and halved moves are shorter */
   return LR_OK;
 }
 

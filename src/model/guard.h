@@ -9,11 +9,11 @@
    its previous position, and so are the vertices of a cell that the move made non-simple once
    halving their move four times did not help. Holding only moves back towards the previous,
    valid positions, so the checks end with every cell simple and the tissue edge planar; short
-   edges are then left to the T1 pass. s->x_old holds the positions before the move and
-   s->move2 each vertex's squared move (um^2); the held vertices are marked in s->held. A cell
-   whose vertices moved less than what is left of its margin (s->margin, which the guard keeps:
-   each move takes the cell's largest vertex move from it) is not checked. Fails (LR_ENUM, with
-   the step in err) only if the mesh could not be kept planar. */
+   edges are then left to the T1 pass. Its state is s->guard: x_old holds the positions before
+   the move and move2 each vertex's squared move (um^2); the held vertices are marked in held. A
+   cell whose vertices moved less than what is left of its margin (which the guard keeps: each
+   move takes the cell's largest vertex move from it) is not checked. Fails (LR_ENUM, with the
+   step in err) only if the mesh could not be kept planar. */
 int lr_guard_folds(lr_sim *s, lr_error *err);
 
 /* 1 when cell c is a simple counter-clockwise polygon (one that was simple a step ago: convex

@@ -14,7 +14,7 @@
 static int young(const lr_sim *s, int a, int b)
 {
   double cool = s->p.t1_cooldown_h;
-  return (s->partner[a] == b && s->t - s->born[a] < cool) || (s->partner[b] == a && s->t - s->born[b] < cool);
+  return (s->remodel.partner[a] == b && s->t - s->remodel.born[a] < cool) || (s->remodel.partner[b] == a && s->t - s->remodel.born[b] < cool);
 }
 
 /* A detachment opens the exterior between two cells; inside the pattern, away from its edge,
@@ -39,21 +39,21 @@ static void birth(lr_sim *s, const lr_t1 *t1)
 {
   if (t1->va < 0)
     return; /* a split makes no edge */
-  s->partner[t1->va] = t1->vb, s->partner[t1->vb] = t1->va;
-  s->born[t1->va] = s->born[t1->vb] = s->t;
+  s->remodel.partner[t1->va] = t1->vb, s->remodel.partner[t1->vb] = t1->va;
+  s->remodel.born[t1->va] = s->remodel.born[t1->vb] = s->t;
 }
 
 static int log_event(lr_sim *s, const lr_t1 *t1)
 {
-  if (s->nevents == s->cap_events) {
-    int cap = s->cap_events ? 2 * s->cap_events : 256;
-    lr_event *e = realloc(s->events, (size_t)cap * sizeof *e);
+  if (s->remodel.nevents == s->remodel.cap_events) {
+    int cap = s->remodel.cap_events ? 2 * s->remodel.cap_events : 256;
+    lr_event *e = realloc(s->remodel.events, (size_t)cap * sizeof *e);
     if (!e)
       return LR_ENOMEM;
-    s->events = e;
-    s->cap_events = cap;
+    s->remodel.events = e;
+    s->remodel.cap_events = cap;
   }
-  lr_event *e = &s->events[s->nevents++];
+  lr_event *e = &s->remodel.events[s->remodel.nevents++];
   e->t = s->t;
   e->kind = t1->kind;
   int cells[4] = {t1->lost_a, t1->lost_b, t1->gained_a, t1->gained_b};
@@ -70,7 +70,7 @@ static int log_event(lr_sim *s, const lr_t1 *t1)
 static int touched_any(const lr_sim *s, const int *cells, int n)
 {
   for (int k = 0; k < n; k++)
-    if (cells[k] != LR_OUT && s->touched[cells[k]])
+    if (cells[k] != LR_OUT && s->remodel.touched[cells[k]])
       return 1;
   return 0;
 }
@@ -80,7 +80,7 @@ static void touch(lr_sim *s, const int *cells, int n)
 {
   for (int k = 0; k < n; k++)
     if (cells[k] != LR_OUT)
-      s->touched[cells[k]] = 1;
+      s->remodel.touched[cells[k]] = 1;
 }
 
 /* Records a change made this step: its cells changed, the edge it made (for the cooldown), and
@@ -167,7 +167,7 @@ static int do_zips(lr_sim *s, int *changed)
       continue;
     touch(s, cells, 4);
     for (int k = 0; k < 2; k++) /* the junctions (v, n1) and (v, n2) */
-      s->partner[z[k].vb] = v, s->born[z[k].vb] = s->t;
+      s->remodel.partner[z[k].vb] = v, s->remodel.born[z[k].vb] = s->t;
     if (s->active) {
       s->count.n_t1[LR_T1_ZIP]++;
       if (log_event(s, &z[0]) || log_event(s, &z[1]))
@@ -187,19 +187,19 @@ static int do_zips(lr_sim *s, int *changed)
 static void close_holes(lr_sim *s, int *changed)
 {
   lr_mesh *m = s->mesh;
-  s->holes_seen = 0;
+  s->remodel.holes_seen = 0;
   /* the tissue edge only: edge_next[a] = b for every edge a -> b with the exterior on its right
      (-1 elsewhere, restored at the end); `start` lists the a's */
-  int *start = s->edge_start, nstart = 0;
+  int *start = s->remodel.edge_start, nstart = 0;
   for (int k = 0; k < m->ne; k++)
     if (m->e[k].right == LR_OUT)
-      s->edge_next[m->e[k].a] = m->e[k].b, start[nstart++] = m->e[k].a;
+      s->remodel.edge_next[m->e[k].a] = m->e[k].b, start[nstart++] = m->e[k].a;
   double most = 6 * s->p.t1_length_um * s->p.t1_new_factor, collapsed = 0.25 * s->p.t1_length_um;
   for (int i = 0; i < nstart; i++) {
-    int a = start[i], b = s->edge_next[a], c = b >= 0 ? s->edge_next[b] : -1;
-    if (c < 0 || s->edge_next[c] != a || a > b || a > c)
+    int a = start[i], b = s->remodel.edge_next[a], c = b >= 0 ? s->remodel.edge_next[b] : -1;
+    if (c < 0 || s->remodel.edge_next[c] != a || a > b || a > c)
       continue; /* not a three-edge loop, or not its smallest vertex */
-    s->holes_seen++;
+    s->remodel.holes_seen++;
     const double *xa = m->x + 2 * a, *xb = m->x + 2 * b, *xc = m->x + 2 * c;
     double ab = hypot(xb[0] - xa[0], xb[1] - xa[1]), bc = hypot(xc[0] - xb[0], xc[1] - xb[1]);
     double ca = hypot(xa[0] - xc[0], xa[1] - xc[1]);
@@ -209,12 +209,12 @@ static void close_holes(lr_sim *s, int *changed)
     if (touched_any(s, cells, 3) || lr_topo_close_hole(m, a, b, c) != LR_T1_OK)
       continue;
     touch(s, cells, 3);
-    s->edge_next[a] = s->edge_next[b] = s->edge_next[c] = -1;
+    s->remodel.edge_next[a] = s->remodel.edge_next[b] = s->remodel.edge_next[c] = -1;
     s->count.holes_closed++;
     *changed = 1;
   }
   for (int i = 0; i < nstart; i++)
-    s->edge_next[start[i]] = -1;
+    s->remodel.edge_next[start[i]] = -1;
 }
 
 int lr_remodel(lr_sim *s, double moved)
@@ -225,7 +225,7 @@ int lr_remodel(lr_sim *s, double moved)
      T1 length (three new-edge lengths next to a held vertex) in a move of `moved` per vertex */
   double long_held = 3 * l1 * s->p.t1_new_factor + 2 * moved, long_free = l1 + 2 * moved;
   int changed = 0, edge_changed = 0;
-  memset(s->touched, 0, (size_t)m->nc);
+  memset(s->remodel.touched, 0, (size_t)m->nc);
   for (int k = 0; k < m->ne; k++) {
     double before = s->fw.edge_len[k];
     if (before > long_held)
@@ -234,7 +234,7 @@ int lr_remodel(lr_sim *s, double moved)
     /* an edge the fold guard holds cannot shrink further (a needle-shaped corner that would
        fold): it flips from three new-edge lengths; a young edge flips back only when it has
        collapsed (below a quarter of the T1 length): that flip did not take */
-    int held = s->held[e.a] || s->held[e.b];
+    int held = s->guard.held[e.a] || s->guard.held[e.b];
     if (!held && before > long_free)
       continue;
     if (lr_mesh_vertex_free(m, e.a) || lr_mesh_vertex_free(m, e.b))
@@ -273,21 +273,21 @@ int lr_remodel(lr_sim *s, double moved)
       return LR_ENOMEM;
     edge_changed |= changed; /* a zip */
   }
-  if (changed && lr_mesh_update_cells(m, s->touched))
+  if (changed && lr_mesh_update_cells(m, s->remodel.touched))
     return LR_ENOMEM;
   int closed = 0;
-  if (edge_changed || s->holes_seen) /* only a change of the tissue edge makes a new hole */
+  if (edge_changed || s->remodel.holes_seen) /* only a change of the tissue edge makes a new hole */
     close_holes(s, &closed);
   s->contact.stale |= edge_changed | closed; /* the tissue edge changed (a bulk T1 keeps it) */
   s->wet.stale |= changed | closed;     /* and the wet solve's preconditioner blocks */
   s->fw.stale |= edge_changed | closed; /* and the confinement's list of edge vertices */
-  if (closed && lr_mesh_update_cells(m, s->touched))
+  if (closed && lr_mesh_update_cells(m, s->remodel.touched))
     return LR_ENOMEM;
   if (changed | closed) {
-    lr_friction_weights_update(m, s->touched, s->w);
+    lr_friction_weights_update(m, s->remodel.touched, s->w);
     for (int c = 0; c < m->nc; c++) /* a changed cell's margin no longer holds */
-      if (s->touched[c])
-        s->margin[c] = -INFINITY;
+      if (s->remodel.touched[c])
+        s->guard.margin[c] = -INFINITY;
   }
   return LR_OK;
 }

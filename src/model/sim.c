@@ -17,9 +17,9 @@ void lr_sim_free(lr_sim *s)
   if (!s)
     return;
   lr_mesh_free(s->mesh);
-  free(s->a0), free(s->theta), free(s->pol), free(s->f), free(s->v), free(s->v_prev), free(s->v_prev2), free(s->w), free(s->cvel);
-  free(s->scratch), free(s->touched), free(s->held), free(s->flips), free(s->queued), free(s->guard_list), free(s->margin), free(s->move2), free(s->cell_move), free(s->events), free(s->x_old), free(s->born), free(s->partner);
-  free(s->edge_next), free(s->edge_start);
+  free(s->a0), free(s->theta), free(s->pol), free(s->f), free(s->v), free(s->integ.v_prev), free(s->integ.v_prev2), free(s->w), free(s->cvel);
+  free(s->scratch), free(s->remodel.touched), free(s->guard.held), free(s->integ.flips), free(s->guard.queued), free(s->guard.guard_list), free(s->guard.margin), free(s->guard.move2), free(s->guard.cell_move), free(s->remodel.events), free(s->guard.x_old), free(s->remodel.born), free(s->remodel.partner);
+  free(s->remodel.edge_next), free(s->remodel.edge_start);
   lr_wet_solver_free(&s->wet);
   lr_force_work_free(&s->fw);
   lr_contact_free(&s->contact);
@@ -71,10 +71,10 @@ int lr_sim_velocities(lr_sim *s, lr_error *err)
     /* initial guess: the velocities extrapolated quadratically from the last three solves
        (16 h of the default double ring, seeds 1 and 2: 2.1 and 1.6 CG iterations a step;
        2.9 and 2.4 extrapolated linearly, 6.2 and 5.7 from the last velocities) */
-    double *guess = s->v_prev2; /* the oldest buffer takes the guess; the others shift */
+    double *guess = s->integ.v_prev2; /* the oldest buffer takes the guess; the others shift */
     for (int i = 0; i < m->nv; i++)
-      lr_v2_set(guess, i, 3 * (lr_v2_get(s->v, i) - lr_v2_get(s->v_prev, i)) + lr_v2_get(guess, i));
-    s->v_prev2 = s->v_prev, s->v_prev = s->v, s->v = guess;
+      lr_v2_set(guess, i, 3 * (lr_v2_get(s->v, i) - lr_v2_get(s->integ.v_prev, i)) + lr_v2_get(guess, i));
+    s->integ.v_prev2 = s->integ.v_prev, s->integ.v_prev = s->v, s->v = guess;
     int st = lr_velocity_wet(&s->wet, m, s->fw.edge_u, s->w, s->p.xi, s->p.eta, s->f, s->p.cg_tol, s->v);
     s->count.cg_iterations += s->wet.iterations;
     s->count.relaxations += s->wet.relaxed;
@@ -83,8 +83,8 @@ int lr_sim_velocities(lr_sim *s, lr_error *err)
                           s->step, s->t, st == LR_ENOMEM ? "ran out of memory" : "did not converge",
                           s->wet.residual);
   } else {
-    double *oldest = s->v_prev2; /* the last two evaluations are kept (oscillation test) */
-    s->v_prev2 = s->v_prev, s->v_prev = s->v, s->v = oldest;
+    double *oldest = s->integ.v_prev2; /* the last two evaluations are kept (oscillation test) */
+    s->integ.v_prev2 = s->integ.v_prev, s->integ.v_prev = s->v, s->v = oldest;
     lr_velocity_dry(m, s->w, s->p.xi, s->f, s->v);
   }
   cell_velocities(s);
@@ -152,7 +152,7 @@ static int advance(lr_sim *s, double h, lr_error *err)
   for (int i = 0; i < m->nv; i++) {
     lr_v2 at = lr_v2_get(m->x, i), dx = lr_v2_get(s->v, i) * h;
     double d2 = lr_v2_dot(dx, dx);
-    lr_v2_set(s->x_old, i, at);
+    lr_v2_set(s->guard.x_old, i, at);
     if (!isfinite(d2))
       return lr_error_set(err, LR_ENUM, "step %ld (t = %.4f h): vertex %d (of cell %d) moved to NaN",
                           s->step, s->t, i, m->vf[3 * i] >= 0 ? m->vf[3 * i] : m->vf[3 * i + 1]);
@@ -163,7 +163,7 @@ static int advance(lr_sim *s, double h, lr_error *err)
         s->count.capped_moves++;
     }
     moved2 = d2 > moved2 ? d2 : moved2;
-    s->move2[i] = d2;
+    s->guard.move2[i] = d2;
     lr_v2_set(m->x, i, at + dx);
   }
   int st = lr_guard_folds(s, err);
@@ -198,10 +198,10 @@ int lr_sim_step(lr_sim *s, lr_error *err)
   double dt = s->p.dt_h, cap = s->p.max_move_um, fastest = 0, t0 = s->t, lim = cap * cap / (dt * dt);
   double floor2 = 1e-6 * lim;
   int oscillates = 0, grows = 0;
-  const double *vel = s->v, *vel1 = s->v_prev, *vel2 = s->v_prev2;
-  const char *held = s->held;
-  unsigned char *flips = s->flips; /* locals: its char stores could alias everything else */
-  int flipping = s->n_flipping;
+  const double *vel = s->v, *vel1 = s->integ.v_prev, *vel2 = s->integ.v_prev2;
+  const char *held = s->guard.held;
+  unsigned char *flips = s->integ.flips; /* locals: its char stores could alias everything else */
+  int flipping = s->integ.n_flipping;
   for (int i = 0; i < m->nv; i++) {
     lr_v2 v = lr_v2_get(vel, i), vp = lr_v2_get(vel1, i);
     lr_v2 d1 = v - vp, d0 = vp - lr_v2_get(vel2, i);
@@ -218,7 +218,7 @@ int lr_sim_step(lr_sim *s, lr_error *err)
       grows |= count >= LR_FLIPS_UNSTABLE;
     }
   }
-  s->n_flipping = flipping;
+  s->integ.n_flipping = flipping;
   fastest = sqrt(fastest) * dt;
   int n = oscillates ? (int)fmin(ceil(2 * fastest / cap), LR_MAX_SUBSTEPS) : grows ? 2 : 1;
   for (int j = 0; j < n; j++) {
@@ -264,7 +264,13 @@ double lr_sim_ring_omega(const lr_sim *s, int k)
 
 const lr_sim_counts *lr_sim_counts_of(const lr_sim *s) { return &s->count; }
 
-void lr_sim_clear_events(lr_sim *s) { s->nevents = 0; }
+const lr_event *lr_sim_events(const lr_sim *s, int *n)
+{
+  *n = s->remodel.nevents;
+  return s->remodel.events;
+}
+
+void lr_sim_clear_events(lr_sim *s) { s->remodel.nevents = 0; }
 
 #define LR_SEEDINGS 8 /* draws of the seed points before the initial tissue is given up */
 
@@ -342,40 +348,40 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
     lr_sim_free(s);
     return NULL;
   }
-  s->edge_next = malloc((size_t)m->nv * sizeof *s->edge_next);
-  s->edge_start = malloc((size_t)m->nv * sizeof *s->edge_start);
+  s->remodel.edge_next = malloc((size_t)m->nv * sizeof *s->remodel.edge_next);
+  s->remodel.edge_start = malloc((size_t)m->nv * sizeof *s->remodel.edge_start);
   s->a0 = malloc((size_t)m->nc * sizeof *s->a0);
   s->theta = malloc((size_t)m->nc * sizeof *s->theta);
   s->pol = malloc((size_t)m->nc * 2 * sizeof *s->pol);
   s->cvel = calloc((size_t)m->nc * 2, sizeof *s->cvel);
   s->scratch = malloc((size_t)m->nc * 3 * sizeof *s->scratch);
-  s->touched = malloc((size_t)m->nc);
-  s->held = calloc((size_t)m->nv, 1);
-  s->flips = calloc((size_t)m->nv, 1);
-  s->queued = calloc((size_t)m->nc, 1);
-  s->guard_list = malloc((size_t)m->nc * 2 * sizeof *s->guard_list);
-  s->margin = calloc((size_t)m->nc, sizeof *s->margin); /* 0: checked at the first step */
+  s->remodel.touched = malloc((size_t)m->nc);
+  s->guard.held = calloc((size_t)m->nv, 1);
+  s->integ.flips = calloc((size_t)m->nv, 1);
+  s->guard.queued = calloc((size_t)m->nc, 1);
+  s->guard.guard_list = malloc((size_t)m->nc * 2 * sizeof *s->guard.guard_list);
+  s->guard.margin = calloc((size_t)m->nc, sizeof *s->guard.margin); /* 0: checked at the first step */
   for (int k = 1; k <= LR_MESH_MAXV; k++)
     s->one_over[k] = 1.0 / k;
-  s->move2 = malloc((size_t)m->nv * sizeof *s->move2);
-  s->cell_move = malloc((size_t)m->nc * sizeof *s->cell_move);
-  s->x_old = malloc((size_t)m->nv * 2 * sizeof *s->x_old);
-  s->born = malloc((size_t)m->nv * sizeof *s->born);
-  s->partner = malloc((size_t)m->nv * sizeof *s->partner);
+  s->guard.move2 = malloc((size_t)m->nv * sizeof *s->guard.move2);
+  s->guard.cell_move = malloc((size_t)m->nc * sizeof *s->guard.cell_move);
+  s->guard.x_old = malloc((size_t)m->nv * 2 * sizeof *s->guard.x_old);
+  s->remodel.born = malloc((size_t)m->nv * sizeof *s->remodel.born);
+  s->remodel.partner = malloc((size_t)m->nv * sizeof *s->remodel.partner);
   s->f = malloc((size_t)m->nv * 2 * sizeof *s->f);
   s->v = calloc((size_t)m->nv * 2, sizeof *s->v);
-  s->v_prev = calloc((size_t)m->nv * 2, sizeof *s->v_prev);
-  s->v_prev2 = calloc((size_t)m->nv * 2, sizeof *s->v_prev2);
+  s->integ.v_prev = calloc((size_t)m->nv * 2, sizeof *s->integ.v_prev);
+  s->integ.v_prev2 = calloc((size_t)m->nv * 2, sizeof *s->integ.v_prev2);
   s->w = malloc((size_t)m->nv * sizeof *s->w);
-  if (!s->a0 || !s->theta || !s->pol || !s->cvel || !s->scratch || !s->touched || !s->held || !s->flips || !s->queued || !s->guard_list || !s->margin || !s->move2 || !s->cell_move || !s->x_old || !s->born || !s->partner || !s->edge_next || !s->edge_start || !s->f || !s->v || !s->v_prev || !s->v_prev2 || !s->w) {
+  if (!s->a0 || !s->theta || !s->pol || !s->cvel || !s->scratch || !s->remodel.touched || !s->guard.held || !s->integ.flips || !s->guard.queued || !s->guard.guard_list || !s->guard.margin || !s->guard.move2 || !s->guard.cell_move || !s->guard.x_old || !s->remodel.born || !s->remodel.partner || !s->remodel.edge_next || !s->remodel.edge_start || !s->f || !s->v || !s->integ.v_prev || !s->integ.v_prev2 || !s->w) {
     lr_error_set(err, LR_ENOMEM, "out of memory");
     lr_sim_free(s);
     return NULL;
   }
   for (int v = 0; v < m->nv; v++)
-    s->partner[v] = -1, s->born[v] = -INFINITY, s->edge_next[v] = -1;
+    s->remodel.partner[v] = -1, s->remodel.born[v] = -INFINITY, s->remodel.edge_next[v] = -1;
   lr_friction_weights(m, s->w);
-  s->holes_seen = 1; /* look once */
+  s->remodel.holes_seen = 1; /* look once */
   for (int c = 0; c < m->nc; c++) {
     s->a0[c] = p->cell_area_um2 * (1 + gsl_ran_gaussian_ziggurat(s->rng, p->area_noise));
     if (s->a0[c] < 0.2 * p->cell_area_um2)

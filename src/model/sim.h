@@ -41,6 +41,40 @@ typedef struct {
 #define LR_MAX_SUBSTEPS 64 /* most substeps one step is split into */
 #define LR_FLIPS_UNSTABLE 4 /* flips (see lr_sim) that mark a vertex oscillating unstably */
 
+/* The fold guard's state (model/guard). */
+typedef struct {
+  double *margin;    /* nc: how far each cell's vertices may still move before it could fold */
+  double *move2;     /* nv: squared move of each vertex in the last move */
+  double *cell_move; /* nc: each cell's largest vertex move in it (scratch) */
+  double *x_old;    /* 2nv positions before the last move */
+  char *held;       /* nv: vertex held back by the fold guard this step */
+  char *queued;     /* nc: cell queued for the fold guard's next pass */
+  int *guard_list;  /* 2nc: the fold guard's cells to check, this pass and the next */
+} lr_guard_state;
+
+/* The remodelling's state (model/remodel): T1 ages, the tissue edge for the hole search, the
+   event log (read it with the run file's writer or lr_run_record). */
+typedef struct {
+  double *born;     /* nv: time of the T1 that made the vertex's newest edge */
+  int *partner;     /* nv: the other end of that edge (-1: none) */
+  char *touched;    /* nc: cell changed topology this step */
+  int *edge_next;   /* nv: the next vertex along the tissue edge (hole search; -1 between) */
+  int *edge_start;  /* nv: the tissue-edge vertices (hole search) */
+  lr_event *events;
+  int nevents, cap_events;
+  int holes_seen;   /* three-edge holes open after the last hole search */
+} lr_remodel_state;
+
+/* The integrator's history (model/sim): the last velocities and the oscillation counts. */
+typedef struct {
+  double *v_prev;   /* 2nv velocities of the evaluation before the last (wet initial guess,
+                       oscillation test) */
+  double *v_prev2;  /* 2nv those of the one before (wet initial guess, oscillation test) */
+  unsigned char *flips; /* nv: a count of recent steps in which the vertex's velocity change
+                           turned back and grew (one up for such a step, one down for any other) */
+  int n_flipping;   /* vertices with flips > 0 */
+} lr_integrator_state;
+
 typedef struct {
   lr_params p;
   unsigned long seed;
@@ -50,43 +84,24 @@ typedef struct {
   double *theta;    /* nc polarity angles */
   double *pol;      /* 2nc: (cos, sin) of theta, turned with it */
   double *f, *v, *w; /* 2nv forces, 2nv velocities, nv friction weights */
-  double *v_prev;   /* 2nv velocities of the evaluation before the last (wet initial guess,
-                       oscillation test) */
-  double *v_prev2;  /* 2nv those of the one before (wet initial guess, oscillation test) */
   int evaluated;    /* f, v, cvel are those of the current positions */
   lr_force_work fw; /* areas, perimeters, edge units of the last force evaluation; the
                        confinement's vertex list */
-  double *margin;   /* nc: how far each cell's vertices may still move before it could fold
-                       (fold guard) */
-  double *move2;    /* nv: squared move of each vertex in the last move (for the guard) */
-  double *cell_move; /* nc: each cell's largest vertex move in it (the guard's scratch) */
   double *cvel;     /* 2nc cell velocities (mean of their vertices') */
   double one_over[LR_MESH_MAXV + 1]; /* 1 / n (the polarity's neighbour counts) */
   double *scratch;  /* 3nc */
-  double *x_old;    /* 2nv positions before the last move */
-  double *born;     /* nv: time of the T1 that made the vertex's newest edge */
-  int *partner;     /* nv: the other end of that edge (-1: none) */
-  char *touched;    /* nc: cell changed topology this step */
-  char *held;       /* nv: vertex held back by the fold guard this step */
-  unsigned char *flips; /* nv: a count of recent steps in which the vertex's velocity change
-                           turned back and grew (one up for such a step, one down for any other) */
-  int n_flipping;   /* vertices with flips > 0 */
-  char *queued;     /* nc: cell queued for the fold guard's next pass */
-  int *guard_list;  /* 2nc: the fold guard's cells to check, this pass and the next */
-  int *edge_next;   /* nv: the next vertex along the tissue edge (hole search; -1 between) */
-  int *edge_start;  /* nv: the tissue-edge vertices (hole search) */
   lr_wet_solver wet;
   lr_contact contact;
   gsl_rng *rng;
   double t;         /* h; negative during the relaxation */
   long step;
   int active;       /* 0 during the passive relaxation */
-  lr_event *events;
-  int nevents, cap_events;
-  int holes_seen;   /* three-edge holes open after the last hole search */
   lr_sim_counts count; /* what the run did since t = 0 (read it with lr_sim_counts_of) */
   double stiffest_rate; /* 1/h, the stiffest mode's relaxation rate where the caller measured it
                            (lr_stiffest_rate, the run file's /numerics); NaN until then */
+  lr_guard_state guard;
+  lr_remodel_state remodel;
+  lr_integrator_state integ;
 } lr_sim;
 
 /* Builds the initial tissue (seed points, Voronoi, A0 noise, random polarities) and relaxes it
@@ -112,6 +127,10 @@ double lr_sim_ring_omega(const lr_sim *s, int k);
 
 /* The run's counts so far. */
 const lr_sim_counts *lr_sim_counts_of(const lr_sim *s);
+
+/* The topological changes logged since the log was last cleared (the run file's writer clears it
+   after each frame); their number in *n. */
+const lr_event *lr_sim_events(const lr_sim *s, int *n);
 
 /* Removes the logged events (after they were written). */
 void lr_sim_clear_events(lr_sim *s);

@@ -352,14 +352,16 @@ static int pack(lr_runfile *f, lr_sim *s, frame *fr)
   }
   fr->start = f->index_total, fr->nidx = ptr[m->nc];
   f->index_total += ptr[m->nc];
-  size_t ne = (size_t)s->nevents;
+  int nev;
+  const lr_event *events = lr_sim_events(s, &nev);
+  size_t ne = (size_t)nev;
   if (ne > fr->ev_cap) {
     if (lr_grow_double(&fr->ev_d, 9 * ne) || lr_grow_int(&fr->ev_i, 5 * ne))
       return LR_ENOMEM;
     fr->ev_cap = ne;
   }
   for (size_t k = 0; k < ne; k++) {
-    const lr_event *e = &s->events[k];
+    const lr_event *e = &events[k];
     fr->ev_d[k] = e->t;
     memcpy(fr->ev_d + ne + 8 * k, e->center, 8 * sizeof *fr->ev_d);
     fr->ev_i[k] = e->kind;

@@ -80,7 +80,9 @@ int lr_run_record_frame(lr_run_record *r, lr_sim *s, lr_error *err)
   size_t nf = (size_t)run->nf, nv = (size_t)run->nv, nc = (size_t)run->nc, nr = (size_t)run->nr, n = 0;
   for (int c = 0; c < m->nc; c++)
     n += (size_t)m->cn[c];
-  if (reserve(r, n, (size_t)s->nevents))
+  int nev;
+  const lr_event *events = lr_sim_events(s, &nev);
+  if (reserve(r, n, (size_t)nev))
     return lr_error_set(err, LR_ENOMEM, "out of memory for the run's record (frame %zu)", nf);
   run->time[nf] = s->t;
   memcpy(run->vertex + nf * 2 * nv, m->x, 2 * nv * sizeof(double));
@@ -98,8 +100,8 @@ int lr_run_record_frame(lr_run_record *r, lr_sim *s, lr_error *err)
     ptr[c + 1] = ptr[c] + m->cn[c];
   }
   run->start[nf] = start;
-  for (int k = 0; k < s->nevents; k++) {
-    const lr_event *e = &s->events[k];
+  for (int k = 0; k < nev; k++) {
+    const lr_event *e = &events[k];
     int *cells = run->ev_cells + 4 * (size_t)run->ne;
     run->ev_time[run->ne] = e->t;
     cells[0] = e->lost_a, cells[1] = e->lost_b, cells[2] = e->gained_a, cells[3] = e->gained_b;

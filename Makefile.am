@@ -21,6 +21,7 @@ src_libliverheo_a_SOURCES = \
 	src/io/columns.c src/io/columns.h \
 	src/io/format.c src/io/format.h \
 	src/io/atomic.c src/io/atomic.h \
+	src/io/inivalue.c src/io/inivalue.h \
 	src/runio/paramfile.c src/runio/paramfile.h \
 	src/runio/runfile.c src/runio/runfile.h \
 	src/runio/runread.c src/runio/runread.h src/runio/h5setup.h \

@@ -1,15 +1,14 @@
 /* Calibration files through inih; parameter keys and bounds are checked against the key table. */
 #include "calib/calibfile.h"
 
-#include "runio/paramfile.h"
-#include "kin/analysis.h"
+#include "io/inivalue.h"
 #include "model/params.h"
+#include "runio/paramfile.h"
 
 #include <ctype.h>
 #include <errno.h>
 #include <ini.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -19,16 +18,7 @@ typedef struct {
   char first[LR_ERRLEN];
 } parse_ctx;
 
-__attribute__((format(printf, 2, 3))) static int fail(parse_ctx *p, const char *fmt, ...)
-{
-  if (!p->first[0]) {
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(p->first, sizeof p->first, fmt, ap);
-    va_end(ap);
-  }
-  return 0;
-}
+#define fail(p, ...) lr_ini_fail((p)->first, sizeof (p)->first, __VA_ARGS__)
 
 /* Up to n numbers separated by sep; their count, -1 when one is not a finite number. */
 static int numbers(const char *text, char sep, double *x, int n)
@@ -53,12 +43,9 @@ static int numbers(const char *text, char sep, double *x, int n)
 
 static int relative(parse_ctx *p, const char *key, const char *value, char *out, size_t len)
 {
-  const char *slash = strrchr(p->c->path, '/');
-  if (!*value)
-    return fail(p, "key '%s': empty path", key);
-  int n = value[0] == '/' || !slash ? snprintf(out, len, "%s", value)
-                                    : snprintf(out, len, "%.*s/%s", (int)(slash - p->c->path), p->c->path, value);
-  return n < 0 || (size_t)n >= len ? fail(p, "key '%s': path too long", key) : 1;
+  if (lr_ini_relative(p->c->path, value, out, len))
+    return fail(p, "key '%s': %s", key, *value ? "path too long" : "empty path");
+  return 1;
 }
 
 static int calibration_key(parse_ctx *p, const char *name, const char *value)
@@ -157,17 +144,7 @@ static int handler(void *user, const char *section, const char *name, const char
 {
   parse_ctx *p = user;
   char buf[4096];
-  snprintf(buf, sizeof buf, "%s", raw);
-  for (char *h = strchr(buf, '#'); h; h = strchr(h + 1, '#'))
-    if (h > buf && isspace((unsigned char)h[-1])) {
-      *h = '\0';
-      break;
-    }
-  char *v = buf;
-  while (isspace((unsigned char)*v))
-    v++;
-  for (size_t n = strlen(v); n > 0 && isspace((unsigned char)v[n - 1]);)
-    v[--n] = '\0';
+  const char *v = lr_ini_clean(raw, buf, sizeof buf);
   if (!strcmp(section, "calibration"))
     return calibration_key(p, name, v);
   if (!strcmp(section, "parameters"))

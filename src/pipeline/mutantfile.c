@@ -1,11 +1,12 @@
 /* Mutant files through inih. */
 #include "pipeline/mutantfile.h"
 
+#include "io/inivalue.h"
+
 #include <ctype.h>
 #include <errno.h>
 #include <ini.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,45 +16,14 @@ typedef struct {
   char first[LR_ERRLEN]; /* the first error, without its line */
 } parse_ctx;
 
-/* Keeps the first error and returns inih's "stop here" (0). */
-__attribute__((format(printf, 2, 3))) static int fail(parse_ctx *c, const char *fmt, ...)
-{
-  if (!c->first[0]) {
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(c->first, sizeof c->first, fmt, ap);
-    va_end(ap);
-  }
-  return 0;
-}
-
-/* The value without a trailing "  # comment" and surrounding blanks, in buf. */
-static const char *clean(const char *raw, char *buf, size_t len)
-{
-  snprintf(buf, len, "%s", raw);
-  for (char *h = strchr(buf, '#'); h; h = strchr(h + 1, '#'))
-    if (h > buf && isspace((unsigned char)h[-1])) {
-      *h = '\0';
-      break;
-    }
-  char *s = buf;
-  while (isspace((unsigned char)*s))
-    s++;
-  size_t n = strlen(s);
-  while (n > 0 && isspace((unsigned char)s[n - 1]))
-    s[--n] = '\0';
-  return s;
-}
+#define fail(c, ...) lr_ini_fail((c)->first, sizeof (c)->first, __VA_ARGS__)
 
 /* path relative to the mutant file's directory (absolute paths as they are). */
 static int relative(parse_ctx *c, const char *key, const char *value, char *out, size_t len)
 {
-  const char *slash = strrchr(c->m->path, '/');
-  if (!*value)
-    return fail(c, "key '%s': empty path", key);
-  int n = value[0] == '/' || !slash ? snprintf(out, len, "%s", value)
-                                    : snprintf(out, len, "%.*s/%s", (int)(slash - c->m->path), c->m->path, value);
-  return n < 0 || (size_t)n >= len ? fail(c, "key '%s': path too long", key) : 1;
+  if (lr_ini_relative(c->m->path, value, out, len))
+    return fail(c, "key '%s': %s", key, *value ? "path too long" : "empty path");
+  return 1;
 }
 
 static int mutant_key(parse_ctx *c, const char *name, const char *value)
@@ -104,7 +74,7 @@ static int handler(void *user, const char *section, const char *name, const char
 {
   parse_ctx *c = user;
   char buf[4096];
-  const char *value = clean(raw, buf, sizeof buf);
+  const char *value = lr_ini_clean(raw, buf, sizeof buf);
   if (!strcmp(section, "mutant"))
     return mutant_key(c, name, value);
   if (!strcmp(section, "simulation"))

@@ -1,13 +1,13 @@
 /* Sweep files through inih; values are checked against the parameter table as they are read. */
 #include "sweep/sweepfile.h"
 
+#include "io/inivalue.h"
 #include "runio/paramfile.h"
 
 #include <ctype.h>
 #include <errno.h>
 #include <ini.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,27 +17,7 @@ typedef struct {
   char first[LR_ERRLEN]; /* the first error, without its line */
 } parse_ctx;
 
-/* Keeps the first error and returns inih's "stop here" (0). */
-__attribute__((format(printf, 2, 3))) static int fail(parse_ctx *c, const char *fmt, ...)
-{
-  if (!c->first[0]) {
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(c->first, sizeof c->first, fmt, ap);
-    va_end(ap);
-  }
-  return 0;
-}
-
-static char *trim(char *s)
-{
-  while (isspace((unsigned char)*s))
-    s++;
-  size_t n = strlen(s);
-  while (n > 0 && isspace((unsigned char)s[n - 1]))
-    s[--n] = '\0';
-  return s;
-}
+#define fail(c, ...) lr_ini_fail((c)->first, sizeof (c)->first, __VA_ARGS__)
 
 /* A number for a [sweep] or [kinematics] key; -1 when value is not one. */
 static int number(const char *value, double *out)
@@ -56,7 +36,7 @@ static int expand_range(lr_sweep_axis *a, const char *text, char *why, size_t le
   snprintf(buf, sizeof buf, "%s", text);
   int n = 0;
   for (char *t = strtok_r(buf, ":", &save); t && n < 3; t = strtok_r(NULL, ":", &save))
-    parts[n++] = trim(t);
+    parts[n++] = lr_ini_trim(t);
   if (n != 3 || number(parts[0], &x[0]) || number(parts[1], &x[1]) || number(parts[2], &x[2])) {
     snprintf(why, len, "'%s' is not a range start:stop:step", text);
     return -1;
@@ -86,7 +66,7 @@ static int read_axis(lr_sweep_axis *a, const char *text, char *why, size_t len)
     for (char *t = buf, *comma; t; t = comma ? comma + 1 : NULL) {
       if ((comma = strchr(t, ',')))
         *comma = '\0';
-      t = trim(t);
+      t = lr_ini_trim(t);
       if (!*t) {
         snprintf(why, len, "%s", a->nvalues || comma ? "an empty value in the list" : "an empty list");
         return -1;
@@ -175,13 +155,7 @@ static int handler(void *user, const char *section, const char *name, const char
   parse_ctx *c = user;
   lr_sweep *sw = c->sw;
   char why[LR_ERRLEN], text[4096];
-  snprintf(text, sizeof text, "%s", raw);
-  for (char *h = strchr(text, '#'); h; h = strchr(h + 1, '#'))
-    if (h > text && isspace((unsigned char)h[-1])) { /* a comment after the value */
-      *h = '\0';
-      break;
-    }
-  const char *value = trim(text);
+  const char *value = lr_ini_clean(raw, text, sizeof text);
   if (!strcmp(section, "sweep"))
     return sweep_key(c, name, value);
   if (!strcmp(section, "kinematics"))
@@ -225,12 +199,12 @@ static int find_line(const char *path, const char *section, const char *key)
   int n = 0, found = 0;
   while (!found && fgets(line, sizeof line, fp)) {
     n++;
-    char *t = trim(line);
+    char *t = lr_ini_trim(line);
     if (*t == '[') {
       char *e = strchr(t, ']');
       if (e)
         *e = '\0';
-      snprintf(cur, sizeof cur, "%s", trim(t + 1));
+      snprintf(cur, sizeof cur, "%s", lr_ini_trim(t + 1));
     } else if (!strcmp(cur, section) && !strncmp(t, key, strlen(key)) &&
                (isspace((unsigned char)t[strlen(key)]) || t[strlen(key)] == '=' || t[strlen(key)] == ':'))
       found = n;

@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 int lr_cli_standard_option(const char *prog, int c, char **argv, void (*usage)(FILE *))
 {
@@ -126,3 +127,40 @@ int lr_cli_repeated(unsigned char *seen, int c, const int *repeatable, const str
   return 1;
 }
 
+int lr_cli_input_dir_jobs(const char *prog, int argc, char **argv, void (*usage)(FILE *), const char *what,
+                          const char **input, const char **dir, int *jobs, int *quiet)
+{
+  enum { O_JOBS = 256, O_QUIET };
+  static const struct option longopts[] = {{"output", required_argument, 0, 'o'},
+                                           {"jobs", required_argument, 0, O_JOBS},
+                                           {"quiet", no_argument, 0, O_QUIET},
+                                           LR_CLI_STANDARD_OPTIONS,
+                                           {0, 0, 0, 0}};
+  long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
+  unsigned long j = ncpu > 0 ? (unsigned long)ncpu : 1;
+  unsigned char seen[LR_CLI_MAXOPTS + 256] = {0};
+  lr_error err = {""};
+  int c;
+  *dir = NULL, *quiet = 0;
+  opterr = 0;
+  while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
+    if (lr_cli_repeated(seen, c, (const int[]){0}, longopts, &err))
+      return lr_cli_fail(prog, LR_EXIT_USAGE, "%s", err.msg);
+    switch (c) {
+    case 'o': *dir = optarg; break;
+    case O_JOBS:
+      if (lr_cli_ulong("--jobs", optarg, &j, &err) || j < 1 || j > 4096)
+        return lr_cli_fail(prog, LR_EXIT_USAGE, "option --jobs: '%s' is not an integer in [1, 4096]", optarg);
+      break;
+    case O_QUIET: *quiet = 1; break;
+    default: return lr_cli_standard_option(prog, c, argv, usage);
+    }
+  }
+  if (argc - optind != 1)
+    return argc == optind ? lr_cli_fail(prog, LR_EXIT_USAGE, "give one %s (try --help)", what)
+                          : lr_cli_fail(prog, LR_EXIT_USAGE, "unexpected argument '%s'", argv[optind + 1]);
+  if (!*dir)
+    return lr_cli_fail(prog, LR_EXIT_USAGE, "give the output directory with -o DIR");
+  *input = argv[optind], *jobs = (int)j;
+  return -1;
+}

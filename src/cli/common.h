@@ -38,6 +38,13 @@ int lr_cli_standard_option(const char *prog, int c, char **argv, void (*usage)(F
 #define LR_CLI_MAXOPTS 64
 int lr_cli_repeated(unsigned char *seen, int c, const int *repeatable, const struct option *list, lr_error *err);
 
+/* The command line of a program that takes one INPUT file, -o DIR, --jobs N (default: the
+   number of cores) and --quiet (rheo-pipeline, rheo-calibrate): fills *input, *dir, *jobs and
+   *quiet and returns -1 to go on, or the exit code to end with (usage errors, --help). what
+   names the input in the messages ("MUTANT.ini"). */
+int lr_cli_input_dir_jobs(const char *prog, int argc, char **argv, void (*usage)(FILE *), const char *what,
+                          const char **input, const char **dir, int *jobs, int *quiet);
+
 /* Prints "PROGRAM: message" on stderr and returns the exit code for status. */
 int lr_cli_fail(const char *prog, int status, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));

@@ -7,7 +7,6 @@
 #include "calib/calibrate.h"
 #include "cli/common.h"
 
-#include <getopt.h>
 #include <stdio.h>
 #include <unistd.h>
 
@@ -42,41 +41,15 @@ static void usage(FILE *fp)
 int main(int argc, char **argv)
 {
   lr_cli_init();
-  enum { O_JOBS = 256, O_QUIET };
-  static const struct option longopts[] = {{"output", required_argument, 0, 'o'},
-                                           {"jobs", required_argument, 0, O_JOBS},
-                                           {"quiet", no_argument, 0, O_QUIET},
-                                           LR_CLI_STANDARD_OPTIONS,
-                                           {0, 0, 0, 0}};
-  const char *dir = NULL;
-  long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
-  unsigned long jobs = ncpu > 0 ? (unsigned long)ncpu : 1;
-  int quiet = 0, c;
-  unsigned char seen[LR_CLI_MAXOPTS + 256] = {0};
-  lr_error err = {""};
   lr_heap_keep();
-  opterr = 0;
-  while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
-    if (lr_cli_repeated(seen, c, (const int[]){0}, longopts, &err))
-      return lr_cli_fail(prog, LR_EXIT_USAGE, "%s", err.msg);
-    switch (c) {
-    case 'o': dir = optarg; break;
-    case O_JOBS:
-      if (lr_cli_ulong("--jobs", optarg, &jobs, &err) || jobs < 1 || jobs > 4096)
-        return lr_cli_fail(prog, LR_EXIT_USAGE, "option --jobs: '%s' is not an integer in [1, 4096]", optarg);
-      break;
-    case O_QUIET: quiet = 1; break;
-    default: return lr_cli_standard_option(prog, c, argv, usage);
-    }
-  }
-  if (argc - optind != 1)
-    return lr_cli_fail(prog, LR_EXIT_USAGE, argc == optind ? "give one CALIBRATION.ini (try --help)"
-                                                           : "unexpected argument '%s'", argv[optind + 1]);
-  if (!dir)
-    return lr_cli_fail(prog, LR_EXIT_USAGE, "give the output directory with -o DIR");
+  const char *input, *dir;
+  int jobs, quiet, code = lr_cli_input_dir_jobs(prog, argc, argv, usage, "CALIBRATION.ini", &input, &dir, &jobs, &quiet);
+  if (code >= 0)
+    return code;
+  lr_error err = {""};
   static lr_calibrator k;
   double t0 = lr_clock_now();
-  int st = lr_calibrate_prepare(argv[optind], dir, (int)jobs, PACKAGE_VERSION, quiet, &k, &err);
+  int st = lr_calibrate_prepare(input, dir, jobs, PACKAGE_VERSION, quiet, &k, &err);
   if (!st && k.fitted && !quiet)
     fprintf(stderr, "%s: step 1, V1 fit of %zu single rings: v_a %.4g um/h, mu_a %.4g 1/h\n", prog, k.rings.n,
             k.fit.p[0].estimate, k.fit.p[1].estimate);

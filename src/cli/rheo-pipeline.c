@@ -13,7 +13,6 @@
 #include "report/sweepreport.h"
 #include "sweep/sweeplocal.h"
 
-#include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -161,37 +160,10 @@ static int pipeline(const char *mutant, const char *dir, int jobs, int quiet)
 int main(int argc, char **argv)
 {
   lr_cli_init();
-  enum { O_JOBS = 256, O_QUIET };
-  static const struct option longopts[] = {{"output", required_argument, 0, 'o'},
-                                           {"jobs", required_argument, 0, O_JOBS},
-                                           {"quiet", no_argument, 0, O_QUIET},
-                                           LR_CLI_STANDARD_OPTIONS,
-                                           {0, 0, 0, 0}};
-  const char *dir = NULL;
-  long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
-  unsigned long jobs = ncpu > 0 ? (unsigned long)ncpu : 1;
-  int quiet = 0, c;
-  unsigned char seen[LR_CLI_MAXOPTS + 256] = {0};
-  lr_error err = {""};
   lr_heap_keep();
-  opterr = 0;
-  while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
-    if (lr_cli_repeated(seen, c, (const int[]){0}, longopts, &err))
-      return lr_cli_fail(prog, LR_EXIT_USAGE, "%s", err.msg);
-    switch (c) {
-    case 'o': dir = optarg; break;
-    case O_JOBS:
-      if (lr_cli_ulong("--jobs", optarg, &jobs, &err) || jobs < 1 || jobs > 4096)
-        return lr_cli_fail(prog, LR_EXIT_USAGE, "option --jobs: '%s' is not an integer in [1, 4096]", optarg);
-      break;
-    case O_QUIET: quiet = 1; break;
-    default: return lr_cli_standard_option(prog, c, argv, usage);
-    }
-  }
-  if (argc - optind != 1)
-    return lr_cli_fail(prog, LR_EXIT_USAGE, argc == optind ? "give one MUTANT.ini (try --help)"
-                                                           : "unexpected argument '%s'", argv[optind + 1]);
-  if (!dir)
-    return lr_cli_fail(prog, LR_EXIT_USAGE, "give the output directory with -o DIR");
-  return pipeline(argv[optind], dir, (int)jobs, quiet);
+  const char *input, *dir;
+  int jobs, quiet, code = lr_cli_input_dir_jobs(prog, argc, argv, usage, "MUTANT.ini", &input, &dir, &jobs, &quiet);
+  if (code >= 0)
+    return code;
+  return pipeline(input, dir, jobs, quiet);
 }

@@ -106,6 +106,50 @@ fail:
   return -1;
 }
 
+static void free_fields(char **f, long nf)
+{
+  for (long q = 0; q < nf; q++)
+    free(f[q]);
+  free(f);
+}
+
+/* Appends a row of t->ncols fields (taken over) read at line lineno; rows counts the header. */
+static int append_row(lr_table *t, char **f, size_t lineno, size_t *rows, size_t *cap)
+{
+  if (*rows == *cap) {
+    size_t nc = *cap ? 2 * *cap : 64;
+    char **c = realloc(t->cells, nc * t->ncols * sizeof *c);
+    if (c)
+      t->cells = c;
+    size_t *ln = c ? realloc(t->lines, nc * sizeof *ln) : NULL;
+    if (!ln)
+      return LR_ENOMEM;
+    t->lines = ln;
+    *cap = nc;
+  }
+  memcpy(t->cells + *rows * t->ncols, f, t->ncols * sizeof *f);
+  free(f);
+  t->lines[*rows] = lineno;
+  ++*rows;
+  t->nrows = *rows - 1;
+  return LR_OK;
+}
+
+/* The next line of text from *pos (without its end of line) in *line and *l; 0 at the end. */
+static int next_line(const char *text, size_t len, size_t *pos, const char **line, size_t *l)
+{
+  if (*pos >= len)
+    return 0;
+  size_t end = *pos;
+  while (end < len && text[end] != '\n')
+    end++;
+  *line = text + *pos, *l = end - *pos;
+  *pos = end + 1;
+  if (*l > 0 && (*line)[*l - 1] == '\r')
+    --*l;
+  return 1;
+}
+
 lr_table *lr_table_parse(const char *text, size_t len, const char *name, lr_error *err)
 {
   lr_table *t = calloc(1, sizeof *t);
@@ -114,19 +158,11 @@ lr_table *lr_table_parse(const char *text, size_t len, const char *name, lr_erro
     lr_error_set(err, LR_ENOMEM, "%s: out of memory", name);
     return NULL;
   }
-  size_t cap = 0, rows = 0; /* rows counted including the header */
+  size_t cap = 0, rows = 0, lineno = 0, pos = 0, l; /* rows counted including the header */
+  const char *line;
   char delim = 0;
-  size_t lineno = 0, pos = 0;
-  while (pos < len) {
-    size_t end = pos;
-    while (end < len && text[end] != '\n')
-      end++;
-    size_t l = end - pos;
-    const char *line = text + pos;
-    pos = end + 1;
+  while (next_line(text, len, &pos, &line, &l)) {
     lineno++;
-    if (l > 0 && line[l - 1] == '\r')
-      l--;
     size_t k = 0;
     while (k < l && (line[k] == ' ' || line[k] == '\t'))
       k++;
@@ -143,34 +179,15 @@ lr_table *lr_table_parse(const char *text, size_t len, const char *name, lr_erro
     if (rows == 0)
       t->ncols = (size_t)nf;
     if ((size_t)nf != t->ncols) {
-      lr_error_set(err, LR_EINVAL, "%s:%zu: %ld fields, but the header has %zu", name, lineno, nf,
-                   t->ncols);
-      for (long q = 0; q < nf; q++)
-        free(f[q]);
-      free(f);
+      lr_error_set(err, LR_EINVAL, "%s:%zu: %ld fields, but the header has %zu", name, lineno, nf, t->ncols);
+      free_fields(f, nf);
       goto fail;
     }
-    if (rows == cap) {
-      size_t nc = cap ? 2 * cap : 64;
-      char **c = realloc(t->cells, nc * t->ncols * sizeof *c);
-      if (c)
-        t->cells = c;
-      size_t *ln = c ? realloc(t->lines, nc * sizeof *ln) : NULL;
-      if (!ln) {
-        for (long q = 0; q < nf; q++)
-          free(f[q]);
-        free(f);
-        lr_error_set(err, LR_ENOMEM, "%s: out of memory", name);
-        goto fail;
-      }
-      t->lines = ln;
-      cap = nc;
+    if (append_row(t, f, lineno, &rows, &cap)) {
+      free_fields(f, nf);
+      lr_error_set(err, LR_ENOMEM, "%s: out of memory", name);
+      goto fail;
     }
-    memcpy(t->cells + rows * t->ncols, f, t->ncols * sizeof *f);
-    free(f);
-    t->lines[rows] = lineno;
-    rows++;
-    t->nrows = rows - 1;
   }
   if (rows == 0) {
     lr_error_set(err, LR_EINVAL, "%s: empty table (no header row)", name);

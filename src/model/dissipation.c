@@ -169,37 +169,81 @@ static void first_pass(lr_wet_solver *s, const lr_mesh *m, const double *w, doub
   sum[0] = rz, sum[1] = rr, sum[2] = pq;
 }
 
+/* The preconditioner: the inverted symmetric 2x2 diagonal blocks xi w_i I + eta sum t t^T
+   (stored as xx, xy, yy) in s->pinv. */
+static void precondition(lr_wet_solver *s, const lr_mesh *m, const double *t, const double *w, double xi, double eta)
+{
+  double *pb = s->pinv;
+  for (int i = 0; i < m->nv; i++) {
+    double d = xi * w[i];
+    pb[3 * i] = pb[3 * i + 2] = d, pb[3 * i + 1] = 0;
+  }
+  for (int k = 0; k < m->ne; k++) {
+    int a = m->e[k].a, b = m->e[k].b;
+    double tx = t[2 * k], ty = t[2 * k + 1];
+    double txx = eta * tx * tx, txy = eta * tx * ty, tyy = eta * ty * ty;
+    pb[3 * a] += txx, pb[3 * a + 1] += txy, pb[3 * a + 2] += tyy;
+    pb[3 * b] += txx, pb[3 * b + 1] += txy, pb[3 * b + 2] += tyy;
+  }
+  for (int i = 0; i < m->nv; i++) {
+    double *b = pb + 3 * i, inv = 1 / (b[0] * b[2] - b[1] * b[1]), b0 = b[0];
+    b[0] = b[2] * inv, b[2] = b0 * inv, b[1] = -b[1] * inv;
+  }
+  if (s->stale)
+    s->no_relax = incidence(s, m);
+  s->stale = 0, s->age = 0;
+}
+
+/* Preconditioned conjugate gradients from the first direction p = z (with rz = r . z and pq0 its
+   diagonal part of p . A p, from the first pass) until |r| <= goal or 10 nv + 20 iterations;
+   *rr ends as |r|^2. Returns the iterations. */
+static int conjugate_gradients(lr_wet_solver *s, const lr_mesh *m, const double *t, const double *w, double xi,
+                               double eta, double goal, double rz, double pq0, double *rr, double *v)
+{
+  double *r = s->r, *z = s->z, *p = s->p, *q = s->q, *pb = s->pinv;
+  int it = 0, maxit = 10 * m->nv + 20;
+  double beta = 0;
+  while (sqrt(*rr) > goal && it < maxit) {
+    /* p = z + beta p, q = A p, with
+       p . A p = sum_i xi w_i |p_i|^2 + eta sum_edges (t . (p_a - p_b))^2 (the first pass did
+       the diagonal part for the first direction, p = z) */
+    double pq = pq0;
+    if (it > 0) {
+      pq = 0;
+      for (int i = 0; i < m->nv; i++) {
+        double d = xi * w[i];
+        lr_v2 pi = lr_v2_get(z, i) + beta * lr_v2_get(p, i);
+        lr_v2_set(p, i, pi), lr_v2_set(q, i, d * pi);
+        pq += d * lr_v2_dot(pi, pi);
+      }
+    }
+    pq += add_edges(m, t, eta, p, q);
+    double alpha = rz / pq, rz_new = 0;
+    *rr = 0;
+    for (int i = 0; i < m->nv; i++) {
+      lr_v2_set(v, i, lr_v2_get(v, i) + alpha * lr_v2_get(p, i));
+      lr_v2 ri = lr_v2_get(r, i) - alpha * lr_v2_get(q, i), zi = block_times(pb + 3 * i, ri);
+      lr_v2_set(r, i, ri), lr_v2_set(z, i, zi);
+      rz_new += lr_v2_dot(ri, zi), *rr += lr_v2_dot(ri, ri);
+    }
+    beta = rz_new / rz;
+    rz = rz_new;
+    it++;
+  }
+  return it;
+}
+
 int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const double *w, double xi,
                     double eta, const double *f, double tol, double *v)
 {
   if (reserve(s, m))
     return LR_ENOMEM;
   int n2 = 2 * m->nv;
-  double *r = s->r, *z = s->z, *p = s->p, *q = s->q, *pb = s->pinv, fnorm = 0;
-  /* the preconditioner, the inverted symmetric 2x2 diagonal blocks xi w_i I + eta sum t t^T
-     (stored as xx, xy, yy), is recomputed every LR_WET_REFRESH solves or when asked (any fixed
-     SPD preconditioner gives the same tolerance; these blocks change slowly) */
-  int fresh = s->stale || s->age >= LR_WET_REFRESH;
-  if (fresh) {
-    for (int i = 0; i < m->nv; i++) {
-      double d = xi * w[i];
-      pb[3 * i] = pb[3 * i + 2] = d, pb[3 * i + 1] = 0;
-    }
-    for (int k = 0; k < m->ne; k++) {
-      int a = m->e[k].a, b = m->e[k].b;
-      double tx = t[2 * k], ty = t[2 * k + 1];
-      double txx = eta * tx * tx, txy = eta * tx * ty, tyy = eta * ty * ty;
-      pb[3 * a] += txx, pb[3 * a + 1] += txy, pb[3 * a + 2] += tyy;
-      pb[3 * b] += txx, pb[3 * b + 1] += txy, pb[3 * b + 2] += tyy;
-    }
-    for (int i = 0; i < m->nv; i++) {
-      double *b = pb + 3 * i, inv = 1 / (b[0] * b[2] - b[1] * b[1]), b0 = b[0];
-      b[0] = b[2] * inv, b[2] = b0 * inv, b[1] = -b[1] * inv;
-    }
-    if (s->stale)
-      s->no_relax = incidence(s, m);
-    s->stale = 0, s->age = 0;
-  }
+  double *r = s->r, fnorm = 0;
+  /* the preconditioner is recomputed every LR_WET_REFRESH solves or when asked (any fixed SPD
+     preconditioner gives the same tolerance; its blocks change slowly) */
+  if (s->stale || s->age >= LR_WET_REFRESH)
+    precondition(s, m, t, w, xi, eta);
   s->age++;
   /* r = f - A v, and the vertices where it exceeds the local relaxation's threshold */
   for (int i = 0; i < m->nv; i++) {
@@ -232,35 +276,7 @@ int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const d
     first_pass(s, m, w, xi, sum);
     rz = sum[0], rr = sum[1];
   }
-  int it = 0, maxit = 10 * m->nv + 20;
-  double beta = 0;
-  while (sqrt(rr) > goal && it < maxit) {
-    /* p = z + beta p, q = A p, with
-       p . A p = sum_i xi w_i |p_i|^2 + eta sum_edges (t . (p_a - p_b))^2 (the first pass did
-       the diagonal part for the first direction, p = z) */
-    double pq = sum[2];
-    if (it > 0) {
-      pq = 0;
-      for (int i = 0; i < m->nv; i++) {
-        double d = xi * w[i];
-        lr_v2 pi = lr_v2_get(z, i) + beta * lr_v2_get(p, i);
-        lr_v2_set(p, i, pi), lr_v2_set(q, i, d * pi);
-        pq += d * lr_v2_dot(pi, pi);
-      }
-    }
-    pq += add_edges(m, t, eta, p, q);
-    double alpha = rz / pq, rz_new = 0;
-    rr = 0;
-    for (int i = 0; i < m->nv; i++) {
-      lr_v2_set(v, i, lr_v2_get(v, i) + alpha * lr_v2_get(p, i));
-      lr_v2 ri = lr_v2_get(r, i) - alpha * lr_v2_get(q, i), zi = block_times(pb + 3 * i, ri);
-      lr_v2_set(r, i, ri), lr_v2_set(z, i, zi);
-      rz_new += lr_v2_dot(ri, zi), rr += lr_v2_dot(ri, ri);
-    }
-    beta = rz_new / rz;
-    rz = rz_new;
-    it++;
-  }
+  int it = conjugate_gradients(s, m, t, w, xi, eta, goal, rz, sum[2], &rr, v);
   s->iterations = it;
   s->residual = sqrt(rr) / fnorm;
   return sqrt(rr) <= goal ? LR_OK : LR_ENUM;

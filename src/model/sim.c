@@ -314,6 +314,61 @@ static lr_mesh *initial_mesh(const lr_pattern *pattern, double cell_area, gsl_rn
   return m;
 }
 
+/* The per-vertex and per-cell arrays of the state (their owners' and the simulator's). */
+static int alloc_arrays(lr_sim *s, const lr_mesh *m)
+{
+  s->remodel.edge_next = malloc((size_t)m->nv * sizeof *s->remodel.edge_next);
+  s->remodel.edge_start = malloc((size_t)m->nv * sizeof *s->remodel.edge_start);
+  s->a0 = malloc((size_t)m->nc * sizeof *s->a0);
+  s->theta = malloc((size_t)m->nc * sizeof *s->theta);
+  s->pol = malloc((size_t)m->nc * 2 * sizeof *s->pol);
+  s->cvel = calloc((size_t)m->nc * 2, sizeof *s->cvel);
+  s->scratch = malloc((size_t)m->nc * 3 * sizeof *s->scratch);
+  s->remodel.touched = malloc((size_t)m->nc);
+  s->guard.held = calloc((size_t)m->nv, 1);
+  s->integ.flips = calloc((size_t)m->nv, 1);
+  s->guard.queued = calloc((size_t)m->nc, 1);
+  s->guard.guard_list = malloc((size_t)m->nc * 2 * sizeof *s->guard.guard_list);
+  s->guard.margin = calloc((size_t)m->nc, sizeof *s->guard.margin); /* 0: checked at the first step */
+  s->guard.move2 = malloc((size_t)m->nv * sizeof *s->guard.move2);
+  s->guard.cell_move = malloc((size_t)m->nc * sizeof *s->guard.cell_move);
+  s->guard.x_old = malloc((size_t)m->nv * 2 * sizeof *s->guard.x_old);
+  s->remodel.born = malloc((size_t)m->nv * sizeof *s->remodel.born);
+  s->remodel.partner = malloc((size_t)m->nv * sizeof *s->remodel.partner);
+  s->f = malloc((size_t)m->nv * 2 * sizeof *s->f);
+  s->v = calloc((size_t)m->nv * 2, sizeof *s->v);
+  s->integ.v_prev = calloc((size_t)m->nv * 2, sizeof *s->integ.v_prev);
+  s->integ.v_prev2 = calloc((size_t)m->nv * 2, sizeof *s->integ.v_prev2);
+  s->w = malloc((size_t)m->nv * sizeof *s->w);
+  return !s->a0 || !s->theta || !s->pol || !s->cvel || !s->scratch || !s->remodel.touched || !s->guard.held || !s->integ.flips || !s->guard.queued || !s->guard.guard_list || !s->guard.margin || !s->guard.move2 || !s->guard.cell_move || !s->guard.x_old || !s->remodel.born || !s->remodel.partner || !s->remodel.edge_next || !s->remodel.edge_start || !s->f || !s->v || !s->integ.v_prev || !s->integ.v_prev2 || !s->w ? LR_ENOMEM : LR_OK;
+}
+
+/* The passive relaxation before t = 0 (its rearrangements are not logged), then the polarities
+   and the clock at t = 0. */
+static int relax_and_start(lr_sim *s, lr_error *err)
+{
+  const lr_params *p = &s->p;
+  lr_mesh *m = s->mesh;
+  s->t = -p->t_relax_h;
+  long nrelax = (long)ceil(p->t_relax_h / p->dt_h - 1e-9);
+  for (long k = 0; k < nrelax; k++)
+    if (lr_sim_step(s, err))
+      return LR_ENUM;
+  if (p->polarity_tangential)
+    for (int c = 0; c < m->nc; c++) {
+      double cx, cy;
+      lr_mesh_center(m, c, &cx, &cy);
+      const lr_ring *r = &s->pattern.ring[m->ring[c]];
+      s->theta[c] = atan2(cx - r->cx, -(cy - r->cy)); /* direction of (-(y - cy), x - cx) */
+    }
+  polarity_vectors(s);
+  s->active = 1;
+  s->t = 0;
+  s->step = 0;
+  memset(&s->count, 0, sizeof s->count); /* t = 0: the relaxation is not counted */
+  return LR_OK;
+}
+
 lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
 {
   if (lr_params_check(p, err))
@@ -340,44 +395,16 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
     return NULL;
   }
   lr_mesh *m = s->mesh;
-  /* spare vertex slots: a zip takes two, a split or a closing hole frees two (0 to 10 zips per
-     48 h double-ring run; with no slot left a zip is refused and contact keeps the edges
-     apart). Every vertex loop runs over the spares too: few of them. */
-  if (lr_mesh_reserve(m, m->nv / 16 + 16)) {
+  /* spare vertex slots: a zip takes two, a split or a closing hole frees two (with no slot left
+     a zip is refused and contact keeps the edges apart). Every vertex loop runs over the spares
+     too: few of them. */
+  if (lr_mesh_reserve(m, m->nv / 16 + 16) || alloc_arrays(s, m)) {
     lr_error_set(err, LR_ENOMEM, "out of memory");
     lr_sim_free(s);
     return NULL;
   }
-  s->remodel.edge_next = malloc((size_t)m->nv * sizeof *s->remodel.edge_next);
-  s->remodel.edge_start = malloc((size_t)m->nv * sizeof *s->remodel.edge_start);
-  s->a0 = malloc((size_t)m->nc * sizeof *s->a0);
-  s->theta = malloc((size_t)m->nc * sizeof *s->theta);
-  s->pol = malloc((size_t)m->nc * 2 * sizeof *s->pol);
-  s->cvel = calloc((size_t)m->nc * 2, sizeof *s->cvel);
-  s->scratch = malloc((size_t)m->nc * 3 * sizeof *s->scratch);
-  s->remodel.touched = malloc((size_t)m->nc);
-  s->guard.held = calloc((size_t)m->nv, 1);
-  s->integ.flips = calloc((size_t)m->nv, 1);
-  s->guard.queued = calloc((size_t)m->nc, 1);
-  s->guard.guard_list = malloc((size_t)m->nc * 2 * sizeof *s->guard.guard_list);
-  s->guard.margin = calloc((size_t)m->nc, sizeof *s->guard.margin); /* 0: checked at the first step */
   for (int k = 1; k <= LR_MESH_MAXV; k++)
     s->one_over[k] = 1.0 / k;
-  s->guard.move2 = malloc((size_t)m->nv * sizeof *s->guard.move2);
-  s->guard.cell_move = malloc((size_t)m->nc * sizeof *s->guard.cell_move);
-  s->guard.x_old = malloc((size_t)m->nv * 2 * sizeof *s->guard.x_old);
-  s->remodel.born = malloc((size_t)m->nv * sizeof *s->remodel.born);
-  s->remodel.partner = malloc((size_t)m->nv * sizeof *s->remodel.partner);
-  s->f = malloc((size_t)m->nv * 2 * sizeof *s->f);
-  s->v = calloc((size_t)m->nv * 2, sizeof *s->v);
-  s->integ.v_prev = calloc((size_t)m->nv * 2, sizeof *s->integ.v_prev);
-  s->integ.v_prev2 = calloc((size_t)m->nv * 2, sizeof *s->integ.v_prev2);
-  s->w = malloc((size_t)m->nv * sizeof *s->w);
-  if (!s->a0 || !s->theta || !s->pol || !s->cvel || !s->scratch || !s->remodel.touched || !s->guard.held || !s->integ.flips || !s->guard.queued || !s->guard.guard_list || !s->guard.margin || !s->guard.move2 || !s->guard.cell_move || !s->guard.x_old || !s->remodel.born || !s->remodel.partner || !s->remodel.edge_next || !s->remodel.edge_start || !s->f || !s->v || !s->integ.v_prev || !s->integ.v_prev2 || !s->w) {
-    lr_error_set(err, LR_ENOMEM, "out of memory");
-    lr_sim_free(s);
-    return NULL;
-  }
   for (int v = 0; v < m->nv; v++)
     s->remodel.partner[v] = -1, s->remodel.born[v] = -INFINITY, s->remodel.edge_next[v] = -1;
   lr_friction_weights(m, s->w);
@@ -389,25 +416,9 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
     s->theta[c] = gsl_rng_uniform(s->rng) * 2 * M_PI - M_PI;
   }
   contact_params(s);
-  /* passive relaxation; its rearrangements are not logged */
-  s->t = -p->t_relax_h;
-  long nrelax = (long)ceil(p->t_relax_h / p->dt_h - 1e-9);
-  for (long k = 0; k < nrelax; k++)
-    if (lr_sim_step(s, err)) {
-      lr_sim_free(s);
-      return NULL;
-    }
-  if (p->polarity_tangential)
-    for (int c = 0; c < m->nc; c++) {
-      double cx, cy;
-      lr_mesh_center(m, c, &cx, &cy);
-      const lr_ring *r = &s->pattern.ring[m->ring[c]];
-      s->theta[c] = atan2(cx - r->cx, -(cy - r->cy)); /* direction of (-(y - cy), x - cx) */
-    }
-  polarity_vectors(s);
-  s->active = 1;
-  s->t = 0;
-  s->step = 0;
-  memset(&s->count, 0, sizeof s->count); /* t = 0: the relaxation is not counted */
+  if (relax_and_start(s, err)) {
+    lr_sim_free(s);
+    return NULL;
+  }
   return s;
 }

@@ -86,19 +86,11 @@ static int write_both(const lr_paper_stats *s, const char *outdir, lr_error *err
   snprintf(tsv, sizeof tsv, "%s/paper-statistics.tsv", outdir);
   snprintf(texp, sizeof texp, "%s/paper-statistics.tex", outdir);
   lr_atomic a, b;
-  if (lr_atomic_open(&a, tsv, err))
+  if (lr_atomic_open_pair(&a, tsv, &b, texp, err))
     return LR_EIO;
-  if (lr_atomic_open(&b, texp, err)) {
-    lr_atomic_abort(&a);
-    return LR_EIO;
-  }
   lr_paperstats_write_tsv(s, a.fp);
   lr_paperstats_write_tex(s, b.fp);
-  if (lr_atomic_commit(&a, err)) {
-    lr_atomic_abort(&b);
-    return LR_EIO;
-  }
-  return lr_atomic_commit(&b, err);
+  return lr_atomic_commit_pair(&a, &b, err);
 }
 
 /* rheo-report sweep: the table and the figures, rendered where gnuplot is. */
@@ -170,12 +162,22 @@ static int report_groups(int n, char **args, const char *out, const char *data)
   return LR_EXIT_OK;
 }
 
+/* Renders OUT/NAME.gp: 0 when NAME.png was made, 1 when gnuplot is missing (one line says so),
+   -1 when it failed (the line printed). */
+static int render(const char *out, const char *name)
+{
+  char why[LR_ERRLEN];
+  int r = lr_plot_render(out, name, why, sizeof why);
+  if (r)
+    fprintf(stderr, "%s: %s\n", prog, why);
+  return r;
+}
+
 /* rheo-report rings: V1 fits of simulated single-ring assays, and their figure. */
 static int report_rings(int n, char **args, const char *out)
 {
   lr_group_source g[LR_GROUPS_MAX];
   lr_error err = {""};
-  char why[LR_ERRLEN];
   if (parse_groups(n, args, 1, "rings", g))
     return LR_EXIT_USAGE;
   if (lr_mkdir_p(out, &err))
@@ -183,11 +185,8 @@ static int report_rings(int n, char **args, const char *out)
   int st = lr_rings_write(g, n, out, &err);
   if (st)
     return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
-  int r = lr_plot_render(out, "v1-bands", why, sizeof why);
-  if (r < 0)
-    return lr_cli_fail(prog, LR_EXIT_IO, "%s", why);
-  if (r > 0)
-    fprintf(stderr, "%s: %s\n", prog, why);
+  if (render(out, "v1-bands") < 0)
+    return LR_EXIT_IO;
   fprintf(stderr, "%s: wrote %s/rings-fit.tsv and the figure v1-bands\n", prog, out);
   return LR_EXIT_OK;
 }
@@ -221,7 +220,6 @@ static int report_document(int n, char **parts, const char *out, const char *tit
 static int report_snapshot(int n, char **args, const char *out)
 {
   lr_error err = {""};
-  char why[LR_ERRLEN];
   if (n != 1)
     return lr_cli_fail(prog, LR_EXIT_USAGE, "snapshot needs one RUN.h5");
   if (lr_mkdir_p(out, &err))
@@ -229,11 +227,9 @@ static int report_snapshot(int n, char **args, const char *out)
   int st = lr_snapshot_write(args[0], out, "snapshot", 2, &err);
   if (st)
     return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
-  int r = lr_plot_render(out, "snapshot", why, sizeof why);
+  int r = render(out, "snapshot");
   if (r < 0)
-    return lr_cli_fail(prog, LR_EXIT_IO, "%s", why);
-  if (r > 0)
-    fprintf(stderr, "%s: %s\n", prog, why);
+    return LR_EXIT_IO;
   fprintf(stderr, "%s: wrote %s/snapshot.gp and .dat%s\n", prog, out, r ? "" : " and .png");
   return LR_EXIT_OK;
 }
@@ -242,7 +238,7 @@ static int report_snapshot(int n, char **args, const char *out)
 static int report_trend(const char *dir, const char *out, const lr_trend_options *o)
 {
   lr_error err = {""};
-  char name[256], why[LR_ERRLEN];
+  char name[256];
   if (!o->x)
     return lr_cli_fail(prog, LR_EXIT_USAGE, "trend needs --x KEY (a varied key of the sweep)");
   if (lr_mkdir_p(out, &err))
@@ -250,11 +246,9 @@ static int report_trend(const char *dir, const char *out, const lr_trend_options
   int st = lr_trend_write(dir, o, out, name, sizeof name, &err);
   if (st)
     return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
-  int r = lr_plot_render(out, name, why, sizeof why);
+  int r = render(out, name);
   if (r < 0)
-    return lr_cli_fail(prog, LR_EXIT_IO, "%s", why);
-  if (r > 0)
-    fprintf(stderr, "%s: %s\n", prog, why);
+    return LR_EXIT_IO;
   fprintf(stderr, "%s: wrote %s/%s.gp and .dat%s\n", prog, out, name, r ? "" : " and .png");
   return LR_EXIT_OK;
 }

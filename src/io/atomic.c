@@ -47,6 +47,26 @@ void lr_atomic_abort(lr_atomic *a)
   unlink(a->tmp);
 }
 
+int lr_atomic_open_pair(lr_atomic *a, const char *path_a, lr_atomic *b, const char *path_b, lr_error *err)
+{
+  if (lr_atomic_open(a, path_a, err))
+    return LR_EIO;
+  if (lr_atomic_open(b, path_b, err)) {
+    lr_atomic_abort(a);
+    return LR_EIO;
+  }
+  return LR_OK;
+}
+
+int lr_atomic_commit_pair(lr_atomic *a, lr_atomic *b, lr_error *err)
+{
+  if (lr_atomic_commit(a, err)) {
+    lr_atomic_abort(b);
+    return LR_EIO;
+  }
+  return lr_atomic_commit(b, err);
+}
+
 int lr_mkdir_p(const char *path, lr_error *err)
 {
   char buf[4096];

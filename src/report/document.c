@@ -83,8 +83,8 @@ int lr_document_write(const char *path, const char *title, const char *const *pa
   lr_atomic a;
   if (lr_atomic_open(&a, path, err))
     return LR_EIO;
-  fputs("\\documentclass{article}\n\\usepackage{booktabs}\n\\usepackage{graphicx}\n"
-        "\\usepackage[margin=2cm]{geometry}\n\\begin{document}\n\\section*{", a.fp);
+  lr_tex_begin(a.fp, 1);
+  fputs("\\section*{", a.fp);
   lr_tex_text(a.fp, title);
   fputs("}\nEvery number and figure below was computed by liverheo from the files of its repository "
         "(rheo-sweep, rheo-report, rheo-pipeline); the source of each is named beside it.\n", a.fp);

@@ -96,8 +96,7 @@ static int write_tex(const char *out, const lr_group_source *g, int ng, const lr
   if (lr_atomic_open(&a, path, err))
     return LR_EIO;
   FILE *fp = a.fp;
-  fputs("\\documentclass{article}\n\\usepackage{booktabs}\n\\usepackage[margin=2cm]{geometry}\n\\begin{document}\n",
-        fp);
+  lr_tex_begin(fp, 0);
   tex_fits(fp, g, ng, fits);
   fprintf(fp, "\\begin{table}[h]\n\\centering\n\\caption{Simulated double rings: mean $\\pm$ sd ($n$) over the "
               "stable runs; the ODR share with its binomial sd; $p$ against %s (Welch's t-test; Fisher's exact "

@@ -3,6 +3,12 @@
 
 #include <math.h>
 
+void lr_tex_begin(FILE *fp, int graphics)
+{
+  fprintf(fp, "\\documentclass{article}\n\\usepackage{booktabs}\n%s\\usepackage[margin=2cm]{geometry}\n"
+              "\\begin{document}\n", graphics ? "\\usepackage{graphicx}\n" : "");
+}
+
 void lr_tex_num(FILE *fp, double v, const char *fmt)
 {
   if (isfinite(v))

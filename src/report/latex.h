@@ -5,6 +5,10 @@
 #include <stddef.h>
 #include <stdio.h>
 
+/* The start of a standalone document: article, booktabs, graphicx when figures are included,
+   2 cm margins, \begin{document}. */
+void lr_tex_begin(FILE *fp, int graphics);
+
 /* v with fmt, or "--" when it is not finite. */
 void lr_tex_num(FILE *fp, double v, const char *fmt);
 

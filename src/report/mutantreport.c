@@ -56,8 +56,8 @@ int lr_mutant_report_tex(const char *dir, const char *name, const lr_ringfit *fi
   if (lr_atomic_open(&a, path, err))
     return LR_EIO;
   FILE *fp = a.fp;
-  fputs("\\documentclass{article}\n\\usepackage{booktabs}\n\\usepackage{graphicx}\n"
-        "\\usepackage[margin=2cm]{geometry}\n\\begin{document}\n\\section*{", fp);
+  lr_tex_begin(fp, 1);
+  fputs("\\section*{", fp);
   lr_tex_text(fp, name);
   fputs(": single rings and simulated double rings (rheo-pipeline)}\n", fp);
   fprintf(fp, "\\begin{table}[h]\n\\centering\n\\caption{Single-ring fit of $V_1(r) = v_a \\mu_a r / "

@@ -6,6 +6,7 @@
 #include "io/format.h"
 #include "runio/runread.h"
 #include "io/table.h"
+#include "report/latex.h"
 #include "report/plot.h"
 #include "report/snapshot.h"
 #include "stats/describe.h"
@@ -169,19 +170,15 @@ static int write_table(const summary *s, const char *out, lr_sweep_report *rep, 
   snprintf(tex, sizeof tex, "%s/sweep-table.tex", out);
   lr_atomic a, b;
   int st = !x[0] || !x[1] ? lr_error_set(err, LR_ENOMEM, "out of memory") : LR_OK;
-  if (!st && lr_atomic_open(&a, tsv, err))
-    st = LR_EIO;
-  if (!st && lr_atomic_open(&b, tex, err)) {
-    lr_atomic_abort(&a);
-    st = LR_EIO;
-  }
+  if (!st)
+    st = lr_atomic_open_pair(&a, tsv, &b, tex, err);
   if (st) {
     free(x[0]), free(x[1]);
     return st;
   }
   fputs("quantity\tunit\tODR_mean\tODR_sd\tODR_n\tSDR_mean\tSDR_sd\tSDR_n\ttest\tp\n", a.fp);
-  fputs("\\documentclass{article}\n\\usepackage{booktabs}\n\\usepackage[margin=2cm]{geometry}\n"
-        "\\begin{document}\n\\begin{table}[h]\n\\centering\n"
+  lr_tex_begin(b.fp, 0);
+  fputs("\\begin{table}[h]\n\\centering\n"
         "\\caption{Double rings of the sweep: ODR against SDR (mean $\\pm$ sd, $n$; Welch's t-test; "
         "the ODR share with its binomial sd and 95\\% Wilson interval).}\n"
         "\\begin{tabular}{llccc}\n\\toprule\nquantity & unit & ODR & SDR & $p$ (Welch) \\\\\n\\midrule\n",
@@ -190,11 +187,7 @@ static int write_table(const summary *s, const char *out, lr_sweep_report *rep, 
   share_row(s, a.fp, b.fp, rep);
   fputs("\\bottomrule\n\\end{tabular}\n\\end{table}\n\\end{document}\n", b.fp);
   free(x[0]), free(x[1]);
-  if (lr_atomic_commit(&a, err)) {
-    lr_atomic_abort(&b);
-    return LR_EIO;
-  }
-  return lr_atomic_commit(&b, err);
+  return lr_atomic_commit_pair(&a, &b, err);
 }
 
 /* A growing text buffer for a figure's data. */
@@ -526,20 +519,16 @@ int lr_sweep_report_compare(const char *sweepdir, const char *datadir, const cha
   snprintf(tex, sizeof tex, "%s/sweep-vs-paper.tex", out);
   if (!st && !x)
     st = lr_error_set(err, LR_ENOMEM, "out of memory");
-  if (!st && lr_atomic_open(&a, tsv, err))
-    st = LR_EIO;
-  if (!st && lr_atomic_open(&b, tex, err)) {
-    lr_atomic_abort(&a);
-    st = LR_EIO;
-  }
+  if (!st)
+    st = lr_atomic_open_pair(&a, tsv, &b, tex, err);
   if (st) {
     free(x), lr_table_free(g.t), lr_table_free(fr), lr_table_free(s.t);
     return st;
   }
   fputs("condition\tquantity\tgroup\tours_mean\tours_sd\tours_n\tpaper_mean\tpaper_sd\tpaper_n\tdiff\ttest\tp\tverdict\n",
         a.fp);
-  fputs("\\documentclass{article}\n\\usepackage{booktabs}\n\\usepackage[margin=2cm]{geometry}\n"
-        "\\begin{document}\n\\begin{table}[h]\n\\centering\n"
+  lr_tex_begin(b.fp, 0);
+  fputs("\\begin{table}[h]\n\\centering\n"
         "\\caption{The sweep's runs against the paper's (mean $\\pm$ sd, $n$; Welch's t-test from the two "
         "summaries; the mode shares by Fisher's exact test; a verdict at the 5\\% level).}\n"
         "\\begin{tabular}{lllcccl}\n\\toprule\n"
@@ -559,11 +548,7 @@ int lr_sweep_report_compare(const char *sweepdir, const char *datadir, const cha
     lr_atomic_abort(&a), lr_atomic_abort(&b);
     return st;
   }
-  if (lr_atomic_commit(&a, err)) {
-    lr_atomic_abort(&b);
-    return LR_EIO;
-  }
-  return lr_atomic_commit(&b, err);
+  return lr_atomic_commit_pair(&a, &b, err);
 }
 
 const char *const lr_sweep_report_figures[] = {"tau-by-mode", "omega-over-time", "maxwell", "snapshot", NULL};

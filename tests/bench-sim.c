@@ -65,7 +65,7 @@ static void rate(const char *name, lr_geometry g, double r_out, double eta, doub
   /* how close dt is to explicit Euler's limit (lambda dt < 2); not for the wet 1e4 disk (~3 s) */
   char stability[32] = "   -"; /* not measured */
   double lambda;
-  if (!(eta > 0 && s->mesh->nc > 5000) && lr_stiffest_rate(s, 100, &lambda, NULL) == LR_OK)
+  if (!(eta > 0 && s->mesh->nc > 5000) && lr_stiffness_rate(s, 100, &lambda, NULL) == LR_OK)
     snprintf(stability, sizeof stability, "%4.2f", p.dt_h * lambda);
   printf("%-24s %-3s dt %.4f h %6d cells %6d steps %6.3f s %9.3g cell-steps/s %5.1f CG it/step %6.1f relaxed/step %5.2f substeps/step "
          "%6.3f held/cell-step  dt lambda_max %s  peak RSS %.0f MB\n",

@@ -8,14 +8,14 @@
 #include "tap.h"
 
 /* |f - A v| / |f| for the wet operator A v = xi w v - eta sum_j t_ij (t_ij . (v_j - v_i)), with
-   the viscous part from lr_viscous_force (edge units taken from the positions), not from the
+   the viscous part from lr_dissipation_viscous_force (edge units taken from the positions), not from the
    solver's own edge loop. */
 static double wet_residual(const lr_mesh *m, const double *w, double xi, double eta, const double *v,
                            const double *f)
 {
   size_t n2 = (size_t)m->nv * 2;
   double *visc = malloc(n2 * sizeof *visc), rn = 0, fn = 0;
-  lr_viscous_force(m, eta, v, visc);
+  lr_dissipation_viscous_force(m, eta, v, visc);
   for (size_t i = 0; i < n2; i++) {
     double r = f[i] - (xi * w[i / 2] * v[i] - visc[i]);
     rn += r * r, fn += f[i] * f[i];
@@ -42,7 +42,7 @@ static void test_forces(lr_geometry g, double r_in, double r_out, const char *wh
   }
   double *f = malloc((size_t)m->nv * 2 * sizeof *f), worst = 0;
   lr_force_work fw = {0};
-  lr_forces(m, &mech, &fw, f, NULL, 0);
+  lr_forces_compute(m, &mech, &fw, f, NULL, 0);
   lr_force_work_free(&fw);
   int outside = 0, spread = 0;
   for (int v = 0; v < m->nv; v++) {
@@ -50,7 +50,7 @@ static void test_forces(lr_geometry g, double r_in, double r_out, const char *wh
       continue;
     double gx, gy, d = lr_pattern_distance(&s->pattern, lr_mesh_vertex_ring(m, v), m->x[2 * v], m->x[2 * v + 1], &gx, &gy);
     outside += d > 0;
-    spread += d < 0 && lr_vertex_on_edge(m, v);
+    spread += d < 0 && lr_mesh_vertex_on_edge(m, v);
   }
   char name[160];
   snprintf(name, sizeof name, "%s: vertices outside the pattern (%d), edge vertices inside it (%d), short edges (%d)",
@@ -61,9 +61,9 @@ static void test_forces(lr_geometry g, double r_in, double r_out, const char *wh
       continue;
     double x = m->x[i], h = 1e-5;
     m->x[i] = x + h;
-    double ep = lr_energy(m, &mech);
+    double ep = lr_forces_energy(m, &mech);
     m->x[i] = x - h;
-    double em = lr_energy(m, &mech);
+    double em = lr_forces_energy(m, &mech);
     m->x[i] = x;
     double fd = -(ep - em) / (2 * h), err = fabs(fd - f[i]) / (fabs(fd) + 1);
     worst = err > worst ? err : worst;
@@ -83,13 +83,13 @@ static void test_viscous(void)
   double *v = malloc((size_t)n2 * sizeof *v), *out = malloc((size_t)n2 * sizeof *out), worst = 0;
   for (int i = 0; i < m->nv; i++) /* translation + rotation about (3, -2) */
     v[2 * i] = 5 - 0.7 * (m->x[2 * i + 1] + 2), v[2 * i + 1] = -2 + 0.7 * (m->x[2 * i] - 3);
-  lr_viscous_force(m, 0.7, v, out);
+  lr_dissipation_viscous_force(m, 0.7, v, out);
   for (int i = 0; i < n2; i++)
     worst = fabs(out[i]) > worst ? fabs(out[i]) : worst;
   tap_close(worst, 0, 1e-10, "no viscous force for rigid translation plus rotation");
   for (int i = 0; i < m->nv; i++) /* a shear does dissipate */
     v[2 * i] = 0.5 * m->x[2 * i + 1], v[2 * i + 1] = 0;
-  lr_viscous_force(m, 0.7, v, out);
+  lr_dissipation_viscous_force(m, 0.7, v, out);
   worst = 0;
   for (int i = 0; i < n2; i++)
     worst = fabs(out[i]) > worst ? fabs(out[i]) : worst;
@@ -100,11 +100,11 @@ static void test_viscous(void)
   double *vd = malloc((size_t)n2 * sizeof *vd);
   shake(s, 1.0);
   lr_force_work fw = {0};
-  lr_forces(m, &mech, &fw, f, s->pol, 32.9);
-  lr_friction_weights(m, w);
+  lr_forces_compute(m, &mech, &fw, f, s->pol, 32.9);
+  lr_forces_friction_weights(m, w);
   memset(v, 0, (size_t)n2 * sizeof *v);
   lr_wet_solver ws = {0};
-  TAP_OK(lr_velocity_wet(&ws, m, fw.edge_u, w, 1, 0.7, f, 1e-10, v) == 0);
+  TAP_OK(lr_dissipation_velocity_wet(&ws, m, fw.edge_u, w, 1, 0.7, f, 1e-10, v) == 0);
   tap_ok(wet_residual(m, w, 1, 0.7, v, f) <= 1e-10, "wet solve residual |F - A v| / |F| below its tolerance");
   printf("# CG iterations from rest: %d\n", ws.iterations);
   /* the preconditioner kept from that geometry (it is refreshed every LR_WET_REFRESH solves)
@@ -112,10 +112,10 @@ static void test_viscous(void)
   double *keep = malloc((size_t)n2 * sizeof *keep);
   memcpy(keep, m->x, (size_t)n2 * sizeof *keep);
   shake(s, 1.0);
-  lr_forces(m, &mech, &fw, f, s->pol, 32.9);
+  lr_forces_compute(m, &mech, &fw, f, s->pol, 32.9);
   int age = ws.age;
   memset(v, 0, (size_t)n2 * sizeof *v);
-  TAP_OK(lr_velocity_wet(&ws, m, fw.edge_u, w, 1, 0.7, f, 1e-10, v) == 0);
+  TAP_OK(lr_dissipation_velocity_wet(&ws, m, fw.edge_u, w, 1, 0.7, f, 1e-10, v) == 0);
   tap_ok(age == 1 && ws.age == 2 && wet_residual(m, w, 1, 0.7, v, f) <= 1e-10,
          "with the preconditioner of another geometry the residual is still below its tolerance");
   /* a guess wrong at one vertex only (as after a T1): the local relaxation mends it without
@@ -129,7 +129,7 @@ static void test_viscous(void)
     memcpy(v, exact, (size_t)n2 * sizeof *v);
     v[2 * bad] += 0.3, v[2 * bad + 1] -= 0.2;
     ws.no_relax = k;
-    TAP_OK(lr_velocity_wet(&ws, m, fw.edge_u, w, 1, 0.7, f, 1e-8, v) == 0);
+    TAP_OK(lr_dissipation_velocity_wet(&ws, m, fw.edge_u, w, 1, 0.7, f, 1e-8, v) == 0);
     its[k] = ws.iterations, relaxed[k] = ws.relaxed;
     res[k] = wet_residual(m, w, 1, 0.7, v, f);
   }
@@ -142,10 +142,10 @@ static void test_viscous(void)
   free(exact);
   memcpy(m->x, keep, (size_t)n2 * sizeof *keep);
   free(keep);
-  lr_forces(m, &mech, &fw, f, s->pol, 32.9);
-  lr_velocity_dry(m, w, 1, f, vd);
+  lr_forces_compute(m, &mech, &fw, f, s->pol, 32.9);
+  lr_dissipation_velocity_dry(m, w, 1, f, vd);
   memset(v, 0, (size_t)n2 * sizeof *v);
-  TAP_OK(lr_velocity_wet(&ws, m, fw.edge_u, w, 1, 0, f, 1e-13, v) == 0);
+  TAP_OK(lr_dissipation_velocity_wet(&ws, m, fw.edge_u, w, 1, 0, f, 1e-13, v) == 0);
   worst = 0;
   for (int i = 0; i < n2; i++)
     worst = fmax(worst, fabs(v[i] - vd[i]) / (fabs(vd[i]) + 1));
@@ -153,8 +153,8 @@ static void test_viscous(void)
   /* the traction (forces with traction minus without): F_a p_J / n_J from each cell J of a
      vertex, summed here over the cells' vertex lists */
   double *g = calloc((size_t)n2, sizeof *g), *want = calloc((size_t)n2, sizeof *want);
-  lr_forces(m, &mech, &fw, f, s->pol, 32.9);
-  lr_forces(m, &mech, &fw, g, NULL, 0);
+  lr_forces_compute(m, &mech, &fw, f, s->pol, 32.9);
+  lr_forces_compute(m, &mech, &fw, g, NULL, 0);
   for (int c = 0; c < m->nc; c++)
     for (int j = 0; j < m->cn[c]; j++) {
       int u = m->cv[(size_t)c * LR_MESH_MAXV + j];
@@ -171,8 +171,8 @@ static void test_viscous(void)
   lr_mechanics free_tissue = mech;
   free_tissue.k_area = free_tissue.k_perimeter = free_tissue.edge_tension = 0;
   free_tissue.k_confine = free_tissue.k_spread = 0;
-  lr_forces(m, &free_tissue, &fw, f, s->pol, 32.9);
-  lr_velocity_dry(m, w, 1, f, vd);
+  lr_forces_compute(m, &free_tissue, &fw, f, s->pol, 32.9);
+  lr_dissipation_velocity_dry(m, w, 1, f, vd);
   tap_close(vd[0], 32.9 * cos(0.3), 1e-12, "free speed of a polarised tissue is v_a (x)");
   int last = m->nv - 1;
   while (lr_mesh_vertex_free(m, last)) /* spare slots (for zips) sit at the end */

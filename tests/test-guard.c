@@ -22,7 +22,7 @@ int main(void)
   double margin;
   const double square[8] = {0, 0, 1, 0, 1, 1, 0, 1};
   lr_mesh *m = one_cell(square, 4);
-  TAP_OK(lr_cell_margin(m, 0, &margin) == 1);
+  TAP_OK(lr_guard_cell_margin(m, 0, &margin) == 1);
   tap_close(margin, 1 - 1 / sqrt(2), 1e-12, "unit square: margin 1 - 1/sqrt(2) (the star-shaped bound)");
   lr_mesh_free(m);
   /* 2 x 1: turns a_j x a_{j+1} = 2, L = 2, so 8 d + 4 d^2 = 2: d = (-8 + sqrt(96)) / 8;
@@ -31,17 +31,17 @@ int main(void)
   const double rect[8] = {0, 0, 2, 0, 2, 1, 0, 1};
   m = one_cell(rect, 4);
   double convex = (-8 + sqrt(96)) / 8, r = sqrt(5) / 2, star = -r + sqrt(r * r + 1);
-  TAP_OK(lr_cell_margin(m, 0, &margin) == 1);
+  TAP_OK(lr_guard_cell_margin(m, 0, &margin) == 1);
   tap_close(margin, fmax(convex, star), 1e-12, "2 x 1 rectangle: the larger of the convex and star-shaped bounds");
   lr_mesh_free(m);
   const double bowtie[8] = {0, 0, 1, 1, 1, 0, 0, 1};
   m = one_cell(bowtie, 4);
-  TAP_OK(lr_cell_margin(m, 0, &margin) == 0);
+  TAP_OK(lr_guard_cell_margin(m, 0, &margin) == 0);
   tap_close(margin, 0, 0, "bow tie: no margin");
   lr_mesh_free(m);
   const double cw[8] = {0, 0, 0, 1, 1, 1, 1, 0};
   m = one_cell(cw, 4);
-  TAP_OK(lr_cell_margin(m, 0, &margin) == 0); /* clockwise: negative area */
+  TAP_OK(lr_guard_cell_margin(m, 0, &margin) == 0); /* clockwise: negative area */
   lr_mesh_free(m);
   return tap_done();
 }

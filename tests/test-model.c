@@ -20,12 +20,12 @@ static void test_relaxation(void)
   lr_sim *s = lr_sim_alloc(&p, 4, &err);
   lr_mechanics mech = lr_sim_mechanics(s);
   shake(s, 0.3);
-  double e0 = lr_energy(s->mesh, &mech), prev = e0;
+  double e0 = lr_forces_energy(s->mesh, &mech), prev = e0;
   int monotone = 1, skipped = 0;
   long t1s = 0, held = 0;
   for (int k = 0; k < 2000; k++) {
     lr_sim_step(s, &err);
-    double e = lr_energy(s->mesh, &mech);
+    double e = lr_forces_energy(s->mesh, &mech);
     long now = s->count.n_t1[0] + s->count.n_t1[1] + s->count.n_t1[2] + s->count.n_t1[3] + s->count.n_t1[4] + s->count.holes_closed;
     /* a T1 is a jump between two energy landscapes, and a step the fold guard held back is
        constrained: neither is a step of the gradient flow */
@@ -197,7 +197,7 @@ static void test_long_run(int rough)
         printf("# t = %g: %s\n", s->t, err.msg);
         ok = 0;
       }
-      lr_friction_weights(s->mesh, w); /* the updated weights against a fresh computation */
+      lr_forces_friction_weights(s->mesh, w); /* the updated weights against a fresh computation */
       for (int v = 0; v < s->mesh->nv; v++)
         weights_ok &= lr_mesh_vertex_free(s->mesh, v) || w[v] == s->w[v];
     }
@@ -372,7 +372,7 @@ static void test_stale_margins(int one_push)
   lr_error err;
   int c = m->nc / 2, v = m->cv[(size_t)c * LR_MESH_MAXV];
   double margin;
-  lr_cell_margin(m, c, &margin);
+  lr_guard_cell_margin(m, c, &margin);
   s->guard.margin[c] = margin; /* taken now, kept unless checked */
   double cx, cy;
   lr_mesh_center(m, c, &cx, &cy);
@@ -406,7 +406,7 @@ static void test_margins_after_t1(void)
   lr_mesh *m = s->mesh;
   lr_error err;
   int k = 0;
-  while (m->e[k].right < 0 || lr_vertex_on_edge(m, m->e[k].a) || lr_vertex_on_edge(m, m->e[k].b))
+  while (m->e[k].right < 0 || lr_mesh_vertex_on_edge(m, m->e[k].a) || lr_mesh_vertex_on_edge(m, m->e[k].b))
     k++; /* a bulk edge */
   int a = m->e[k].a, b = m->e[k].b, cells[2] = {m->e[k].left, m->e[k].right};
   double mx = 0.5 * (m->x[2 * a] + m->x[2 * b]), my = 0.5 * (m->x[2 * a + 1] + m->x[2 * b + 1]);
@@ -416,7 +416,7 @@ static void test_margins_after_t1(void)
   }
   lr_sim_velocities(s, &err); /* edge lengths of the shrunk mesh */
   for (int j = 0; j < 2; j++)
-    lr_cell_margin(m, cells[j], &s->guard.margin[cells[j]]);
+    lr_guard_cell_margin(m, cells[j], &s->guard.margin[cells[j]]);
   int valid_before = s->guard.margin[cells[0]] > 0 && s->guard.margin[cells[1]] > 0;
   long t1s = s->count.n_t1[0];
   lr_remodel(s, 0);
@@ -446,7 +446,7 @@ static void test_lists_after_bulk_t1(void)
   for (int step = 0; step < 4000; step++) /* 2 h: the two tissues press together at the neck */
     lr_sim_step(s, &err);
   int k = 0;
-  while (m->e[k].right < 0 || lr_vertex_on_edge(m, m->e[k].a) || lr_vertex_on_edge(m, m->e[k].b))
+  while (m->e[k].right < 0 || lr_mesh_vertex_on_edge(m, m->e[k].a) || lr_mesh_vertex_on_edge(m, m->e[k].b))
     k++; /* a bulk edge, shrunk to 5% so that it flips */
   int a = m->e[k].a, b = m->e[k].b;
   double mx = 0.5 * (m->x[2 * a] + m->x[2 * b]), my = 0.5 * (m->x[2 * a + 1] + m->x[2 * b + 1]);
@@ -465,8 +465,8 @@ static void test_lists_after_bulk_t1(void)
   double *f = calloc(n2, sizeof *f), *g = calloc(n2, sizeof *g);
   lr_force_work fresh = {0};
   lr_mechanics mech = lr_sim_mechanics(s);
-  lr_forces(m, &mech, &s->fw, f, s->pol, 32.9); /* the kept confinement list */
-  lr_forces(m, &mech, &fresh, g, s->pol, 32.9);
+  lr_forces_compute(m, &mech, &s->fw, f, s->pol, 32.9); /* the kept confinement list */
+  lr_forces_compute(m, &mech, &fresh, g, s->pol, 32.9);
   int same_forces = memcmp(f, g, n2 * sizeof *f) == 0 && !s->fw.stale;
   lr_contact kept = s->contact, built = {.delta = kept.delta, .k = kept.k, .max_move = kept.max_move,
                                          .skin = kept.skin};

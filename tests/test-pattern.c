@@ -118,7 +118,7 @@ static void test_margin(void)
     m->cn[0] = n;
     double margin;
     int simple = lr_mesh_cell_valid(m, 0), convex = 1;
-    wrong += lr_cell_margin(m, 0, &margin) != simple;
+    wrong += lr_guard_cell_margin(m, 0, &margin) != simple;
     for (int j = 0; j < n; j++) {
       const double *p = m->x + 2 * j, *q = m->x + 2 * ((j + 1) % n), *o = m->x + 2 * ((j + 2) % n);
       convex &= (q[0] - p[0]) * (o[1] - q[1]) - (q[1] - p[1]) * (o[0] - q[0]) > 0;

@@ -40,7 +40,7 @@ static void test_stiffest_rate(void)
   s.a0 = &a0; /* the mechanics from the parameters: P0 = 6 r, only K_A and K_P */
   s.p.cell_area_um2 = 1, s.p.shape_index = 6 * r, s.p.k_area = k_a, s.p.k_perimeter = k_p;
   s.p.edge_tension = s.p.k_confine = s.p.k_spread = s.p.k_short_edge = 0;
-  lr_friction_weights(m, w);
+  lr_forces_friction_weights(m, w);
   const double etas[2] = {0, 0.2};
   for (int k = 0; k < 2; k++) {
     s.p.xi = 1, s.p.eta = etas[k];
@@ -48,7 +48,7 @@ static void test_stiffest_rate(void)
     char name[128];
     snprintf(name, sizeof name, "stiffest rate of a regular hexagon, %s: (3/4 K_A r^2 + K_P) 6 / (xi/6 + eta)", k ? "wet" : "dry");
     double got = NAN;
-    lr_stiffest_rate(&s, 50, &got, NULL);
+    lr_stiffness_rate(&s, 50, &got, NULL);
     tap_close(got / want, 1, 1e-6, name);
   }
   lr_mesh_free(m);
@@ -71,7 +71,7 @@ static void test_stiffest_rate_dense(void)
     return;
   for (int c = 0; c < m->nc; c++)
     a0[c] = 1.1 * lr_mesh_area(m, c), perimeter += lr_mesh_perimeter(m, c) / m->nc;
-  lr_friction_weights(m, w);
+  lr_forces_friction_weights(m, w);
   s.mesh = m, s.w = w;
   s.a0 = a0; /* P0 = 3 times the mean perimeter: a fluid tissue; only K_A and K_P */
   s.p.cell_area_um2 = 1, s.p.shape_index = 3 * perimeter, s.p.k_area = 0.3, s.p.k_perimeter = 20;
@@ -86,14 +86,14 @@ static void test_stiffest_rate_dense(void)
   lr_force_work fw = {0};
   for (int j = 0; j < n2; j++) { /* column j of H */
     m->x[j] = x[j] + 1e-5;
-    lr_forces(m, &mech, &fw, fp, NULL, 0);
+    lr_forces_compute(m, &mech, &fw, fp, NULL, 0);
     m->x[j] = x[j] - 1e-5;
-    lr_forces(m, &mech, &fw, fm, NULL, 0);
+    lr_forces_compute(m, &mech, &fw, fm, NULL, 0);
     m->x[j] = x[j];
     for (int i = 0; i < n2; i++)
       gsl_matrix_set(h, i, j, -(fp[i] - fm[i]) / 2e-5);
   }
-  lr_forces(m, &mech, &fw, fp, NULL, 0); /* edge units at the positions */
+  lr_forces_compute(m, &mech, &fw, fp, NULL, 0); /* edge units at the positions */
   int fluid = 0;
   for (int k = 0; k < 2; k++) {
     double eta = k ? 0.2 : 0;
@@ -119,7 +119,7 @@ static void test_stiffest_rate_dense(void)
     fluid += -bottom > top;
     s.p.xi = 1, s.p.eta = eta;
     double got = NAN;
-    lr_stiffest_rate(&s, 2000, &got, NULL);
+    lr_stiffness_rate(&s, 2000, &got, NULL);
     printf("# %s: largest rate %.6g /h, most negative %.6g; power iteration %.6g\n", k ? "wet" : "dry", top, bottom, got);
     char name[128];
     snprintf(name, sizeof name, "stiffest rate = largest eigenvalue of the dense problem (GSL), %s", k ? "wet" : "dry");
@@ -145,7 +145,7 @@ static void test_stiffest_rate_keeps_run(void)
     if (k == 200)
     {
       double rate;
-      st |= lr_stiffest_rate(b, 20, &rate, &err) || isnan(rate);
+      st |= lr_stiffness_rate(b, 20, &rate, &err) || isnan(rate);
     }
   }
   tap_ok(!st && a->mesh->nv == b->mesh->nv &&
@@ -165,7 +165,7 @@ static void test_beyond_stability(void)
   lr_mesh *m = s->mesh;
   s->p.v_a_um_per_h = 0, s->p.mu_a_per_h = 0; /* passive from here on */
   double lambda = NAN;
-  lr_stiffest_rate(s, 400, &lambda, NULL);
+  lr_stiffness_rate(s, 400, &lambda, NULL);
   double dt = 2.5 / lambda;
   printf("# dry double ring after the relaxation: lambda_max = %.0f /h, dt = %.6f h\n", lambda, dt);
   size_t n2 = 2 * (size_t)m->nv;
@@ -178,8 +178,8 @@ static void test_beyond_stability(void)
   int k = 0;
   for (; k < 200 && !(end > 1e3 * start); k++) {
     memcpy(m->x, x, n2 * sizeof *x);
-    lr_forces(m, &mech, &fw, f, NULL, 0);
-    lr_velocity_dry(m, s->w, s->p.xi, f, v);
+    lr_forces_compute(m, &mech, &fw, f, NULL, 0);
+    lr_dissipation_velocity_dry(m, s->w, s->p.xi, f, v);
     if (k == 0)
       start = rms_speed(m, v);
     end = rms_speed(m, v);
@@ -191,7 +191,7 @@ static void test_beyond_stability(void)
   memcpy(m->x, x0, n2 * sizeof *x0); /* the relaxed tissue again */
   lr_error err;
   s->p.dt_h = dt;
-  double e0 = lr_energy(m, &mech);
+  double e0 = lr_forces_energy(m, &mech);
   int st = lr_sim_velocities(s, &err);
   start = rms_speed(m, s->v);
   for (k = 0; k < 400 && !st; k++)
@@ -199,7 +199,7 @@ static void test_beyond_stability(void)
   st = st ? st : lr_sim_velocities(s, &err);
   end = rms_speed(m, s->v);
   printf("# rheo-sim's steps: rms vertex speed %.3g -> %.3g um/h in 400 steps, %ld substeps\n", start, end, s->count.substeps);
-  double e1 = lr_energy(m, &mech);
+  double e1 = lr_forces_energy(m, &mech);
   printf("# energy %.6g -> %.6g\n", e0, e1);
   tap_ok(!st && end < start && e1 < e0, "and the simulator's steps relax the tissue (its speed and energy fall)");
   lr_force_work_free(&fw);

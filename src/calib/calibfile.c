@@ -78,11 +78,11 @@ static int calibration_key(parse_ctx *p, const char *name, const char *value)
 static int parameter_key(parse_ctx *p, const char *name, const char *value)
 {
   lr_calibration *c = p->c;
-  const lr_param_key *k = lr_param_find(name);
+  const lr_param_key *k = lr_params_find(name);
   double x[3];
   int n = numbers(value, ':', x, 3);
   if (!k) {
-    const char *near = lr_param_nearest(name);
+    const char *near = lr_params_nearest(name);
     return fail(p, "key '%s': unknown parameter key%s%s%s", name, near ? " (did you mean '" : "", near ? near : "",
                 near ? "'?)" : "");
   }

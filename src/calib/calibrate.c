@@ -108,7 +108,7 @@ static void score(const lr_target *t, const lr_sweep_result *res, int n, lr_targ
         out->p = fc.p_fisher;
     }
   } else {
-    out->mean = m ? lr_mean(x, m) : NAN, out->sd = lr_sd(x, m), out->n = (double)m;
+    out->mean = m ? lr_describe_mean(x, m) : NAN, out->sd = lr_describe_sd(x, m), out->n = (double)m;
     if (m >= 2) {
       double se = sqrt(t->sd * t->sd / t->n + out->sd * out->sd / m);
       out->z = (out->mean - t->mean) / (se > 0 ? se : 1e-12);

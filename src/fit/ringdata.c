@@ -102,7 +102,7 @@ void lr_ringfit_print(FILE *fp, const lr_ringfit *f, const lr_ringfit_options *o
     const lr_ringfit_param *p = &f->p[j];
     fputs(p->name, fp);
     lr_fprint_fields(fp, (double[5]){p->estimate, p->se, p->ci_low, p->ci_high, o->level}, 5);
-    fprintf(fp, "\t%s\n", lr_ci_method_name(o->method));
+    fprintf(fp, "\t%s\n", lr_ringfit_ci_method_name(o->method));
   }
 }
 

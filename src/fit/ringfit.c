@@ -17,7 +17,7 @@
 #define B_MIN 1e-6
 #define B_MAX 1.0
 
-const char *lr_ci_method_name(lr_ci_method m)
+const char *lr_ringfit_ci_method_name(lr_ci_method m)
 {
   static const char *names[] = {"wald", "profile", "bootstrap"};
   return names[m];
@@ -132,7 +132,7 @@ static double median_of(const double *x, size_t n)
   if (!t)
     return NAN;
   memcpy(t, x, n * sizeof *t);
-  double m = lr_median_inplace(t, n);
+  double m = lr_describe_median_inplace(t, n);
   free(t);
   return m;
 }

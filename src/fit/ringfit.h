@@ -10,7 +10,7 @@
 
 typedef enum { LR_CI_WALD, LR_CI_PROFILE, LR_CI_BOOTSTRAP } lr_ci_method;
 
-const char *lr_ci_method_name(lr_ci_method m);
+const char *lr_ringfit_ci_method_name(lr_ci_method m);
 
 typedef struct {
   double level;         /* confidence level, e.g. 0.80 (the paper's bands) */

@@ -240,7 +240,7 @@ void lr_analysis_summary(const lr_analysis *a, double *v)
 
 const char *lr_analysis_mode_text(const lr_analysis *a)
 {
-  return a->has_mode ? lr_mode_name(a->mode) : a->no_rings ? "-" : a->geometry;
+  return a->has_mode ? lr_kin_mode_name(a->mode) : a->no_rings ? "-" : a->geometry;
 }
 
 int lr_analysis_store(const char *path, const lr_analysis *a, lr_error *err)

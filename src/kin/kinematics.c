@@ -78,7 +78,7 @@ double lr_kin_slope(const double *x, const double *y, size_t n, int intercept, d
   return slope;
 }
 
-const char *lr_mode_name(lr_mode m)
+const char *lr_kin_mode_name(lr_mode m)
 {
   static const char *names[] = {"ODR", "SDR", "unstable", "oscillating"};
   return names[m];

@@ -47,7 +47,7 @@ int lr_kin_window(const double *time, int nf, double from, double to, int *f0, i
 
 typedef enum { LR_MODE_ODR, LR_MODE_SDR, LR_MODE_UNSTABLE, LR_MODE_OSCILLATING } lr_mode;
 
-const char *lr_mode_name(lr_mode m);
+const char *lr_kin_mode_name(lr_mode m);
 
 /* The mode of a double ring from its rings' angular velocities w0, w1 over n frames of the
    window. Rule: a ring is stable when at least 80% of the frames share the sign of its mean;

@@ -47,9 +47,16 @@ int lr_mesh_reserve(lr_mesh *m, int extra);
 /* 1 when vertex slot v is unused. */
 static inline int lr_mesh_vertex_free(const lr_mesh *m, int v) { return m->vf[3 * v] == LR_FREE; }
 
+/* 1 when vertex v lies on the tissue edge (one of its faces is the exterior). */
+static inline int lr_mesh_vertex_on_edge(const lr_mesh *m, int v)
+{
+  const int *f = m->vf + 3 * v;
+  return (f[0] == LR_OUT) | (f[1] == LR_OUT) | (f[2] == LR_OUT);
+}
+
 /* (b - a) x (p - a), twice the signed area of the triangle a b p: > 0 when p lies left of
    a -> b. */
-static inline double lr_orient(const double *a, const double *b, const double *p)
+static inline double lr_mesh_orient(const double *a, const double *b, const double *p)
 {
   return (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]);
 }

@@ -9,8 +9,8 @@
 /* 1 when segments pq and rs cross at a point interior to both (or touch collinearly). */
 static int segments_cross(const double *p, const double *q, const double *r, const double *s)
 {
-  double d1 = lr_orient(r, s, p), d2 = lr_orient(r, s, q);
-  double d3 = lr_orient(p, q, r), d4 = lr_orient(p, q, s);
+  double d1 = lr_mesh_orient(r, s, p), d2 = lr_mesh_orient(r, s, q);
+  double d3 = lr_mesh_orient(p, q, r), d4 = lr_mesh_orient(p, q, s);
   return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0 && d2 != 0 && d3 != 0 &&
          d4 != 0;
 }

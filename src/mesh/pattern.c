@@ -7,7 +7,7 @@
 #include <math.h>
 #include <stdlib.h>
 
-const char *lr_geometry_name(lr_geometry g)
+const char *lr_pattern_geometry_name(lr_geometry g)
 {
   static const char *names[] = {"single", "concentric", "double", "disk"};
   return names[g];

@@ -24,7 +24,7 @@ typedef struct {
   double fillet; /* double ring: smooth-min radius rounding the neck between the rings (um) */
 } lr_pattern;
 
-const char *lr_geometry_name(lr_geometry g);
+const char *lr_pattern_geometry_name(lr_geometry g);
 
 /* The domain a vertex of ring `ring` is confined to: the union of both rings for the double
    ring (one tissue; its distance is the polynomial smooth minimum of the two rings' distances

@@ -244,7 +244,7 @@ lr_t1_refusal lr_topo_zip(lr_mesh *m, int v, int p, int q, double new_length, lr
   if (m->cn[A] >= LR_MESH_MAXV || m->cn[B] >= LR_MESH_MAXV || m->cn[C] + 3 > LR_MESH_MAXV)
     return LR_T1_FULL;
   const double *xp = m->x + 2 * p, *xq = m->x + 2 * q, *xv = m->x + 2 * v;
-  if (!(lr_orient(xp, xq, xv) < 0))
+  if (!(lr_mesh_orient(xp, xq, xv) < 0))
     return LR_T1_INVALID; /* v is not on the exterior side of the edge */
   double ex = xq[0] - xp[0], ey = xq[1] - xp[1], len = hypot(ex, ey);
   double s = ((xv[0] - xp[0]) * ex + (xv[1] - xp[1]) * ey) / (len * len);
@@ -322,7 +322,7 @@ lr_t1_refusal lr_topo_close_hole(lr_mesh *m, int a, int b, int c)
     return LR_T1_INVALID; /* not three tissue-edge edges */
   if (X == Y || Y == Z || Z == X)
     return LR_T1_ADJACENT;
-  if (!(lr_orient(m->x + 2 * a, m->x + 2 * b, m->x + 2 * c) < 0))
+  if (!(lr_mesh_orient(m->x + 2 * a, m->x + 2 * b, m->x + 2 * c) < 0))
     return LR_T1_INVALID; /* counter-clockwise: the outline of a three-cell tissue, not a hole */
   if (m->cn[X] < 4 || m->cn[Y] < 4 || m->cn[Z] < 4)
     return LR_T1_TRIANGLE;

@@ -107,7 +107,7 @@ static int build(lr_contact *c, const lr_mesh *m, double cut)
     for (int it = c->head[bin]; it >= 0; it = c->next[it]) {
       const lr_edge *e = &m->e[c->item[it]];
       double s, dx, dy;
-      if (e->a != v && e->b != v && lr_point_segment(p, m->x + 2 * e->a, m->x + 2 * e->b, &s, &dx, &dy) < cut &&
+      if (e->a != v && e->b != v && lr_contact_point_segment(p, m->x + 2 * e->a, m->x + 2 * e->b, &s, &dx, &dy) < cut &&
           push_pair(c, v, e->a, e->b))
         return LR_ENOMEM;
     }
@@ -156,7 +156,7 @@ int lr_contact_forces(lr_contact *c, const lr_mesh *m, double *f, double *energy
   double energy = 0;
   for (int i = 0; i < c->npairs; i++) {
     int v = c->pairs[3 * i], a = c->pairs[3 * i + 1], b = c->pairs[3 * i + 2];
-    double s, dx, dy, d = lr_point_segment(m->x + 2 * v, m->x + 2 * a, m->x + 2 * b, &s, &dx, &dy);
+    double s, dx, dy, d = lr_contact_point_segment(m->x + 2 * v, m->x + 2 * a, m->x + 2 * b, &s, &dx, &dy);
     if (d >= c->delta || d == 0)
       continue;
     /* E = K/2 (delta - d)^2: the vertex is pushed along (p - q)/d, the edge's ends back by
@@ -180,7 +180,7 @@ int lr_contact_crossing(const lr_contact *c, const lr_mesh *m, const double *x_o
     const double *p = m->x + 2 * v, *p0 = x_old + 2 * v;
     const double *a = m->x + 2 * ea, *b = m->x + 2 * eb;
     const double *a0 = x_old + 2 * ea, *b0 = x_old + 2 * eb;
-    double s0 = lr_orient(a0, b0, p0), s1 = lr_orient(a, b, p);
+    double s0 = lr_mesh_orient(a0, b0, p0), s1 = lr_mesh_orient(a, b, p);
     if ((s0 > 0) == (s1 > 0))
       continue;
     /* the side changed: a crossing if the vertex lies within the edge's span */

@@ -31,7 +31,7 @@ typedef struct {
 
 /* Distance from p to the segment a-b; *s in [0, 1] is the closest point's position along it and
    (dx, dy) = p minus that point. */
-static inline double lr_point_segment(const double *p, const double *a, const double *b, double *s,
+static inline double lr_contact_point_segment(const double *p, const double *a, const double *b, double *s,
                                       double *dx, double *dy)
 {
   double ex = b[0] - a[0], ey = b[1] - a[1], l2 = ex * ex + ey * ey;

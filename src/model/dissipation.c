@@ -32,7 +32,7 @@ static double add_edges(const lr_mesh *m, const double *t, double eta, const dou
   return sum;
 }
 
-void lr_velocity_dry(const lr_mesh *m, const double *w, double xi, const double *f, double *v)
+void lr_dissipation_velocity_dry(const lr_mesh *m, const double *w, double xi, const double *f, double *v)
 {
   for (int i = 0; i < m->nv; i++) {
     double g = 1 / (xi * w[i]);
@@ -41,7 +41,7 @@ void lr_velocity_dry(const lr_mesh *m, const double *w, double xi, const double 
   }
 }
 
-void lr_viscous_force(const lr_mesh *m, double eta, const double *v, double *out)
+void lr_dissipation_viscous_force(const lr_mesh *m, double eta, const double *v, double *out)
 {
   memset(out, 0, (size_t)m->nv * 2 * sizeof *out);
   for (int k = 0; k < m->ne; k++) {
@@ -233,7 +233,7 @@ static int conjugate_gradients(lr_wet_solver *s, const lr_mesh *m, const double 
   return it;
 }
 
-int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const double *w, double xi,
+int lr_dissipation_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const double *w, double xi,
                     double eta, const double *f, double tol, double *v)
 {
   if (reserve(s, m))

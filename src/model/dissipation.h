@@ -33,19 +33,19 @@ typedef struct {
 void lr_wet_solver_free(lr_wet_solver *s);
 
 /* Dry: v_i = F_i / (xi w_i). */
-void lr_velocity_dry(const lr_mesh *m, const double *w, double xi, const double *f, double *v);
+void lr_dissipation_velocity_dry(const lr_mesh *m, const double *w, double xi, const double *f, double *v);
 
 /* Wet: solves A v = f with A = diag(xi w_i) + eta L_t to relative residual tol, t (2 ne) the
-   unit vectors of the edges m->e (as lr_forces leaves them), v holding the initial guess on
+   unit vectors of the edges m->e (as lr_forces_compute leaves them), v holding the initial guess on
    entry. Where the guess's residual is large at a few vertices (after a topological change),
    block Gauss-Seidel relaxes them locally before CG. The block-Jacobi preconditioner is kept
    for LR_WET_REFRESH solves (s->stale forces a new one, and a new vertex-edge incidence; set it
    after a topological change). Returns 0, LR_ENOMEM, or LR_ENUM when CG does
    not converge in 10 nv iterations. */
-int lr_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const double *w, double xi,
+int lr_dissipation_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const double *w, double xi,
                     double eta, const double *f, double tol, double *v);
 
 /* The viscous force on each vertex, eta sum_j t_ij (t_ij . (v_j - v_i)) (for tests). */
-void lr_viscous_force(const lr_mesh *m, double eta, const double *v, double *out);
+void lr_dissipation_viscous_force(const lr_mesh *m, double eta, const double *v, double *out);
 
 #endif

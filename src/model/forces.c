@@ -10,7 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-double lr_energy(const lr_mesh *m, const lr_mechanics *k)
+double lr_forces_energy(const lr_mesh *m, const lr_mechanics *k)
 {
   double e = 0;
   for (int c = 0; c < m->nc; c++) {
@@ -31,7 +31,7 @@ double lr_energy(const lr_mesh *m, const lr_mechanics *k)
     double gx, gy, d = lr_pattern_distance(k->pattern, lr_mesh_vertex_ring(m, v), m->x[2 * v], m->x[2 * v + 1], &gx, &gy);
     if (d > 0)
       e += 0.5 * k->k_confine * d * d;
-    else if (lr_vertex_on_edge(m, v))
+    else if (lr_mesh_vertex_on_edge(m, v))
       e += 0.5 * k->k_spread * d * d;
   }
   return e;
@@ -70,14 +70,14 @@ static void list_confined(lr_force_work *w, const lr_mesh *m)
   int *c = w->confined, ne = 0, back = w->cap_v;
   for (int v = 0; v < m->nv; v++)
     if (!lr_mesh_vertex_free(m, v)) {
-      int *slot = c + 2 * (lr_vertex_on_edge(m, v) ? ne++ : --back);
+      int *slot = c + 2 * (lr_mesh_vertex_on_edge(m, v) ? ne++ : --back);
       slot[0] = v, slot[1] = lr_mesh_vertex_ring(m, v);
     }
   memmove(c + 2 * ne, c + 2 * back, 2 * (size_t)(w->cap_v - back) * sizeof *c);
   w->n_edge = ne, w->n_listed = ne + w->cap_v - back, w->listed = m, w->stale = 0;
 }
 
-int lr_forces(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w, double *f,
+int lr_forces_compute(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w, double *f,
               const double *pol, double f_a)
 {
   if (reserve(w, m))
@@ -152,13 +152,13 @@ static double vertex_weight(const lr_mesh *m, int v)
   return w;
 }
 
-void lr_friction_weights(const lr_mesh *m, double *w)
+void lr_forces_friction_weights(const lr_mesh *m, double *w)
 {
   for (int v = 0; v < m->nv; v++)
     w[v] = vertex_weight(m, v);
 }
 
-void lr_friction_weights_update(const lr_mesh *m, const char *changed, double *w)
+void lr_forces_friction_weights_update(const lr_mesh *m, const char *changed, double *w)
 {
   for (int c = 0; c < m->nc; c++)
     if (changed[c])

@@ -19,15 +19,8 @@ typedef struct {
   double k_short, l_short; /* E = k_short/2 (l_short - l)^2 for an edge shorter than l_short */
 } lr_mechanics;
 
-/* 1 when vertex v lies on the tissue edge (one of its faces is the exterior). */
-static inline int lr_vertex_on_edge(const lr_mesh *m, int v)
-{
-  const int *f = m->vf + 3 * v;
-  return (f[0] == LR_OUT) | (f[1] == LR_OUT) | (f[2] == LR_OUT);
-}
-
 /* Total energy. */
-double lr_energy(const lr_mesh *m, const lr_mechanics *k);
+double lr_forces_energy(const lr_mesh *m, const lr_mechanics *k);
 
 /* Per-cell and per-edge results of the last force evaluation, kept for the wet solve (edge
    units), the T1 pass (edge lengths) and the blow-up check (areas); grown as the mesh needs. */
@@ -57,17 +50,17 @@ void lr_force_work_free(lr_force_work *w);
    (2 nc), shared equally among its n_J vertices (F_a / n_J each). The edges of m->e must be
    current, and w->stale set since the tissue edge or the unused slots last changed (a work
    first used, or used with another mesh, is built afresh). Returns 0 or LR_ENOMEM. */
-int lr_forces(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w, double *f,
+int lr_forces_compute(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w, double *f,
               const double *pol, double f_a);
 
 /* Friction weight of each vertex, w_i = sum_{J ni i} 1 / n_J: a cell's friction xi is shared
    among its vertices like its traction, so a uniformly polarised free tissue moves at exactly
    v_a = F_a / xi. */
-void lr_friction_weights(const lr_mesh *m, double *w);
+void lr_forces_friction_weights(const lr_mesh *m, double *w);
 
 /* The same for the vertices of the cells marked in changed (nc flags) after a topological
    change: a vertex that left or joined a cell is a vertex of a changed cell; a freed slot keeps
    a positive weight and feels no force. */
-void lr_friction_weights_update(const lr_mesh *m, const char *changed, double *w);
+void lr_forces_friction_weights_update(const lr_mesh *m, const char *changed, double *w);
 
 #endif

@@ -6,7 +6,7 @@
 #include <math.h>
 #include <string.h>
 
-int lr_cell_margin(const lr_mesh *m, int c, double *margin)
+int lr_guard_cell_margin(const lr_mesh *m, int c, double *margin)
 {
   const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
   int n = m->cn[c], crossings = 0;
@@ -93,7 +93,7 @@ int lr_guard_folds(lr_sim *s, lr_error *err)
     }
     for (int i = 0; i < nlist; i++) {
       int c = list[i];
-      if (lr_cell_margin(m, c, &s->guard.margin[c]))
+      if (lr_guard_cell_margin(m, c, &s->guard.margin[c]))
         continue;
       /* the first passes halve the move of the cell's vertices (a short step may be valid and
          lets a squeezed cell go on deforming); then they are held */

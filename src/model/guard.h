@@ -22,6 +22,6 @@ int lr_guard_folds(lr_sim *s, lr_error *err);
    4 d L + 4 d^2 = the smallest turn a_j x a_{j+1} over consecutive edge vectors (convex; L the
    longest edge) and d with d^2 + 2 R d = the smallest (p - k) x (q - k) over its edges
    (star-shaped; R the farthest vertex from k); 0 for any other cell. */
-int lr_cell_margin(const lr_mesh *m, int c, double *margin);
+int lr_guard_cell_margin(const lr_mesh *m, int c, double *margin);
 
 #endif

@@ -58,7 +58,7 @@ const lr_param_key lr_param_keys[] = {
 };
 const int lr_param_nkeys = sizeof lr_param_keys / sizeof lr_param_keys[0];
 
-const lr_param_key *lr_param_find(const char *name)
+const lr_param_key *lr_params_find(const char *name)
 {
   for (int k = 0; k < lr_param_nkeys; k++)
     if (strcmp(lr_param_keys[k].name, name) == 0)
@@ -161,7 +161,7 @@ static int edit_distance(const char *a, const char *b)
   return row[m];
 }
 
-const char *lr_param_nearest(const char *name)
+const char *lr_params_nearest(const char *name)
 {
   int limit = (int)strlen(name) / 3 > 2 ? (int)strlen(name) / 3 : 2, best = limit + 1;
   const char *found = NULL;

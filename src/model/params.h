@@ -72,11 +72,11 @@ extern const lr_param_key lr_param_keys[];
 extern const int lr_param_nkeys;
 
 /* Finds a key; NULL when unknown. */
-const lr_param_key *lr_param_find(const char *name);
+const lr_param_key *lr_params_find(const char *name);
 
 /* The key nearest to an unknown name (edit distance at most a third of its length, at least
    2), for a "did you mean" hint; NULL when none is that near. */
-const char *lr_param_nearest(const char *name);
+const char *lr_params_nearest(const char *name);
 
 /* Checks relations between keys (r_in < r_out, t_out >= dt, ...); message in err. */
 int lr_params_check(const lr_params *p, lr_error *err);

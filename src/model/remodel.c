@@ -143,10 +143,10 @@ static int do_zips(lr_sim *s, int *changed)
   for (int i = 0; i < c->npairs; i++) {
     const int *pair = c->pairs + 3 * i;
     int v = pair[0], a = pair[1], b = pair[2];
-    if (!lr_vertex_on_edge(m, v))
+    if (!lr_mesh_vertex_on_edge(m, v))
       continue;
     double t, dx, dy;
-    if (lr_point_segment(m->x + 2 * v, m->x + 2 * a, m->x + 2 * b, &t, &dx, &dy) >= reach)
+    if (lr_contact_point_segment(m->x + 2 * v, m->x + 2 * a, m->x + 2 * b, &t, &dx, &dy) >= reach)
       continue;
     int left = lr_mesh_edge_face(m, a, b); /* a -> b is still an edge-edge: no zip changed it */
     if (left < 0 || lr_mesh_edge_face(m, b, a) != LR_OUT)
@@ -284,7 +284,7 @@ int lr_remodel(lr_sim *s, double moved)
   if (closed && lr_mesh_update_cells(m, s->remodel.touched))
     return LR_ENOMEM;
   if (changed | closed) {
-    lr_friction_weights_update(m, s->remodel.touched, s->w);
+    lr_forces_friction_weights_update(m, s->remodel.touched, s->w);
     for (int c = 0; c < m->nc; c++) /* a changed cell's margin no longer holds */
       if (s->remodel.touched[c])
         s->guard.margin[c] = -INFINITY;

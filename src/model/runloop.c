@@ -35,7 +35,7 @@ int lr_sim_run(lr_sim *s, const lr_run_hooks *h, lr_error *err)
   }
   /* how close dt came to explicit Euler's limit, at the end (100 power iterations: within ~1%) */
   if (!st)
-    st = lr_stiffest_rate(s, 100, &s->stiffest_rate, err);
+    st = lr_stiffness_rate(s, 100, &s->stiffest_rate, err);
   return st;
 }
 

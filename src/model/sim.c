@@ -56,7 +56,7 @@ int lr_sim_velocities(lr_sim *s, lr_error *err)
 {
   lr_mesh *m = s->mesh;
   lr_mechanics k = lr_sim_mechanics(s);
-  if (lr_forces(m, &k, &s->fw, s->f, s->active ? s->pol : NULL, s->p.xi * s->p.v_a_um_per_h))
+  if (lr_forces_compute(m, &k, &s->fw, s->f, s->active ? s->pol : NULL, s->p.xi * s->p.v_a_um_per_h))
     return lr_error_set(err, LR_ENOMEM, "out of memory");
   const double *shape = s->fw.shape;
   for (int c = 0; c < m->nc; c++)
@@ -75,7 +75,7 @@ int lr_sim_velocities(lr_sim *s, lr_error *err)
     for (int i = 0; i < m->nv; i++)
       lr_v2_set(guess, i, 3 * (lr_v2_get(s->v, i) - lr_v2_get(s->integ.v_prev, i)) + lr_v2_get(guess, i));
     s->integ.v_prev2 = s->integ.v_prev, s->integ.v_prev = s->v, s->v = guess;
-    int st = lr_velocity_wet(&s->wet, m, s->fw.edge_u, s->w, s->p.xi, s->p.eta, s->f, s->p.cg_tol, s->v);
+    int st = lr_dissipation_velocity_wet(&s->wet, m, s->fw.edge_u, s->w, s->p.xi, s->p.eta, s->f, s->p.cg_tol, s->v);
     s->count.cg_iterations += s->wet.iterations;
     s->count.relaxations += s->wet.relaxed;
     if (st)
@@ -85,7 +85,7 @@ int lr_sim_velocities(lr_sim *s, lr_error *err)
   } else {
     double *oldest = s->integ.v_prev2; /* the last two evaluations are kept (oscillation test) */
     s->integ.v_prev2 = s->integ.v_prev, s->integ.v_prev = s->v, s->v = oldest;
-    lr_velocity_dry(m, s->w, s->p.xi, s->f, s->v);
+    lr_dissipation_velocity_dry(m, s->w, s->p.xi, s->f, s->v);
   }
   cell_velocities(s);
   s->evaluated = 1;
@@ -407,7 +407,7 @@ lr_sim *lr_sim_alloc(const lr_params *p, unsigned long seed, lr_error *err)
     s->one_over[k] = 1.0 / k;
   for (int v = 0; v < m->nv; v++)
     s->remodel.partner[v] = -1, s->remodel.born[v] = -INFINITY, s->remodel.edge_next[v] = -1;
-  lr_friction_weights(m, s->w);
+  lr_forces_friction_weights(m, s->w);
   s->remodel.holes_seen = 1; /* look once */
   for (int c = 0; c < m->nc; c++) {
     s->a0[c] = p->cell_area_um2 * (1 + gsl_ran_gaussian_ziggurat(s->rng, p->area_noise));

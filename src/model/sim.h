@@ -98,7 +98,7 @@ typedef struct {
   int active;       /* 0 during the passive relaxation */
   lr_sim_counts count; /* what the run did since t = 0 (read it with lr_sim_counts_of) */
   double stiffest_rate; /* 1/h, the stiffest mode's relaxation rate where the caller measured it
-                           (lr_stiffest_rate, the run file's /numerics); NaN until then */
+                           (lr_stiffness_rate, the run file's /numerics); NaN until then */
   lr_guard_state guard;
   lr_remodel_state remodel;
   lr_integrator_state integ;

@@ -20,7 +20,7 @@ static int forces_at(probe *p, double h, const double *u, double *f)
   for (int i = 0; i < 2 * m->nv; i++)
     m->x[i] = p->x[i] + h * u[i];
   lr_mechanics k = lr_sim_mechanics(p->s);
-  if (lr_forces(m, &k, &p->fw, f, NULL, 0))
+  if (lr_forces_compute(m, &k, &p->fw, f, NULL, 0))
     return LR_ENOMEM;
   return lr_contact_forces(&p->contact, m, f, NULL);
 }
@@ -75,10 +75,10 @@ static int power(probe *p, lr_wet_solver *ws, const double *t, double shift, int
     if (s->p.eta > 0) {
       memset(u, 0, n2 * sizeof *u);
       ws->stale = 1;
-      if (lr_velocity_wet(ws, m, t, s->w, s->p.xi, s->p.eta, hu, 1e-10, u) == LR_ENOMEM)
+      if (lr_dissipation_velocity_wet(ws, m, t, s->w, s->p.xi, s->p.eta, hu, 1e-10, u) == LR_ENOMEM)
         return LR_ENOMEM;
     } else
-      lr_velocity_dry(m, s->w, s->p.xi, hu, u);
+      lr_dissipation_velocity_dry(m, s->w, s->p.xi, hu, u);
     for (size_t i = 0; shift > 0 && i < n2; i++)
       u[i] += shift * fm[i];
   }
@@ -86,7 +86,7 @@ static int power(probe *p, lr_wet_solver *ws, const double *t, double shift, int
   return LR_OK;
 }
 
-int lr_stiffest_rate(lr_sim *s, int iterations, double *rate, lr_error *err)
+int lr_stiffness_rate(lr_sim *s, int iterations, double *rate, lr_error *err)
 {
   lr_mesh *m = s->mesh;
   size_t n2 = 2 * (size_t)m->nv;

@@ -13,6 +13,6 @@
    again on A^-1 H shifted by it. The positions are put back bit for bit and the
    simulation's own work (contact list, force and wet-solve state) is not touched, so a run
    that calls it keeps its bits. Puts lambda (1/h) in *rate; LR_ENOMEM when out of memory. */
-int lr_stiffest_rate(lr_sim *s, int iterations, double *rate, lr_error *err);
+int lr_stiffness_rate(lr_sim *s, int iterations, double *rate, lr_error *err);
 
 #endif

@@ -44,8 +44,8 @@ void lr_comparison_samples(lr_comparison *c, const char *quantity, const char *g
   }
   double *y = x + na;
   c->n_a = finite_values(a, na, x), c->n_b = finite_values(b, nb, y);
-  c->mean_a = c->n_a ? lr_mean(x, c->n_a) : NAN, c->sd_a = lr_sd(x, c->n_a);
-  c->mean_b = c->n_b ? lr_mean(y, c->n_b) : NAN, c->sd_b = lr_sd(y, c->n_b);
+  c->mean_a = c->n_a ? lr_describe_mean(x, c->n_a) : NAN, c->sd_a = lr_describe_sd(x, c->n_a);
+  c->mean_b = c->n_b ? lr_describe_mean(y, c->n_b) : NAN, c->sd_b = lr_describe_sd(y, c->n_b);
   lr_ttest_result t;
   lr_error e;
   if (c->n_a >= 2 && c->n_b >= 2 && !lr_ttest_samples(x, c->n_a, y, c->n_b, LR_TTEST_WELCH, 0.95, &t, &e))

@@ -129,8 +129,8 @@ static lr_summary summarise(const side *s, long corner, int bit0)
   for (int i = 0; i < s->k; i++) {
     double dm = 0, ds = 0;
     if (corner >= 0) {
-      dm = ((corner >> (bit0 + 2 * i)) & 1 ? 1 : -1) * lr_halfunit(s->mean[i]);
-      ds = ((corner >> (bit0 + 2 * i + 1)) & 1 ? 1 : -1) * lr_halfunit(s->sd[i]);
+      dm = ((corner >> (bit0 + 2 * i)) & 1 ? 1 : -1) * lr_roundoff_halfunit(s->mean[i]);
+      ds = ((corner >> (bit0 + 2 * i + 1)) & 1 ? 1 : -1) * lr_roundoff_halfunit(s->sd[i]);
     }
     parts[i] = (lr_summary){strtod(s->mean[i], NULL) + dm, strtod(s->sd[i], NULL) + ds, s->n[i]};
   }
@@ -167,7 +167,7 @@ static lr_paper_row *new_row(lr_paper_stats *s)
 static void test_verdict(const side *a, const side *b, const char *rep, const char *rel, lr_paper_row *row)
 {
   int unreported = strcmp(rep, "-") == 0;
-  double reported = unreported ? NAN : strtod(rep, NULL), h = unreported ? NAN : lr_halfunit(rep);
+  double reported = unreported ? NAN : strtod(rep, NULL), h = unreported ? NAN : lr_roundoff_halfunit(rep);
   long corners = 1L << (2 * (a->k + b->k));
   lr_ttest_kind kinds[2] = {LR_TTEST_STUDENT, LR_TTEST_WELCH};
   double p[2], lo[2], hi[2];
@@ -190,8 +190,8 @@ static void test_verdict(const side *a, const side *b, const char *rep, const ch
   } else if (strcmp(rel, "<") == 0) {
     pick = p[0] < reported ? 0 : 1;
     verdict = p[pick] < reported ? LR_VERDICT_BOUND : LR_VERDICT_NOT;
-  } else if (lr_rounds_to(p[0], rep) || lr_rounds_to(p[1], rep)) {
-    pick = lr_rounds_to(p[0], rep) ? 0 : 1;
+  } else if (lr_roundoff_matches(p[0], rep) || lr_roundoff_matches(p[1], rep)) {
+    pick = lr_roundoff_matches(p[0], rep) ? 0 : 1;
     verdict = LR_VERDICT_REPRODUCED;
   } else {
     for (int k = 1; k >= 0; k--)
@@ -234,7 +234,7 @@ static int do_tests(const tables *tb, lr_paper_stats *out, lr_error *err)
       SET(reported, "-");
     else
       SET(reported, "p %s %s", strcmp(rel, "<") == 0 ? "<" : "=", rep);
-    if (!unreported && isnan(lr_halfunit(rep)))
+    if (!unreported && isnan(lr_roundoff_halfunit(rep)))
       return lr_error_set(err, LR_EINVAL, "%s:%zu: column 'reported_p': '%s' is not a number",
                           lr_table_name(t), lr_table_line(t, i), rep);
     if (strcmp(cell(t, i, "a"), "-") == 0) {
@@ -313,7 +313,7 @@ static int do_fractions(const tables *tb, lr_paper_stats *out, lr_error *err)
       continue;
     }
     SET(reported, "%s +- %s %%", rp, rs);
-    int ok_p = lr_rounds_to(100 * f.fraction, rp), ok_s = lr_rounds_to(100 * f.sd, rs);
+    int ok_p = lr_roundoff_matches(100 * f.fraction, rp), ok_s = lr_roundoff_matches(100 * f.sd, rs);
     SET(verdict, "%s", ok_p && ok_s ? LR_VERDICT_REPRODUCED : LR_VERDICT_NOT);
     if (!ok_s) {
       size_t used = strlen(row->note);

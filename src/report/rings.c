@@ -117,7 +117,7 @@ int lr_rings_write(const lr_group_source *g, int ng, const char *out, lr_error *
         const lr_ringfit_param *q = &fit[k].p[j];
         fprintf(a.fp, "%s\t%s", g[k].name, q->name);
         lr_fprint_fields(a.fp, (double[6]){q->estimate, q->se, q->ci_low, q->ci_high, fo.level, 0}, 5);
-        fprintf(a.fp, "\t%s", lr_ci_method_name(fo.method));
+        fprintf(a.fp, "\t%s", lr_ringfit_ci_method_name(fo.method));
         lr_fprint_fields(a.fp, j == 0 ? &p[k].va : &p[k].mua, 1);
         fputc('\n', a.fp);
       }

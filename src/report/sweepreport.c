@@ -106,7 +106,7 @@ static void quantity_rows(const summary *s, double *const x[2], FILE *tsv, FILE 
     size_t n[2] = {values(s, q, modes[0], x[0]), values(s, q, modes[1], x[1])};
     double mean[2], sd[2];
     for (int m = 0; m < 2; m++)
-      mean[m] = n[m] ? lr_mean(x[m], n[m]) : NAN, sd[m] = lr_sd(x[m], n[m]);
+      mean[m] = n[m] ? lr_describe_mean(x[m], n[m]) : NAN, sd[m] = lr_describe_sd(x[m], n[m]);
     lr_ttest_result t = {.p = NAN};
     if (n[0] >= 2 && n[1] >= 2 && lr_ttest_samples(x[0], n[0], x[1], n[1], LR_TTEST_WELCH, 0.95, &t, NULL))
       t.p = NAN;
@@ -227,7 +227,7 @@ static int figure_tau(const summary *s, const char *out, lr_error *err)
   fputs("\n\n", d.fp);
   for (int m = 0; m < 2 && x; m++) {
     size_t n = values(s, 1, modes[m], x);
-    fprintf(d.fp, "%d %.10g %.10g %zu\n", m, n ? lr_mean(x, n) : NAN, lr_sd(x, n), n);
+    fprintf(d.fp, "%d %.10g %.10g %zu\n", m, n ? lr_describe_mean(x, n) : NAN, lr_describe_sd(x, n), n);
   }
   buffer_close(&d);
   free(x);
@@ -466,7 +466,7 @@ static int summary_rows(const summary *s, const paper_groups *g, const char *con
         lr_table_number(g->t, r, g->n, &theirs.n, err))
       return LR_EINVAL;
     size_t n = group_values(s, q, grp, x);
-    lr_summary ours = {n ? lr_mean(x, n) : NAN, lr_sd(x, n), (double)n};
+    lr_summary ours = {n ? lr_describe_mean(x, n) : NAN, lr_describe_sd(x, n), (double)n};
     lr_ttest_result t = {.p = NAN};
     if (n < 2 || lr_ttest_summary(&ours, &theirs, LR_TTEST_WELCH, 0.95, &t, NULL))
       t.p = NAN;

@@ -13,7 +13,7 @@ static int set_value(const lr_param_key *k, const char *value, lr_params *p, cha
   char *base = (char *)p + k->offset, *end;
   if (k->type == LR_KEY_GEOMETRY) {
     for (int g = 0; g <= LR_GEOM_DISK; g++)
-      if (strcmp(value, lr_geometry_name((lr_geometry)g)) == 0) {
+      if (strcmp(value, lr_pattern_geometry_name((lr_geometry)g)) == 0) {
         *(lr_geometry *)base = (lr_geometry)g;
         return 0;
       }
@@ -51,10 +51,10 @@ static int handler(void *user, const char *section, const char *name, const char
 {
   parse_ctx *c = user;
   (void)section;
-  const lr_param_key *k = lr_param_find(name);
+  const lr_param_key *k = lr_params_find(name);
   char why[256];
   if (!k) {
-    const char *near = lr_param_nearest(name);
+    const char *near = lr_params_nearest(name);
     if (!c->first[0])
       snprintf(c->first, sizeof c->first, "key '%s': unknown key%s%s%s", name, near ? " (did you mean '" : "",
                near ? near : "", near ? "'?)" : "");
@@ -91,8 +91,8 @@ int lr_paramfile_read(const char *path, lr_params *p, lr_error *err)
 
 int lr_paramfile_set_key(const char *key, const char *value, lr_params *p, lr_error *err)
 {
-  const lr_param_key *k = lr_param_find(key);
-  const char *near = k ? NULL : lr_param_nearest(key);
+  const lr_param_key *k = lr_params_find(key);
+  const char *near = k ? NULL : lr_params_nearest(key);
   if (!k)
     return lr_error_set(err, LR_EINVAL, "key '%s': unknown key%s%s%s", key, near ? " (did you mean '" : "",
                         near ? near : "", near ? "'?)" : "");
@@ -125,7 +125,7 @@ void lr_paramfile_format(const lr_params *p, const lr_param_key *k, char *buf, s
 {
   const char *base = (const char *)p + k->offset;
   if (k->type == LR_KEY_GEOMETRY)
-    snprintf(buf, len, "%s", lr_geometry_name(*(const lr_geometry *)base));
+    snprintf(buf, len, "%s", lr_pattern_geometry_name(*(const lr_geometry *)base));
   else if (k->type == LR_KEY_INT)
     snprintf(buf, len, "%d", *(const int *)base);
   else

@@ -176,7 +176,7 @@ lr_runfile *lr_runfile_create(const char *path, const lr_sim *s, const char *ver
   unsigned long long seed = s->seed;
   attr_string(root, "program", "rheo-sim", &bad);
   attr_string(root, "version", version, &bad);
-  attr_string(root, "geometry", lr_geometry_name(s->p.geometry), &bad);
+  attr_string(root, "geometry", lr_pattern_geometry_name(s->p.geometry), &bad);
   attr_num(root, "seed", H5T_NATIVE_ULLONG, &seed, &bad);
   attr_num(root, "complete", H5T_NATIVE_INT, &zero, &bad);
   attr_num(root, "schema_version", H5T_NATIVE_INT, &schema, &bad);
@@ -192,7 +192,7 @@ lr_runfile *lr_runfile_create(const char *path, const lr_sim *s, const char *ver
     else if (key->type == LR_KEY_INT)
       attr_num(g, key->name, H5T_NATIVE_INT, base, &bad);
     else
-      attr_string(g, key->name, lr_geometry_name(*(const lr_geometry *)base), &bad);
+      attr_string(g, key->name, lr_pattern_geometry_name(*(const lr_geometry *)base), &bad);
   }
   H5Gclose(g);
   int st = 0;

@@ -19,7 +19,7 @@ int lr_run_record_init(lr_run_record *r, const lr_sim *s, lr_error *err)
   memset(r, 0, sizeof *r);
   lr_run *run = &r->run;
   const lr_mesh *m = s->mesh;
-  snprintf(run->geometry, sizeof run->geometry, "%s", lr_geometry_name(s->p.geometry));
+  snprintf(run->geometry, sizeof run->geometry, "%s", lr_pattern_geometry_name(s->p.geometry));
   run->nv = m->nv, run->nc = m->nc, run->nr = s->pattern.nrings;
   run->cell_area = s->p.cell_area_um2;
   int nr = run->nr;

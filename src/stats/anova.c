@@ -23,8 +23,8 @@ int lr_anova_oneway(const double *const *groups, const size_t *ns, size_t k, int
       return lr_error_set(err, LR_EINVAL, "ANOVA group %zu has %zu value(s): each needs >= 2", g + 1,
                           ns[g]);
     }
-    m[g] = lr_mean(groups[g], ns[g]);
-    double sd = lr_sd(groups[g], ns[g]);
+    m[g] = lr_describe_mean(groups[g], ns[g]);
+    double sd = lr_describe_sd(groups[g], ns[g]);
     v[g] = sd * sd;
     ntot += (double)ns[g];
     grand += (double)ns[g] * m[g];

@@ -28,9 +28,9 @@ static double stat1(lr_boot_stat stat, const double *x, size_t n, double *scratc
   case LR_BOOT_MEDIAN:
     for (size_t i = 0; i < n; i++)
       scratch[i] = x[i];
-    return lr_median_inplace(scratch, n);
-  case LR_BOOT_SD: return lr_sd(x, n);
-  default: return lr_mean(x, n);
+    return lr_describe_median_inplace(scratch, n);
+  case LR_BOOT_SD: return lr_describe_sd(x, n);
+  default: return lr_describe_mean(x, n);
   }
 }
 
@@ -38,7 +38,7 @@ static double stat_of(lr_boot_stat stat, const double *x, size_t nx, const doubl
                       double *scratch)
 {
   if (stat == LR_BOOT_DIFF)
-    return lr_mean(x, nx) - lr_mean(y, ny);
+    return lr_describe_mean(x, nx) - lr_describe_mean(y, ny);
   return stat1(stat, x, nx, scratch);
 }
 
@@ -65,7 +65,7 @@ double lr_boot_quantile(const double *t, size_t R, double alpha)
 
 double lr_boot_accel(const double *jack, size_t n)
 {
-  double m = lr_mean(jack, n), s2 = 0, s3 = 0;
+  double m = lr_describe_mean(jack, n), s2 = 0, s3 = 0;
   for (size_t i = 0; i < n; i++) {
     double L = m - jack[i];
     s2 += L * L;
@@ -125,7 +125,8 @@ static double *jackknife(const double *x, size_t nx, const double *y, size_t ny,
       if (j != skip)
         buf[m++] = src[j];
     if (stat == LR_BOOT_DIFF)
-      jack[i] = i < nx ? lr_mean(buf, m) - lr_mean(y, ny) : lr_mean(x, nx) - lr_mean(buf, m);
+      jack[i] = i < nx ? lr_describe_mean(buf, m) - lr_describe_mean(y, ny)
+                       : lr_describe_mean(x, nx) - lr_describe_mean(buf, m);
     else
       jack[i] = stat1(stat, buf, m, scratch);
   }

@@ -9,11 +9,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-double lr_mean(const double *x, size_t n) { return gsl_stats_mean(x, 1, n); }
+double lr_describe_mean(const double *x, size_t n) { return gsl_stats_mean(x, 1, n); }
 
-double lr_sd(const double *x, size_t n) { return n < 2 ? NAN : gsl_stats_sd(x, 1, n); }
+double lr_describe_sd(const double *x, size_t n) { return n < 2 ? NAN : gsl_stats_sd(x, 1, n); }
 
-double lr_median_inplace(double *x, size_t n)
+double lr_describe_median_inplace(double *x, size_t n)
 {
   gsl_sort(x, 1, n);
   return gsl_stats_median_from_sorted_data(x, 1, n);
@@ -28,10 +28,10 @@ int lr_describe(const double *x, size_t n, lr_describe_result *out)
     return LR_ENOMEM;
   memcpy(tmp, x, n * sizeof *tmp);
   out->n = n;
-  out->mean = lr_mean(x, n);
-  out->sd = lr_sd(x, n);
+  out->mean = lr_describe_mean(x, n);
+  out->sd = lr_describe_sd(x, n);
   out->sem = out->sd / sqrt((double)n);
-  out->median = lr_median_inplace(tmp, n);
+  out->median = lr_describe_median_inplace(tmp, n);
   out->min = tmp[0];
   out->max = tmp[n - 1];
   free(tmp);

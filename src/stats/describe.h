@@ -19,12 +19,12 @@ typedef struct {
 int lr_describe(const double *x, size_t n, lr_describe_result *out);
 
 /* Arithmetic mean of x[0..n-1] (n >= 1). */
-double lr_mean(const double *x, size_t n);
+double lr_describe_mean(const double *x, size_t n);
 
 /* Sample standard deviation (divisor n - 1) of x[0..n-1]; NaN when n < 2. */
-double lr_sd(const double *x, size_t n);
+double lr_describe_sd(const double *x, size_t n);
 
 /* Median of x[0..n-1] (n >= 1), sorting the caller's scratch array in place. */
-double lr_median_inplace(double *x, size_t n);
+double lr_describe_median_inplace(double *x, size_t n);
 
 #endif

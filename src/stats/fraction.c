@@ -6,7 +6,7 @@
 #include <gsl/gsl_randist.h>
 #include <math.h>
 
-double lr_binom_test(unsigned long k, unsigned long n, double p0)
+double lr_fraction_binom_test(unsigned long k, unsigned long n, double p0)
 {
   /* R binom.test: outcomes on the other side of the mode whose density is <= d (1 + 1e-7). */
   const double rel = 1 + 1e-7;
@@ -58,7 +58,7 @@ int lr_fraction(unsigned long k, unsigned long n, double level, double p0, lr_fr
   /* Clopper-Pearson from beta quantiles. */
   r->cp_low = k == 0 ? 0 : gsl_cdf_beta_Pinv(alpha / 2, (double)k, nn - (double)k + 1);
   r->cp_high = k == n ? 1 : gsl_cdf_beta_Pinv(1 - alpha / 2, (double)k + 1, nn - (double)k);
-  r->p_binom = lr_binom_test(k, n, p0);
+  r->p_binom = lr_fraction_binom_test(k, n, p0);
   return LR_OK;
 }
 

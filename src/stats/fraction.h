@@ -22,7 +22,7 @@ int lr_fraction(unsigned long k, unsigned long n, double level, double p0, lr_fr
 
 /* Exact two-sided binomial test p-value of k out of n against p0, by R's rule: sum the
    probabilities of all outcomes no more likely than k (relative tolerance 1e-7). */
-double lr_binom_test(unsigned long k, unsigned long n, double p0);
+double lr_fraction_binom_test(unsigned long k, unsigned long n, double p0);
 
 /* Two fractions k1/n1 and k2/n2 compared, as R does it. */
 typedef struct {

@@ -5,7 +5,7 @@
 #include <math.h>
 #include <stdlib.h>
 
-double lr_halfunit(const char *s)
+double lr_roundoff_halfunit(const char *s)
 {
   char *end;
   strtod(s, &end);
@@ -25,9 +25,9 @@ double lr_halfunit(const char *s)
   return 0.5 * pow(10, exponent - decimals);
 }
 
-int lr_rounds_to(double value, const char *text)
+int lr_roundoff_matches(double value, const char *text)
 {
-  double h = lr_halfunit(text);
+  double h = lr_roundoff_halfunit(text);
   if (isnan(h))
     return 0;
   double v = strtod(text, NULL);

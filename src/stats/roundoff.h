@@ -4,9 +4,9 @@
 
 /* Half a unit in the last printed digit of a number written as text: "0.04" -> 0.005,
    "6.6e-8" -> 5e-10, "100" -> 0.5, "17.7" -> 0.05. Returns NaN when text is not a number. */
-double lr_halfunit(const char *text);
+double lr_roundoff_halfunit(const char *text);
 
 /* 1 when value lies within half a unit of the last digit of the number printed as text. */
-int lr_rounds_to(double value, const char *text);
+int lr_roundoff_matches(double value, const char *text);
 
 #endif

@@ -17,7 +17,7 @@ const char *lr_ttest_name(lr_ttest_kind kind)
   return "?";
 }
 
-double lr_hedges_j(double df)
+double lr_ttest_hedges_j(double df)
 {
   return exp(lgamma(df / 2) - lgamma((df - 1) / 2)) / sqrt(df / 2);
 }
@@ -73,7 +73,7 @@ int lr_ttest_summary(const lr_summary *a, const lr_summary *b, lr_ttest_kind kin
   }
   finish(r, se, level);
   /* Hedges' g: d = diff / pooled sd, corrected by J(n1 + n2 - 2) (Hedges 1981). */
-  r->g = r->diff / sqrt(sp2) * lr_hedges_j(n1 + n2 - 2);
+  r->g = r->diff / sqrt(sp2) * lr_ttest_hedges_j(n1 + n2 - 2);
   return LR_OK;
 }
 
@@ -84,8 +84,8 @@ int lr_ttest_samples(const double *a, size_t na, const double *b, size_t nb, lr_
     if (na < 2 || nb < 2)
       return lr_error_set(err, LR_EINVAL, "a t-test needs at least 2 values per group (got %zu and %zu)",
                           na, nb);
-    lr_summary sa = {lr_mean(a, na), lr_sd(a, na), (double)na};
-    lr_summary sb = {lr_mean(b, nb), lr_sd(b, nb), (double)nb};
+    lr_summary sa = {lr_describe_mean(a, na), lr_describe_sd(a, na), (double)na};
+    lr_summary sb = {lr_describe_mean(b, nb), lr_describe_sd(b, nb), (double)nb};
     return lr_ttest_summary(&sa, &sb, kind, level, r, err);
   }
   if (check_level(level, err))
@@ -100,17 +100,17 @@ int lr_ttest_samples(const double *a, size_t na, const double *b, size_t nb, lr_
     return lr_error_set(err, LR_ENOMEM, "out of memory");
   for (size_t i = 0; i < na; i++)
     d[i] = a[i] - b[i];
-  double sd = lr_sd(d, na);
+  double sd = lr_describe_sd(d, na);
   r->kind = kind;
-  r->a = (lr_summary){lr_mean(a, na), lr_sd(a, na), (double)na};
-  r->b = (lr_summary){lr_mean(b, nb), lr_sd(b, nb), (double)nb};
-  r->diff = lr_mean(d, na);
+  r->a = (lr_summary){lr_describe_mean(a, na), lr_describe_sd(a, na), (double)na};
+  r->b = (lr_summary){lr_describe_mean(b, nb), lr_describe_sd(b, nb), (double)nb};
+  r->diff = lr_describe_mean(d, na);
   free(d);
   if (sd == 0)
     return lr_error_set(err, LR_EINVAL, "the paired differences have sd = 0: t is undefined");
   r->df = (double)na - 1;
   finish(r, sd / sqrt((double)na), level);
   /* Paired: g_z = mean(d) / sd(d) times J(n - 1). */
-  r->g = r->diff / sd * lr_hedges_j(r->df);
+  r->g = r->diff / sd * lr_ttest_hedges_j(r->df);
   return LR_OK;
 }

@@ -41,6 +41,6 @@ int lr_ttest_samples(const double *a, size_t na, const double *b, size_t nb, lr_
                      double level, lr_ttest_result *r, lr_error *err);
 
 /* Hedges' small-sample correction J(df) = Gamma(df/2) / (sqrt(df/2) Gamma((df-1)/2)). */
-double lr_hedges_j(double df);
+double lr_ttest_hedges_j(double df);
 
 #endif

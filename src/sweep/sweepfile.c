@@ -162,8 +162,8 @@ static int handler(void *user, const char *section, const char *name, const char
     return kinematics_key(c, name, value);
   if (strcmp(section, "vary") && strcmp(section, "set"))
     return fail(c, "section [%s]: unknown section (sweep, vary, set, kinematics)", section);
-  if (!lr_param_find(name)) {
-    const char *near = lr_param_nearest(name);
+  if (!lr_params_find(name)) {
+    const char *near = lr_params_nearest(name);
     return fail(c, "key '%s': unknown parameter key%s%s%s", name, near ? " (did you mean '" : "", near ? near : "",
                 near ? "'?)" : "");
   }
@@ -262,8 +262,8 @@ int lr_sweep_set(lr_sweep *sw, const char *key, const char *value, lr_error *err
 {
   lr_params trial;
   lr_params_default(&trial);
-  if (!lr_param_find(key)) {
-    const char *near = lr_param_nearest(key);
+  if (!lr_params_find(key)) {
+    const char *near = lr_params_nearest(key);
     return lr_error_set(err, LR_EINVAL, "key '%s': unknown parameter key%s%s%s", key, near ? " (did you mean '" : "",
                         near ? near : "", near ? "'?)" : "");
   }

@@ -219,7 +219,7 @@ static int read_run(const char *path, const lr_params *p, unsigned long seed, lr
   if (state == LR_SWEEP_DONE) {
     double m = res->summary[0];
     res->ok = 1;
-    snprintf(res->mode, sizeof res->mode, "%s", isnan(m) ? geometry : lr_mode_name((lr_mode)(int)m));
+    snprintf(res->mode, sizeof res->mode, "%s", isnan(m) ? geometry : lr_kin_mode_name((lr_mode)(int)m));
   }
   return state;
 }

@@ -51,7 +51,7 @@ static void describe(const lr_sweep_result *res, int n, int q, const char *mode,
   for (int r = 0; r < n; r++)
     if (res[r].ok && (!mode || !strcmp(res[r].mode, mode)) && isfinite(res[r].summary[q]))
       x[m++] = res[r].summary[q];
-  lr_fprint_fields(fp, (double[3]){m ? lr_mean(x, m) : NAN, lr_sd(x, m), (double)m}, 3);
+  lr_fprint_fields(fp, (double[3]){m ? lr_describe_mean(x, m) : NAN, lr_describe_sd(x, m), (double)m}, 3);
 }
 
 int lr_sweep_write_points(const lr_sweep *sw, const lr_sweep_result *res, const char *path, lr_error *err)

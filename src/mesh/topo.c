@@ -72,108 +72,9 @@ static void split_end(lr_mesh *m, int f, int v, int left, int va, int vb)
   insert_at(m, f, k + 1, first ? vb : va);
 }
 
-lr_t1_refusal lr_topo_t1(lr_mesh *m, int va, int vb, double new_length, lr_t1 *out)
-{
-  int left = lr_mesh_edge_face(m, va, vb), right, pa, pb;
-  if (left == LR_OUT) { /* va -> vb runs clockwise on a cell: look from the other side */
-    int t = va;
-    va = vb;
-    vb = t;
-    left = lr_mesh_edge_face(m, va, vb);
-  }
-  if (left == LR_OUT)
-    return LR_T1_INVALID; /* not an edge of any cell */
-  lr_topo_faces(m, left, va, vb, &right, &pa, &pb);
-  if (pa == pb && pa != LR_OUT)
-    return LR_T1_ADJACENT;
-  if (pa == LR_OUT && pb == LR_OUT)
-    return LR_T1_SPLITS_TISSUE;
-  if (m->cn[left] <= 3 || (right != LR_OUT && m->cn[right] <= 3))
-    return LR_T1_TRIANGLE;
-  if ((pa != LR_OUT && m->cn[pa] >= LR_MESH_MAXV) || (pb != LR_OUT && m->cn[pb] >= LR_MESH_MAXV))
-    return LR_T1_FULL;
-  if (pa != LR_OUT && pb != LR_OUT && share_edge(m, pa, pb))
-    return LR_T1_ADJACENT;
-
-  /* save what changes, for a rollback */
-  int faces[4] = {left, right, pa, pb}, saved_n[4], saved[4][LR_MESH_MAXV];
-  for (int f = 0; f < 4; f++)
-    if (faces[f] != LR_OUT) {
-      saved_n[f] = m->cn[faces[f]];
-      memcpy(saved[f], list(m, faces[f]), sizeof saved[f]);
-    }
-  int saved_vf[6];
-  memcpy(saved_vf, m->vf + 3 * va, 3 * sizeof(int));
-  memcpy(saved_vf + 3, m->vf + 3 * vb, 3 * sizeof(int));
-  double *xa = m->x + 2 * va, *xb = m->x + 2 * vb, saved_x[4] = {xa[0], xa[1], xb[0], xb[1]};
-
-  /* end cells first (their lists still hold their neighbours), then the sides */
-  if (pa != LR_OUT)
-    split_end(m, pa, va, left, va, vb);
-  if (pb != LR_OUT)
-    split_end(m, pb, vb, left, va, vb);
-  remove_at(m, left, lr_mesh_index(m, left, vb)); /* left keeps va */
-  if (right != LR_OUT)
-    remove_at(m, right, lr_mesh_index(m, right, va)); /* right keeps vb */
-  m->vf[3 * va] = left, m->vf[3 * va + 1] = pa, m->vf[3 * va + 2] = pb;
-  m->vf[3 * vb] = right, m->vf[3 * vb + 1] = pa, m->vf[3 * vb + 2] = pb;
-
-  /* new edge about the midpoint, va on the left cell's side: perpendicular to the old edge,
-     or else pointing at the left cell's centroid (a squeezed, near-degenerate corner), at full
-     length or else 0.7 of it */
-  double mx = 0.5 * (xa[0] + xb[0]), my = 0.5 * (xa[1] + xb[1]);
-  double ex = xb[0] - xa[0], ey = xb[1] - xa[1], len = hypot(ex, ey);
-  if (len == 0)
-    ex = 1, ey = 0, len = 1;
-  double dir[2][2] = {{-ey / len, ex / len}, {0, 0}};
-  double cx, cy;
-  lr_mesh_center(m, left, &cx, &cy);
-  double cl = hypot(cx - mx, cy - my);
-  int ndir = cl > 0 ? 2 : 1;
-  if (cl > 0)
-    dir[1][0] = (cx - mx) / cl, dir[1][1] = (cy - my) / cl;
-  int ok = 0;
-  for (int k = 0; k < 2 * ndir && !ok; k++) {
-    double nx = dir[k % ndir][0], ny = dir[k % ndir][1], h = 0.5 * new_length * (k < ndir ? 1 : 0.7);
-    xa[0] = mx + h * nx, xa[1] = my + h * ny;
-    xb[0] = mx - h * nx, xb[1] = my - h * ny;
-    ok = 1;
-    for (int f = 0; f < 4; f++)
-      if (faces[f] != LR_OUT && !lr_mesh_cell_valid(m, faces[f]))
-        ok = 0;
-    /* on the tissue edge the moved vertices face the exterior, where another part of the tissue
-       may lie close (the notches of a double ring): they must not land inside a cell */
-    if (ok && (right == LR_OUT || pa == LR_OUT || pb == LR_OUT)) {
-      ok = lr_mesh_point_owner(m, xa, va) < 0 && lr_mesh_point_owner(m, xb, vb) < 0;
-      for (int f = 0; f < 4 && ok; f++)
-        if (faces[f] != LR_OUT && lr_mesh_cell_covers(m, faces[f]) >= 0)
-          ok = 0;
-    }
-  }
-  if (!ok) {
-    for (int f = 0; f < 4; f++)
-      if (faces[f] != LR_OUT) {
-        m->cn[faces[f]] = saved_n[f];
-        memcpy(list(m, faces[f]), saved[f], sizeof saved[f]);
-      }
-    memcpy(m->vf + 3 * va, saved_vf, 3 * sizeof(int));
-    memcpy(m->vf + 3 * vb, saved_vf + 3, 3 * sizeof(int));
-    xa[0] = saved_x[0], xa[1] = saved_x[1], xb[0] = saved_x[2], xb[1] = saved_x[3];
-    return LR_T1_INVALID;
-  }
-  if (out) {
-    out->kind = right == LR_OUT                     ? LR_T1_JOIN
-                : (pa == LR_OUT || pb == LR_OUT)    ? LR_T1_DETACH
-                                                    : LR_T1_BULK;
-    out->lost_a = left, out->lost_b = right, out->gained_a = pa, out->gained_b = pb;
-    out->va = va, out->vb = vb;
-  }
-  return LR_T1_OK;
-}
-
-/* What a zip, split or hole closure may change, for a rollback. */
+/* What a T1, zip, split or hole closure may change, for a rollback. */
 typedef struct {
-  int nc, cells[3], n[3], list[3][LR_MESH_MAXV];
+  int nc, cells[4], n[4], list[4][LR_MESH_MAXV];
   int nv, verts[3], vf[3][3];
   double x[3][2];
 } snapshot;
@@ -202,6 +103,111 @@ static void restore(const snapshot *s, lr_mesh *m)
     memcpy(m->vf + 3 * s->verts[k], s->vf[k], sizeof s->vf[k]);
     memcpy(m->x + 2 * s->verts[k], s->x[k], sizeof s->x[k]);
   }
+}
+
+/* Why the edge between the left and right cells, with end cells pa and pb, cannot flip. */
+static lr_t1_refusal t1_refusal(const lr_mesh *m, int left, int right, int pa, int pb)
+{
+  if (pa == pb && pa != LR_OUT)
+    return LR_T1_ADJACENT;
+  if (pa == LR_OUT && pb == LR_OUT)
+    return LR_T1_SPLITS_TISSUE;
+  if (m->cn[left] <= 3 || (right != LR_OUT && m->cn[right] <= 3))
+    return LR_T1_TRIANGLE;
+  if ((pa != LR_OUT && m->cn[pa] >= LR_MESH_MAXV) || (pb != LR_OUT && m->cn[pb] >= LR_MESH_MAXV))
+    return LR_T1_FULL;
+  if (pa != LR_OUT && pb != LR_OUT && share_edge(m, pa, pb))
+    return LR_T1_ADJACENT;
+  return LR_T1_OK;
+}
+
+/* Places the new edge va -> vb about the old one's midpoint, va on the left cell's side:
+   perpendicular to the old edge, or else pointing at the left cell's centroid (a squeezed,
+   near-degenerate corner), at full length or else 0.7 of it. 1 when the changed cells stay
+   valid. */
+static int place_new_edge(lr_mesh *m, int left, int va, int vb, const int *cells, int nc, int on_edge,
+                          double new_length)
+{
+  double *xa = m->x + 2 * va, *xb = m->x + 2 * vb;
+  double mx = 0.5 * (xa[0] + xb[0]), my = 0.5 * (xa[1] + xb[1]);
+  double ex = xb[0] - xa[0], ey = xb[1] - xa[1], len = hypot(ex, ey);
+  if (len == 0)
+    ex = 1, ey = 0, len = 1;
+  double dir[2][2] = {{-ey / len, ex / len}, {0, 0}};
+  double cx, cy;
+  lr_mesh_center(m, left, &cx, &cy);
+  double cl = hypot(cx - mx, cy - my);
+  int ndir = cl > 0 ? 2 : 1;
+  if (cl > 0)
+    dir[1][0] = (cx - mx) / cl, dir[1][1] = (cy - my) / cl;
+  int ok = 0;
+  for (int k = 0; k < 2 * ndir && !ok; k++) {
+    double nx = dir[k % ndir][0], ny = dir[k % ndir][1], h = 0.5 * new_length * (k < ndir ? 1 : 0.7);
+    xa[0] = mx + h * nx, xa[1] = my + h * ny;
+    xb[0] = mx - h * nx, xb[1] = my - h * ny;
+    ok = 1;
+    for (int f = 0; f < nc; f++)
+      if (!lr_mesh_cell_valid(m, cells[f]))
+        ok = 0;
+    /* on the tissue edge the moved vertices face the exterior, where another part of the tissue
+       may lie close (the notches of a double ring): they must not land inside a cell */
+    if (ok && on_edge) {
+      ok = lr_mesh_point_owner(m, xa, va) < 0 && lr_mesh_point_owner(m, xb, vb) < 0;
+      for (int f = 0; f < nc && ok; f++)
+        if (lr_mesh_cell_covers(m, cells[f]) >= 0)
+          ok = 0;
+    }
+  }
+  return ok;
+}
+
+lr_t1_refusal lr_topo_t1(lr_mesh *m, int va, int vb, double new_length, lr_t1 *out)
+{
+  int left = lr_mesh_edge_face(m, va, vb), right, pa, pb;
+  if (left == LR_OUT) { /* va -> vb runs clockwise on a cell: look from the other side */
+    int t = va;
+    va = vb;
+    vb = t;
+    left = lr_mesh_edge_face(m, va, vb);
+  }
+  if (left == LR_OUT)
+    return LR_T1_INVALID; /* not an edge of any cell */
+  lr_topo_faces(m, left, va, vb, &right, &pa, &pb);
+  lr_t1_refusal why = t1_refusal(m, left, right, pa, pb);
+  if (why != LR_T1_OK)
+    return why;
+
+  int faces[4] = {left, right, pa, pb}, cells[4], nc = 0;
+  for (int f = 0; f < 4; f++)
+    if (faces[f] != LR_OUT)
+      cells[nc++] = faces[f];
+  snapshot saved;
+  snap(&saved, m, cells, nc, (int[]){va, vb}, 2);
+
+  /* end cells first (their lists still hold their neighbours), then the sides */
+  if (pa != LR_OUT)
+    split_end(m, pa, va, left, va, vb);
+  if (pb != LR_OUT)
+    split_end(m, pb, vb, left, va, vb);
+  remove_at(m, left, lr_mesh_index(m, left, vb)); /* left keeps va */
+  if (right != LR_OUT)
+    remove_at(m, right, lr_mesh_index(m, right, va)); /* right keeps vb */
+  m->vf[3 * va] = left, m->vf[3 * va + 1] = pa, m->vf[3 * va + 2] = pb;
+  m->vf[3 * vb] = right, m->vf[3 * vb + 1] = pa, m->vf[3 * vb + 2] = pb;
+
+  int on_edge = right == LR_OUT || pa == LR_OUT || pb == LR_OUT;
+  if (!place_new_edge(m, left, va, vb, cells, nc, on_edge, new_length)) {
+    restore(&saved, m);
+    return LR_T1_INVALID;
+  }
+  if (out) {
+    out->kind = right == LR_OUT                     ? LR_T1_JOIN
+                : (pa == LR_OUT || pb == LR_OUT)    ? LR_T1_DETACH
+                                                    : LR_T1_BULK;
+    out->lost_a = left, out->lost_b = right, out->gained_a = pa, out->gained_b = pb;
+    out->va = va, out->vb = vb;
+  }
+  return LR_T1_OK;
 }
 
 /* The changed cells are simple and counter-clockwise, the moved vertices lie in no other cell

@@ -169,7 +169,9 @@ int lr_mesh_overlap(const lr_mesh *m, int *vertex, int *cell)
   return LR_OK;
 }
 
-int lr_mesh_check(const lr_mesh *m, lr_error *err)
+/* Every cell lists 3 to LR_MESH_MAXV distinct vertices in range, each of which lists it once, and
+   is a simple counter-clockwise polygon. */
+static int check_cells(const lr_mesh *m, lr_error *err)
 {
   for (int c = 0; c < m->nc; c++) {
     if (m->cn[c] < 3 || m->cn[c] > LR_MESH_MAXV)
@@ -190,6 +192,13 @@ int lr_mesh_check(const lr_mesh *m, lr_error *err)
           return lr_error_set(err, LR_EINVAL, "cell %d lists vertex %d twice", c, v);
     }
   }
+  return LR_OK;
+}
+
+/* Every vertex in use lists faces in range that list it, touches the exterior at most once and
+   has three distinct neighbours. */
+static int check_vertices(const lr_mesh *m, lr_error *err)
+{
   for (int v = 0; v < m->nv; v++) {
     if (lr_mesh_vertex_free(m, v))
       continue;
@@ -220,8 +229,13 @@ int lr_mesh_check(const lr_mesh *m, lr_error *err)
     if (nn != 3)
       return lr_error_set(err, LR_EINVAL, "vertex %d has degree %d, not 3", v, nn);
   }
-  /* the derived lists: each edge-side of a cell appears once, owned by the exterior's or the
-     lower-numbered cell's side, and the neighbours are the cells across the edges */
+  return LR_OK;
+}
+
+/* The derived lists: each edge-side of a cell appears once, owned by the exterior's or the
+   lower-numbered cell's side, and the neighbours are the cells across the edges. */
+static int check_neighbours(const lr_mesh *m, lr_error *err)
+{
   long sides = 0;
   for (int c = 0; c < m->nc; c++) {
     const int *l = m->cv + (size_t)c * LR_MESH_MAXV, *nb = m->nb + (size_t)c * LR_MESH_MAXV;
@@ -244,6 +258,12 @@ int lr_mesh_check(const lr_mesh *m, lr_error *err)
   }
   if (sides != m->ne)
     return lr_error_set(err, LR_EINVAL, "%d edges listed, the cells have %ld", m->ne, sides);
+  return LR_OK;
+}
+
+/* Every vertex in use ends three listed edges, and every edge names the cells on its sides. */
+static int check_edges(const lr_mesh *m, lr_error *err)
+{
   int *degree = calloc((size_t)m->nv + 1, sizeof *degree);
   if (!degree)
     return lr_error_set(err, LR_ENOMEM, "out of memory");
@@ -262,6 +282,15 @@ int lr_mesh_check(const lr_mesh *m, lr_error *err)
         lr_mesh_edge_face(m, e->b, e->a) != e->right || (e->right != LR_OUT && e->right < e->left))
       return lr_error_set(err, LR_EINVAL, "edge %d (%d -> %d) does not match the cells", k, e->a, e->b);
   }
+  return LR_OK;
+}
+
+int lr_mesh_check(const lr_mesh *m, lr_error *err)
+{
+  int st;
+  if ((st = check_cells(m, err)) || (st = check_vertices(m, err)) || (st = check_neighbours(m, err)) ||
+      (st = check_edges(m, err)))
+    return st;
   int ov, oc;
   if (lr_mesh_overlap(m, &ov, &oc))
     return lr_error_set(err, LR_ENOMEM, "out of memory");

@@ -107,138 +107,159 @@ static int delaunay(const double *pts, int n, int **tri, int *ntri, lr_error *er
   return st;
 }
 
-lr_mesh *lr_mesh_voronoi(const double *pts, const int *real, const int *ring, int n, lr_error *err)
-{
-  int *cell_of = malloc((size_t)n * sizeof *cell_of);
-  int ntri = 0, *tri = NULL, *vid = NULL, nc = 0, t;
-  double *cc = NULL;
-  lr_mesh *m = NULL;
-  fan_item *fan = NULL;
-  int *fan_n = NULL, *fan_items = NULL;
-  if (!cell_of) {
-    lr_error_set(err, LR_ENOMEM, "out of memory");
-    goto done;
-  }
-  for (int i = 0; i < n; i++)
-    cell_of[i] = real[i] ? nc++ : LR_OUT;
-  if (delaunay(pts, n, &tri, &ntri, err))
-    goto done;
+/* The buffers of one construction. */
+typedef struct {
+  int ntri, *tri;   /* the Delaunay triangles, three point indices each */
+  int *cell_of;     /* each point's cell, LR_OUT for a point that makes none */
+  int *vid;         /* each triangle's vertex, -1 for a dropped triangle */
+  double *cc;       /* the triangles' circumcentres */
+  int *fan_n, *fan_start, *fan_items; /* each cell's triangles: fan_items[fan_start[c]...] */
+  fan_item *fan;
+} voronoi_work;
 
-  /* one vertex per triangle with >= 2 real corners; 1-real triangles are dropped (pruning) */
-  vid = malloc((size_t)ntri * sizeof *vid);
-  cc = malloc((size_t)ntri * 2 * sizeof *cc);
-  fan_n = calloc((size_t)nc + 1, sizeof *fan_n);
-  if (!vid || !cc || !fan_n) {
-    lr_error_set(err, LR_ENOMEM, "out of memory");
-    goto done;
-  }
+static void work_free(voronoi_work *w)
+{
+  free(w->tri), free(w->cell_of), free(w->vid), free(w->cc);
+  free(w->fan_n), free(w->fan_start), free(w->fan_items), free(w->fan);
+}
+
+/* One vertex per triangle with >= 2 real corners, at its circumcentre; 1-real triangles are
+   dropped (pruning). Counts each cell's triangles; the number of vertices, or -1 when out of
+   memory. */
+static int keep_triangles(voronoi_work *w, const double *pts, const int *real, int nc)
+{
+  w->vid = malloc((size_t)w->ntri * sizeof *w->vid);
+  w->cc = malloc((size_t)w->ntri * 2 * sizeof *w->cc);
+  w->fan_n = calloc((size_t)nc + 1, sizeof *w->fan_n);
+  if (!w->vid || !w->cc || !w->fan_n)
+    return -1;
   int nv = 0;
-  for (t = 0; t < ntri; t++) {
+  for (int t = 0; t < w->ntri; t++) {
+    const int *tri = w->tri + 3 * t;
     int nreal = 0;
     for (int k = 0; k < 3; k++)
-      nreal += real[tri[3 * t + k]] != 0;
-    vid[t] = nreal >= 2 ? nv++ : -1;
+      nreal += real[tri[k]] != 0;
+    w->vid[t] = nreal >= 2 ? nv++ : -1;
     if (nreal >= 2) {
-      circumcentre(pts + 2 * tri[3 * t], pts + 2 * tri[3 * t + 1], pts + 2 * tri[3 * t + 2], cc + 2 * t);
+      circumcentre(pts + 2 * tri[0], pts + 2 * tri[1], pts + 2 * tri[2], w->cc + 2 * t);
       for (int k = 0; k < 3; k++)
-        if (real[tri[3 * t + k]])
-          fan_n[cell_of[tri[3 * t + k]]]++;
+        if (real[tri[k]])
+          w->fan_n[w->cell_of[tri[k]]]++;
     }
   }
-  m = lr_mesh_alloc(nv, nc);
-  if (!m) {
-    lr_error_set(err, LR_ENOMEM, "out of memory");
-    goto done;
-  }
-  fan = malloc((size_t)(ntri + 1) * sizeof *fan);
-  fan_items = malloc((size_t)(3 * ntri + 1) * sizeof *fan_items);
-  if (!fan || !fan_items) {
-    lr_error_set(err, LR_ENOMEM, "out of memory");
-    lr_mesh_free(m);
-    m = NULL;
-    goto done;
-  }
+  return nv;
+}
+
+/* The vertices' positions and faces, the cells' rings. */
+static void place_vertices(lr_mesh *m, const voronoi_work *w, const int *real, const int *ring, int n)
+{
   for (int i = 0; i < n; i++)
     if (real[i])
-      m->ring[cell_of[i]] = ring ? ring[i] : 0;
-  for (t = 0; t < ntri; t++) {
-    if (vid[t] < 0)
+      m->ring[w->cell_of[i]] = ring ? ring[i] : 0;
+  for (int t = 0; t < w->ntri; t++) {
+    if (w->vid[t] < 0)
       continue;
-    m->x[2 * vid[t]] = cc[2 * t];
-    m->x[2 * vid[t] + 1] = cc[2 * t + 1];
+    m->x[2 * w->vid[t]] = w->cc[2 * t];
+    m->x[2 * w->vid[t] + 1] = w->cc[2 * t + 1];
     for (int k = 0; k < 3; k++)
-      m->vf[3 * vid[t] + k] = cell_of[tri[3 * t + k]];
+      m->vf[3 * w->vid[t] + k] = w->cell_of[w->tri[3 * t + k]];
   }
-  /* each real point's vertices, ordered by angle about the point: counter-clockwise */
-  int *start = calloc((size_t)nc + 1, sizeof *start);
-  if (!start) {
-    lr_error_set(err, LR_ENOMEM, "out of memory");
-    lr_mesh_free(m);
-    m = NULL;
-    goto done;
-  }
+}
+
+/* Each real point's vertices, ordered by angle about the point: counter-clockwise. */
+static int order_fans(lr_mesh *m, voronoi_work *w, const double *pts, const int *real, int n, lr_error *err)
+{
+  int nc = m->nc;
+  w->fan = malloc((size_t)(w->ntri + 1) * sizeof *w->fan);
+  w->fan_items = malloc((size_t)(3 * w->ntri + 1) * sizeof *w->fan_items);
+  w->fan_start = calloc((size_t)nc + 1, sizeof *w->fan_start);
+  if (!w->fan || !w->fan_items || !w->fan_start)
+    return lr_error_set(err, LR_ENOMEM, "out of memory");
+  int *start = w->fan_start, *fan_n = w->fan_n;
   for (int c = 0; c < nc; c++)
     start[c + 1] = start[c] + fan_n[c];
   memset(fan_n, 0, (size_t)nc * sizeof *fan_n);
-  for (t = 0; t < ntri; t++)
-    if (vid[t] >= 0)
+  for (int t = 0; t < w->ntri; t++)
+    if (w->vid[t] >= 0)
       for (int k = 0; k < 3; k++)
-        if (real[tri[3 * t + k]]) {
-          int c = cell_of[tri[3 * t + k]];
-          fan_items[start[c] + fan_n[c]++] = t;
+        if (real[w->tri[3 * t + k]]) {
+          int c = w->cell_of[w->tri[3 * t + k]];
+          w->fan_items[start[c] + fan_n[c]++] = t;
         }
-  int pi = 0;
   for (int i = 0; i < n; i++) {
     if (!real[i])
       continue;
-    int c = cell_of[i], cnt = fan_n[c];
-    if (cnt < 3 || cnt > LR_MESH_MAXV) {
-      lr_error_set(err, LR_EINVAL, "seed point %d (%.3g, %.3g) makes a cell with %d vertices", i,
-                   pts[2 * i], pts[2 * i + 1], cnt);
-      free(start);
-      lr_mesh_free(m);
-      m = NULL;
-      goto done;
-    }
+    int c = w->cell_of[i], cnt = fan_n[c];
+    if (cnt < 3 || cnt > LR_MESH_MAXV)
+      return lr_error_set(err, LR_EINVAL, "seed point %d (%.3g, %.3g) makes a cell with %d vertices", i,
+                          pts[2 * i], pts[2 * i + 1], cnt);
     for (int k = 0; k < cnt; k++) {
-      int tt = fan_items[start[c] + k];
-      fan[k] = (fan_item){tt, atan2(cc[2 * tt + 1] - pts[2 * i + 1], cc[2 * tt] - pts[2 * i])};
+      int tt = w->fan_items[start[c] + k];
+      w->fan[k] = (fan_item){tt, atan2(w->cc[2 * tt + 1] - pts[2 * i + 1], w->cc[2 * tt] - pts[2 * i])};
     }
-    qsort(fan, (size_t)cnt, sizeof *fan, by_angle);
+    qsort(w->fan, (size_t)cnt, sizeof *w->fan, by_angle);
     for (int k = 0; k < cnt; k++)
-      m->cv[(size_t)c * LR_MESH_MAXV + k] = vid[fan[k].tri];
+      m->cv[(size_t)c * LR_MESH_MAXV + k] = w->vid[w->fan[k].tri];
     m->cn[c] = cnt;
-    pi++;
   }
-  free(start);
-  /* number the vertices in the order the cells (seed order: lattice rows) first name them, so
-     that neighbouring cells' vertices lie close in memory (qhull's facet order is scattered;
-     a 1e4-cell disk spent its steps in cache misses) */
-  int *renum = vid; /* reused: the triangle ids are no longer needed */
-  double *xs = cc;
+  return LR_OK;
+}
+
+/* Numbers the vertices in the order the cells (seed order: lattice rows) first name them, so
+   that neighbouring cells' vertices lie close in memory (qhull's facet order is scattered). The
+   triangle buffers, no longer needed, are the scratch space. */
+static void renumber_vertices(lr_mesh *m, voronoi_work *w)
+{
+  int nv = m->nv, *renum = w->vid, *vfs = w->fan_items; /* ntri >= nv, 3 ntri >= 3 nv */
+  double *xs = w->cc;
   for (int v = 0; v < nv; v++)
     renum[v] = -1;
   int next = 0;
-  for (int c = 0; c < nc; c++)
+  for (int c = 0; c < m->nc; c++)
     for (int k = 0; k < m->cn[c]; k++) {
       int *id = &m->cv[(size_t)c * LR_MESH_MAXV + k];
       if (renum[*id] < 0)
         renum[*id] = next++;
       *id = renum[*id];
     }
-  int *vfs = fan_items; /* 3 ntri >= 3 nv ints */
   memcpy(xs, m->x, (size_t)nv * 2 * sizeof *xs);
   memcpy(vfs, m->vf, (size_t)nv * 3 * sizeof *vfs);
   for (int v = 0; v < nv; v++) {
     memcpy(m->x + 2 * renum[v], xs + 2 * v, 2 * sizeof *xs);
     memcpy(m->vf + 3 * renum[v], vfs + 3 * v, 3 * sizeof *vfs);
   }
+}
+
+lr_mesh *lr_mesh_voronoi(const double *pts, const int *real, const int *ring, int n, lr_error *err)
+{
+  voronoi_work w = {0};
+  lr_mesh *m = NULL;
+  int nc = 0, nv;
+  if (!(w.cell_of = malloc((size_t)n * sizeof *w.cell_of))) {
+    lr_error_set(err, LR_ENOMEM, "out of memory");
+    goto done;
+  }
+  for (int i = 0; i < n; i++)
+    w.cell_of[i] = real[i] ? nc++ : LR_OUT;
+  if (delaunay(pts, n, &w.tri, &w.ntri, err))
+    goto done;
+  if ((nv = keep_triangles(&w, pts, real, nc)) < 0 || !(m = lr_mesh_alloc(nv, nc))) {
+    lr_error_set(err, LR_ENOMEM, "out of memory");
+    goto done;
+  }
+  place_vertices(m, &w, real, ring, n);
+  if (order_fans(m, &w, pts, real, n, err))
+    goto fail;
+  renumber_vertices(m, &w);
   if (lr_mesh_update_topology(m)) {
     lr_error_set(err, LR_ENOMEM, "out of memory");
-    lr_mesh_free(m);
-    m = NULL;
+    goto fail;
   }
+  goto done;
+fail:
+  lr_mesh_free(m);
+  m = NULL;
 done:
-  free(cell_of), free(tri), free(vid), free(cc), free(fan), free(fan_n), free(fan_items);
+  work_free(&w);
   return m;
 }

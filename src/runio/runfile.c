@@ -137,82 +137,70 @@ static hid_t group_create(hid_t loc, const char *name, const char **bad)
   return g;
 }
 
-static int write_fixed(hid_t loc, const char *name, hid_t type, int rank, const hsize_t *dims,
-                       const void *data)
+static void write_fixed(hid_t loc, const char *name, hid_t type, int rank, const hsize_t *dims,
+                        const void *data, const char **bad)
 {
   hid_t space = H5Screate_simple(rank, dims, NULL);
   hid_t d = H5Dcreate2(loc, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  int st = d < 0 ? -1 : H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+  if ((d < 0 || H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) && !*bad)
+    *bad = name;
   if (d >= 0)
     H5Dclose(d);
   H5Sclose(space);
-  return st < 0 ? -1 : 0;
 }
 
-lr_runfile *lr_runfile_create(const char *path, const lr_sim *s, const char *version, lr_error *err)
+/* The root's attributes and the parameters group. */
+static void write_header(hid_t root, const lr_sim *s, const lr_runfile *f, const char *version, const char **bad)
 {
-  lr_h5_setup();
-  lr_runfile *f = calloc(1, sizeof *f);
-  if (!f) {
-    lr_error_set(err, LR_ENOMEM, "out of memory");
-    return NULL;
-  }
-  for (int k = 0; k < LR_NDATASETS; k++)
-    f->ds[k] = -1;
   const lr_mesh *m = s->mesh;
-  f->nv = m->nv, f->nc = m->nc, f->nr = s->pattern.nrings;
-  snprintf(f->path, sizeof f->path, "%s", path);
-  errno = 0;
-  f->file = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (f->file < 0) {
-    lr_error_set(err, LR_EIO, "%s: cannot create the HDF5 file%s%s", path, errno ? ": " : "",
-                 errno ? strerror(errno) : "");
-    free(f);
-    return NULL;
-  }
-  hid_t root = f->file;
-  const char *bad = NULL;
   int zero = 0, schema = SCHEMA_VERSION;
   unsigned long long seed = s->seed;
-  attr_string(root, "program", "rheo-sim", &bad);
-  attr_string(root, "version", version, &bad);
-  attr_string(root, "geometry", lr_pattern_geometry_name(s->p.geometry), &bad);
-  attr_num(root, "seed", H5T_NATIVE_ULLONG, &seed, &bad);
-  attr_num(root, "complete", H5T_NATIVE_INT, &zero, &bad);
-  attr_num(root, "schema_version", H5T_NATIVE_INT, &schema, &bad);
-  attr_num(root, "n_cells", H5T_NATIVE_INT, &m->nc, &bad);
-  attr_num(root, "n_vertices", H5T_NATIVE_INT, &m->nv, &bad);
-  attr_num(root, "n_rings", H5T_NATIVE_INT, &f->nr, &bad);
-  hid_t g = group_create(root, "parameters", &bad);
+  attr_string(root, "program", "rheo-sim", bad);
+  attr_string(root, "version", version, bad);
+  attr_string(root, "geometry", lr_pattern_geometry_name(s->p.geometry), bad);
+  attr_num(root, "seed", H5T_NATIVE_ULLONG, &seed, bad);
+  attr_num(root, "complete", H5T_NATIVE_INT, &zero, bad);
+  attr_num(root, "schema_version", H5T_NATIVE_INT, &schema, bad);
+  attr_num(root, "n_cells", H5T_NATIVE_INT, &m->nc, bad);
+  attr_num(root, "n_vertices", H5T_NATIVE_INT, &m->nv, bad);
+  attr_num(root, "n_rings", H5T_NATIVE_INT, &f->nr, bad);
+  hid_t g = group_create(root, "parameters", bad);
   for (int k = 0; k < lr_param_nkeys; k++) {
     const lr_param_key *key = &lr_param_keys[k];
     const char *base = (const char *)&s->p + key->offset;
     if (key->type == LR_KEY_REAL)
-      attr_num(g, key->name, H5T_NATIVE_DOUBLE, base, &bad);
+      attr_num(g, key->name, H5T_NATIVE_DOUBLE, base, bad);
     else if (key->type == LR_KEY_INT)
-      attr_num(g, key->name, H5T_NATIVE_INT, base, &bad);
+      attr_num(g, key->name, H5T_NATIVE_INT, base, bad);
     else
-      attr_string(g, key->name, lr_pattern_geometry_name(*(const lr_geometry *)base), &bad);
+      attr_string(g, key->name, lr_pattern_geometry_name(*(const lr_geometry *)base), bad);
   }
   H5Gclose(g);
-  int st = 0;
-  g = group_create(root, "rings", &bad);
+}
+
+/* What does not change over a run: the rings and the cells' rings and preferred areas. */
+static void write_fixed_data(hid_t root, const lr_sim *s, const lr_runfile *f, const char **bad)
+{
+  const lr_mesh *m = s->mesh;
   double rc[2 * LR_MAXRINGS], rin[LR_MAXRINGS], rout[LR_MAXRINGS];
   for (int k = 0; k < f->nr; k++) {
     rc[2 * k] = s->pattern.ring[k].cx, rc[2 * k + 1] = s->pattern.ring[k].cy;
     rin[k] = s->pattern.ring[k].r_in, rout[k] = s->pattern.ring[k].r_out;
   }
-  hsize_t d2[2] = {(hsize_t)f->nr, 2}, d1 = (hsize_t)f->nr;
-  st |= write_fixed(g, "center", H5T_NATIVE_DOUBLE, 2, d2, rc);
-  st |= write_fixed(g, "r_in", H5T_NATIVE_DOUBLE, 1, &d1, rin);
-  st |= write_fixed(g, "r_out", H5T_NATIVE_DOUBLE, 1, &d1, rout);
-  H5Gclose(g);
-  g = group_create(root, "cells", &bad);
-  hsize_t dc = (hsize_t)m->nc;
-  st |= write_fixed(g, "ring", H5T_NATIVE_INT, 1, &dc, m->ring);
-  st |= write_fixed(g, "a0", H5T_NATIVE_DOUBLE, 1, &dc, s->a0);
-  H5Gclose(g);
-  hsize_t nv = (hsize_t)m->nv, nc = (hsize_t)m->nc, nr = (hsize_t)f->nr;
+  hsize_t d2[2] = {(hsize_t)f->nr, 2}, d1 = (hsize_t)f->nr, dc = (hsize_t)m->nc;
+  H5Gclose(group_create(root, "rings", bad));
+  write_fixed(root, "rings/center", H5T_NATIVE_DOUBLE, 2, d2, rc, bad);
+  write_fixed(root, "rings/r_in", H5T_NATIVE_DOUBLE, 1, &d1, rin, bad);
+  write_fixed(root, "rings/r_out", H5T_NATIVE_DOUBLE, 1, &d1, rout, bad);
+  H5Gclose(group_create(root, "cells", bad));
+  write_fixed(root, "cells/ring", H5T_NATIVE_INT, 1, &dc, m->ring, bad);
+  write_fixed(root, "cells/a0", H5T_NATIVE_DOUBLE, 1, &dc, s->a0, bad);
+}
+
+/* The datasets that grow by a frame or an event at a time. */
+static void create_growing(hid_t root, lr_runfile *f, const char **bad)
+{
+  hsize_t nv = (hsize_t)f->nv, nc = (hsize_t)f->nc, nr = (hsize_t)f->nr;
   const struct {
     const char *name;
     hid_t type;
@@ -233,25 +221,58 @@ lr_runfile *lr_runfile_create(const char *path, const lr_sim *s, const char *ver
       {"events/cells", H5T_NATIVE_INT, 2, {0, 4}},
       {"events/centers", H5T_NATIVE_DOUBLE, 3, {0, 4, 2}},
   };
-  H5Gclose(group_create(root, "frames", &bad));
-  H5Gclose(group_create(root, "events", &bad));
+  H5Gclose(group_create(root, "frames", bad));
+  H5Gclose(group_create(root, "events", bad));
   for (int k = 0; k < LR_NDATASETS; k++)
-    st |= (f->ds[k] = create_ext(root, growing[k].name, growing[k].type, growing[k].rank, growing[k].dims)) < 0;
-  if (st || bad || H5Fflush(f->file, H5F_SCOPE_GLOBAL) < 0) {
+    if ((f->ds[k] = create_ext(root, growing[k].name, growing[k].type, growing[k].rank, growing[k].dims)) < 0 &&
+        !*bad)
+      *bad = growing[k].name;
+}
+
+/* Frames are written by a thread of their own; without one (none could be started), in line. */
+static void start_writer(lr_runfile *f)
+{
+  if (pthread_mutex_init(&f->lock, NULL) != 0)
+    return;
+  if (pthread_cond_init(&f->changed, NULL) == 0) {
+    f->threaded = pthread_create(&f->writer, NULL, writer_main, f) == 0;
+    if (!f->threaded)
+      pthread_cond_destroy(&f->changed);
+  }
+  if (!f->threaded)
+    pthread_mutex_destroy(&f->lock);
+}
+
+lr_runfile *lr_runfile_create(const char *path, const lr_sim *s, const char *version, lr_error *err)
+{
+  lr_h5_setup();
+  lr_runfile *f = calloc(1, sizeof *f);
+  if (!f) {
+    lr_error_set(err, LR_ENOMEM, "out of memory");
+    return NULL;
+  }
+  for (int k = 0; k < LR_NDATASETS; k++)
+    f->ds[k] = -1;
+  f->nv = s->mesh->nv, f->nc = s->mesh->nc, f->nr = s->pattern.nrings;
+  snprintf(f->path, sizeof f->path, "%s", path);
+  errno = 0;
+  f->file = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (f->file < 0) {
+    lr_error_set(err, LR_EIO, "%s: cannot create the HDF5 file%s%s", path, errno ? ": " : "",
+                 errno ? strerror(errno) : "");
+    free(f);
+    return NULL;
+  }
+  const char *bad = NULL;
+  write_header(f->file, s, f, version, &bad);
+  write_fixed_data(f->file, s, f, &bad);
+  create_growing(f->file, f, &bad);
+  if (bad || H5Fflush(f->file, H5F_SCOPE_GLOBAL) < 0) {
     lr_error_set(err, LR_EIO, "%s: cannot write the HDF5 layout%s%s", path, bad ? " at " : "", bad ? bad : "");
     lr_runfile_close(f, NULL, 0, NULL);
     return NULL;
   }
-  /* without a writer thread (none could be started) the frames are written in line */
-  if (pthread_mutex_init(&f->lock, NULL) == 0) {
-    if (pthread_cond_init(&f->changed, NULL) == 0) {
-      f->threaded = pthread_create(&f->writer, NULL, writer_main, f) == 0;
-      if (!f->threaded)
-        pthread_cond_destroy(&f->changed);
-    }
-    if (!f->threaded)
-      pthread_mutex_destroy(&f->lock);
-  }
+  start_writer(f);
   return f;
 }
 

@@ -150,11 +150,11 @@ int lr_run_write_analysis(const char *path, const char *const *names, const doub
       H5Aclose(a);
     H5Sclose(s);
   }
-  if (!st && rows > 0) {
+  if (!st) { /* with no rows too: lr_run_read_fields then reads none */
     hsize_t dims[2] = {(hsize_t)rows, (hsize_t)cols};
     hid_t s = H5Screate_simple(2, dims, NULL);
     hid_t d = H5Dcreate2(g, "fields", H5T_NATIVE_DOUBLE, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    st |= d < 0 || H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, fields) < 0;
+    st |= d < 0 || (rows > 0 && H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, fields) < 0);
     if (d >= 0)
       H5Dclose(d);
     H5Sclose(s);

@@ -1,7 +1,8 @@
 #!/bin/sh
 # rheo-calibrate: it recovers a known parameter from targets simulated with it (single rings,
 # 3 replicates of 4 h: v_a = 32.9 um/h searched in 20-45); step 1's activity is rheo-fit v1's;
-# a second run retraces the search; bad calibration files stop it with FILE:LINE and the key.
+# a second run retraces the search; a failed evaluation stops it; bad calibration files stop it
+# with FILE:LINE and the key.
 . "${top_srcdir:-.}/tests/lib.sh"
 
 bin=$(cd "$bin" && pwd) top_srcdir=$(cd "$top_srcdir" && pwd)
@@ -38,6 +39,10 @@ sed -i 's/^evaluations = 12/evaluations = 2/' s1.ini
 check "step 1: best.ini's v_a is rheo-fit v1's on the single rings" \
   test "$(awk '$1 == "v_a_um_per_h" { print substr($3, 1, 10) }' s1/best.ini)" = "$(field fit.tsv 1 estimate | cut -c1-10)"
 check "step 1: the candidates were simulated with it" grep -q "^v_a_um_per_h = $(field fit.tsv 1 estimate | cut -c1-8)" s1/evals/e000.ini
+# an evaluation that cannot write its runs stops the search with that error
+mkdir -p e1/evals && : > e1/evals/e001
+fails "a failed evaluation stops the search, naming what failed" "e1/evals/e001" "$bin/rheo-calibrate" c.ini -o e1 --quiet
+check "... after the one evaluation before it" test "$(tail -n +2 e1/history.tsv | wc -l)" -eq 1
 # bad files
 bad() { fails "$1" "$2" "$bin/rheo-calibrate" "$3" -o badout; }
 cal b1.ini "" "etaa = 0:1"

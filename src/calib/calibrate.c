@@ -127,22 +127,22 @@ int lr_calibrate_evaluate(lr_calibrator *k, const double *x, double *distance, l
   int e = k->nevals++;
   snprintf(path, sizeof path, "%s/evals/e%03d.ini", k->dir, e);
   snprintf(out, sizeof out, "%s/evals/e%03d", k->dir, e);
-  static lr_sweep sw;
-  int st = lr_mkdir_p(out, err) || write_sweep(k, x, path, err) ? LR_EIO : lr_sweep_read(path, &sw, err);
-  if (st)
-    return st;
-  int n = lr_sweep_nruns(&sw), failed;
-  lr_sweep_result *r = calloc((size_t)n, sizeof *r);
-  if (!r)
+  lr_sweep *sw = malloc(sizeof *sw);
+  if (!sw)
     return lr_error_set(err, LR_ENOMEM, "out of memory");
-  if (!(st = lr_sweep_execute(&sw, out, k->jobs, k->version, NULL, NULL, r, &failed, err))) {
+  int st = lr_mkdir_p(out, err) || write_sweep(k, x, path, err) ? LR_EIO : lr_sweep_read(path, sw, err);
+  int n = st ? 0 : lr_sweep_nruns(sw), failed;
+  lr_sweep_result *r = st ? NULL : calloc((size_t)n, sizeof *r);
+  if (!st && !r)
+    st = lr_error_set(err, LR_ENOMEM, "out of memory");
+  if (!st && !(st = lr_sweep_execute(sw, out, k->jobs, k->version, NULL, NULL, r, &failed, err))) {
     *distance = 0;
     for (int t = 0; t < k->cal.ntargets; t++) {
       score(&k->cal.target[t], r, n, &res[t]);
       *distance += isfinite(res[t].z) ? res[t].z * res[t].z : MISSING_Z2;
     }
   }
-  free(r);
+  free(r), free(sw);
   return st;
 }
 
@@ -158,6 +158,7 @@ static double objective(unsigned n, const double *u, double *grad, void *data)
   if (k->error.msg[0] || lr_calibrate_evaluate(k, x, &d, res, &k->error)) {
     if (!k->error.msg[0])
       snprintf(k->error.msg, sizeof k->error.msg, "an evaluation failed");
+    nlopt_force_stop(k->search);
     return HUGE_VAL;
   }
   if (d < k->best_distance) {
@@ -210,7 +211,9 @@ int lr_calibrate_search(lr_calibrator *k, lr_error *err)
   nlopt_set_maxeval(opt, k->cal.evaluations);
   nlopt_set_xtol_abs1(opt, 0.01); /* 1% of each range */
   nlopt_set_initial_step(opt, step);
+  k->search = opt;
   nlopt_result r = nlopt_optimize(opt, u, &f);
+  k->search = NULL;
   nlopt_destroy(opt);
   k->nsearch = k->nevals;
   fclose(k->history);

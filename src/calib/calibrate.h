@@ -36,6 +36,7 @@ typedef struct {
   lr_target_result best_result[LR_CALIB_MAXTARGETS];
   FILE *history;           /* DIR/history.tsv, one row per evaluation */
   lr_error error;          /* a failed evaluation stops the search with this */
+  void *search;            /* the running search (an nlopt_opt), for that stop */
 } lr_calibrator;
 
 /* Reads the calibration file and the base set, runs step 1 when there is a single-ring table.

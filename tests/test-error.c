@@ -1,5 +1,6 @@
 /* Status codes and messages: lr_error_set formats into the buffer (or accepts NULL) and returns
-   the status; lr_status_string names each status. */
+   the status; lr_error_append adds to the message within its length; lr_status_string names each
+   status. */
 #include "base/error.h"
 #include "tap.h"
 
@@ -21,6 +22,14 @@ int main(void)
   TAP_OK(strcmp(lr_status_string(LR_ENOMEM), "out of memory") == 0);
   TAP_OK(strcmp(lr_status_string(LR_EIO), "file error") == 0);
   TAP_OK(strcmp(lr_status_string(LR_ENUM), "numerical failure") == 0);
+  TAP_OK(strcmp(lr_status_string(LR_EABSENT), "not installed") == 0);
   TAP_OK(strcmp(lr_status_string(99), "unknown status") == 0);
+  lr_error_set(&err, LR_EIO, "gnuplot failed");
+  lr_error_append(&err, " on %s.gp", "maxwell");
+  TAP_OK(strcmp(err.msg, "gnuplot failed on maxwell.gp") == 0);
+  lr_error_set(&err, LR_EINVAL, "%s", longer);
+  lr_error_append(&err, "%s", "more");
+  TAP_OK(strlen(err.msg) == LR_ERRLEN - 1);
+  lr_error_append(NULL, "%s", "nobody reads this");
   return tap_done();
 }

@@ -3,6 +3,7 @@
 
 #include <stdarg.h>
 #include <stdio.h>
+#include <string.h>
 
 int lr_error_set(lr_error *err, int status, const char *fmt, ...)
 {
@@ -17,6 +18,17 @@ int lr_error_set(lr_error *err, int status, const char *fmt, ...)
 
 const char *lr_status_string(int status)
 {
-  static const char *const names[] = {"ok", "bad input", "out of memory", "file error", "numerical failure"};
-  return status >= 0 && status <= LR_ENUM ? names[status] : "unknown status";
+  static const char *const names[] = {"ok", "bad input", "out of memory", "file error", "numerical failure", "not installed"};
+  return status >= 0 && status <= LR_EABSENT ? names[status] : "unknown status";
+}
+
+void lr_error_append(lr_error *err, const char *fmt, ...)
+{
+  if (!err)
+    return;
+  size_t n = strlen(err->msg);
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(err->msg + n, sizeof err->msg - n, fmt, ap);
+  va_end(ap);
 }

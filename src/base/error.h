@@ -10,10 +10,11 @@ enum lr_status {
   LR_EINVAL = 1, /* bad input: a value, a column */
   LR_ENOMEM = 2, /* allocation failed */
   LR_EIO = 3,    /* a file could not be read or written */
-  LR_ENUM = 4    /* a numerical failure: no convergence, a blow-up */
+  LR_ENUM = 4,   /* a numerical failure: no convergence, a blow-up */
+  LR_EABSENT = 5 /* an external program the library drives (gnuplot, pdflatex) is not installed */
 };
 
-/* A status's name: "ok", "bad input", "out of memory", "file error", "numerical failure". */
+/* A status's name: "ok", "bad input", "out of memory", "file error", "numerical failure", "not installed". */
 const char *lr_status_string(int status);
 
 #define LR_ERRLEN 512
@@ -27,5 +28,8 @@ typedef struct {
    write `return lr_error_set(err, LR_EINVAL, "...", ...)`. */
 int lr_error_set(lr_error *err, int status, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
+
+/* Appends to err's message (when err is not NULL), within its length. */
+void lr_error_append(lr_error *err, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
 #endif

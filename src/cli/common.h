@@ -17,7 +17,7 @@ enum {
 };
 
 /* The programs' own status beside the library's (base/error.h): the command line is wrong. */
-enum { LR_EUSAGE = 5 };
+enum { LR_EUSAGE = 16 };
 
 /* What every program does first: GSL reports errors by status instead of aborting (the
    library checks every status). */

@@ -94,23 +94,24 @@ static int report(const char *dir, const lr_pipeline *pl, const lr_comparison *r
                   lr_error *err)
 {
   static const char *const figures[] = {"v1-fit", "tau-by-mode", "omega-over-time", "maxwell", "snapshot", NULL};
-  char sweepdir[4200], why[1024];
+  char sweepdir[4200];
+  lr_error why = {""};
   lr_sweep_report rep;
   snprintf(sweepdir, sizeof sweepdir, "%s/mutant", dir);
   int st = lr_mutant_report_figure(dir, pl->m.name, &pl->rings, &pl->fit, pl->fit_options.level, err);
   if (!st)
     st = lr_sweep_report_write(sweepdir, dir, &rep, err);
   for (int k = 0; figures[k] && !st; k++) {
-    int r = lr_plot_render(dir, figures[k], why, sizeof why);
+    int r = lr_plot_render(dir, figures[k], &why);
     if (r && !quiet)
-      fprintf(stderr, "%s: %s\n", prog, why);
-    if (r > 0)
+      fprintf(stderr, "%s: %s\n", prog, why.msg);
+    if (r == LR_EABSENT)
       break;
   }
   if (!st)
     st = lr_mutant_report_tex(dir, pl->m.name, &pl->fit, pl->fit_options.level, rows, (size_t)nrows, figures, err);
-  if (!st && lr_latex_render(dir, "report", why, sizeof why) && !quiet)
-    fprintf(stderr, "%s: %s\n", prog, why);
+  if (!st && lr_latex_render(dir, "report", &why) && !quiet)
+    fprintf(stderr, "%s: %s\n", prog, why.msg);
   return st;
 }
 

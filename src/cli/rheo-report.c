@@ -107,16 +107,17 @@ static int report_sweep(const char *dir, const char *out, const char *data, cons
     return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
   int rendered = 0, missing = 0;
   for (const char *const *name = lr_sweep_report_figures; *name; name++) {
-    char gp[4200], why[LR_ERRLEN];
+    char gp[4200];
+    lr_error why = {""};
     snprintf(gp, sizeof gp, "%s/%s.gp", out, *name);
     if (access(gp, F_OK))
       continue; /* no run to draw it from */
-    int r = missing ? 1 : lr_plot_render(out, *name, why, sizeof why);
-    if (r < 0)
-      return lr_cli_fail(prog, LR_EXIT_IO, "%s", why);
-    if (r > 0 && !missing++)
-      fprintf(stderr, "%s: %s\n", prog, why);
-    rendered += r == 0;
+    int r = missing ? LR_EABSENT : lr_plot_render(out, *name, &why);
+    if (r && r != LR_EABSENT)
+      return lr_cli_fail(prog, LR_EXIT_IO, "%s", why.msg);
+    if (r == LR_EABSENT && !missing++)
+      fprintf(stderr, "%s: %s\n", prog, why.msg);
+    rendered += r == LR_OK;
   }
   fprintf(stderr, "%s: %zu runs (%zu ok, %zu ODR): wrote %s/sweep-table.tsv, %s/sweep-table.tex and %d figure%s "
                   "(PNG)%s\n", prog, rep.runs, rep.ok, rep.odr, out, out, rendered, rendered == 1 ? "" : "s",
@@ -162,14 +163,14 @@ static int report_groups(int n, char **args, const char *out, const char *data)
   return LR_EXIT_OK;
 }
 
-/* Renders OUT/NAME.gp: 0 when NAME.png was made, 1 when gnuplot is missing (one line says so),
-   -1 when it failed (the line printed). */
+/* Renders OUT/NAME.gp: LR_OK when NAME.png was made, LR_EABSENT when gnuplot is missing, LR_EIO
+   when it failed; one line says why. */
 static int render(const char *out, const char *name)
 {
-  char why[LR_ERRLEN];
-  int r = lr_plot_render(out, name, why, sizeof why);
+  lr_error why = {""};
+  int r = lr_plot_render(out, name, &why);
   if (r)
-    fprintf(stderr, "%s: %s\n", prog, why);
+    fprintf(stderr, "%s: %s\n", prog, why.msg);
   return r;
 }
 
@@ -185,7 +186,7 @@ static int report_rings(int n, char **args, const char *out)
   int st = lr_rings_write(g, n, out, &err);
   if (st)
     return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
-  if (render(out, "v1-bands") < 0)
+  if (render(out, "v1-bands") == LR_EIO)
     return LR_EXIT_IO;
   fprintf(stderr, "%s: wrote %s/rings-fit.tsv and the figure v1-bands\n", prog, out);
   return LR_EXIT_OK;
@@ -195,7 +196,7 @@ static int report_rings(int n, char **args, const char *out)
 static int report_document(int n, char **parts, const char *out, const char *title)
 {
   lr_error err = {""};
-  char why[LR_ERRLEN], dir[4200], name[4200];
+  char dir[4200], name[4200];
   if (n < 1)
     return lr_cli_fail(prog, LR_EXIT_USAGE, "document needs at least one PART (.tex or .png)");
   size_t len = strlen(out);
@@ -209,11 +210,12 @@ static int report_document(int n, char **parts, const char *out, const char *tit
   int st = lr_document_write(out, title, (const char *const *)parts, n, &err);
   if (st)
     return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
-  int r = lr_latex_render(dir, name, why, sizeof why);
+  lr_error why = {""};
+  int r = lr_latex_render(dir, name, &why);
   if (r)
-    fprintf(stderr, "%s: %s\n", prog, why);
+    fprintf(stderr, "%s: %s\n", prog, why.msg);
   fprintf(stderr, "%s: wrote %s%s%s/%s.pdf\n", prog, out, r ? "" : " and ", r ? "" : dir, r ? "" : name);
-  return r < 0 ? LR_EXIT_IO : LR_EXIT_OK;
+  return r == LR_EIO ? LR_EXIT_IO : LR_EXIT_OK;
 }
 
 /* rheo-report snapshot: one run's tissue at its end. */
@@ -228,7 +230,7 @@ static int report_snapshot(int n, char **args, const char *out)
   if (st)
     return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
   int r = render(out, "snapshot");
-  if (r < 0)
+  if (r == LR_EIO)
     return LR_EXIT_IO;
   fprintf(stderr, "%s: wrote %s/snapshot.gp and .dat%s\n", prog, out, r ? "" : " and .png");
   return LR_EXIT_OK;
@@ -247,7 +249,7 @@ static int report_trend(const char *dir, const char *out, const lr_trend_options
   if (st)
     return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
   int r = render(out, name);
-  if (r < 0)
+  if (r == LR_EIO)
     return LR_EXIT_IO;
   fprintf(stderr, "%s: wrote %s/%s.gp and .dat%s\n", prog, out, name, r ? "" : " and .png");
   return LR_EXIT_OK;

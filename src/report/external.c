@@ -9,14 +9,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-int lr_external_run(const char *dir, const char *const *argv, int quiet, const char *hint, char *why, size_t len)
+int lr_external_run(const char *dir, const char *const *argv, int quiet, const char *hint, lr_error *err)
 {
   fflush(NULL);
   pid_t pid = fork();
-  if (pid < 0) {
-    snprintf(why, len, "cannot start %s: %s", argv[0], strerror(errno));
-    return -1;
-  }
+  if (pid < 0)
+    return lr_error_set(err, LR_EIO, "cannot start %s: %s", argv[0], strerror(errno));
   if (pid == 0) {
     if (quiet) {
       int fd = open("/dev/null", O_WRONLY);
@@ -28,32 +26,30 @@ int lr_external_run(const char *dir, const char *const *argv, int quiet, const c
     _exit(errno == ENOENT ? 127 : 126);
   }
   int status;
-  if (waitpid(pid, &status, 0) < 0) {
-    snprintf(why, len, "waiting for %s: %s", argv[0], strerror(errno));
-    return -1;
-  }
+  if (waitpid(pid, &status, 0) < 0)
+    return lr_error_set(err, LR_EIO, "waiting for %s: %s", argv[0], strerror(errno));
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0)
-    return 0;
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
-    snprintf(why, len, "%s is not installed (%s)", argv[0], hint);
-    return 1;
-  }
-  snprintf(why, len, "%s failed in %s (exit status %d)", argv[0], dir,
-           WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status));
-  return -1;
+    return LR_OK;
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
+    return lr_error_set(err, LR_EABSENT, "%s is not installed (%s)", argv[0], hint);
+  return lr_error_set(err, LR_EIO, "%s failed in %s (exit status %d)", argv[0], dir,
+                      WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status));
 }
 
-int lr_latex_render(const char *dir, const char *name, char *why, size_t len)
+int lr_latex_render(const char *dir, const char *name, lr_error *err)
 {
   char tex[512];
   snprintf(tex, sizeof tex, "%s.tex", name);
   const char *argv[] = {"pdflatex", "-interaction=nonstopmode", "-halt-on-error", tex, NULL};
-  int st = lr_external_run(dir, argv, 1, "apt-get install texlive-latex-recommended", why, len);
-  if (st == 0)
-    st = lr_external_run(dir, argv, 1, "", why, len);
-  if (st < 0)
-    snprintf(why + strlen(why), len - strlen(why), "; see %s/%s.log", dir, name);
-  else if (st > 0)
-    snprintf(why + strlen(why), len - strlen(why), ": %s/%s.tex is ready to compile", dir, name);
+  lr_error e = {""};
+  int st = lr_external_run(dir, argv, 1, "apt-get install texlive-latex-recommended", &e);
+  if (st == LR_OK)
+    st = lr_external_run(dir, argv, 1, "", &e);
+  if (st == LR_EIO)
+    lr_error_append(&e, "; see %s/%s.log", dir, name);
+  else if (st == LR_EABSENT)
+    lr_error_append(&e, ": %s/%s.tex is ready to compile", dir, name);
+  if (st && err)
+    *err = e;
   return st;
 }

@@ -24,15 +24,15 @@ int lr_plot_write(const char *dir, const char *name, const char *data, const cha
   return write_text(dir, name, "dat", data, err) || write_text(dir, name, "gp", script, err) ? LR_EIO : LR_OK;
 }
 
-int lr_plot_render(const char *dir, const char *name, char *why, size_t len)
+int lr_plot_render(const char *dir, const char *name, lr_error *err)
 {
   char script[512];
   snprintf(script, sizeof script, "%s.gp", name);
   const char *argv[] = {"gnuplot", script, NULL}; /* its messages go to stderr */
-  int st = lr_external_run(dir, argv, 0, "apt-get install gnuplot-nox", why, len);
-  if (st > 0)
-    snprintf(why + strlen(why), len - strlen(why), ": %s/%s.gp is ready to render", dir, name);
-  else if (st < 0)
-    snprintf(why + strlen(why), len - strlen(why), " on %s.gp", name);
+  int st = lr_external_run(dir, argv, 0, "apt-get install gnuplot-nox", err);
+  if (st == LR_EABSENT)
+    lr_error_append(err, ": %s/%s.gp is ready to render", dir, name);
+  else if (st)
+    lr_error_append(err, " on %s.gp", name);
   return st;
 }

@@ -11,8 +11,8 @@
    own terminal and output), each whole or not at all. */
 int lr_plot_write(const char *dir, const char *name, const char *data, const char *script, lr_error *err);
 
-/* Runs gnuplot on DIR/NAME.gp in DIR. Returns 0 when NAME.png was made, 1 when gnuplot is not
-   installed (why says so), -1 when it failed (why holds its exit status). */
-int lr_plot_render(const char *dir, const char *name, char *why, size_t len);
+/* Runs gnuplot on DIR/NAME.gp in DIR. LR_OK when NAME.png was made, LR_EABSENT when gnuplot is
+   not installed, LR_EIO when it failed (the message holds its exit status). */
+int lr_plot_render(const char *dir, const char *name, lr_error *err);
 
 #endif

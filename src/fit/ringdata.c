@@ -19,15 +19,16 @@ void lr_ring_points_free(lr_ring_points *p)
   memset(p, 0, sizeof *p);
 }
 
-/* The index of mode m among p's modes, added when new; -1 when out of memory. */
-static int mode_index(lr_ring_points *p, const char *m)
+/* The index of mode m among p's modes (*index), added when new; LR_ENOMEM when out of memory. */
+static int mode_index(lr_ring_points *p, const char *m, int *index)
 {
   int k = 0;
   while (k < p->nmodes && strcmp(p->modes[k], m) != 0)
     k++;
   if (k == p->nmodes && !(p->modes[p->nmodes++] = strdup(m)))
-    return -1;
-  return k;
+    return LR_ENOMEM;
+  *index = k;
+  return LR_OK;
 }
 
 /* Row i's radius: the column's, or the rms of R_in and R_out. */
@@ -88,7 +89,7 @@ int lr_ring_points_read(const char *file, const lr_ring_columns *c, lr_ring_poin
       if (m[0] == '\0')
         return lr_error_set(err, LR_EINVAL, "%s:%zu: column '%s': empty mode", file, lr_table_line(p->t, i),
                             c->mode);
-      if ((p->mode[i] = mode_index(p, m)) < 0)
+      if (mode_index(p, m, &p->mode[i]))
         return lr_error_set(err, LR_ENOMEM, "out of memory");
     }
   }

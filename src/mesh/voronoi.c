@@ -124,22 +124,22 @@ static void work_free(voronoi_work *w)
 }
 
 /* One vertex per triangle with >= 2 real corners, at its circumcentre; 1-real triangles are
-   dropped (pruning). Counts each cell's triangles; the number of vertices, or -1 when out of
+   dropped (pruning). Counts each cell's triangles and the vertices (*nv); LR_ENOMEM when out of
    memory. */
-static int keep_triangles(voronoi_work *w, const double *pts, const int *real, int nc)
+static int keep_triangles(voronoi_work *w, const double *pts, const int *real, int nc, int *nv)
 {
   w->vid = malloc((size_t)w->ntri * sizeof *w->vid);
   w->cc = malloc((size_t)w->ntri * 2 * sizeof *w->cc);
   w->fan_n = calloc((size_t)nc + 1, sizeof *w->fan_n);
   if (!w->vid || !w->cc || !w->fan_n)
-    return -1;
-  int nv = 0;
+    return LR_ENOMEM;
+  *nv = 0;
   for (int t = 0; t < w->ntri; t++) {
     const int *tri = w->tri + 3 * t;
     int nreal = 0;
     for (int k = 0; k < 3; k++)
       nreal += real[tri[k]] != 0;
-    w->vid[t] = nreal >= 2 ? nv++ : -1;
+    w->vid[t] = nreal >= 2 ? (*nv)++ : -1;
     if (nreal >= 2) {
       circumcentre(pts + 2 * tri[0], pts + 2 * tri[1], pts + 2 * tri[2], w->cc + 2 * t);
       for (int k = 0; k < 3; k++)
@@ -147,7 +147,7 @@ static int keep_triangles(voronoi_work *w, const double *pts, const int *real, i
           w->fan_n[w->cell_of[tri[k]]]++;
     }
   }
-  return nv;
+  return LR_OK;
 }
 
 /* The vertices' positions and faces, the cells' rings. */
@@ -243,7 +243,7 @@ lr_mesh *lr_mesh_voronoi(const double *pts, const int *real, const int *ring, in
     w.cell_of[i] = real[i] ? nc++ : LR_OUT;
   if (delaunay(pts, n, &w.tri, &w.ntri, err))
     goto done;
-  if ((nv = keep_triangles(&w, pts, real, nc)) < 0 || !(m = lr_mesh_alloc(nv, nc))) {
+  if (keep_triangles(&w, pts, real, nc, &nv) || !(m = lr_mesh_alloc(nv, nc))) {
     lr_error_set(err, LR_ENOMEM, "out of memory");
     goto done;
   }

@@ -31,15 +31,15 @@ static int add(ring_points *p, double r, double v)
     size_t cap = p->cap ? 2 * p->cap : 64;
     double *nr = realloc(p->r, cap * sizeof *nr);
     if (!nr)
-      return -1;
+      return LR_ENOMEM;
     p->r = nr;
     double *nv = realloc(p->v, cap * sizeof *nv);
     if (!nv)
-      return -1;
+      return LR_ENOMEM;
     p->v = nv, p->cap = cap;
   }
   p->r[p->n] = r, p->v[p->n++] = v;
-  return 0;
+  return LR_OK;
 }
 
 /* A double attribute of /parameters; NaN when absent. */

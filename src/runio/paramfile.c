@@ -15,31 +15,31 @@ static int set_value(const lr_param_key *k, const char *value, lr_params *p, cha
     for (int g = 0; g <= LR_GEOM_DISK; g++)
       if (strcmp(value, lr_pattern_geometry_name((lr_geometry)g)) == 0) {
         *(lr_geometry *)base = (lr_geometry)g;
-        return 0;
+        return LR_OK;
       }
     snprintf(why, len, "'%s' is not one of single, concentric, double, disk", value);
-    return -1;
+    return LR_EINVAL;
   }
   errno = 0;
   double v = strtod(value, &end);
   if (value[0] == '\0' || *end != '\0' || !isfinite(v) || errno == ERANGE) {
     snprintf(why, len, "'%s' is not a number", value);
-    return -1;
+    return LR_EINVAL;
   }
   if (k->type == LR_KEY_INT && v != floor(v)) {
     snprintf(why, len, "'%s' is not an integer", value);
-    return -1;
+    return LR_EINVAL;
   }
   if (v < k->min || v > k->max || (k->min_open && v == k->min)) {
     snprintf(why, len, "%s is outside the allowed range %s%g, %g]", value, k->min_open ? "(" : "[",
              k->min, k->max);
-    return -1;
+    return LR_EINVAL;
   }
   if (k->type == LR_KEY_INT)
     *(int *)base = (int)v;
   else
     *(double *)base = v;
-  return 0;
+  return LR_OK;
 }
 
 typedef struct {

@@ -39,18 +39,18 @@ static int expand_range(lr_sweep_axis *a, const char *text, char *why, size_t le
     parts[n++] = lr_ini_trim(t);
   if (n != 3 || number(parts[0], &x[0]) || number(parts[1], &x[1]) || number(parts[2], &x[2])) {
     snprintf(why, len, "'%s' is not a range start:stop:step", text);
-    return -1;
+    return LR_EINVAL;
   }
   double steps = (x[1] - x[0]) / x[2];
   if (!(x[2] != 0) || !(steps >= -1e-9) || !(steps < LR_SWEEP_MAXVALUES)) {
     snprintf(why, len, "range '%s' has no values or more than %d (the step goes from start to stop)",
              text, LR_SWEEP_MAXVALUES);
-    return -1;
+    return LR_EINVAL;
   }
   a->nvalues = (int)floor(steps + 1e-9) + 1;
   for (int k = 0; k < a->nvalues; k++)
     snprintf(a->values[k], sizeof a->values[k], "%.12g", x[0] + k * x[2]);
-  return 0;
+  return LR_OK;
 }
 
 /* A list "a, b, c" or a range into a's values, each checked as a value of the key. */

@@ -1,6 +1,7 @@
 /* Forces and dissipation by their laws: forces against central differences of the energy on a
    shaken tissue, viscous forces that vanish for rigid motions, eta = 0 giving the dry velocities,
-   and the wet solve's residual. */
+   and the wet solve's residual; the cell viscosity's rate for affine flows in closed form, its
+   force as minus the gradient of half its rate, and the wet solve with it. */
 #include "mesh/meshcheck.h"
 #include "simtest.h"
 
@@ -104,7 +105,7 @@ static void test_viscous(void)
   lr_forces_friction_weights(m, w);
   memset(v, 0, (size_t)n2 * sizeof *v);
   lr_wet_solver ws = {0};
-  TAP_OK(lr_dissipation_velocity_wet(&ws, m, fw.edge_u, w, 1, 0.7, f, 1e-10, v) == 0);
+  TAP_OK(lr_dissipation_velocity_wet(&ws, m, fw.edge_u, w, 1, 0.7, 0, f, 1e-10, v) == 0);
   tap_ok(wet_residual(m, w, 1, 0.7, v, f) <= 1e-10, "wet solve residual |F - A v| / |F| below its tolerance");
   printf("# CG iterations from rest: %d\n", ws.iterations);
   /* the preconditioner kept from that geometry (it is refreshed every LR_WET_REFRESH solves)
@@ -115,7 +116,7 @@ static void test_viscous(void)
   lr_forces_compute(m, &mech, &fw, f, s->pol, 32.9);
   int age = ws.age;
   memset(v, 0, (size_t)n2 * sizeof *v);
-  TAP_OK(lr_dissipation_velocity_wet(&ws, m, fw.edge_u, w, 1, 0.7, f, 1e-10, v) == 0);
+  TAP_OK(lr_dissipation_velocity_wet(&ws, m, fw.edge_u, w, 1, 0.7, 0, f, 1e-10, v) == 0);
   tap_ok(age == 1 && ws.age == 2 && wet_residual(m, w, 1, 0.7, v, f) <= 1e-10,
          "with the preconditioner of another geometry the residual is still below its tolerance");
   /* a guess wrong at one vertex only (as after a T1): the local relaxation mends it without
@@ -129,7 +130,7 @@ static void test_viscous(void)
     memcpy(v, exact, (size_t)n2 * sizeof *v);
     v[2 * bad] += 0.3, v[2 * bad + 1] -= 0.2;
     ws.no_relax = k;
-    TAP_OK(lr_dissipation_velocity_wet(&ws, m, fw.edge_u, w, 1, 0.7, f, 1e-8, v) == 0);
+    TAP_OK(lr_dissipation_velocity_wet(&ws, m, fw.edge_u, w, 1, 0.7, 0, f, 1e-8, v) == 0);
     its[k] = ws.iterations, relaxed[k] = ws.relaxed;
     res[k] = wet_residual(m, w, 1, 0.7, v, f);
   }
@@ -145,7 +146,7 @@ static void test_viscous(void)
   lr_forces_compute(m, &mech, &fw, f, s->pol, 32.9);
   lr_dissipation_velocity_dry(m, w, 1, f, vd);
   memset(v, 0, (size_t)n2 * sizeof *v);
-  TAP_OK(lr_dissipation_velocity_wet(&ws, m, fw.edge_u, w, 1, 0, f, 1e-13, v) == 0);
+  TAP_OK(lr_dissipation_velocity_wet(&ws, m, fw.edge_u, w, 1, 0, 0, f, 1e-13, v) == 0);
   worst = 0;
   for (int i = 0; i < n2; i++)
     worst = fmax(worst, fabs(v[i] - vd[i]) / (fabs(vd[i]) + 1));
@@ -184,10 +185,84 @@ static void test_viscous(void)
   lr_sim_free(s);
 }
 
+/* The cell viscosity by its laws. On the unit square, the flow v = L x gives grad v = L exactly
+   (the divergence theorem is exact for affine flows), so the rate is eta_c A |sym L|^2: for the
+   shear L = [[0, g], [0, 0]], eta_c g^2 / 2; rigid translations and rotations dissipate nothing.
+   On a shaken tissue the force is minus the gradient of half the rate (a quadratic form), and
+   the wet solve with it leaves the residual against these independent terms below tolerance. */
+static void test_cell_viscosity(void)
+{
+  lr_mesh *sq = lr_mesh_alloc(4, 1);
+  const double xy[8] = {0, 0, 1, 0, 1, 1, 0, 1};
+  memcpy(sq->x, xy, sizeof xy);
+  for (int k = 0; k < 4; k++)
+    sq->cv[k] = k, sq->vf[3 * k] = 0, sq->vf[3 * k + 1] = sq->vf[3 * k + 2] = LR_OUT;
+  sq->cn[0] = 4;
+  double v[8], out[8], rate = -1, g = 0.7;
+  for (int k = 0; k < 4; k++)
+    v[2 * k] = g * xy[2 * k + 1], v[2 * k + 1] = 0;
+  TAP_OK(lr_dissipation_cell_force(sq, 2.0, v, out, &rate) == LR_OK);
+  tap_close(rate, 2.0 * g * g / 2, 1e-14, "cell viscosity: simple shear g of the unit square dissipates eta_c g^2 / 2");
+  for (int k = 0; k < 4; k++) /* dilation L = I: |sym L|^2 = 2 */
+    v[2 * k] = xy[2 * k], v[2 * k + 1] = xy[2 * k + 1];
+  lr_dissipation_cell_force(sq, 2.0, v, out, &rate);
+  tap_close(rate, 2.0 * 2, 1e-14, "... a uniform dilation dissipates 2 eta_c A");
+  double worst = 0;
+  for (int k = 0; k < 4; k++) /* rotation about (0.3, -0.2) plus a translation */
+    v[2 * k] = -(xy[2 * k + 1] + 0.2) + 1.5, v[2 * k + 1] = xy[2 * k] - 0.3 - 0.4;
+  lr_dissipation_cell_force(sq, 2.0, v, out, &rate);
+  for (int i = 0; i < 8; i++)
+    worst = fmax(worst, fabs(out[i]));
+  tap_ok(fabs(rate) < 1e-14 && worst < 1e-14, "... a rigid motion: no dissipation, no force");
+  lr_mesh_free(sq);
+
+  lr_sim *s = make(LR_GEOM_DOUBLE, 90, 100, 2, 0.2);
+  lr_mesh *m = s->mesh;
+  shake(s, 1.0);
+  int n2 = 2 * m->nv;
+  double *u = malloc((size_t)n2 * sizeof *u), *f = malloc((size_t)n2 * sizeof *f);
+  double *w = malloc((size_t)m->nv * sizeof *w), *vel = calloc((size_t)n2, sizeof *vel);
+  double *cell = malloc((size_t)n2 * sizeof *cell), *edge = malloc((size_t)n2 * sizeof *edge);
+  for (int i = 0; i < n2; i++)
+    u[i] = sin(1.3 * i) + 0.5 * cos(0.7 * i * i);
+  double eta_c = 30, h = 1e-4, rp, rm;
+  lr_dissipation_cell_force(m, eta_c, u, cell, &rate);
+  worst = 0;
+  double scale = 0;
+  for (int i = 0; i < n2; i += 7) {
+    double keep = u[i];
+    u[i] = keep + h, lr_dissipation_cell_force(m, eta_c, u, edge, &rp);
+    u[i] = keep - h, lr_dissipation_cell_force(m, eta_c, u, edge, &rm);
+    u[i] = keep;
+    worst = fmax(worst, fabs(cell[i] + (rp - rm) / (4 * h)));
+    scale = fmax(scale, fabs(cell[i]));
+  }
+  tap_ok(rate > 0 && worst < 1e-6 * scale, "cell viscosity force = -d(rate/2)/dv (central differences, a shaken tissue)");
+  lr_mechanics mech = lr_sim_mechanics(s);
+  lr_force_work fw = {0};
+  lr_forces_compute(m, &mech, &fw, f, s->pol, 32.9);
+  lr_forces_friction_weights(m, w);
+  lr_wet_solver ws = {0};
+  TAP_OK(lr_dissipation_velocity_wet(&ws, m, fw.edge_u, w, 1, 0.7, eta_c, f, 1e-10, vel) == LR_OK);
+  lr_dissipation_viscous_force(m, 0.7, vel, edge);
+  lr_dissipation_cell_force(m, eta_c, vel, cell, &rate);
+  double rn = 0, fn = 0;
+  for (int i = 0; i < n2; i++) {
+    double r = f[i] - (w[i / 2] * vel[i] - edge[i] - cell[i]);
+    rn += r * r, fn += f[i] * f[i];
+  }
+  printf("# wet solve with eta_c %g: %d CG iterations, residual %g\n", eta_c, ws.iterations, sqrt(rn / fn));
+  tap_ok(sqrt(rn / fn) <= 1e-10, "wet solve with a cell viscosity: |F - A v| / |F| below its tolerance");
+  lr_wet_solver_free(&ws), lr_force_work_free(&fw);
+  free(u), free(f), free(w), free(vel), free(cell), free(edge);
+  lr_sim_free(s);
+}
+
 int main(void)
 {
   test_forces(LR_GEOM_SINGLE, 70, 100, "single ring");
   test_forces(LR_GEOM_DOUBLE, 90, 100, "double ring");
   test_viscous();
+  test_cell_viscosity();
   return tap_done();
 }

@@ -12,6 +12,7 @@
 void lr_wet_solver_free(lr_wet_solver *s)
 {
   free(s->r), free(s->z), free(s->p), free(s->q), free(s->pinv), free(s->vedge), free(s->queue);
+  free(s->cw), free(s->carea);
   memset(s, 0, sizeof *s);
 }
 
@@ -30,6 +31,65 @@ static double add_edges(const lr_mesh *m, const double *t, double eta, const dou
     sum += d * dx;
   }
   return sum;
+}
+
+/* Each cell's gradient weights c_k = 1/2 R(x_{k+1} - x_{k-1}) (2 LR_MESH_MAXV per cell) and its
+   area. */
+static void cell_weights(const lr_mesh *m, double *cw, double *area)
+{
+  for (int c = 0; c < m->nc; c++) {
+    const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
+    double *w = cw + (size_t)c * 2 * LR_MESH_MAXV, a = 0;
+    for (int k = 0, n = m->cn[c]; k < n; k++) {
+      const double *prev = m->x + 2 * l[(k + n - 1) % n], *x = m->x + 2 * l[k], *next = m->x + 2 * l[(k + 1) % n];
+      w[2 * k] = 0.5 * (next[1] - prev[1]), w[2 * k + 1] = -0.5 * (next[0] - prev[0]);
+      a += x[0] * next[1] - next[0] * x[1];
+    }
+    area[c] = 0.5 * a;
+  }
+}
+
+/* q += eta_c sum_cells S_c c_k at each vertex k of cell c, S_c = sym((1/A_c) sum_k x_k (x) c_k);
+   returns x . L_cells x = sum_cells eta_c A_c |S_c|^2. */
+static double add_cells(const lr_mesh *m, const double *cw, const double *area, double eta_c, const double *x,
+                        double *q)
+{
+  double sum = 0;
+  for (int c = 0; c < m->nc; c++) {
+    const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
+    const double *w = cw + (size_t)c * 2 * LR_MESH_MAXV;
+    int n = m->cn[c];
+    double gxx = 0, gxy = 0, gyx = 0, gyy = 0;
+    for (int k = 0; k < n; k++) {
+      const double *xk = x + 2 * l[k];
+      gxx += xk[0] * w[2 * k], gxy += xk[0] * w[2 * k + 1], gyx += xk[1] * w[2 * k], gyy += xk[1] * w[2 * k + 1];
+    }
+    double sxx = gxx / area[c], syy = gyy / area[c], sxy = 0.5 * (gxy + gyx) / area[c];
+    for (int k = 0; k < n; k++) {
+      double *qk = q + 2 * l[k];
+      qk[0] += eta_c * (sxx * w[2 * k] + sxy * w[2 * k + 1]);
+      qk[1] += eta_c * (sxy * w[2 * k] + syy * w[2 * k + 1]);
+    }
+    sum += eta_c * area[c] * (sxx * sxx + syy * syy + 2 * sxy * sxy);
+  }
+  return sum;
+}
+
+int lr_dissipation_cell_force(const lr_mesh *m, double eta_c, const double *v, double *out, double *rate)
+{
+  double *cw = malloc(((size_t)m->nc * 2 * LR_MESH_MAXV + 1) * sizeof *cw);
+  double *area = malloc(((size_t)m->nc + 1) * sizeof *area);
+  if (!cw || !area) {
+    free(cw), free(area);
+    return LR_ENOMEM;
+  }
+  cell_weights(m, cw, area);
+  memset(out, 0, (size_t)m->nv * 2 * sizeof *out);
+  *rate = add_cells(m, cw, area, eta_c, v, out);
+  for (int i = 0; i < 2 * m->nv; i++)
+    out[i] = -out[i];
+  free(cw), free(area);
+  return LR_OK;
 }
 
 void lr_dissipation_velocity_dry(const lr_mesh *m, const double *w, double xi, const double *f, double *v)
@@ -66,6 +126,11 @@ static int reserve(lr_wet_solver *s, const lr_mesh *m)
       return LR_ENOMEM;
     s->cap_v = m->nv;
     s->stale = 1; /* new blocks */
+  }
+  if (m->nc > s->cap_c) {
+    if (lr_grow_double(&s->cw, (size_t)m->nc * 2 * LR_MESH_MAXV) || lr_grow_double(&s->carea, (size_t)m->nc))
+      return LR_ENOMEM;
+    s->cap_c = m->nc;
   }
   return LR_OK;
 }
@@ -170,8 +235,10 @@ static void first_pass(lr_wet_solver *s, const lr_mesh *m, const double *w, doub
 }
 
 /* The preconditioner: the inverted symmetric 2x2 diagonal blocks xi w_i I + eta sum t t^T
-   (stored as xx, xy, yy) in s->pinv. */
-static void precondition(lr_wet_solver *s, const lr_mesh *m, const double *t, const double *w, double xi, double eta)
+   (+ eta_c / (2 A) (|c|^2 I + c c^T) for each cell's weight c at the vertex) (stored as xx, xy,
+   yy) in s->pinv. */
+static void precondition(lr_wet_solver *s, const lr_mesh *m, const double *t, const double *w, double xi, double eta,
+                         double eta_c)
 {
   double *pb = s->pinv;
   for (int i = 0; i < m->nv; i++) {
@@ -184,6 +251,14 @@ static void precondition(lr_wet_solver *s, const lr_mesh *m, const double *t, co
     double txx = eta * tx * tx, txy = eta * tx * ty, tyy = eta * ty * ty;
     pb[3 * a] += txx, pb[3 * a + 1] += txy, pb[3 * a + 2] += tyy;
     pb[3 * b] += txx, pb[3 * b + 1] += txy, pb[3 * b + 2] += tyy;
+  }
+  for (int c = 0; eta_c > 0 && c < m->nc; c++) {
+    const double *cw = s->cw + (size_t)c * 2 * LR_MESH_MAXV, f = eta_c / (2 * s->carea[c]);
+    for (int k = 0; k < m->cn[c]; k++) {
+      double *b = pb + 3 * m->cv[(size_t)c * LR_MESH_MAXV + k], cx = cw[2 * k], cy = cw[2 * k + 1];
+      double c2 = cx * cx + cy * cy;
+      b[0] += f * (c2 + cx * cx), b[1] += f * cx * cy, b[2] += f * (c2 + cy * cy);
+    }
   }
   for (int i = 0; i < m->nv; i++) {
     double *b = pb + 3 * i, inv = 1 / (b[0] * b[2] - b[1] * b[1]), b0 = b[0];
@@ -198,7 +273,7 @@ static void precondition(lr_wet_solver *s, const lr_mesh *m, const double *t, co
    diagonal part of p . A p, from the first pass) until |r| <= goal or 10 nv + 20 iterations;
    *rr ends as |r|^2. Returns the iterations. */
 static int conjugate_gradients(lr_wet_solver *s, const lr_mesh *m, const double *t, const double *w, double xi,
-                               double eta, double goal, double rz, double pq0, double *rr, double *v)
+                               double eta, double eta_c, double goal, double rz, double pq0, double *rr, double *v)
 {
   double *r = s->r, *z = s->z, *p = s->p, *q = s->q, *pb = s->pinv;
   int it = 0, maxit = 10 * m->nv + 20;
@@ -218,6 +293,8 @@ static int conjugate_gradients(lr_wet_solver *s, const lr_mesh *m, const double 
       }
     }
     pq += add_edges(m, t, eta, p, q);
+    if (eta_c > 0)
+      pq += add_cells(m, s->cw, s->carea, eta_c, p, q);
     double alpha = rz / pq, rz_new = 0;
     *rr = 0;
     for (int i = 0; i < m->nv; i++) {
@@ -234,16 +311,18 @@ static int conjugate_gradients(lr_wet_solver *s, const lr_mesh *m, const double 
 }
 
 int lr_dissipation_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const double *w, double xi,
-                    double eta, const double *f, double tol, double *v)
+                                double eta, double eta_c, const double *f, double tol, double *v)
 {
   if (reserve(s, m))
     return LR_ENOMEM;
+  if (eta_c > 0)
+    cell_weights(m, s->cw, s->carea);
   int n2 = 2 * m->nv;
   double *r = s->r, fnorm = 0;
   /* the preconditioner is recomputed every LR_WET_REFRESH solves or when asked (any fixed SPD
      preconditioner gives the same tolerance; its blocks change slowly) */
   if (s->stale || s->age >= LR_WET_REFRESH)
-    precondition(s, m, t, w, xi, eta);
+    precondition(s, m, t, w, xi, eta, eta_c);
   s->age++;
   /* r = f - A v, and the vertices where it exceeds the local relaxation's threshold */
   for (int i = 0; i < m->nv; i++) {
@@ -252,6 +331,8 @@ int lr_dissipation_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double
     fnorm += lr_v2_dot(fi, fi);
   }
   add_edges(m, t, -eta, v, r);
+  if (eta_c > 0)
+    add_cells(m, s->cw, s->carea, -eta_c, v, r);
   fnorm = sqrt(fnorm);
   if (fnorm == 0) {
     memset(v, 0, (size_t)n2 * sizeof *v);
@@ -259,7 +340,8 @@ int lr_dissipation_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double
     s->residual = 0;
     return LR_OK;
   }
-  double goal = tol * fnorm, lim2 = s->no_relax ? INFINITY : LR_WET_RELAX * goal * goal;
+  /* the local relaxation knows the edges' couplings only */
+  double goal = tol * fnorm, lim2 = s->no_relax || eta_c > 0 ? INFINITY : LR_WET_RELAX * goal * goal;
   double rr = 0, rz = 0, sum[3] = {0, 0, 0};
   int *queue = s->queue, *inq = s->queue + m->nv + 1, nq = 0;
   for (int i = 0; i < m->nv; i++) {
@@ -276,7 +358,7 @@ int lr_dissipation_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double
     first_pass(s, m, w, xi, sum);
     rz = sum[0], rr = sum[1];
   }
-  int it = conjugate_gradients(s, m, t, w, xi, eta, goal, rz, sum[2], &rr, v);
+  int it = conjugate_gradients(s, m, t, w, xi, eta, eta_c, goal, rz, sum[2], &rr, v);
   s->iterations = it;
   s->residual = sqrt(rr) / fnorm;
   return sqrt(rr) <= goal ? LR_OK : LR_ENUM;

@@ -3,7 +3,12 @@
    (i, j), t_ij their unit vectors: a sparse symmetric positive definite 2N x 2N system, solved
    by conjugate gradients with a 2x2 block-Jacobi preconditioner from the caller's guess (the
    simulation extrapolates its last three solutions: the matrix changes little between steps),
-   mended locally first where it is far off. */
+   mended locally first where it is far off. An optional cell viscosity eta_c (after the bulk
+   viscosity of Lin, Tlili & Rupprecht 2026) adds the dissipation eta_c A_J |sym grad v|^2 of
+   each cell's mean velocity gradient, grad v = (1/A_J) sum_k v_k (x) c_k with
+   c_k = 1/2 R(x_{k+1} - x_{k-1}), R(a, b) = (b, -a) (the divergence theorem, exact for affine
+   flows): it damps the shear of a cell that the edges' dashpots, acting along the edges only,
+   leave free, and like them it ignores rigid translations and rotations. */
 #ifndef LR_DISSIPATION_H
 #define LR_DISSIPATION_H
 
@@ -24,6 +29,8 @@ typedef struct {
   double *r, *z, *p, *q;  /* 2 nv CG work vectors */
   double *pinv;           /* 3 nv inverted preconditioner blocks (xx, xy, yy) */
   int *vedge, *queue;     /* 6 nv: each vertex's edges, their far ends; 2 nv + 1 relaxation queue, flags */
+  int cap_c;
+  double *cw, *carea;     /* 2 LR_MESH_MAXV nc cell-gradient weights c_k, nc areas, of this solve */
   int no_relax;           /* a vertex with more than three edges: no local relaxation */
   long relaxed;           /* local relaxations of the last solve */
   int iterations;         /* of the last solve */
@@ -35,17 +42,22 @@ void lr_wet_solver_free(lr_wet_solver *s);
 /* Dry: v_i = F_i / (xi w_i). */
 void lr_dissipation_velocity_dry(const lr_mesh *m, const double *w, double xi, const double *f, double *v);
 
-/* Wet: solves A v = f with A = diag(xi w_i) + eta L_t to relative residual tol, t (2 ne) the
+/* Wet: solves A v = f with A = diag(xi w_i) + eta L_t + eta_c L_cells to relative residual tol, t (2 ne) the
    unit vectors of the edges m->e (as lr_forces_compute leaves them), v holding the initial guess on
    entry. Where the guess's residual is large at a few vertices (after a topological change),
-   block Gauss-Seidel relaxes them locally before CG. The block-Jacobi preconditioner is kept
+   block Gauss-Seidel relaxes them locally before CG (without a cell viscosity). The block-Jacobi preconditioner is kept
    for LR_WET_REFRESH solves (s->stale forces a new one, and a new vertex-edge incidence; set it
    after a topological change). Returns 0, LR_ENOMEM, or LR_ENUM when CG does
    not converge in 10 nv iterations. */
 int lr_dissipation_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const double *w, double xi,
-                    double eta, const double *f, double tol, double *v);
+                                double eta, double eta_c, const double *f, double tol, double *v);
 
 /* The viscous force on each vertex, eta sum_j t_ij (t_ij . (v_j - v_i)) (for tests). */
 void lr_dissipation_viscous_force(const lr_mesh *m, double eta, const double *v, double *out);
+
+/* The cell viscosity's force on each vertex, -eta_c sum_J S_J c_k (S_J = sym grad v of cell J,
+   c_k its weight at the vertex), in out, and the dissipation rate sum_J eta_c A_J |S_J|^2 in
+   *rate. LR_ENOMEM when out of memory. */
+int lr_dissipation_cell_force(const lr_mesh *m, double eta_c, const double *v, double *out, double *rate);
 
 #endif

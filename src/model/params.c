@@ -45,6 +45,8 @@ const lr_param_key lr_param_keys[] = {
      "1: polarities start along each ring's counter-clockwise tangent (0: random, the paper's)"},
     {"xi", R(xi), 1, 0, 1e6, 1, "substrate friction per cell (unit of force per speed)"},
     {"eta", R(eta), 0.2, 0, 1e6, 0, "junctional viscosity (wet model, Fu et al. 2024); 0 = dry"},
+    {"eta_cell_um2", R(eta_cell_um2), 0, 0, 1e8, 0,
+     "cell viscosity: each cell dissipates eta_cell A |sym grad v|^2, its mean velocity gradient's shear and dilation (after Lin, Tlili & Rupprecht 2026; 0: off, the paper's model)"},
     {"cg_tol", R(cg_tol), 1e-6, 0, 1e-2, 1, "relative residual of the wet solve"},
     {"t1_length_um", R(t1_length_um), 0.5, 0, 1e3, 1, "edges shorter than this are flipped (T1)"},
     {"t1_new_factor", R(t1_new_factor), 1.5, 1, 100, 1, "new edge length over t1_length_um (> 1: no flip-flop)"},

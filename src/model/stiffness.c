@@ -25,11 +25,11 @@ static int forces_at(probe *p, double h, const double *u, double *f)
   return lr_contact_forces(&p->contact, m, f, NULL);
 }
 
-/* u . A u */
-static double dissipation(const lr_sim *s, const double *t, const double *u)
+/* u . A u in *out; scratch holds 2 nv. */
+static int dissipation(const lr_sim *s, const double *t, const double *u, double *scratch, double *out)
 {
   const lr_mesh *m = s->mesh;
-  double sum = 0;
+  double sum = 0, cells = 0;
   for (int i = 0; i < m->nv; i++)
     sum += s->p.xi * s->w[i] * (u[2 * i] * u[2 * i] + u[2 * i + 1] * u[2 * i + 1]);
   if (s->p.eta > 0)
@@ -38,7 +38,10 @@ static double dissipation(const lr_sim *s, const double *t, const double *u)
       double d = t[2 * k] * (u[2 * a] - u[2 * b]) + t[2 * k + 1] * (u[2 * a + 1] - u[2 * b + 1]);
       sum += s->p.eta * d * d;
     }
-  return sum;
+  if (s->p.eta_cell_um2 > 0 && lr_dissipation_cell_force(m, s->p.eta_cell_um2, u, scratch, &cells))
+    return LR_ENOMEM;
+  *out = sum + cells;
+  return LR_OK;
 }
 
 /* Power iteration on A^-1 H + shift I from a fixed random start; the Rayleigh quotient of the
@@ -70,12 +73,15 @@ static int power(probe *p, lr_wet_solver *ws, const double *t, double shift, int
     double uhu = 0;
     for (size_t i = 0; i < n2; i++)
       hu[i] = -(hu[i] - fm[i]) / (2 * h), uhu += u[i] * hu[i];
-    lambda = uhu / dissipation(s, t, u);
+    double uau;
+    if (dissipation(s, t, u, fm, &uau))
+      return LR_ENOMEM;
+    lambda = uhu / uau;
     memcpy(fm, u, n2 * sizeof *u); /* u <- A^-1 H u + shift u */
-    if (s->p.eta > 0) {
+    if (s->p.eta > 0 || s->p.eta_cell_um2 > 0) {
       memset(u, 0, n2 * sizeof *u);
       ws->stale = 1;
-      if (lr_dissipation_velocity_wet(ws, m, t, s->w, s->p.xi, s->p.eta, hu, 1e-10, u) == LR_ENOMEM)
+      if (lr_dissipation_velocity_wet(ws, m, t, s->w, s->p.xi, s->p.eta, s->p.eta_cell_um2, hu, 1e-10, u) == LR_ENOMEM)
         return LR_ENOMEM;
     } else
       lr_dissipation_velocity_dry(m, s->w, s->p.xi, hu, u);

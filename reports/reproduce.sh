@@ -1,12 +1,12 @@
 #!/bin/sh
 # The paper's reproduction, as `make reproduce` and `make reproduce-quick` run it:
 #   reports/reproduce.sh BINDIR SRCDIR OUTDIR [quick]
-# the paper's statistics, the sweeps of data/sweeps (WT, ShIIA, ShIIB, their single-ring assays,
+# the paper's statistics, the sweeps of data/sweeps (WT, dry, ShIIA, ShIIB, their single-ring assays,
 # the viscosity, shape-index and activity trends), their tables and figures, the mutant example
 # through rheo-pipeline, and one document OUTDIR/report.tex (report.pdf with pdflatex). quick: 3
 # replicates (2 for the trends) of 24 h. Progress on stderr; the finished runs are reused.
 set -eu
-bin=$1 src=$2 out=$3 quick=${4:-}
+bin=$1 src=$(cd "$2" && pwd) out=$3 quick=${4:-}
 t0=$(date +%s)
 step() { echo "reproduce: $* ($(( $(date +%s) - t0 )) s)" >&2; }
 sweep() { # sweep NAME [REPLICATES]: data/sweeps/NAME.ini into OUT/NAME
@@ -19,10 +19,11 @@ sweep() { # sweep NAME [REPLICATES]: data/sweeps/NAME.ini into OUT/NAME
 mkdir -p "$out"
 step "the paper's statistics"
 "$bin/rheo-report" paper-stats --data "$src/data/paper" --out "$out"
-for s in wt shiia shiib rings-wt rings-shiia rings-shiib; do step "sweep $s"; sweep $s; done
+for s in wt dry shiia shiib rings-wt rings-shiia rings-shiib; do step "sweep $s"; sweep $s; done
 for s in trend-eta trend-p0-dry trend-activity; do step "sweep $s"; sweep $s 2; done
 step "reports"
 "$bin/rheo-report" sweep "$out/wt" --out "$out/wt-report" --data "$src/data/paper" --against "exp WT" --against "sim WT"
+"$bin/rheo-report" sweep "$out/dry" --out "$out/dry-report" --data "$src/data/paper" --against "sim eta=0"
 "$bin/rheo-report" groups WT="$out/wt" ShIIA="$out/shiia" ShIIB="$out/shiib" --out "$out/groups" --data "$src/data/paper"
 "$bin/rheo-report" rings WT="$out/rings-wt" ShIIA="$out/rings-shiia" ShIIB="$out/rings-shiib" --out "$out/rings"
 "$bin/rheo-report" trend "$out/trend-eta" --x eta --out "$out/trends"
@@ -30,14 +31,16 @@ step "reports"
 "$bin/rheo-report" trend "$out/trend-activity" --x mu_a_per_h --inverse --by v_a_um_per_h --out "$out/trends"
 step "the mutant example (rheo-pipeline)"
 if [ -n "$quick" ]; then
-  sed 's/^replicates = .*/replicates = 4/; s/^t_end_h = .*/t_end_h = 24/' "$src/data/examples/mutant/ShX.ini" > "$out/ShX-quick.ini"
+  sed "s/^replicates = .*/replicates = 4/; s/^t_end_h = .*/t_end_h = 24/; s|^base = ../../|base = $src/data/|" \
+    "$src/data/examples/mutant/ShX.ini" > "$out/ShX-quick.ini"
   for f in rings.csv doubles.csv; do cp "$src/data/examples/mutant/$f" "$out/"; done
   "$bin/rheo-pipeline" "$out/ShX-quick.ini" -o "$out/ShX"
 else
   "$bin/rheo-pipeline" "$src/data/examples/mutant/ShX.ini" -o "$out/ShX"
 fi
 step "the document"
-parts="$out/paper-statistics.tex $out/wt-report/sweep-vs-paper.tex $out/wt-report/sweep-table.tex $out/groups/groups.tex"
+parts="$out/paper-statistics.tex $out/wt-report/sweep-vs-paper.tex $out/wt-report/sweep-table.tex"
+parts="$parts $out/dry-report/sweep-vs-paper.tex $out/groups/groups.tex"
 for f in wt-report/omega-over-time wt-report/tau-by-mode wt-report/maxwell wt-report/snapshot rings/v1-bands \
          trends/trend-eta trends/trend-shape_index trends/trend-mu_a_per_h-by-v_a_um_per_h ShX/v1-fit; do
   [ ! -s "$out/$f.png" ] || parts="$parts $out/$f.png"

@@ -24,6 +24,8 @@ for s in trend-eta trend-p0-dry trend-activity; do step "sweep $s"; sweep $s 2; 
 step "reports"
 "$bin/rheo-report" sweep "$out/wt" --out "$out/wt-report" --data "$src/data/paper" --against "exp WT" --against "sim WT"
 "$bin/rheo-report" sweep "$out/dry" --out "$out/dry-report" --data "$src/data/paper" --against "sim eta=0"
+"$bin/rheo-report" sweep "$out/shiia" --out "$out/shiia-report" --data "$src/data/paper" --against "exp ShIIA" \
+  --against "sim ShIIA"
 "$bin/rheo-report" groups WT="$out/wt" ShIIA="$out/shiia" ShIIB="$out/shiib" --out "$out/groups" --data "$src/data/paper"
 "$bin/rheo-report" rings WT="$out/rings-wt" ShIIA="$out/rings-shiia" ShIIB="$out/rings-shiib" --out "$out/rings"
 "$bin/rheo-report" trend "$out/trend-eta" --x eta --out "$out/trends"
@@ -40,7 +42,7 @@ else
 fi
 step "the document"
 parts="$out/paper-statistics.tex $out/wt-report/sweep-vs-paper.tex $out/wt-report/sweep-table.tex"
-parts="$parts $out/dry-report/sweep-vs-paper.tex $out/groups/groups.tex"
+parts="$parts $out/dry-report/sweep-vs-paper.tex $out/shiia-report/sweep-vs-paper.tex $out/groups/groups.tex"
 for f in wt-report/omega-over-time wt-report/tau-by-mode wt-report/maxwell wt-report/snapshot rings/v1-bands \
          trends/trend-eta trends/trend-shape_index trends/trend-mu_a_per_h-by-v_a_um_per_h ShX/v1-fit; do
   [ ! -s "$out/$f.png" ] || parts="$parts $out/$f.png"

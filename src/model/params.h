@@ -37,7 +37,7 @@ typedef struct {
   /* dissipation */
   double xi;                      /* substrate friction per cell (the unit of force / speed) */
   double eta;                     /* junctional viscosity, xi (Fu et al. 2024); 0 = dry */
-  double eta_cell_um2;            /* cell viscosity, xi um^2 (dissipation eta_c A |sym grad v|^2 a cell) */
+  double eta_cell;                /* cell viscosity, xi (dissipation eta_cell A |sym grad v|^2 a cell) */
   double cg_tol;                  /* relative residual of the wet solve */
   /* topology */
   double t1_length_um;            /* edges shorter than this are flipped */

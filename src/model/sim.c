@@ -67,7 +67,7 @@ int lr_sim_velocities(lr_sim *s, lr_error *err)
   contact_params(s);
   if (lr_contact_forces(&s->contact, m, s->f, NULL))
     return lr_error_set(err, LR_ENOMEM, "out of memory");
-  if (s->p.eta > 0 || s->p.eta_cell_um2 > 0) {
+  if (s->p.eta > 0 || s->p.eta_cell > 0) {
     /* initial guess: the velocities extrapolated quadratically from the last three solves
        (16 h of the default double ring, seeds 1 and 2: 2.1 and 1.6 CG iterations a step;
        2.9 and 2.4 extrapolated linearly, 6.2 and 5.7 from the last velocities) */
@@ -75,7 +75,7 @@ int lr_sim_velocities(lr_sim *s, lr_error *err)
     for (int i = 0; i < m->nv; i++)
       lr_v2_set(guess, i, 3 * (lr_v2_get(s->v, i) - lr_v2_get(s->integ.v_prev, i)) + lr_v2_get(guess, i));
     s->integ.v_prev2 = s->integ.v_prev, s->integ.v_prev = s->v, s->v = guess;
-    int st = lr_dissipation_velocity_wet(&s->wet, m, s->fw.edge_u, s->w, s->p.xi, s->p.eta, s->p.eta_cell_um2, s->f,
+    int st = lr_dissipation_velocity_wet(&s->wet, m, s->fw.edge_u, s->w, s->p.xi, s->p.eta, s->p.eta_cell, s->f,
                                          s->p.cg_tol, s->v);
     s->count.cg_iterations += s->wet.iterations;
     s->count.relaxations += s->wet.relaxed;

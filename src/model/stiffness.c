@@ -38,7 +38,7 @@ static int dissipation(const lr_sim *s, const double *t, const double *u, double
       double d = t[2 * k] * (u[2 * a] - u[2 * b]) + t[2 * k + 1] * (u[2 * a + 1] - u[2 * b + 1]);
       sum += s->p.eta * d * d;
     }
-  if (s->p.eta_cell_um2 > 0 && lr_dissipation_cell_force(m, s->p.eta_cell_um2, u, scratch, &cells))
+  if (s->p.eta_cell > 0 && lr_dissipation_cell_force(m, s->p.eta_cell, u, scratch, &cells))
     return LR_ENOMEM;
   *out = sum + cells;
   return LR_OK;
@@ -78,10 +78,10 @@ static int power(probe *p, lr_wet_solver *ws, const double *t, double shift, int
       return LR_ENOMEM;
     lambda = uhu / uau;
     memcpy(fm, u, n2 * sizeof *u); /* u <- A^-1 H u + shift u */
-    if (s->p.eta > 0 || s->p.eta_cell_um2 > 0) {
+    if (s->p.eta > 0 || s->p.eta_cell > 0) {
       memset(u, 0, n2 * sizeof *u);
       ws->stale = 1;
-      if (lr_dissipation_velocity_wet(ws, m, t, s->w, s->p.xi, s->p.eta, s->p.eta_cell_um2, hu, 1e-10, u) == LR_ENOMEM)
+      if (lr_dissipation_velocity_wet(ws, m, t, s->w, s->p.xi, s->p.eta, s->p.eta_cell, hu, 1e-10, u) == LR_ENOMEM)
         return LR_ENOMEM;
     } else
       lr_dissipation_velocity_dry(m, s->w, s->p.xi, hu, u);

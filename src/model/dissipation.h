@@ -16,11 +16,7 @@
 
 #define LR_WET_REFRESH 8 /* solves between preconditioner updates */
 #define LR_WET_RELAX 0.25 /* relaxed locally first: vertices whose |r_i|^2 exceeds this times
-                             the goal's, at most 2 nv relaxations a solve (16 h of the default
-                             double ring: 1.17 CG iterations and 45 relaxations a step, against
-                             2.08 CG iterations without, the same wall time; 1 and nv: 1.50 and
-                             26; wet disks of 1e3 and 1e4 cells: 2.0 and 3.0 CG iterations a
-                             step, against 7.3 and 10.3) */
+                             the goal's, at most 2 nv relaxations a solve */
 
 typedef struct {
   int cap_v;
@@ -42,13 +38,13 @@ void lr_wet_solver_free(lr_wet_solver *s);
 /* Dry: v_i = F_i / (xi w_i). */
 void lr_dissipation_velocity_dry(const lr_mesh *m, const double *w, double xi, const double *f, double *v);
 
-/* Wet: solves A v = f with A = diag(xi w_i) + eta L_t + eta_c L_cells to relative residual tol, t (2 ne) the
-   unit vectors of the edges m->e (as lr_forces_compute leaves them), v holding the initial guess on
-   entry. Where the guess's residual is large at a few vertices (after a topological change),
-   block Gauss-Seidel relaxes them locally before CG (without a cell viscosity). The block-Jacobi preconditioner is kept
-   for LR_WET_REFRESH solves (s->stale forces a new one, and a new vertex-edge incidence; set it
-   after a topological change). Returns 0, LR_ENOMEM, or LR_ENUM when CG does
-   not converge in 10 nv iterations. */
+/* Wet: solves A v = f with A = diag(xi w_i) + eta L_t + eta_c L_cells to relative residual tol,
+   t (2 ne) the unit vectors of the edges m->e (as lr_forces_compute leaves them), v holding the
+   initial guess on entry. Where the guess's residual is large at a few vertices (after a
+   topological change), block Gauss-Seidel relaxes them locally before CG (without a cell
+   viscosity). The block-Jacobi preconditioner is kept for LR_WET_REFRESH solves (s->stale
+   forces a new one, and a new vertex-edge incidence; set it after a topological change).
+   Returns 0, LR_ENOMEM, or LR_ENUM when CG does not converge in 10 nv iterations. */
 int lr_dissipation_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const double *w, double xi,
                                 double eta, double eta_c, const double *f, double tol, double *v);
 

@@ -69,8 +69,7 @@ int lr_sim_velocities(lr_sim *s, lr_error *err)
     return lr_error_set(err, LR_ENOMEM, "out of memory");
   if (s->p.eta > 0 || s->p.eta_cell > 0) {
     /* initial guess: the velocities extrapolated quadratically from the last three solves
-       (16 h of the default double ring, seeds 1 and 2: 2.1 and 1.6 CG iterations a step;
-       2.9 and 2.4 extrapolated linearly, 6.2 and 5.7 from the last velocities) */
+       (fewer CG iterations than a linear extrapolation or the last velocities) */
     double *guess = s->integ.v_prev2; /* the oldest buffer takes the guess; the others shift */
     for (int i = 0; i < m->nv; i++)
       lr_v2_set(guess, i, 3 * (lr_v2_get(s->v, i) - lr_v2_get(s->integ.v_prev, i)) + lr_v2_get(guess, i));

@@ -52,7 +52,7 @@ static void test_round_trip(const char *dir)
     if (!st)
       take(&h[k], s);
   }
-  st = lr_runfile_close(f, s, 1, &err) || st;
+  st = (f && lr_runfile_close(f, s, 1, &err)) || st;
   if (st)
     printf("# %s\n", err.msg);
   TAP_OK(st == 0);
@@ -111,7 +111,7 @@ static void test_incomplete(const char *dir)
   lr_error err = {""};
   lr_runfile *f = lr_runfile_create(path, s, "test", &err);
   int st = !f || lr_runfile_frame(f, s, &err);
-  st = lr_runfile_close(f, s, 0, &err) || st;
+  st = (f && lr_runfile_close(f, s, 0, &err)) || st;
   lr_run run;
   int rst = st ? 1 : lr_run_read(path, &run, &err);
   tap_ok(rst == 0 && run.complete == 0 && run.nf == 1, "a run closed unfinished reads back with complete = 0");

@@ -7,7 +7,7 @@
 
 bin=$(cd "$bin" && pwd) top_srcdir=$(cd "$top_srcdir" && pwd)
 cd "$tmp"
-printf 'geometry = single\n' > single.ini
+printf 'geometry = single\nv_a_um_per_h = 32.9\nmu_a_per_h = 0.265\ncell_area_um2 = 100\n' > single.ini
 printf '[sweep]\nbase = single.ini\nreplicates = 3\nseed = 1\n[set]\nt_end_h = 4\n' > truth.ini
 "$bin/rheo-sweep" truth.ini -o truth --quiet
 "$bin/rheo-stats" describe truth/summary.tsv --value v_mean > truth.tsv 2>/dev/null

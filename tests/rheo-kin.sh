@@ -4,7 +4,10 @@
 # bad input gets a one-line error.
 . "${top_srcdir:-.}/tests/lib.sh"
 
-"$bin/rheo-sim" --quiet --set geometry=single --set eta=0 --set polarity_tangential=1 \
+# the single-ring assays run at the Results' activity, with cells of 100 um^2: a 10 um ring
+# then holds a train one cell wide
+results="--set cell_area_um2=100 --set v_a_um_per_h=32.9 --set mu_a_per_h=0.265"
+"$bin/rheo-sim" --quiet $results --set geometry=single --set eta=0 --set polarity_tangential=1 \
   --set t_end_h=20 --set t_out_h=0.2 -o "$tmp/ring.h5"
 "$bin/rheo-kin" "$tmp/ring.h5" -o "$tmp/s.tsv" --fields "$tmp/f.tsv" 2> "$tmp/err"
 check "single ring: mode column says single" test "$(field "$tmp/s.tsv" 1 mode)" = single
@@ -45,7 +48,7 @@ close "a kernel wider than the tissue is the plain average" "$a" "$b" 1e-9
 # the high-throughput single-ring assay: three concentric rings on both sides of
 # r_c = v_a / mu_a = 124 um; each ring's speed against V1 at its rms radius (closed form, here),
 # and rheo-fit v1 on the per-ring table gives back the v_a = 32.9, mu_a = 0.265 of the run
-"$bin/rheo-sim" --quiet --set geometry=concentric --set n_rings=3 --set eta=0 --set polarity_tangential=1 \
+"$bin/rheo-sim" --quiet $results --set geometry=concentric --set n_rings=3 --set eta=0 --set polarity_tangential=1 \
   --set t_end_h=20 --set t_out_h=0.2 -o "$tmp/conc.h5"
 "$bin/rheo-kin" "$tmp/conc.h5" --rings "$tmp/rings.tsv" -o "$tmp/cs.tsv" > /dev/null 2>&1
 check "concentric: one row per ring" test "$(awk 'NR > 1' "$tmp/rings.tsv" | wc -l)" -eq 3

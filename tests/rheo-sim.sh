@@ -13,7 +13,7 @@ check "the run is marked complete" sh -c "h5dump -a /complete '$tmp/a.h5' | grep
 check "same seed, same datasets (h5diff)" h5diff "$tmp/a.h5" "$tmp/b.h5"
 check "another seed, other data" sh -c "! h5diff -q '$tmp/a.h5' '$tmp/c.h5'"
 check "6 frames: t = 0 and every 0.1 h" sh -c "h5dump -H -d /frames/time '$tmp/a.h5' | grep -q 'DATASPACE  SIMPLE { ( 6 )'"
-check "parameters are attributes" sh -c "h5dump -a /parameters/v_a_um_per_h '$tmp/a.h5' | grep -q 32.9"
+check "parameters are attributes" sh -c "h5dump -a /parameters/v_a_um_per_h '$tmp/a.h5' | grep -q 39.2"
 check "the seed is an attribute" sh -c "h5dump -a /seed '$tmp/a.h5' | grep -q '(0): 3'"
 check "/numerics counts the 0.5 h / 0.0005 h = 1000 steps" sh -c "h5dump -a /numerics/steps '$tmp/a.h5' | grep -q '(0): 1000\$'"
 # the default time step is below explicit Euler's limit 2 / lambda of the wet model (the

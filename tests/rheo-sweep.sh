@@ -178,14 +178,14 @@ fails "trend: an unknown key" "column 'etaa'" "$bin/rheo-report" trend "$tmp/j1"
 fails "trend without --x" "trend needs --x KEY" "$bin/rheo-report" trend "$tmp/j1" --out "$tmp/trend"
 # rings: a small single-ring assay (3 concentric runs of 4 rings, 6 h); the fit is rheo-fit v1's
 # on the plotted rings, which are rheo-kin --rings' rows of the steadily rotating rings
-printf '[sweep]\nreplicates = 3\nseed = 1\n[set]\ngeometry = concentric\nn_rings = 4\nr_in_um = 30\nr_out_um = 40\nt_end_h = 6\n' > "$tmp/conc.ini"
+printf '[sweep]\nreplicates = 3\nseed = 1\n[set]\ngeometry = concentric\nn_rings = 4\nr_in_um = 30\nr_out_um = 40\ncell_area_um2 = 100\nt_end_h = 6\n' > "$tmp/conc.ini"
 sweep "$tmp/conc.ini" -o "$tmp/conc" --jobs 2
 "$bin/rheo-report" rings WT="$tmp/conc" --out "$tmp/rings" 2>/dev/null
 awk 'NR > 1 && /^$/ { exit } !/^#/ && NF { print $1 "\t" $2 }' "$tmp/rings/v1-bands.dat" | { printf 'r\tv\n'; cat; } > "$tmp/rv.tsv"
 "$bin/rheo-fit" v1 "$tmp/rv.tsv" --r r --v v 2>/dev/null > "$tmp/rvfit.tsv"
 close "rings: v_a is rheo-fit v1's on the plotted rings" "$(field "$tmp/rings/rings-fit.tsv" 1 estimate)" "$(field "$tmp/rvfit.tsv" 1 estimate)" 1e-6
 close "rings: mu_a is rheo-fit v1's on the plotted rings" "$(field "$tmp/rings/rings-fit.tsv" 2 estimate)" "$(field "$tmp/rvfit.tsv" 2 estimate)" 1e-6
-check "rings: the input column holds the set's v_a (32.9, the default)" test "$(field "$tmp/rings/rings-fit.tsv" 1 input)" = 32.9
+check "rings: the input column holds the set's v_a (39.2, the default)" test "$(field "$tmp/rings/rings-fit.tsv" 1 input)" = 39.2
 "$bin/rheo-kin" "$tmp/conc/runs/p000-r000.h5" --rings "$tmp/kr.tsv" > /dev/null 2>&1
 want=$(awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next } $c["stable_share"] >= 0.8 { printf "%.6g ", $c["v_um_per_h"] }' "$tmp/kr.tsv")
 got=$(awk 'NR > 1 && /^$/ { exit } !/^#/ && NF { printf "%.6g ", $2 }' "$tmp/rings/v1-bands.dat" | cut -d' ' -f1-$(echo "$want" | wc -w))

@@ -19,11 +19,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* Cells of 100 um^2, so a 10 um band holds a train one cell wide. */
 static lr_mesh *build(lr_geometry g, double r_in, double r_out)
 {
   lr_params p;
   lr_params_default(&p);
-  p.geometry = g, p.r_in_um = r_in, p.r_out_um = r_out;
+  p.geometry = g, p.r_in_um = r_in, p.r_out_um = r_out, p.cell_area_um2 = 100;
   lr_pattern pat;
   lr_params_pattern(&p, &pat);
   gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);

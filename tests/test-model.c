@@ -13,6 +13,7 @@ static void test_relaxation(void)
   lr_params_default(&p);
   /* explicit Euler is a gradient flow for small steps: dt well below the elastic time */
   p.geometry = LR_GEOM_DISK, p.r_out_um = 50, p.v_a_um_per_h = 0, p.dt_h = 0.0002, p.k_area = 1;
+  p.cell_area_um2 = 100; /* 25 cells: T1s stay rare, so nearly every step is compared */
   lr_error err;
   lr_sim *s = lr_sim_alloc(&p, 4, &err);
   lr_mechanics mech = lr_sim_mechanics(s);
@@ -99,11 +100,12 @@ static void test_long_cells_double(void)
 }
 
 /* Mean |omega| r over the last part of a single ring of mid-radius r, width 10 um. */
-static double ring_speed(double r, double *rms)
+static double ring_speed(double r, double va, double mua, double *rms)
 {
   lr_params p;
   lr_params_default(&p);
   p.geometry = LR_GEOM_SINGLE, p.r_in_um = r - 5, p.r_out_um = r + 5, p.eta = 0;
+  p.v_a_um_per_h = va, p.mu_a_per_h = mua, p.cell_area_um2 = 100;
   p.polarity_tangential = 1;
   lr_error err;
   lr_sim *s = lr_sim_alloc(&p, 11, &err);
@@ -128,7 +130,7 @@ static void test_v1(void)
   const double va = 32.9, mua = 0.265, rc = va / mua; /* paper: WT single-ring fit */
   const double radii[3] = {0.5 * rc, rc, 2 * rc};
   for (int k = 0; k < 3; k++) {
-    double rms, v = ring_speed(radii[k], &rms);
+    double rms, v = ring_speed(radii[k], va, mua, &rms);
     double v1 = va * mua * rms / sqrt(mua * mua * rms * rms + va * va);
     char name[96];
     snprintf(name, sizeof name, "single ring r = %.0f um: V = %.2f vs V1 = %.2f um/h (5%%)", rms, v, v1);

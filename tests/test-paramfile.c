@@ -29,7 +29,7 @@ int main(void)
   TAP_OK(lr_paramfile_read(path, &p, &err) == LR_OK);
   tap_close(p.cell_area_um2, 64, 0, "a value in [cells] is read");
   tap_close(p.eta, 0.7, 0, "sections only group: eta in [anything] is read");
-  tap_close(p.v_a_um_per_h, 32.9, 0, "a key not in the file keeps its default (32.9)");
+  tap_close(p.v_a_um_per_h, 39.2, 0, "a key not in the file keeps its default (39.2)");
   TAP_OK(lr_paramfile_set("mu_a_per_h=0.5", &p, &err) == LR_OK);
   tap_close(p.mu_a_per_h, 0.5, 0, "an override sets its key");
 

@@ -91,6 +91,7 @@ static void test_long_run(int rough)
   lr_params p;
   lr_params_default(&p);
   p.eta = 0;
+  p.cell_area_um2 = 100, p.v_a_um_per_h = 32.9, p.mu_a_per_h = 0.265; /* the Results' activity */
   if (rough)
     p.k_area = 1, p.k_spread = 0;
   const char *what = rough ? " (soft, no spreading)" : "";
@@ -134,7 +135,7 @@ static void test_long_run(int rough)
            "zips, splits and closing holes all happened (soft, no spreading)");
   } else {
     tap_ok(n > 0, "topological changes happened");
-    tap_ok(s->count.held_moves == 0, "the fold guard never held a vertex (default parameters)");
+    tap_ok(s->count.held_moves == 0, "the fold guard never held a vertex (cells of 100 um^2)");
   }
   lr_sim_free(s);
 }

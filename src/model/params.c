@@ -8,9 +8,9 @@
 #define R(field) LR_KEY_REAL, offsetof(lr_params, field)
 #define I(field) LR_KEY_INT, offsetof(lr_params, field)
 
-/* Defaults and why (see data/params/default.ini): the paper's 10 um band (R_in 90, R_out 100,
-   Results) with cells of 100 um^2 gives trains about one cell across; WT activity from the
-   single-ring fit (v_a 32.9 um/h, mu_a 0.265 1/h); eta = 0.2 xi, the paper's WT viscosity. */
+/* Defaults and why (see data/params/default.ini): the WT set. The paper's 10 um band (R_in 90,
+   R_out 100, Results) with cells of 50 um^2 gives trains 1-2 cells across; WT activity from the
+   Fig. 4 single-ring fit (v_a 39.2 um/h, mu_a 0.5 1/h); eta = 0.2 xi, the paper's WT viscosity. */
 const lr_param_key lr_param_keys[] = {
     {"geometry", LR_KEY_GEOMETRY, offsetof(lr_params, geometry), LR_GEOM_DOUBLE, 0, 3, 0,
      "single | concentric | double | disk"},
@@ -22,7 +22,7 @@ const lr_param_key lr_param_keys[] = {
      "double ring: smooth-min radius rounding the notches where the rings' outer edges cross"},
     {"n_rings", I(n_rings), 2, 1, LR_MAXRINGS, 0, "concentric: number of non-interacting rings"},
     {"ring_gap_um", R(ring_gap_um), 40, 0, 1e5, 1, "concentric: gap between successive rings"},
-    {"cell_area_um2", R(cell_area_um2), 100, 0, 1e6, 1, "mean preferred cell area A0"},
+    {"cell_area_um2", R(cell_area_um2), 50, 0, 1e6, 1, "mean preferred cell area A0"},
     {"area_noise_rel", R(area_noise), 0.05, 0, 0.5, 0, "relative sd of A0 between cells (paper: 5%)"},
     {"packing", R(packing), 1.1, 0.5, 2, 0,
      "sum of preferred areas over the pattern area: > 1 presses the tissue against the edges, so no gap opens"},
@@ -38,8 +38,8 @@ const lr_param_key lr_param_keys[] = {
     {"k_contact_per_h", R(k_contact_per_h), 200, 0, 1e7, 0, "self-avoidance stiffness, xi/h (0 also turns off zips)"},
     {"k_short_edge_per_h", R(k_short_edge), 0, 0, 1e7, 0,
      "edges shorter than half t1_length_um are pushed back (E = k/2 (l_min - l)^2), xi/h; 300 keeps an edge whose T1 is refused from collapsing (0: off, the paper's energy)"},
-    {"v_a_um_per_h", R(v_a_um_per_h), 32.9, 0, 1e5, 0, "free migration speed v_a = F_a / xi"},
-    {"mu_a_per_h", R(mu_a_per_h), 0.265, 0, 1e4, 0, "polarity-velocity alignment rate mu_a"},
+    {"v_a_um_per_h", R(v_a_um_per_h), 39.2, 0, 1e5, 0, "free migration speed v_a = F_a / xi"},
+    {"mu_a_per_h", R(mu_a_per_h), 0.5, 0, 1e4, 0, "polarity-velocity alignment rate mu_a"},
     {"noise_rot_rad2_per_h", R(noise_rot_per_h), 0, 0, 1e4, 0, "rotational diffusion D_r of the polarity"},
     {"polarity_tangential", I(polarity_tangential), 0, 0, 1, 0,
      "1: polarities start along each ring's counter-clockwise tangent (0: random, the paper's)"},

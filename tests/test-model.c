@@ -13,7 +13,7 @@ static void test_relaxation(void)
   lr_params_default(&p);
   /* explicit Euler is a gradient flow for small steps: dt well below the elastic time */
   p.geometry = LR_GEOM_DISK, p.r_out_um = 50, p.v_a_um_per_h = 0, p.dt_h = 0.0002, p.k_area = 1;
-  p.cell_area_um2 = 100; /* 25 cells: T1s stay rare, so nearly every step is compared */
+  p.cell_area_um2 = 100; /* the first defaults: T1s stay rare, so nearly every step is compared */
   lr_error err;
   lr_sim *s = lr_sim_alloc(&p, 4, &err);
   lr_mechanics mech = lr_sim_mechanics(s);

@@ -30,8 +30,8 @@ int main(void)
   tap_close(p.cell_area_um2, 64, 0, "a value in [cells] is read");
   tap_close(p.eta, 0.7, 0, "sections only group: eta in [anything] is read");
   tap_close(p.v_a_um_per_h, 39.2, 0, "a key not in the file keeps its default (39.2)");
-  TAP_OK(lr_paramfile_set("mu_a_per_h=0.5", &p, &err) == LR_OK);
-  tap_close(p.mu_a_per_h, 0.5, 0, "an override sets its key");
+  TAP_OK(lr_paramfile_set("mu_a_per_h=0.33", &p, &err) == LR_OK);
+  tap_close(p.mu_a_per_h, 0.33, 0, "an override sets its key");
 
   path = write_file("[cells]\ncell_area_um2 = 64\ncel_area_um2 = 60\n");
   lr_params_default(&q);

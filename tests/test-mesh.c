@@ -314,13 +314,13 @@ int main(void)
   /* a one-cell-wide train: every junction spans the ring, its T1 would split the tissue */
   m = build(LR_GEOM_SINGLE, 90, 100);
   TAP_OK(m && lr_mesh_check(m, &err) == 0);
-  int a, b;
-  TAP_OK(find_edge(m, 0, 2, &a, &b));
+  int a, b, found = find_edge(m, 0, 2, &a, &b);
+  TAP_OK(found);
   lr_t1 t1;
-  TAP_OK(lr_topo_t1(m, a, b, 0.75, &t1) == LR_T1_SPLITS_TISSUE);
+  TAP_OK(found && lr_topo_t1(m, a, b, 0.75, &t1) == LR_T1_SPLITS_TISSUE);
   TAP_OK(lr_mesh_check(m, &err) == 0); /* unchanged */
   /* nor can it be cut (a split): its cells would keep two vertices each */
-  TAP_OK(lr_topo_split(m, a, b, &t1) == LR_T1_TRIANGLE);
+  TAP_OK(found && lr_topo_split(m, a, b, &t1) == LR_T1_TRIANGLE);
   TAP_OK(lr_mesh_check(m, &err) == 0);
   lr_mesh_free(m);
 

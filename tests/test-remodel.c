@@ -91,7 +91,7 @@ static void test_long_run(int rough)
   lr_params p;
   lr_params_default(&p);
   p.eta = 0;
-  p.cell_area_um2 = 100, p.v_a_um_per_h = 32.9, p.mu_a_per_h = 0.265; /* the Results' activity */
+  p.cell_area_um2 = 100, p.v_a_um_per_h = 32.9, p.mu_a_per_h = 0.265; /* the first defaults */
   if (rough)
     p.k_area = 1, p.k_spread = 0;
   const char *what = rough ? " (soft, no spreading)" : "";

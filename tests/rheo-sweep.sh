@@ -114,6 +114,8 @@ awk -F'\t' 'NR == 1 || $2 == 1' "$tmp/j1/summary.tsv" > "$tmp/p1.tsv"
 close "point 1: tau_min mean as rheo-stats describe" "$(field "$tmp/j1/points.tsv" 2 tau_min_mean)" "$(field "$tmp/d.tsv" 1 mean)" 1e-9
 close "point 1: tau_min sd as rheo-stats describe" "$(field "$tmp/j1/points.tsv" 2 tau_min_sd)" "$(field "$tmp/d.tsv" 1 sd)" 1e-9
 close "point 1: tau_min n as rheo-stats describe" "$(field "$tmp/j1/points.tsv" 2 tau_min_n)" "$(field "$tmp/d.tsv" 1 n)" 0
+"$bin/rheo-stats" describe "$tmp/p1.tsv" --value n_t1 > "$tmp/t1.tsv" 2>/dev/null
+close "point 1: the mean T1 count as rheo-stats describe" "$(field "$tmp/j1/points.tsv" 2 n_t1_mean)" "$(field "$tmp/t1.tsv" 1 mean)" 1e-9
 "$bin/rheo-stats" describe "$tmp/p1.tsv" --value elongation --by mode > "$tmp/e.tsv"
 want=$(awk -F'\t' '$1 == "ODR" { print $3 }' "$tmp/e.tsv")
 close "point 1: ODR elongation mean as rheo-stats describe --by mode" "$(field "$tmp/j1/points.tsv" 2 elongation_ODR_mean)" "$want" 1e-9

@@ -13,8 +13,9 @@
 static const char *const series[][2] = {
     {"v_mean_mean", "v_mean_sd"},         {"v_mean_ODR_mean", "v_mean_ODR_sd"}, {"v_mean_SDR_mean", "v_mean_SDR_sd"},
     {"tau_min_mean", "tau_min_sd"},       {"tau_min_ODR_mean", "tau_min_ODR_sd"},
-    {"tau_min_SDR_mean", "tau_min_SDR_sd"}, {"tau_r2_mean", "tau_r2_sd"}, {"elongation_mean", "elongation_sd"}};
-enum { NS = 8 };
+    {"tau_min_SDR_mean", "tau_min_SDR_sd"}, {"tau_r2_mean", "tau_r2_sd"}, {"elongation_mean", "elongation_sd"},
+    {"n_t1_mean", "n_t1_sd"},             {"frac_oscillating", "frac_oscillating_sd"}};
+enum { NS = 10 };
 
 typedef struct {
   double x;
@@ -114,8 +115,8 @@ int lr_trend_write(const char *sweepdir, const lr_trend_options *o, const char *
   /* column of series s's mean in the data: x is 1, then mean and sd of each series */
   snprintf(script, sizeof script,
            "# mean +- sd over each point's runs against %s, one line per block (%s)\n"
-           "set terminal pngcairo size 1000,760 font ',10'\nset output '%s.png'\nset datafile missing 'NaN'\n"
-           "titles = '%s'\nn = %d\nset multiplot layout 2,2\nset xlabel '%s' noenhanced\nset key top left noenhanced\n"
+           "set terminal pngcairo size 1000,1100 font ',10'\nset output '%s.png'\nset datafile missing 'NaN'\n"
+           "titles = '%s'\nn = %d\nset multiplot layout 3,2\nset xlabel '%s' noenhanced\nset key top left noenhanced\n"
            "set grid\nset offsets graph 0.05, graph 0.05, 0, 0\n"
            "set ylabel 'ring velocity (um/h)'\n"
            "plot for [i=0:n-1] '%s.dat' index i using 1:2:3 with yerrorlines lw 2 title word(titles, i+1)%s\n"
@@ -125,11 +126,15 @@ int lr_trend_write(const char *sweepdir, const lr_trend_options *o, const char *
            "plot for [i=0:n-1] '%s.dat' index i using 1:14:15 with yerrorlines lw 2 title word(titles, i+1)\n"
            "set ylabel 'elongation'\nset yrange [0:*]\n"
            "plot for [i=0:n-1] '%s.dat' index i using 1:16:17 with yerrorlines lw 2 title word(titles, i+1)\n"
+           "set ylabel 'T1s in the window'\n"
+           "plot for [i=0:n-1] '%s.dat' index i using 1:18:19 with yerrorlines lw 2 title word(titles, i+1)\n"
+           "set ylabel 'share of runs oscillating'\nset yrange [0:1]\n"
+           "plot for [i=0:n-1] '%s.dat' index i using 1:20:21 with yerrorlines lw 2 title word(titles, i+1)\n"
            "unset multiplot\n",
            xlabel, o->by ? o->by : "a single line", name, titles, nblocks, xlabel, name,
            o->by ? "" : ", '' using 1:4:5 with yerrorlines title 'ODR', '' using 1:6:7 with yerrorlines title 'SDR'", name,
            o->by ? "" : ", '' using 1:10:11 with yerrorlines title 'ODR', '' using 1:12:13 with yerrorlines title 'SDR'",
-           name, name);
+           name, name, name, name);
   if (!st)
     st = lr_plot_write(out, name, data, script, err);
   free(data);

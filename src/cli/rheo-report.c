@@ -53,7 +53,7 @@ static void usage(FILE *fp)
     "\n"
     "trend reads a sweep's DIR/points.tsv and draws OUT/trend-KEY.png (.gp, .dat): velocity and tau\n"
     "(all stable runs, ODR, SDR), R^2, elongation and T1s in the window (mean +- sd over each\n"
-    "point's runs) and the share of runs oscillating, against the varied --x KEY (1/KEY with\n"
+    "point's runs) and the shares of runs SDR and oscillating, against the varied --x KEY (1/KEY with\n"
     "--inverse), one line per value of --by KEY (the paper's Fig. 3H-J, 3L-N, 5D-E).\n"
     "\n"
     "groups compares ensembles with the first (e.g. WT=wt ShIIA=shiia ShIIB=shiib): velocity, tau,\n"

@@ -140,6 +140,52 @@ static void test_long_run(int rough)
   lr_sim_free(s);
 }
 
+/* The double ring's two tissues (double_tissues = 2): each starts on its own side of the
+   bisector of the centres (x = 0), and over 4 h no cell gains a neighbour of the other ring
+   (zips across are refused) while the mesh invariants hold. */
+static int cross_neighbours(const lr_mesh *m)
+{
+  int n = 0;
+  for (int c = 0; c < m->nc; c++)
+    for (int k = 0; k < m->nn[c]; k++)
+      n += m->ring[m->nb[c * LR_MESH_MAXV + k]] != m->ring[c];
+  return n;
+}
+
+static void test_two_tissues(void)
+{
+  lr_params p;
+  lr_params_default(&p);
+  p.double_tissues = 2;
+  p.t_relax_h = 0; /* the seeding's sides, before the two press on each other */
+  lr_error err;
+  lr_sim *s = lr_sim_alloc(&p, 1, &err);
+  if (!s) {
+    printf("# %s\n", err.msg);
+    tap_ok(0, "two tissues: the double ring builds");
+    return;
+  }
+  const lr_mesh *m = s->mesh;
+  int sides = 1, ok = 1, cross = cross_neighbours(m);
+  for (int v = 0; v < m->nv; v++)
+    if (!lr_mesh_vertex_free(m, v))
+      sides &= lr_mesh_vertex_ring(m, v) == 0 ? m->x[2 * v] < 0 : m->x[2 * v] > 0;
+  tap_ok(sides, "two tissues: each ring's vertices start on its side of the bisector");
+  long steps = lrint(4 / p.dt_h), every = lrint(0.2 / p.dt_h);
+  for (long k = 0; k < steps && ok; k++) {
+    if (lr_sim_step(s, &err))
+      printf("# %s\n", err.msg), ok = 0;
+    if (k % every == every - 1) {
+      if (lr_mesh_check(s->mesh, &err))
+        printf("# t = %g: %s\n", s->t, err.msg), ok = 0;
+      cross += cross_neighbours(s->mesh);
+    }
+  }
+  tap_ok(ok, "two tissues: 4 h of steps, the mesh invariants holding every 0.2 h");
+  tap_ok(cross == 0, "two tissues: no cell ever has a neighbour of the other ring");
+  lr_sim_free(s);
+}
+
 /* A T1 changes four cells: their margins no longer hold, so the next fold guard checks them. */
 static void test_margins_after_t1(void)
 {
@@ -234,5 +280,6 @@ int main(void)
   test_notch_closes();
   test_long_run(0);
   test_long_run(1);
+  test_two_tissues();
   return tap_done();
 }

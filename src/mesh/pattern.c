@@ -134,6 +134,35 @@ static int ring_seeds(seeds *s, const lr_ring *r, int ring, double cell_area, do
   return LR_OK;
 }
 
+/* The double ring's two tissues: ring k's seeds beyond the bisector of the two centres are
+   dropped, and the centres within two spacings a of it mirrored across a line LR_APART_GAP / 2
+   on their own side, so that each tissue's edge at the contact is straight and the two start
+   LR_APART_GAP apart (more than the contact range: no vertex starts on the other tissue). */
+#define LR_APART_GAP 1.0
+static int clip_at_midline(seeds *s, const lr_pattern *p, int k, double a)
+{
+  const lr_ring *own = &p->ring[k], *other = &p->ring[1 - k];
+  double ux = other->cx - own->cx, uy = other->cy - own->cy, len = hypot(ux, uy);
+  double mx = 0.5 * (own->cx + other->cx), my = 0.5 * (own->cy + other->cy);
+  ux /= len, uy /= len;
+  int n = 0, st = LR_OK;
+  for (int i = 0; i < s->n; i++) { /* keep the seeds on ring k's side */
+    double d = (s->x[2 * i] - mx) * ux + (s->x[2 * i + 1] - my) * uy;
+    if (d < -0.5 * LR_APART_GAP) {
+      s->x[2 * n] = s->x[2 * i], s->x[2 * n + 1] = s->x[2 * i + 1];
+      s->real[n] = s->real[i], s->ring[n] = s->ring[i];
+      n++;
+    }
+  }
+  s->n = n;
+  for (int i = 0; i < n && !st; i++) {
+    double d = (s->x[2 * i] - mx) * ux + (s->x[2 * i + 1] - my) * uy, off = -0.5 * LR_APART_GAP - d;
+    if (s->real[i] && off < 2 * a) /* the mirror image across the line at -gap/2 */
+      st = push(s, s->x[2 * i] + 2 * off * ux, s->x[2 * i + 1] + 2 * off * uy, 0, k);
+  }
+  return st;
+}
+
 int lr_pattern_seeds(const lr_pattern *p, int only, double cell_area, double jitter, gsl_rng *rng,
                      double **pts, int **real, int **ring, int *n, lr_error *err)
 {
@@ -151,12 +180,14 @@ int lr_pattern_seeds(const lr_pattern *p, int only, double cell_area, double jit
       st = ring_seeds(&s, &p->ring[k], k, cell_area, jitter, rng);
     far = fmax(far, fabs(p->ring[k].cx) + fabs(p->ring[k].cy) + p->ring[k].r_out);
   }
+  if (p->kind == LR_GEOM_DOUBLE && p->apart && only >= 0)
+    st = clip_at_midline(&s, p, only, a);
   /* the double ring holds one tissue: drop centres crowding an earlier ring's centres and ghosts
      that fall inside the union of the rings or crowd a centre */
   for (int i = 0; i < s.n && !st; i++) {
     int keep = 1;
     double x = s.x[2 * i], y = s.x[2 * i + 1], gx, gy;
-    if (p->kind == LR_GEOM_DOUBLE) {
+    if (p->kind == LR_GEOM_DOUBLE && !p->apart) {
       if (!s.real[i] && lr_pattern_distance(p, 0, x, y, &gx, &gy) < 0)
         keep = 0;
       for (int j = 0; j < s.n && keep; j++) {

@@ -22,6 +22,7 @@ typedef struct {
   int nrings;
   lr_ring ring[LR_MAXRINGS];
   double fillet; /* double ring: smooth-min radius rounding the neck between the rings (um) */
+  int apart;     /* double ring: a tissue per ring, each confined to its own ring */
 } lr_pattern;
 
 const char *lr_pattern_geometry_name(lr_geometry g);
@@ -30,7 +31,7 @@ const char *lr_pattern_geometry_name(lr_geometry g);
    ring (one tissue; its distance is the polynomial smooth minimum of the two rings' distances
    with radius `fillet`, which rounds the notches where the outer edges cross, so that no spike
    of exterior thinner than a cell reaches into the contact; `ring` only says which ring to try
-   first), its own ring otherwise. Returns the signed distance to its edge (> 0 outside, um)
+   first), its own ring otherwise (and for the double ring's two tissues, `apart`). Returns the signed distance to its edge (> 0 outside, um)
    and its gradient in (gx, gy). */
 static inline double lr_pattern_distance(const lr_pattern *p, int ring, double x, double y, double *gx, double *gy);
 
@@ -48,7 +49,7 @@ static inline double lr_pattern_distance(const lr_pattern *p, int ring, double x
   const lr_ring *r = &p->ring[ring];
   double dx = x - r->cx, dy = y - r->cy, rho = sqrt(dx * dx + dy * dy);
   double outer = rho - r->r_out, inner = r->r_in - rho;
-  if (p->kind != LR_GEOM_DOUBLE) {
+  if (p->kind != LR_GEOM_DOUBLE || p->apart) {
     double inv = rho > 0 ? 1 / rho : 0, ux = rho > 0 ? dx * inv : 1, uy = dy * inv;
     if (r->r_in > 0 && inner > outer) {
       *gx = -ux, *gy = -uy;
@@ -74,7 +75,7 @@ static inline double lr_pattern_distance(const lr_pattern *p, int ring, double x
    deep in it or a fillet clear of the other disk (then the smooth minimum is the plain one). */
 static inline int lr_pattern_inside(const lr_pattern *p, int ring, double x, double y)
 {
-  if (p->kind != LR_GEOM_DOUBLE) {
+  if (p->kind != LR_GEOM_DOUBLE || p->apart) {
     const lr_ring *r = &p->ring[ring];
     double dx = x - r->cx, dy = y - r->cy, rho2 = dx * dx + dy * dy;
     return rho2 >= r->r_in * r->r_in && rho2 <= r->r_out * r->r_out;

@@ -10,6 +10,13 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* Whether a tissue-edge vertex inside its pattern is pulled to the pattern's edge: not where
+   the double ring's two tissues share the overlap of their rings (the other tissue fills it). */
+static int spreads(const lr_pattern *p, int ring, double x, double y)
+{
+  return !(p->kind == LR_GEOM_DOUBLE && p->apart && lr_pattern_inside(p, 1 - ring, x, y));
+}
+
 double lr_forces_energy(const lr_mesh *m, const lr_mechanics *k)
 {
   double e = 0;
@@ -31,7 +38,7 @@ double lr_forces_energy(const lr_mesh *m, const lr_mechanics *k)
     double gx, gy, d = lr_pattern_distance(k->pattern, lr_mesh_vertex_ring(m, v), m->x[2 * v], m->x[2 * v + 1], &gx, &gy);
     if (d > 0)
       e += 0.5 * k->k_confine * d * d;
-    else if (lr_mesh_vertex_on_edge(m, v))
+    else if (lr_mesh_vertex_on_edge(m, v) && spreads(k->pattern, lr_mesh_vertex_ring(m, v), m->x[2 * v], m->x[2 * v + 1]))
       e += 0.5 * k->k_spread * d * d;
   }
   return e;
@@ -133,7 +140,7 @@ int lr_forces_compute(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w,
     if (!edge && lr_pattern_inside(k->pattern, ring, x[2 * v], x[2 * v + 1]))
       continue;
     double gx, gy, d = lr_pattern_distance(k->pattern, ring, x[2 * v], x[2 * v + 1], &gx, &gy);
-    double kd = d > 0 ? k->k_confine * d : edge ? k->k_spread * d : 0;
+    double kd = d > 0 ? k->k_confine * d : edge && spreads(k->pattern, ring, x[2 * v], x[2 * v + 1]) ? k->k_spread * d : 0;
     f[2 * v] -= kd * gx;
     f[2 * v + 1] -= kd * gy;
   }

@@ -20,6 +20,8 @@ const lr_param_key lr_param_keys[] = {
      "double ring: distance between the centres (experiments 203; 196 overlaps the bands by 4 um)"},
     {"neck_fillet_um", R(neck_fillet_um), 20, 0, 1e4, 0,
      "double ring: smooth-min radius rounding the notches where the rings' outer edges cross"},
+    {"double_tissues", I(double_tissues), 1, 1, 2, 0,
+     "double ring: 1, one tissue over both rings (the neck shared); 2, one per ring, touching at the contact without adhering"},
     {"n_rings", I(n_rings), 2, 1, LR_MAXRINGS, 0, "concentric: number of non-interacting rings"},
     {"ring_gap_um", R(ring_gap_um), 40, 0, 1e5, 1, "concentric: gap between successive rings"},
     {"cell_area_um2", R(cell_area_um2), 50, 0, 1e6, 1, "mean preferred cell area A0"},
@@ -128,6 +130,7 @@ void lr_params_pattern(const lr_params *p, lr_pattern *out)
     out->ring[0] = (lr_ring){-p->center_distance_um / 2, 0, p->r_in_um, p->r_out_um};
     out->ring[1] = (lr_ring){p->center_distance_um / 2, 0, p->r_in_um, p->r_out_um};
     out->fillet = p->neck_fillet_um;
+    out->apart = p->double_tissues == 2;
     break;
   case LR_GEOM_CONCENTRIC: {
     out->nrings = p->n_rings;

@@ -14,6 +14,7 @@ typedef struct {
   double r_in_um, r_out_um;       /* single, double and innermost concentric ring; disk: r_out */
   double center_distance_um;      /* double ring: distance between the centres */
   double neck_fillet_um;          /* double ring: rounding of the notches between the rings */
+  int double_tissues;             /* double ring: 1 tissue over both rings, or 2 (one per ring) */
   int n_rings;                    /* concentric: number of rings */
   double ring_gap_um;             /* concentric: gap between successive rings */
   /* cells */

@@ -2,6 +2,7 @@
    zips and closing holes, without flip-flops, logged as events. */
 #include "model/remodel.h"
 
+#include "mesh/meshcheck.h"
 #include "model/contact.h"
 
 #include <math.h>
@@ -30,6 +31,8 @@ static int wound(const lr_sim *s, int left, int a, int b)
   if (pa != LR_OUT && pb != LR_OUT)
     return 0;
   double mx = 0.5 * (m->x[2 * a] + m->x[2 * b]), my = 0.5 * (m->x[2 * a + 1] + m->x[2 * b + 1]), gx, gy;
+  if (s->pattern.apart && lr_pattern_inside(&s->pattern, 1 - m->ring[left], mx, my))
+    return 0; /* the other tissue's side of the contact */
   double d = lr_pattern_distance(&s->pattern, m->ring[left], mx, my, &gx, &gy);
   return d < -0.25 * sqrt(s->p.cell_area_um2);
 }
@@ -151,6 +154,8 @@ static int do_zips(lr_sim *s, int *changed)
     int left = lr_mesh_edge_face(m, a, b); /* a -> b is still an edge-edge: no zip changed it */
     if (left < 0 || lr_mesh_edge_face(m, b, a) != LR_OUT)
       continue;
+    if (s->pattern.apart && m->ring[left] != lr_mesh_vertex_ring(m, v))
+      continue; /* the double ring's two tissues touch without adhering */
     int cells[4] = {m->vf[3 * v], m->vf[3 * v + 1], m->vf[3 * v + 2], left};
     if (touched_any(s, cells, 4))
       continue;

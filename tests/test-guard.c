@@ -1,7 +1,8 @@
 /* The fold guard's margin by closed forms: a unit square may move every vertex by 1 - 1/sqrt(2)
    and stay simple (its star-shaped bound: d^2 + 2 R d = 1/2 with R = 1/sqrt(2), beating the
    convex bound 4 d + 4 d^2 = 1, d = (sqrt(2) - 1) / 2); a 2 x 1 rectangle 3/2 - sqrt(5)/2, its
-   star-shaped bound; a bow tie and a clockwise square are not valid cells and have no margin. In a
+   star-shaped bound; a bow tie, a pentagram (left turns only, but turning twice) and a clockwise
+   square are not valid cells and have no margin. In a
    simulation, a vertex pushed across its cell in many small moves or in one is stopped before
    the cell folds. */
 #include "mesh/meshcheck.h"
@@ -82,6 +83,22 @@ int main(void)
   m = one_cell(bowtie, 4);
   TAP_OK(lr_guard_cell_margin(m, 0, &margin) == 0);
   tap_close(margin, 0, 0, "bow tie: no margin");
+  lr_mesh_free(m);
+  /* a pentagram (vertex j at angle 4 pi j / 5): every turn is to the left, yet the outline
+     turns twice and crosses itself; and the fold of a rheo-sim run (WT set, k_spread_per_h 300,
+     seed 11, t = 10.5795 h) that passed as convex: all six turns left, edges 0 and 2 crossing */
+  double star5[10];
+  for (int j = 0; j < 5; j++)
+    star5[2 * j] = cos(4 * M_PI * j / 5), star5[2 * j + 1] = sin(4 * M_PI * j / 5);
+  m = one_cell(star5, 5);
+  TAP_OK(lr_guard_cell_margin(m, 0, &margin) == 0 && lr_mesh_cell_crosses(m, 0));
+  tap_close(margin, 0, 0, "pentagram (left turns only, turning twice): no margin");
+  lr_mesh_free(m);
+  const double fold[12] = {-187.2410, -12.5886, -186.3173, -4.5552, -186.6243, -4.5434,
+                           -185.9647, -4.6176,  -190.7619, -2.4555, -190.7482, -2.6509};
+  m = one_cell(fold, 6);
+  TAP_OK(lr_guard_cell_margin(m, 0, &margin) == 0 && lr_mesh_cell_crosses(m, 0));
+  tap_close(margin, 0, 0, "a fold with left turns only (from a run): no margin");
   lr_mesh_free(m);
   const double cw[8] = {0, 0, 0, 1, 1, 1, 1, 0};
   m = one_cell(cw, 4);

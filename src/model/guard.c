@@ -9,7 +9,7 @@
 int lr_guard_cell_margin(const lr_mesh *m, int c, double *margin)
 {
   const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
-  int n = m->cn[c], crossings = 0;
+  int n = m->cn[c], crossings = 0, turnings = 0;
   *margin = 0;
   if (n < 3)
     return 0;
@@ -22,6 +22,7 @@ int lr_guard_cell_margin(const lr_mesh *m, int c, double *margin)
     const double *r = m->x + 2 * l[j + 1 < n ? j + 1 : 0];
     double bx = r[0] - q[0], by = r[1] - q[1], turn = ax * by - ay * bx, l2 = bx * bx + by * by;
     turn_min = turn < turn_min ? turn : turn_min;
+    turnings += ay < 0 && by >= 0; /* left turns under pi: the edge direction passes angle 0 */
     len2_max = l2 > len2_max ? l2 : len2_max;
     a += q[0] * r[1] - r[0] * q[1];
     /* seen from k: the edge q -> r turns counter-clockwise, and crosses y = 0 upwards at x > 0 */
@@ -33,13 +34,14 @@ int lr_guard_cell_margin(const lr_mesh *m, int c, double *margin)
   }
   if (!(a > 0))
     return 0;
-  /* convex: a_j x a_{j+1} stays > 0 while every vertex moves less than d with
-     4 d L + 4 d^2 < turn; star-shaped from k (hence simple): (p - k) x (q - k), k held fixed,
-     loses less than 2 R d + d^2 */
-  double L = sqrt(len2_max), convex = turn_min > 0 ? 0.5 * (sqrt(L * L + turn_min) - L) : 0;
+  /* convex (left turns only, the outline turning once: a pentagram turns twice): a_j x a_{j+1}
+     stays > 0 while every vertex moves less than d with 4 d L + 4 d^2 < turn; star-shaped from
+     k (hence simple): (p - k) x (q - k), k held fixed, loses less than 2 R d + d^2 */
+  int is_convex = turn_min > 0 && turnings == 1;
+  double L = sqrt(len2_max), convex = is_convex ? 0.5 * (sqrt(L * L + turn_min) - L) : 0;
   double star = cross_min > 0 && crossings == 1 ? sqrt(r2_max + cross_min) - sqrt(r2_max) : 0;
   *margin = convex > star ? convex : star;
-  if (turn_min > 0 || (cross_min > 0 && crossings == 1))
+  if (is_convex || (cross_min > 0 && crossings == 1))
     return 1; /* convex, or star-shaped from k (lr_mesh_cell_simple's shortcut, taken here) */
   return !lr_mesh_cell_crosses(m, c); /* the full test */
 }

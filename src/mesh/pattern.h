@@ -1,5 +1,5 @@
 /* Adhesive patterns: single rings, concentric non-interacting rings, the double ring (two
-   overlapping rings holding one tissue) and disks; their signed distance and the seed points
+   overlapping rings holding one tissue, or two that touch) and disks; their signed distance and the seed points
    (cell centres and bounding ghosts) from which the initial Voronoi tissue is built. */
 #ifndef LR_PATTERN_H
 #define LR_PATTERN_H
@@ -31,8 +31,8 @@ const char *lr_pattern_geometry_name(lr_geometry g);
    ring (one tissue; its distance is the polynomial smooth minimum of the two rings' distances
    with radius `fillet`, which rounds the notches where the outer edges cross, so that no spike
    of exterior thinner than a cell reaches into the contact; `ring` only says which ring to try
-   first), its own ring otherwise (and for the double ring's two tissues, `apart`). Returns the signed distance to its edge (> 0 outside, um)
-   and its gradient in (gx, gy). */
+   first), its own ring otherwise (and for the double ring's two tissues, `apart`). Returns the
+   signed distance to its edge (> 0 outside, um) and its gradient in (gx, gy). */
 static inline double lr_pattern_distance(const lr_pattern *p, int ring, double x, double y, double *gx, double *gy);
 
 /* The same near the neck of the double ring, where the shortcut lr_pattern_distance tries

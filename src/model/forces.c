@@ -35,10 +35,11 @@ double lr_forces_energy(const lr_mesh *m, const lr_mechanics *k)
   for (int v = 0; v < m->nv; v++) {
     if (lr_mesh_vertex_free(m, v))
       continue;
-    double gx, gy, d = lr_pattern_distance(k->pattern, lr_mesh_vertex_ring(m, v), m->x[2 * v], m->x[2 * v + 1], &gx, &gy);
+    int ring = lr_mesh_vertex_ring(m, v);
+    double gx, gy, d = lr_pattern_distance(k->pattern, ring, m->x[2 * v], m->x[2 * v + 1], &gx, &gy);
     if (d > 0)
       e += 0.5 * k->k_confine * d * d;
-    else if (lr_mesh_vertex_on_edge(m, v) && spreads(k->pattern, lr_mesh_vertex_ring(m, v), m->x[2 * v], m->x[2 * v + 1]))
+    else if (lr_mesh_vertex_on_edge(m, v) && spreads(k->pattern, ring, m->x[2 * v], m->x[2 * v + 1]))
       e += 0.5 * k->k_spread * d * d;
   }
   return e;
@@ -140,7 +141,8 @@ int lr_forces_compute(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w,
     if (!edge && lr_pattern_inside(k->pattern, ring, x[2 * v], x[2 * v + 1]))
       continue;
     double gx, gy, d = lr_pattern_distance(k->pattern, ring, x[2 * v], x[2 * v + 1], &gx, &gy);
-    double kd = d > 0 ? k->k_confine * d : edge && spreads(k->pattern, ring, x[2 * v], x[2 * v + 1]) ? k->k_spread * d : 0;
+    int spread = edge && spreads(k->pattern, ring, x[2 * v], x[2 * v + 1]);
+    double kd = d > 0 ? k->k_confine * d : spread ? k->k_spread * d : 0;
     f[2 * v] -= kd * gx;
     f[2 * v + 1] -= kd * gy;
   }

@@ -18,11 +18,11 @@ int lr_guard_folds(lr_sim *s, lr_error *err);
 
 /* 1 when cell c is a simple counter-clockwise polygon (convex: left turns only and an outline
    that turns once; or star-shaped from its vertex mean k, winding once; with positive area;
-   else the full test), with *margin
-   how far every vertex may move with the cell surely staying simple: the larger of d with
-   4 d L + 4 d^2 = the smallest turn a_j x a_{j+1} over consecutive edge vectors (convex; L the
-   longest edge) and d with d^2 + 2 R d = the smallest (p - k) x (q - k) over its edges
-   (star-shaped; R the farthest vertex from k); 0 for any other cell. */
+   else the full test), with *margin how far every vertex may move with the cell surely
+   staying simple: the larger of d with 4 d L + 4 d^2 = the smallest turn a_j x a_{j+1} over
+   consecutive edge vectors (convex; L the longest edge) and d with d^2 + 2 R d = the smallest
+   (p - k) x (q - k) over its edges (star-shaped; R the farthest vertex from k); 0 for any
+   other cell. */
 int lr_guard_cell_margin(const lr_mesh *m, int c, double *margin);
 
 #endif

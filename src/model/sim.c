@@ -275,9 +275,9 @@ void lr_sim_clear_events(lr_sim *s) { s->remodel.nevents = 0; }
 #define LR_SEEDINGS 8 /* draws of the seed points before the initial tissue is given up */
 
 /* The Voronoi tissue of the pattern's seed points; concentric rings, which do not interact, and
-   the double ring's two tissues each on its own. Cells several times longer than the ring is wide can leave a seed point at
-   the double ring's neck with a degenerate cell (2 vertices) for one draw of the lattice's
-   phase and jitter and not for the next: up to LR_SEEDINGS draws are made (the first, whose
+   the double ring's two tissues each on its own. Cells several times longer than the ring is
+   wide can leave a seed point at the double ring's neck with a degenerate cell (2 vertices) for
+   one draw of the lattice's phase and jitter and not for the next: up to LR_SEEDINGS draws are made (the first, whose
    random numbers every working seed already used, decides whenever it works). */
 static lr_mesh *initial_mesh(const lr_pattern *pattern, double cell_area, gsl_rng *rng, lr_error *err)
 {

@@ -1,6 +1,7 @@
 /* The simulator by its laws: monotone passive relaxation, trains of cells on the rings, the
    single-ring law V1(r) = v_a mu_a r / sqrt(mu_a^2 r^2 + v_a^2) (paper Eq. vfinal), both flow
-   modes on double rings, parameters that act and the same bits for the same seed. */
+   modes on double rings, parameters that act, recorded velocities that are the cells' motion and
+   the same bits for the same seed. */
 #include "mesh/meshcheck.h"
 #include "simtest.h"
 #include "meshes.h"
@@ -209,10 +210,54 @@ static void test_ring_omega(void)
     const lr_ring *r = &s->pattern.ring[m->ring[c]];
     double cx, cy;
     lr_mesh_center(m, c, &cx, &cy);
-    s->cvel[2 * c] = -w[m->ring[c]] * (cy - r->cy), s->cvel[2 * c + 1] = w[m->ring[c]] * (cx - r->cx);
+    s->cmove[2 * c] = -w[m->ring[c]] * (cy - r->cy), s->cmove[2 * c + 1] = w[m->ring[c]] * (cx - r->cx);
   }
   tap_close(lr_sim_ring_omega(s, 0), w[0], 1e-12, "a rigid rotation of ring 0 gives its angular velocity");
   tap_close(lr_sim_ring_omega(s, 1), w[1], 1e-12, "... and of ring 1, about its own centre");
+  lr_sim_free(s);
+}
+
+/* The recorded cell velocity is the motion of the last step: the solver's velocity where every
+   move went through (no cap, no held move, no substep), and at most n max_move_um / dt where
+   the cap binds (n the step's substeps, each moving a vertex at most the cap), whatever the
+   solver's velocity. */
+static void test_recorded_motion(void)
+{
+  lr_sim *s = make(LR_GEOM_DOUBLE, 90, 100, 2, 0.2);
+  lr_error err;
+  double worst = 0;
+  int clean = 0;
+  for (int k = 0; k < 200; k++) {
+    long capped = s->count.capped_moves, held = s->count.held_moves, sub = s->count.substeps;
+    if (lr_sim_step(s, &err))
+      break;
+    if (s->count.capped_moves != capped || s->count.held_moves != held || s->count.substeps != sub)
+      continue;
+    clean++;
+    for (int i = 0; i < 2 * s->mesh->nc; i++) /* cvel: the solver's, at the step's start */
+      worst = fmax(worst, fabs(s->cmove[i] - s->cvel[i]) / fmax(1, fabs(s->cvel[i])));
+  }
+  printf("# %d of 200 steps without a capped or held move: largest difference %.2g um/h\n", clean, worst);
+  tap_ok(clean > 100 && worst < 1e-9, "steps whose moves all went through: the recorded velocity is the solver's");
+  lr_sim_free(s);
+  lr_params p;
+  lr_params_default(&p);
+  p.max_move_um = 1e-4; /* every move capped: 0.2 um/h at most */
+  s = lr_sim_alloc(&p, 2, &err);
+  double over = 0, solver = 0; /* the recorded speed over its bound, the fastest solver cell */
+  for (int k = 0; k < 20 && s; k++) {
+    long sub = s->count.substeps;
+    if (lr_sim_step(s, &err))
+      break;
+    double bound = (double)(s->count.substeps - sub + 1) * p.max_move_um / p.dt_h;
+    for (int c = 0; c < s->mesh->nc; c++) {
+      over = fmax(over, hypot(s->cmove[2 * c], s->cmove[2 * c + 1]) / bound);
+      solver = fmax(solver, hypot(s->cvel[2 * c], s->cvel[2 * c + 1]));
+    }
+  }
+  printf("# moves capped at 1e-4 um: recorded speeds reach %.3g of their bound; fastest solver cell %.3g um/h\n",
+         over, solver);
+  tap_ok(s && over <= 1 + 1e-9 && solver > 1, "capped moves: the recorded velocity is the motion, not the solver's");
   lr_sim_free(s);
 }
 
@@ -242,6 +287,7 @@ int main(void)
   test_initial_trains();
   test_long_cells_double();
   test_ring_omega();
+  test_recorded_motion();
   test_parameters_act();
   test_determinism();
   test_v1();

@@ -17,7 +17,7 @@ void lr_sim_free(lr_sim *s)
   if (!s)
     return;
   lr_mesh_free(s->mesh);
-  free(s->a0), free(s->theta), free(s->pol), free(s->f), free(s->v), free(s->integ.v_prev), free(s->integ.v_prev2), free(s->w), free(s->cvel);
+  free(s->a0), free(s->theta), free(s->pol), free(s->f), free(s->v), free(s->integ.v_prev), free(s->integ.v_prev2), free(s->w), free(s->cvel), free(s->cmove);
   free(s->scratch), free(s->remodel.touched), free(s->guard.held), free(s->integ.flips), free(s->guard.queued), free(s->guard.guard_list), free(s->guard.margin), free(s->guard.move2), free(s->guard.cell_move), free(s->remodel.events), free(s->guard.x_old), free(s->remodel.born), free(s->remodel.partner);
   free(s->remodel.edge_next), free(s->remodel.edge_start);
   lr_wet_solver_free(&s->wet);
@@ -36,6 +36,19 @@ static void cell_velocities(lr_sim *s)
     for (int j = 0; j < m->cn[c]; j++)
       sum += lr_v2_get(s->v, l[j]);
     lr_v2_set(s->cvel, c, sum / (double)m->cn[c]);
+  }
+}
+
+/* Adds weight times each cell's mean vertex move since x_old over h to cmove. */
+static void add_cell_moves(lr_sim *s, double h, double weight)
+{
+  const lr_mesh *m = s->mesh;
+  for (int c = 0; c < m->nc; c++) {
+    const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
+    lr_v2 sum = {0, 0};
+    for (int j = 0; j < m->cn[c]; j++)
+      sum += lr_v2_get(m->x, l[j]) - lr_v2_get(s->guard.x_old, l[j]);
+    lr_v2_set(s->cmove, c, lr_v2_get(s->cmove, c) + sum * (weight / (h * m->cn[c])));
   }
 }
 
@@ -142,7 +155,7 @@ static void update_polarity(lr_sim *s, double dt)
 
 /* Moves every vertex by h times its velocity (capped), then the fold guard and the topological
    changes. */
-static int advance(lr_sim *s, double h, lr_error *err)
+static int advance(lr_sim *s, double h, double weight, lr_error *err)
 {
   lr_mesh *m = s->mesh;
   s->evaluated = 0;
@@ -169,6 +182,7 @@ static int advance(lr_sim *s, double h, lr_error *err)
   int st = lr_guard_folds(s, err);
   if (st)
     return st;
+  add_cell_moves(s, h, weight);
   return lr_remodel(s, sqrt(moved2)) ? lr_error_set(err, LR_ENOMEM, "out of memory") : LR_OK;
 }
 
@@ -221,11 +235,12 @@ int lr_sim_step(lr_sim *s, lr_error *err)
   s->integ.n_flipping = flipping;
   fastest = sqrt(fastest) * dt;
   int n = oscillates ? (int)fmin(ceil(2 * fastest / cap), LR_MAX_SUBSTEPS) : grows ? 2 : 1;
+  memset(s->cmove, 0, 2 * (size_t)m->nc * sizeof *s->cmove);
   for (int j = 0; j < n; j++) {
     if (j > 0 && (st = lr_sim_velocities(s, err)))
       return st;
     s->t = t0 + j * (dt / n);
-    if ((st = advance(s, dt / n, err)))
+    if ((st = advance(s, dt / n, 1.0 / n, err)))
       return st;
   }
   if (s->active)
@@ -255,7 +270,7 @@ double lr_sim_ring_omega(const lr_sim *s, int k)
     lr_mesh_center(m, c, &cx, &cy);
     double dx = cx - r->cx, dy = cy - r->cy, d2 = dx * dx + dy * dy;
     if (d2 > 0) {
-      sum += (dx * s->cvel[2 * c + 1] - dy * s->cvel[2 * c]) / d2;
+      sum += (dx * s->cmove[2 * c + 1] - dy * s->cmove[2 * c]) / d2;
       n++;
     }
   }
@@ -323,6 +338,7 @@ static int alloc_arrays(lr_sim *s, const lr_mesh *m)
   s->theta = malloc((size_t)m->nc * sizeof *s->theta);
   s->pol = malloc((size_t)m->nc * 2 * sizeof *s->pol);
   s->cvel = calloc((size_t)m->nc * 2, sizeof *s->cvel);
+  s->cmove = calloc((size_t)m->nc * 2, sizeof *s->cmove);
   s->scratch = malloc((size_t)m->nc * 3 * sizeof *s->scratch);
   s->remodel.touched = malloc((size_t)m->nc);
   s->guard.held = calloc((size_t)m->nv, 1);
@@ -340,7 +356,7 @@ static int alloc_arrays(lr_sim *s, const lr_mesh *m)
   s->integ.v_prev = calloc((size_t)m->nv * 2, sizeof *s->integ.v_prev);
   s->integ.v_prev2 = calloc((size_t)m->nv * 2, sizeof *s->integ.v_prev2);
   s->w = malloc((size_t)m->nv * sizeof *s->w);
-  return !s->a0 || !s->theta || !s->pol || !s->cvel || !s->scratch || !s->remodel.touched || !s->guard.held || !s->integ.flips || !s->guard.queued || !s->guard.guard_list || !s->guard.margin || !s->guard.move2 || !s->guard.cell_move || !s->guard.x_old || !s->remodel.born || !s->remodel.partner || !s->remodel.edge_next || !s->remodel.edge_start || !s->f || !s->v || !s->integ.v_prev || !s->integ.v_prev2 || !s->w ? LR_ENOMEM : LR_OK;
+  return !s->a0 || !s->theta || !s->pol || !s->cvel || !s->scratch || !s->remodel.touched || !s->guard.held || !s->integ.flips || !s->guard.queued || !s->guard.guard_list || !s->guard.margin || !s->guard.move2 || !s->guard.cell_move || !s->guard.x_old || !s->remodel.born || !s->remodel.partner || !s->remodel.edge_next || !s->remodel.edge_start || !s->f || !s->v || !s->integ.v_prev || !s->integ.v_prev2 || !s->w || !s->cmove ? LR_ENOMEM : LR_OK;
 }
 
 /* The passive relaxation before t = 0 (its rearrangements are not logged), then the polarities

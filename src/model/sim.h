@@ -87,7 +87,10 @@ typedef struct {
   int evaluated;    /* f, v, cvel are those of the current positions */
   lr_force_work fw; /* areas, perimeters, edge units of the last force evaluation; the
                        confinement's vertex list */
-  double *cvel;     /* 2nc cell velocities (mean of their vertices') */
+  double *cvel;     /* 2nc cell velocities (mean of their vertices'), which the polarity follows */
+  double *cmove;    /* 2nc the cells' velocities over the last step: the mean of their vertices'
+                       moves, as the cap and the fold guard let them through, over dt (what the
+                       run files record: where the guard holds moves, cvel overstates them) */
   double one_over[LR_MESH_MAXV + 1]; /* 1 / n (the polarity's neighbour counts) */
   double *scratch;  /* 3nc */
   lr_wet_solver wet;
@@ -122,7 +125,7 @@ int lr_sim_step(lr_sim *s, lr_error *err);
 int lr_sim_velocities(lr_sim *s, lr_error *err);
 
 /* Angular velocity (rad/h) of ring k about its centre: mean over its cells of
-   (r - c) x v / |r - c|^2, r the cell centre and v the cell velocity. */
+   (r - c) x v / |r - c|^2, r the cell centre and v the cell's velocity over the last step. */
 double lr_sim_ring_omega(const lr_sim *s, int k);
 
 /* The run's counts so far. */

@@ -360,7 +360,7 @@ static int pack(lr_runfile *f, lr_sim *s, frame *fr)
   memcpy(x, m->x, 2 * (size_t)f->nv * sizeof *x);
   for (int c = 0; c < m->nc; c++)
     lr_mesh_center(m, c, &center[2 * c], &center[2 * c + 1]);
-  memcpy(vel, s->cvel, 2 * (size_t)m->nc * sizeof *vel);
+  memcpy(vel, s->cmove, 2 * (size_t)m->nc * sizeof *vel);
   memcpy(pol, s->theta, (size_t)m->nc * sizeof *pol);
   for (int k = 0; k < f->nr; k++)
     om[k] = lr_sim_ring_omega(s, k);

@@ -89,7 +89,7 @@ int lr_run_record_frame(lr_run_record *r, lr_sim *s, lr_error *err)
   double *center = run->center + nf * 2 * nc;
   for (int c = 0; c < m->nc; c++)
     lr_mesh_center(m, c, &center[2 * c], &center[2 * c + 1]);
-  memcpy(run->velocity + nf * 2 * nc, s->cvel, 2 * nc * sizeof(double));
+  memcpy(run->velocity + nf * 2 * nc, s->cmove, 2 * nc * sizeof(double));
   for (size_t k = 0; k < nr; k++)
     run->omega[nf * nr + k] = lr_sim_ring_omega(s, (int)k);
   long long start = nf ? run->start[nf - 1] + run->ptr[nf * (nc + 1) - 1] : 0;

@@ -231,15 +231,15 @@ static int sweep(const lr_sweep *sw, const char *dir, int jobs, int shard_k, int
     fprintf(stderr, "%s: shard %d/%d: %d runs (%d run now, %d finished before), %d failed, in %.1f s; "
                     "rheo-sweep --merge writes the tables once every shard is done\n", prog, shard_k,
             shard_n, pr.total, pr.done, pr.reused, failed, lr_clock_now() - pr.t0);
-  if (shard_n == 1) { /* explicit Euler past its limit: the fold guard held the moves, so the
-                         recorded velocities are the solver's, not the cells' */
+  if (shard_n == 1) { /* explicit Euler past its limit: the step does not resolve the stiffest
+                         mode, and the fold guard holds the moves it makes */
     int unstable = 0;
     for (int r = 0; r < lr_sweep_nruns(sw); r++)
       unstable += res[r].ok && res[r].dt_lambda > 2;
     if (unstable)
       fprintf(stderr, "%s: warning: %d of %d runs ended past explicit Euler's stability limit "
-                      "(dt_lambda > 2 in %s/summary.tsv): do not trust their velocities and modes; "
-                      "rerun them with a smaller dt_h\n", prog, unstable, lr_sweep_nruns(sw), dir);
+                      "(dt_lambda > 2 in %s/summary.tsv): the step did not resolve them; rerun them "
+                      "with a smaller dt_h\n", prog, unstable, lr_sweep_nruns(sw), dir);
   }
   return failed ? LR_EXIT_DATA : LR_EXIT_OK;
 }

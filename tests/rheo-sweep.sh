@@ -115,6 +115,7 @@ past=$(awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
 check "runs past the stability limit: warned, with summary.tsv's count ($past of 2)" \
   grep -q "warning: $past of 2 runs ended past explicit Euler's stability limit" "$tmp/stiff.err"
 check "... and there are some" test "$past" -gt 0
+check "... which points.tsv counts" test "$(field "$tmp/stiff/points.tsv" 1 n_past_limit)" = "$past"
 check "a stable sweep gives no such warning" sh -c "! '$bin/rheo-sweep' '$smoke' -o '$tmp/j1' 2>&1 | grep -q 'stability limit'"
 
 # points.tsv against rheo-stats on summary.tsv's rows of the same point (an independent path:

@@ -67,7 +67,7 @@ int lr_sweep_write_points(const lr_sweep *sw, const lr_sweep_result *res, const 
   fputs("point", a.fp);
   for (int k = 0; k < sw->naxes; k++)
     fprintf(a.fp, "\t%s", sw->axis[k].key);
-  fputs("\tn_runs\tn_failed\tn_ok", a.fp);
+  fputs("\tn_runs\tn_failed\tn_ok\tn_past_limit", a.fp);
   for (int m = 0; m < NMODES; m++)
     fprintf(a.fp, "\tn_%s\tfrac_%s\tfrac_%s_sd\tfrac_%s_low\tfrac_%s_high", modes[m], modes[m], modes[m], modes[m], modes[m]);
   for (int q = 0; q < NQ; q++) {
@@ -81,13 +81,13 @@ int lr_sweep_write_points(const lr_sweep *sw, const lr_sweep_result *res, const 
   for (int pt = 0; pt < sw->npoints; pt++) {
     const lr_sweep_result *pr = res + (size_t)pt * n;
     lr_sweep_point_index(sw, pt, idx);
-    int ok = 0;
+    int ok = 0, past = 0; /* past: ended beyond explicit Euler's limit, dt_lambda > 2 */
     for (int r = 0; r < n; r++)
-      ok += pr[r].ok;
+      ok += pr[r].ok, past += pr[r].ok && pr[r].dt_lambda > 2;
     fprintf(a.fp, "%d", pt);
     for (int k = 0; k < sw->naxes; k++)
       fprintf(a.fp, "\t%s", sw->axis[k].values[idx[k]]);
-    fprintf(a.fp, "\t%d\t%d\t%d", n, n - ok, ok);
+    fprintf(a.fp, "\t%d\t%d\t%d\t%d", n, n - ok, ok, past);
     for (int m = 0; m < NMODES; m++) {
       unsigned long k = 0;
       for (int r = 0; r < n; r++)

@@ -2,9 +2,8 @@
    and stay simple (its star-shaped bound: d^2 + 2 R d = 1/2 with R = 1/sqrt(2), beating the
    convex bound 4 d + 4 d^2 = 1, d = (sqrt(2) - 1) / 2); a 2 x 1 rectangle 3/2 - sqrt(5)/2, its
    star-shaped bound; a bow tie, a pentagram (left turns only, but turning twice) and a clockwise
-   square are not valid cells and have no margin. In a
-   simulation, a vertex pushed across its cell in many small moves or in one is stopped before
-   the cell folds. */
+   square are not valid cells and have no margin. In a simulation, a vertex pushed across its
+   cell in many small moves or in one is stopped before the cell folds. */
 #include "mesh/meshcheck.h"
 #include "model/guard.h"
 #include "simtest.h"

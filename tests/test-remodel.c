@@ -140,9 +140,7 @@ static void test_long_run(int rough)
   lr_sim_free(s);
 }
 
-/* The double ring's two tissues (double_tissues = 2): each starts on its own side of the
-   bisector of the centres (x = 0), and over 4 h no cell gains a neighbour of the other ring
-   (zips across are refused) while the mesh invariants hold. */
+/* The number of (cell, neighbour) pairs whose cells belong to different rings. */
 static int cross_neighbours(const lr_mesh *m)
 {
   int n = 0;
@@ -152,6 +150,9 @@ static int cross_neighbours(const lr_mesh *m)
   return n;
 }
 
+/* The double ring's two tissues (double_tissues = 2): each starts on its own side of the
+   bisector of the centres (x = 0), and over 4 h no cell gains a neighbour of the other ring
+   (zips across are refused) while the mesh invariants hold. */
 static void test_two_tissues(void)
 {
   lr_params p;

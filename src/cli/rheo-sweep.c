@@ -235,7 +235,7 @@ static int sweep(const lr_sweep *sw, const char *dir, int jobs, int shard_k, int
                          mode, and the fold guard holds the moves it makes */
     int unstable = 0;
     for (int r = 0; r < lr_sweep_nruns(sw); r++)
-      unstable += res[r].ok && res[r].dt_lambda > 2;
+      unstable += lr_sweep_past_limit(&res[r]);
     if (unstable)
       fprintf(stderr, "%s: warning: %d of %d runs ended past explicit Euler's stability limit "
                       "(dt_lambda > 2 in %s/summary.tsv): the step did not resolve them; rerun them "

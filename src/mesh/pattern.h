@@ -97,6 +97,13 @@ static inline int lr_pattern_inside(const lr_pattern *p, int ring, double x, dou
   return 0;
 }
 
+/* 1 where the double ring's two tissues (apart) share the overlap: (x, y) lies in the band of
+   the ring other than `ring`, which the other tissue fills. */
+static inline int lr_pattern_shared(const lr_pattern *p, int ring, double x, double y)
+{
+  return p->kind == LR_GEOM_DOUBLE && p->apart && lr_pattern_inside(p, 1 - ring, x, y);
+}
+
 /* Seed points for a tissue of cells of area about cell_area (um^2): rows of centres along each
    ring (hexagonal order, alternate rows staggered), jittered by jitter times the spacing, with
    ghost rows outside every edge so that the Voronoi cells of the centres fill the pattern;

@@ -10,13 +10,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Whether a tissue-edge vertex inside its pattern is pulled to the pattern's edge: not where
-   the double ring's two tissues share the overlap of their rings (the other tissue fills it). */
-static int spreads(const lr_pattern *p, int ring, double x, double y)
-{
-  return !(p->kind == LR_GEOM_DOUBLE && p->apart && lr_pattern_inside(p, 1 - ring, x, y));
-}
-
 double lr_forces_energy(const lr_mesh *m, const lr_mechanics *k)
 {
   double e = 0;
@@ -39,7 +32,7 @@ double lr_forces_energy(const lr_mesh *m, const lr_mechanics *k)
     double gx, gy, d = lr_pattern_distance(k->pattern, ring, m->x[2 * v], m->x[2 * v + 1], &gx, &gy);
     if (d > 0)
       e += 0.5 * k->k_confine * d * d;
-    else if (lr_mesh_vertex_on_edge(m, v) && spreads(k->pattern, ring, m->x[2 * v], m->x[2 * v + 1]))
+    else if (lr_mesh_vertex_on_edge(m, v) && !lr_pattern_shared(k->pattern, ring, m->x[2 * v], m->x[2 * v + 1]))
       e += 0.5 * k->k_spread * d * d;
   }
   return e;
@@ -141,7 +134,8 @@ int lr_forces_compute(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w,
     if (!edge && lr_pattern_inside(k->pattern, ring, x[2 * v], x[2 * v + 1]))
       continue;
     double gx, gy, d = lr_pattern_distance(k->pattern, ring, x[2 * v], x[2 * v + 1], &gx, &gy);
-    int spread = edge && spreads(k->pattern, ring, x[2 * v], x[2 * v + 1]);
+    /* no spreading into the overlap of the double ring's two tissues: the other one fills it */
+    int spread = edge && !lr_pattern_shared(k->pattern, ring, x[2 * v], x[2 * v + 1]);
     double kd = d > 0 ? k->k_confine * d : spread ? k->k_spread * d : 0;
     f[2 * v] -= kd * gx;
     f[2 * v + 1] -= kd * gy;

@@ -31,7 +31,7 @@ static int wound(const lr_sim *s, int left, int a, int b)
   if (pa != LR_OUT && pb != LR_OUT)
     return 0;
   double mx = 0.5 * (m->x[2 * a] + m->x[2 * b]), my = 0.5 * (m->x[2 * a + 1] + m->x[2 * b + 1]), gx, gy;
-  if (s->pattern.apart && lr_pattern_inside(&s->pattern, 1 - m->ring[left], mx, my))
+  if (lr_pattern_shared(&s->pattern, m->ring[left], mx, my))
     return 0; /* the other tissue's side of the contact */
   double d = lr_pattern_distance(&s->pattern, m->ring[left], mx, my, &gx, &gy);
   return d < -0.25 * sqrt(s->p.cell_area_um2);

@@ -50,7 +50,7 @@ int lr_sim_run_warning(const lr_sim *s, char *buf, size_t len)
              s->p.k_short_edge > 0 ? "" : " (k_short_edge_per_h = 300 keeps edges whose T1 is refused from collapsing)");
     return 1;
   }
-  if (dt_rate > 2) { /* the run leant on its halved steps */
+  if (dt_rate > LR_EULER_LIMIT) { /* the run leant on its halved steps */
     snprintf(buf, len, "dt_h = %g is past explicit Euler's stability limit for the stiffest mode at "
                        "the end (2 / lambda = %.2g h; %ld substeps kept the run bounded): use dt_h <= %.2g",
              s->p.dt_h, 2 / s->stiffest_rate, lr_sim_counts_of(s)->substeps, 1.5 / s->stiffest_rate);

@@ -5,6 +5,8 @@
 
 #include "model/sim.h"
 
+#define LR_EULER_LIMIT 2.0 /* explicit Euler is stable while dt lambda stays below this */
+
 /* The largest lambda of H u = lambda A u at the current positions: H the Hessian of the passive
    energy (area, perimeter, line tension, confinement, contact), A the dissipation matrix (xi W
    dry; xi W + eta sum_edges t t^T over the edge differences, wet). Power iteration on A^-1 H,

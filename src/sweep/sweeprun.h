@@ -5,6 +5,7 @@
 #define LR_SWEEPRUN_H
 
 #include "kin/analysis.h"
+#include "model/stiffness.h"
 #include "sweep/sweepfile.h"
 
 typedef struct {
@@ -14,6 +15,13 @@ typedef struct {
   double summary[LR_ANALYSIS_NSUMMARY]; /* lr_analysis_summary (NaN after a failure) */
   double dt_lambda;      /* dt times the stiffest mode's rate at the end */
 } lr_sweep_result;
+
+/* 1 for a run that succeeded but ended past explicit Euler's limit (its step did not resolve
+   the stiffest mode). */
+static inline int lr_sweep_past_limit(const lr_sweep_result *r)
+{
+  return r->ok && r->dt_lambda > LR_EULER_LIMIT;
+}
 
 /* Runs run r: writes DIR/runs/ID.h5.part and renames it to ID.h5 once the run, its /numerics
    and its /analysis are whole, so ID.h5 is always a finished run; a run that fails (impossible

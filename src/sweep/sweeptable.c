@@ -81,9 +81,9 @@ int lr_sweep_write_points(const lr_sweep *sw, const lr_sweep_result *res, const 
   for (int pt = 0; pt < sw->npoints; pt++) {
     const lr_sweep_result *pr = res + (size_t)pt * n;
     lr_sweep_point_index(sw, pt, idx);
-    int ok = 0, past = 0; /* past: ended beyond explicit Euler's limit, dt_lambda > 2 */
+    int ok = 0, past = 0;
     for (int r = 0; r < n; r++)
-      ok += pr[r].ok, past += pr[r].ok && pr[r].dt_lambda > 2;
+      ok += pr[r].ok, past += lr_sweep_past_limit(&pr[r]);
     fprintf(a.fp, "%d", pt);
     for (int k = 0; k < sw->naxes; k++)
       fprintf(a.fp, "\t%s", sw->axis[k].values[idx[k]]);

@@ -238,8 +238,8 @@ static int sweep(const lr_sweep *sw, const char *dir, int jobs, int shard_k, int
       unstable += lr_sweep_past_limit(&res[r]);
     if (unstable)
       fprintf(stderr, "%s: warning: %d of %d runs ended past explicit Euler's stability limit "
-                      "(dt_lambda > 2 in %s/summary.tsv): the step did not resolve them; rerun them "
-                      "with a smaller dt_h\n", prog, unstable, lr_sweep_nruns(sw), dir);
+                      "(dt_lambda > %g in %s/summary.tsv): the step did not resolve them; rerun them "
+                      "with a smaller dt_h\n", prog, unstable, lr_sweep_nruns(sw), LR_EULER_LIMIT, dir);
   }
   return failed ? LR_EXIT_DATA : LR_EXIT_OK;
 }

@@ -53,7 +53,7 @@ int lr_sim_run_warning(const lr_sim *s, char *buf, size_t len)
   if (dt_rate > LR_EULER_LIMIT) { /* the run leant on its halved steps */
     snprintf(buf, len, "dt_h = %g is past explicit Euler's stability limit for the stiffest mode at "
                        "the end (2 / lambda = %.2g h; %ld substeps kept the run bounded): use dt_h <= %.2g",
-             s->p.dt_h, 2 / s->stiffest_rate, lr_sim_counts_of(s)->substeps, 1.5 / s->stiffest_rate);
+             s->p.dt_h, LR_EULER_LIMIT / s->stiffest_rate, lr_sim_counts_of(s)->substeps, 1.5 / s->stiffest_rate);
     return 1;
   }
   return 0;

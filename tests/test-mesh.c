@@ -429,6 +429,48 @@ int main(void)
   }
   lr_mesh_free(m);
 
+  /* the same hole opened as a crack along the edge to a_int (a 70% of the way to a_int, b and
+     c 0.05 um from the old vertex) is sewn shut: a and c go, b sits between b and c */
+  m = build(LR_GEOM_DISK, 0, 40);
+  TAP_OK(m && lr_mesh_reserve(m, 2) == 0);
+  {
+    a = -1;
+    for (int v = 0; v < m->nv && a < 0; v++)
+      if (!lr_mesh_vertex_free(m, v) && m->vf[3 * v] != LR_OUT && m->vf[3 * v + 1] != LR_OUT && m->vf[3 * v + 2] != LR_OUT)
+        a = v;
+    int X = m->vf[3 * a], b_int = next_of(m, X, a), Y = lr_mesh_edge_face(m, b_int, a);
+    int c_int = next_of(m, Y, a), Z = lr_mesh_edge_face(m, c_int, a), a_int = next_of(m, Z, a), s[2];
+    TAP_OK(lr_mesh_take_slots(m, 2, s) == 0);
+    b = s[0];
+    int c = s[1], live = live_vertices(m);
+    double P[2] = {m->x[2 * a], m->x[2 * a + 1]};
+    const double *ta = m->x + 2 * a_int, *tb = m->x + 2 * b_int, *tc = m->x + 2 * c_int;
+    double db = hypot(tb[0] - P[0], tb[1] - P[1]), dc = hypot(tc[0] - P[0], tc[1] - P[1]);
+    m->x[2 * b] = P[0] + 0.05 * (tb[0] - P[0]) / db, m->x[2 * b + 1] = P[1] + 0.05 * (tb[1] - P[1]) / db;
+    m->x[2 * c] = P[0] + 0.05 * (tc[0] - P[0]) / dc, m->x[2 * c + 1] = P[1] + 0.05 * (tc[1] - P[1]) / dc;
+    m->x[2 * a] = P[0] + 0.7 * (ta[0] - P[0]), m->x[2 * a + 1] = P[1] + 0.7 * (ta[1] - P[1]);
+    double mid[2] = {0.5 * (m->x[2 * b] + m->x[2 * c]), 0.5 * (m->x[2 * b + 1] + m->x[2 * c + 1])};
+    insert_after(m, X, a, b);
+    m->cv[(size_t)Y * LR_MESH_MAXV + lr_mesh_index(m, Y, a)] = b;
+    insert_after(m, Y, b, c);
+    insert_after(m, Z, c_int, c);
+    int fa[3] = {X, Z, LR_OUT}, fb[3] = {X, Y, LR_OUT}, fc[3] = {Y, Z, LR_OUT};
+    memcpy(m->vf + 3 * a, fa, sizeof fa), memcpy(m->vf + 3 * b, fb, sizeof fb), memcpy(m->vf + 3 * c, fc, sizeof fc);
+    TAP_OK(lr_mesh_update_topology(m) == 0);
+    tap_ok(lr_mesh_check(m, &err) == 0, "a mesh with a crack passes the invariants");
+    tap_ok(lr_topo_sew_hole(m, a, b, c) == LR_T1_OK, "the crack is sewn shut");
+    TAP_OK(lr_mesh_update_topology(m) == 0);
+    tap_ok(lr_mesh_check(m, &err) == 0, "invariants hold after sewing it");
+    tap_ok(live_vertices(m) == live - 2 && lr_mesh_vertex_free(m, a) && lr_mesh_vertex_free(m, c),
+           "sewing a crack removes its far corner and one near one");
+    tap_ok(neighbours(m, X, Y) && neighbours(m, Y, Z) && neighbours(m, Z, X), "no pair of cells changes contact");
+    tap_ok(lr_mesh_index(m, X, a_int) >= 0 && next_of(m, X, a_int) == b && next_of(m, Z, b) == a_int,
+           "the edge from a_int now ends at b, between X and Z");
+    tap_close(m->x[2 * b], mid[0], 1e-12, "b lies midway between b and c (x)");
+    tap_close(m->x[2 * b + 1], mid[1], 1e-12, "b lies midway between b and c (y)");
+  }
+  lr_mesh_free(m);
+
   /* invariant checks catch broken meshes */
   m = build(LR_GEOM_DISK, 0, 40);
   int c = 0, tmp = m->cv[c * LR_MESH_MAXV];

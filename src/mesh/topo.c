@@ -352,3 +352,40 @@ lr_t1_refusal lr_topo_close_hole(lr_mesh *m, int a, int b, int c)
   }
   return LR_T1_OK;
 }
+
+lr_t1_refusal lr_topo_sew_hole(lr_mesh *m, int a, int b, int c)
+{
+  int X = lr_mesh_edge_face(m, a, b), Y = lr_mesh_edge_face(m, b, c), Z = lr_mesh_edge_face(m, c, a);
+  if (X == LR_OUT || Y == LR_OUT || Z == LR_OUT || lr_mesh_edge_face(m, b, a) != LR_OUT ||
+      lr_mesh_edge_face(m, c, b) != LR_OUT || lr_mesh_edge_face(m, a, c) != LR_OUT)
+    return LR_T1_INVALID; /* not three tissue-edge edges */
+  if (X == Y || Y == Z || Z == X)
+    return LR_T1_ADJACENT;
+  if (!(lr_mesh_orient(m->x + 2 * a, m->x + 2 * b, m->x + 2 * c) < 0))
+    return LR_T1_INVALID; /* counter-clockwise: the outline of a three-cell tissue, not a hole */
+  if (m->cn[X] < 4 || m->cn[Y] < 4 || m->cn[Z] < 4)
+    return LR_T1_TRIANGLE;
+  /* a's third edge, a -> p, runs between Z (before a in Z: c, a, p) and X (p, a, b) */
+  int nz = m->cn[Z], p = list(m, Z)[(lr_mesh_index(m, Z, a) + 1) % nz];
+  int nx = m->cn[X];
+  if (list(m, X)[(lr_mesh_index(m, X, a) + nx - 1) % nx] != p)
+    return LR_T1_INVALID;
+  int cells[3] = {X, Y, Z}, verts[3] = {a, b, c};
+  snapshot saved;
+  snap(&saved, m, cells, 3, verts, 3);
+  double mx = 0.5 * (m->x[2 * b] + m->x[2 * c]), my = 0.5 * (m->x[2 * b + 1] + m->x[2 * c + 1]);
+  remove_at(m, X, lr_mesh_index(m, X, a)); /* p, b */
+  list(m, Z)[lr_mesh_index(m, Z, c)] = b;  /* b, a, p */
+  remove_at(m, Z, lr_mesh_index(m, Z, a)); /* b, p */
+  remove_at(m, Y, lr_mesh_index(m, Y, c)); /* b_int, b, c_int */
+  lr_mesh_release_slot(m, a);
+  lr_mesh_release_slot(m, c);
+  int fb[3] = {X, Y, Z};
+  memcpy(m->vf + 3 * b, fb, sizeof fb);
+  m->x[2 * b] = mx, m->x[2 * b + 1] = my;
+  if (!still_planar(m, cells, 3, (int[]){b}, 1)) {
+    restore(&saved, m);
+    return LR_T1_INVALID;
+  }
+  return LR_T1_OK;
+}

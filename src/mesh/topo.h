@@ -58,6 +58,12 @@ lr_t1_refusal lr_topo_split(lr_mesh *m, int va, int vb, lr_t1 *out);
    pair of cells changes contact. */
 lr_t1_refusal lr_topo_close_hole(lr_mesh *m, int a, int b, int c);
 
+/* A thin hole a -> b -> c -> a (three edges of three different cells, a the corner opposite
+   the short edge b -> c) is sewn shut along its long sides: a is removed (the edge from it into
+   the tissue now ends at the short edge), b and c merge into b at their midpoint, and c is
+   released. No pair of cells changes contact. */
+lr_t1_refusal lr_topo_sew_hole(lr_mesh *m, int a, int b, int c);
+
 /* The faces on either side of and at the ends of edge va -> vb of cell left. */
 void lr_topo_faces(const lr_mesh *m, int left, int va, int vb, int *right, int *end_a, int *end_b);
 

@@ -188,7 +188,10 @@ static int do_zips(lr_sim *s, int *changed)
    when one of its edges has collapsed below a quarter of the T1 length: that edge's T1 is
    refused (its end cells already touch, at the hole's third corner), so without the closing
    it shrinks to a point and its corner stalls the steps (a v_a = 41 um/h double ring: 1.3e6
-   held moves in 48 h, none with it). Counts the three-edge holes it saw. */
+   held moves in 48 h, none with it). A longer one whose sides touch, a crack along which the
+   two sides slide (at the double ring's contact), is sewn shut instead: contact would hold it
+   open, and the fold guard its corners, until the tissue around it jams (WT at eta 5, seed 8,
+   from 19 h). Counts the three-edge holes it saw. */
 static void close_holes(lr_sim *s, int *changed)
 {
   lr_mesh *m = s->mesh;
@@ -208,10 +211,20 @@ static void close_holes(lr_sim *s, int *changed)
     const double *xa = m->x + 2 * a, *xb = m->x + 2 * b, *xc = m->x + 2 * c;
     double ab = hypot(xb[0] - xa[0], xb[1] - xa[1]), bc = hypot(xc[0] - xb[0], xc[1] - xb[1]);
     double ca = hypot(xa[0] - xc[0], xa[1] - xc[1]);
-    if (ab + bc + ca >= most && fmin(ab, fmin(bc, ca)) >= collapsed)
-      continue;
     int cells[3] = {lr_mesh_edge_face(m, a, b), lr_mesh_edge_face(m, b, c), lr_mesh_edge_face(m, c, a)};
-    if (touched_any(s, cells, 3) || lr_topo_close_hole(m, a, b, c) != LR_T1_OK)
+    if (touched_any(s, cells, 3))
+      continue;
+    if (ab + bc + ca >= most && fmin(ab, fmin(bc, ca)) >= collapsed) {
+      /* a long hole whose sides touch (narrower than the contact range across its longest
+         side): a crack that contact holds open, its sides sliding along each other */
+      double area = 0.5 * fabs(lr_mesh_orient(xa, xb, xc)), longest = fmax(ab, fmax(bc, ca));
+      if (!(2 * area / longest < s->p.contact_range_um))
+        continue;
+      int apex = bc <= ab && bc <= ca ? a : ca <= ab ? b : c; /* opposite the shortest edge */
+      int next = s->remodel.edge_next[apex], last = s->remodel.edge_next[next];
+      if (lr_topo_sew_hole(m, apex, next, last) != LR_T1_OK)
+        continue;
+    } else if (lr_topo_close_hole(m, a, b, c) != LR_T1_OK)
       continue;
     touch(s, cells, 3);
     s->remodel.edge_next[a] = s->remodel.edge_next[b] = s->remodel.edge_next[c] = -1;

@@ -83,6 +83,40 @@ static int neighbours(const lr_mesh *m, int p, int q)
   return 0;
 }
 
+/* A three-edge hole a -> b -> c opened by hand at the first interior vertex a, its cells X, Y,
+   Z around it, b and c taken from spare slots; a, b, c move from the vertex P towards a_int,
+   b_int, c_int (the far ends of a's edges) by d[0..2] um, at most 70% of the way. */
+typedef struct {
+  int a, b, c, X, Y, Z, a_int, b_int, c_int, live;
+  double P[2];
+} hole;
+
+static int open_hole(lr_mesh *m, const double d[3], hole *h)
+{
+  int a = -1, s[2];
+  for (int v = 0; v < m->nv && a < 0; v++)
+    if (!lr_mesh_vertex_free(m, v) && m->vf[3 * v] != LR_OUT && m->vf[3 * v + 1] != LR_OUT && m->vf[3 * v + 2] != LR_OUT)
+      a = v;
+  if (a < 0 || lr_mesh_take_slots(m, 2, s))
+    return -1;
+  int X = m->vf[3 * a], b_int = next_of(m, X, a), Y = lr_mesh_edge_face(m, b_int, a);
+  int c_int = next_of(m, Y, a), Z = lr_mesh_edge_face(m, c_int, a), a_int = next_of(m, Z, a), b = s[0], c = s[1];
+  *h = (hole){a, b, c, X, Y, Z, a_int, b_int, c_int, live_vertices(m), {m->x[2 * a], m->x[2 * a + 1]}};
+  int targets[3] = {a_int, b_int, c_int}, vs[3] = {a, b, c};
+  for (int k = 0; k < 3; k++) {
+    const double *t = m->x + 2 * targets[k];
+    double len = hypot(t[0] - h->P[0], t[1] - h->P[1]), f = fmin(d[k], 0.7 * len) / len;
+    m->x[2 * vs[k]] = h->P[0] + f * (t[0] - h->P[0]), m->x[2 * vs[k] + 1] = h->P[1] + f * (t[1] - h->P[1]);
+  }
+  insert_after(m, X, a, b);                                     /* a_int, a, b, b_int */
+  m->cv[(size_t)Y * LR_MESH_MAXV + lr_mesh_index(m, Y, a)] = b; /* b_int, b, c, c_int */
+  insert_after(m, Y, b, c);
+  insert_after(m, Z, c_int, c); /* c_int, c, a, a_int */
+  int fa[3] = {X, Z, LR_OUT}, fb[3] = {X, Y, LR_OUT}, fc[3] = {Y, Z, LR_OUT};
+  memcpy(m->vf + 3 * a, fa, sizeof fa), memcpy(m->vf + 3 * b, fb, sizeof fb), memcpy(m->vf + 3 * c, fc, sizeof fc);
+  return lr_mesh_update_topology(m);
+}
+
 /* One cell with the given outline (n points), to test the polygon check on. */
 static int polygon_valid(const double *xy, int n)
 {
@@ -394,80 +428,40 @@ int main(void)
   m = build(LR_GEOM_DISK, 0, 40);
   TAP_OK(m && lr_mesh_reserve(m, 2) == 0);
   {
-    a = -1;
-    for (int v = 0; v < m->nv && a < 0; v++)
-      if (!lr_mesh_vertex_free(m, v) && m->vf[3 * v] != LR_OUT && m->vf[3 * v + 1] != LR_OUT && m->vf[3 * v + 2] != LR_OUT)
-        a = v;
-    int X = m->vf[3 * a], b_int = next_of(m, X, a), Y = lr_mesh_edge_face(m, b_int, a);
-    int c_int = next_of(m, Y, a), Z = lr_mesh_edge_face(m, c_int, a), a_int = next_of(m, Z, a);
-    int nb0[3] = {neighbours(m, X, Y), neighbours(m, Y, Z), neighbours(m, Z, X)}, s[2];
-    TAP_OK(nb0[0] && nb0[1] && nb0[2] && lr_mesh_take_slots(m, 2, s) == 0);
-    b = s[0];
-    int c = s[1], live = live_vertices(m);
-    double P[2] = {m->x[2 * a], m->x[2 * a + 1]};
-    int targets[3] = {a_int, b_int, c_int}, vs[3] = {a, b, c};
-    for (int k = 0; k < 3; k++) {
-      const double *t = m->x + 2 * targets[k];
-      double d = hypot(t[0] - P[0], t[1] - P[1]);
-      m->x[2 * vs[k]] = P[0] + 0.3 * (t[0] - P[0]) / d, m->x[2 * vs[k] + 1] = P[1] + 0.3 * (t[1] - P[1]) / d;
-    }
-    insert_after(m, X, a, b);                                   /* a_int, a, b, b_int */
-    m->cv[(size_t)Y * LR_MESH_MAXV + lr_mesh_index(m, Y, a)] = b;    /* b_int, b, c, c_int */
-    insert_after(m, Y, b, c);
-    insert_after(m, Z, c_int, c);                               /* c_int, c, a, a_int */
-    int fa[3] = {X, Z, LR_OUT}, fb[3] = {X, Y, LR_OUT}, fc[3] = {Y, Z, LR_OUT};
-    memcpy(m->vf + 3 * a, fa, sizeof fa), memcpy(m->vf + 3 * b, fb, sizeof fb), memcpy(m->vf + 3 * c, fc, sizeof fc);
-    TAP_OK(lr_mesh_update_topology(m) == 0);
+    hole h;
+    TAP_OK(open_hole(m, (double[3]){0.3, 0.3, 0.3}, &h) == 0);
     tap_ok(lr_mesh_check(m, &err) == 0, "a mesh with a hole passes the invariants");
-    tap_ok(lr_topo_close_hole(m, a, b, c) == LR_T1_OK, "the hole closes");
+    tap_ok(lr_topo_close_hole(m, h.a, h.b, h.c) == LR_T1_OK, "the hole closes");
     TAP_OK(lr_mesh_update_topology(m) == 0);
     tap_ok(lr_mesh_check(m, &err) == 0, "invariants hold after closing it");
-    tap_ok(live_vertices(m) == live - 2 && lr_mesh_vertex_free(m, b) && lr_mesh_vertex_free(m, c),
+    tap_ok(live_vertices(m) == h.live - 2 && lr_mesh_vertex_free(m, h.b) && lr_mesh_vertex_free(m, h.c),
            "closing a hole removes two vertices");
-    tap_ok(neighbours(m, X, Y) && neighbours(m, Y, Z) && neighbours(m, Z, X), "no pair of cells changes contact");
-    tap_ok(hypot(m->x[2 * a] - P[0], m->x[2 * a + 1] - P[1]) < 0.3, "the vertex is back near where it was");
+    tap_ok(neighbours(m, h.X, h.Y) && neighbours(m, h.Y, h.Z) && neighbours(m, h.Z, h.X),
+           "no pair of cells changes contact");
+    tap_ok(hypot(m->x[2 * h.a] - h.P[0], m->x[2 * h.a + 1] - h.P[1]) < 0.3, "the vertex is back near where it was");
   }
   lr_mesh_free(m);
 
-  /* the same hole opened as a crack along the edge to a_int (a 70% of the way to a_int, b and
-     c 0.05 um from the old vertex) is sewn shut: a and c go, b sits between b and c */
+  /* the same hole opened as a crack along the edge to a_int (a 70% of the way there, b and c
+     0.05 um from the old vertex) is sewn shut: a and c go, b sits between b and c */
   m = build(LR_GEOM_DISK, 0, 40);
   TAP_OK(m && lr_mesh_reserve(m, 2) == 0);
   {
-    a = -1;
-    for (int v = 0; v < m->nv && a < 0; v++)
-      if (!lr_mesh_vertex_free(m, v) && m->vf[3 * v] != LR_OUT && m->vf[3 * v + 1] != LR_OUT && m->vf[3 * v + 2] != LR_OUT)
-        a = v;
-    int X = m->vf[3 * a], b_int = next_of(m, X, a), Y = lr_mesh_edge_face(m, b_int, a);
-    int c_int = next_of(m, Y, a), Z = lr_mesh_edge_face(m, c_int, a), a_int = next_of(m, Z, a), s[2];
-    TAP_OK(lr_mesh_take_slots(m, 2, s) == 0);
-    b = s[0];
-    int c = s[1], live = live_vertices(m);
-    double P[2] = {m->x[2 * a], m->x[2 * a + 1]};
-    const double *ta = m->x + 2 * a_int, *tb = m->x + 2 * b_int, *tc = m->x + 2 * c_int;
-    double db = hypot(tb[0] - P[0], tb[1] - P[1]), dc = hypot(tc[0] - P[0], tc[1] - P[1]);
-    m->x[2 * b] = P[0] + 0.05 * (tb[0] - P[0]) / db, m->x[2 * b + 1] = P[1] + 0.05 * (tb[1] - P[1]) / db;
-    m->x[2 * c] = P[0] + 0.05 * (tc[0] - P[0]) / dc, m->x[2 * c + 1] = P[1] + 0.05 * (tc[1] - P[1]) / dc;
-    m->x[2 * a] = P[0] + 0.7 * (ta[0] - P[0]), m->x[2 * a + 1] = P[1] + 0.7 * (ta[1] - P[1]);
-    double mid[2] = {0.5 * (m->x[2 * b] + m->x[2 * c]), 0.5 * (m->x[2 * b + 1] + m->x[2 * c + 1])};
-    insert_after(m, X, a, b);
-    m->cv[(size_t)Y * LR_MESH_MAXV + lr_mesh_index(m, Y, a)] = b;
-    insert_after(m, Y, b, c);
-    insert_after(m, Z, c_int, c);
-    int fa[3] = {X, Z, LR_OUT}, fb[3] = {X, Y, LR_OUT}, fc[3] = {Y, Z, LR_OUT};
-    memcpy(m->vf + 3 * a, fa, sizeof fa), memcpy(m->vf + 3 * b, fb, sizeof fb), memcpy(m->vf + 3 * c, fc, sizeof fc);
-    TAP_OK(lr_mesh_update_topology(m) == 0);
+    hole h;
+    TAP_OK(open_hole(m, (double[3]){1e9, 0.05, 0.05}, &h) == 0);
+    double mid[2] = {0.5 * (m->x[2 * h.b] + m->x[2 * h.c]), 0.5 * (m->x[2 * h.b + 1] + m->x[2 * h.c + 1])};
     tap_ok(lr_mesh_check(m, &err) == 0, "a mesh with a crack passes the invariants");
-    tap_ok(lr_topo_sew_hole(m, a, b, c) == LR_T1_OK, "the crack is sewn shut");
+    tap_ok(lr_topo_sew_hole(m, h.a, h.b, h.c) == LR_T1_OK, "the crack is sewn shut");
     TAP_OK(lr_mesh_update_topology(m) == 0);
     tap_ok(lr_mesh_check(m, &err) == 0, "invariants hold after sewing it");
-    tap_ok(live_vertices(m) == live - 2 && lr_mesh_vertex_free(m, a) && lr_mesh_vertex_free(m, c),
+    tap_ok(live_vertices(m) == h.live - 2 && lr_mesh_vertex_free(m, h.a) && lr_mesh_vertex_free(m, h.c),
            "sewing a crack removes its far corner and one near one");
-    tap_ok(neighbours(m, X, Y) && neighbours(m, Y, Z) && neighbours(m, Z, X), "no pair of cells changes contact");
-    tap_ok(lr_mesh_index(m, X, a_int) >= 0 && next_of(m, X, a_int) == b && next_of(m, Z, b) == a_int,
+    tap_ok(neighbours(m, h.X, h.Y) && neighbours(m, h.Y, h.Z) && neighbours(m, h.Z, h.X),
+           "no pair of cells changes contact");
+    tap_ok(next_of(m, h.X, h.a_int) == h.b && next_of(m, h.Z, h.b) == h.a_int,
            "the edge from a_int now ends at b, between X and Z");
-    tap_close(m->x[2 * b], mid[0], 1e-12, "b lies midway between b and c (x)");
-    tap_close(m->x[2 * b + 1], mid[1], 1e-12, "b lies midway between b and c (y)");
+    tap_close(m->x[2 * h.b], mid[0], 1e-12, "b lies midway between b and c (x)");
+    tap_close(m->x[2 * h.b + 1], mid[1], 1e-12, "b lies midway between b and c (y)");
   }
   lr_mesh_free(m);
 

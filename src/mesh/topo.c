@@ -320,9 +320,11 @@ lr_t1_refusal lr_topo_split(lr_mesh *m, int va, int vb, lr_t1 *out)
   return LR_T1_OK;
 }
 
-lr_t1_refusal lr_topo_close_hole(lr_mesh *m, int a, int b, int c)
+/* Why a -> b -> c -> a cannot close as a hole; its cells (left of each edge) in XYZ. */
+static lr_t1_refusal hole_refusal(const lr_mesh *m, int a, int b, int c, int *XYZ)
 {
   int X = lr_mesh_edge_face(m, a, b), Y = lr_mesh_edge_face(m, b, c), Z = lr_mesh_edge_face(m, c, a);
+  XYZ[0] = X, XYZ[1] = Y, XYZ[2] = Z;
   if (X == LR_OUT || Y == LR_OUT || Z == LR_OUT || lr_mesh_edge_face(m, b, a) != LR_OUT ||
       lr_mesh_edge_face(m, c, b) != LR_OUT || lr_mesh_edge_face(m, a, c) != LR_OUT)
     return LR_T1_INVALID; /* not three tissue-edge edges */
@@ -332,7 +334,17 @@ lr_t1_refusal lr_topo_close_hole(lr_mesh *m, int a, int b, int c)
     return LR_T1_INVALID; /* counter-clockwise: the outline of a three-cell tissue, not a hole */
   if (m->cn[X] < 4 || m->cn[Y] < 4 || m->cn[Z] < 4)
     return LR_T1_TRIANGLE;
-  int cells[3] = {X, Y, Z}, verts[3] = {a, b, c};
+  return LR_T1_OK;
+}
+
+lr_t1_refusal lr_topo_close_hole(lr_mesh *m, int a, int b, int c)
+{
+  int cells[3];
+  lr_t1_refusal why = hole_refusal(m, a, b, c, cells);
+  if (why != LR_T1_OK)
+    return why;
+  int X = cells[0], Y = cells[1], Z = cells[2];
+  int verts[3] = {a, b, c};
   snapshot saved;
   snap(&saved, m, cells, 3, verts, 3);
   double cx = (m->x[2 * a] + m->x[2 * b] + m->x[2 * c]) / 3;
@@ -355,22 +367,17 @@ lr_t1_refusal lr_topo_close_hole(lr_mesh *m, int a, int b, int c)
 
 lr_t1_refusal lr_topo_sew_hole(lr_mesh *m, int a, int b, int c)
 {
-  int X = lr_mesh_edge_face(m, a, b), Y = lr_mesh_edge_face(m, b, c), Z = lr_mesh_edge_face(m, c, a);
-  if (X == LR_OUT || Y == LR_OUT || Z == LR_OUT || lr_mesh_edge_face(m, b, a) != LR_OUT ||
-      lr_mesh_edge_face(m, c, b) != LR_OUT || lr_mesh_edge_face(m, a, c) != LR_OUT)
-    return LR_T1_INVALID; /* not three tissue-edge edges */
-  if (X == Y || Y == Z || Z == X)
-    return LR_T1_ADJACENT;
-  if (!(lr_mesh_orient(m->x + 2 * a, m->x + 2 * b, m->x + 2 * c) < 0))
-    return LR_T1_INVALID; /* counter-clockwise: the outline of a three-cell tissue, not a hole */
-  if (m->cn[X] < 4 || m->cn[Y] < 4 || m->cn[Z] < 4)
-    return LR_T1_TRIANGLE;
+  int cells[3];
+  lr_t1_refusal why = hole_refusal(m, a, b, c, cells);
+  if (why != LR_T1_OK)
+    return why;
+  int X = cells[0], Y = cells[1], Z = cells[2];
   /* a's third edge, a -> p, runs between Z (before a in Z: c, a, p) and X (p, a, b) */
   int nz = m->cn[Z], p = list(m, Z)[(lr_mesh_index(m, Z, a) + 1) % nz];
   int nx = m->cn[X];
   if (list(m, X)[(lr_mesh_index(m, X, a) + nx - 1) % nx] != p)
     return LR_T1_INVALID;
-  int cells[3] = {X, Y, Z}, verts[3] = {a, b, c};
+  int verts[3] = {a, b, c};
   snapshot saved;
   snap(&saved, m, cells, 3, verts, 3);
   double mx = 0.5 * (m->x[2 * b] + m->x[2 * c]), my = 0.5 * (m->x[2 * b + 1] + m->x[2 * c + 1]);

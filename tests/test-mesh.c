@@ -85,7 +85,8 @@ static int neighbours(const lr_mesh *m, int p, int q)
 
 /* A three-edge hole a -> b -> c opened by hand at the first interior vertex a, its cells X, Y,
    Z around it, b and c taken from spare slots; a, b, c move from the vertex P towards a_int,
-   b_int, c_int (the far ends of a's edges) by d[0..2] um, at most 70% of the way. */
+   b_int, c_int (the far ends of a's edges) by d[0..2] um, at most 70% of the way. Fails
+   unless X, Y and Z touch pairwise before. */
 typedef struct {
   int a, b, c, X, Y, Z, a_int, b_int, c_int, live;
   double P[2];
@@ -101,6 +102,8 @@ static int open_hole(lr_mesh *m, const double d[3], hole *h)
     return -1;
   int X = m->vf[3 * a], b_int = next_of(m, X, a), Y = lr_mesh_edge_face(m, b_int, a);
   int c_int = next_of(m, Y, a), Z = lr_mesh_edge_face(m, c_int, a), a_int = next_of(m, Z, a), b = s[0], c = s[1];
+  if (!neighbours(m, X, Y) || !neighbours(m, Y, Z) || !neighbours(m, Z, X))
+    return -1;
   *h = (hole){a, b, c, X, Y, Z, a_int, b_int, c_int, live_vertices(m), {m->x[2 * a], m->x[2 * a + 1]}};
   int targets[3] = {a_int, b_int, c_int}, vs[3] = {a, b, c};
   for (int k = 0; k < 3; k++) {

@@ -355,8 +355,7 @@ lr_t1_refusal lr_topo_close_hole(lr_mesh *m, int a, int b, int c)
   remove_at(m, Z, lr_mesh_index(m, Z, c));    /* c_int, a, a_int */
   lr_mesh_release_slot(m, b);
   lr_mesh_release_slot(m, c);
-  int fa[3] = {X, Y, Z};
-  memcpy(m->vf + 3 * a, fa, sizeof fa);
+  memcpy(m->vf + 3 * a, cells, sizeof cells);
   m->x[2 * a] = cx, m->x[2 * a + 1] = cy;
   if (!still_planar(m, cells, 3, verts, 1)) {
     restore(&saved, m);
@@ -387,8 +386,7 @@ lr_t1_refusal lr_topo_sew_hole(lr_mesh *m, int a, int b, int c)
   remove_at(m, Y, lr_mesh_index(m, Y, c)); /* b_int, b, c_int */
   lr_mesh_release_slot(m, a);
   lr_mesh_release_slot(m, c);
-  int fb[3] = {X, Y, Z};
-  memcpy(m->vf + 3 * b, fb, sizeof fb);
+  memcpy(m->vf + 3 * b, cells, sizeof cells);
   m->x[2 * b] = mx, m->x[2 * b + 1] = my;
   if (!still_planar(m, cells, 3, (int[]){b}, 1)) {
     restore(&saved, m);

@@ -190,8 +190,8 @@ static int do_zips(lr_sim *s, int *changed)
    it shrinks to a point and its corner stalls the steps (a v_a = 41 um/h double ring: 1.3e6
    held moves in 48 h, none with it). A longer one whose sides touch, a crack along which the
    two sides slide (at the double ring's contact), is sewn shut instead: contact would hold it
-   open, and the fold guard its corners, until the tissue around it jams (WT at eta 5, seed 8,
-   from 19 h). Counts the three-edge holes it saw. */
+   open, and the fold guard its corners, until the tissue around it jams. Counts the three-edge
+   holes it saw. */
 static void close_holes(lr_sim *s, int *changed)
 {
   lr_mesh *m = s->mesh;

@@ -17,6 +17,11 @@ check "no T1 in a one-cell train: tau is NaN" test "$(field "$tmp/s.tsv" 1 tau_m
 check "... with the reason on stderr" grep -q "no topological change" "$tmp/err"
 check "fields: 3 components per default point" test "$(awk 'NR > 1' "$tmp/f.tsv" | wc -l)" -eq 48
 check "the default window is the last half" test "$(field "$tmp/s.tsv" 1 from_h)" = 10
+# the flow at the rms radius on the y axis: tangential, at the V1 speed, within 5%
+"$bin/rheo-kin" "$tmp/ring.h5" --at 0,95.13 --flow "$tmp/v.tsv" > /dev/null 2>&1
+check "flow: a header and one row per point" test "$(head -n 1 "$tmp/v.tsv")" = "$(printf 'x\ty\tvx\tvy')" -a "$(wc -l < "$tmp/v.tsv")" -eq 2
+close "flow: |vx| at (0, r_rms) within 5% of V1" "$(awk -F'\t' 'NR == 2 { print ($3 < 0 ? -$3 : $3) }' "$tmp/v.tsv")" 20.1048 0.05
+check "flow: |vy| there below 5% of V1" awk -F'\t' 'NR == 2 { exit !(($4 < 0 ? -$4 : $4) < 0.05 * 20.1048) }' "$tmp/v.tsv"
 
 # concentric rings (not a double ring, though two): 16 points on each ring's mid-radius, all
 # inside the tissue, so every field value is a number

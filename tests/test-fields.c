@@ -2,7 +2,8 @@
    at speed V, has no strain rate, no rearrangement and no change of strain along the cells'
    paths, so the indirect rearrangement rate (total - D eps/Dt) must vanish, although the strain
    at a fixed point changes at V d eps/dx; a lattice at rest with a fixed strain has zero rates;
-   a lattice stretched uniformly has the total strain rate of the stretch. */
+   a lattice stretched uniformly has the total strain rate of the stretch; the velocity fit's
+   intercept is the flow's velocity at the point in each. */
 #include "kin/fields.h"
 #include "kin/kinematics.h"
 #include "tap.h"
@@ -83,6 +84,8 @@ int main(void)
     tap_close(rest.indirect_dev[k], 0, 1e-12, at_rest[k][1]);
   }
   tap_ok(fabs(rest.eps_dev[0]) > 1e-2, "the lattice is strained (|eps_dev xx| > 0.01)");
+  tap_close(rest.velocity[0], 0, 1e-12, "at rest: vx = 0");
+  tap_close(rest.velocity[1], 0, 1e-12, "at rest: vy = 0");
   /* d eps_dev,xx / dx at the point, by central differences of the field at rest */
   double h = 0.5 * A;
   lr_kin_fields left = fields_at(0, c, 0, xy, v, ptr, nb, -h), right = fields_at(0, c, 0, xy, v, ptr, nb, h);
@@ -94,6 +97,8 @@ int main(void)
   lr_kin_fields moving = fields(V, c, 0, xy, v, ptr, nb);
   tap_close(moving.total_dev[0], 0, 1e-9, "rigid translation: total xx = 0");
   tap_close(moving.total_dev[2], 0, 1e-9, "rigid translation: total xy = 0");
+  tap_close(moving.velocity[0], V, 1e-9, "rigid translation: vx = V");
+  tap_close(moving.velocity[1], 0, 1e-9, "rigid translation: vy = 0");
   tap_ok(fabs(V * dedx) > 1e-3, "the strain at the fixed point changes (|V d eps_xx/dx| > 1e-3 1/h)");
   tap_close(moving.indirect_dev[0], 0, 0.1 * fabs(V * dedx), "rigid translation: indirect xx = 0 to 10% of V d eps/dx");
   tap_close(moving.indirect_dev[2], 0, 0.1 * fabs(V * dedx), "rigid translation: indirect xy = 0 to 10% of V d eps/dx");
@@ -107,6 +112,12 @@ int main(void)
   lr_kin_fields stretch = fields(0, 0, r, xy, v, ptr, nb);
   tap_close(stretch.total_dev[0], want, 1e-9, "uniform stretch: total_dev xx = mean r / (2 (1 + r t))");
   tap_close(stretch.total_dev[1], -want, 1e-9, "uniform stretch: total_dev yy = -total_dev xx");
+  /* the point x = N A / 2 moves with the stretch at r x / (1 + r t) */
+  double vwant = 0;
+  for (int f = 0; f < NF; f++)
+    vwant += r * (N * A / 2) / (1 + r * f / (NF - 1.0)) / NF;
+  tap_close(stretch.velocity[0], vwant, 1e-9, "uniform stretch: vx = mean r x / (1 + r t)");
+  tap_close(stretch.velocity[1], 0, 1e-9, "uniform stretch: vy = 0");
   lr_kin_fields_free(&stretch);
   free(xy), free(v), free(ptr), free(nb);
   return tap_done();

@@ -22,7 +22,7 @@ static void usage(FILE *fp)
   fprintf(fp,
     "Usage: rheo-kin RUN.h5 [--from HOURS] [--to HOURS] [--sigma CELLS] [--cutoff SIGMAS]\n"
     "                [--intercept] [--at X,Y]... [-o SUMMARY.tsv] [--fields FIELDS.tsv]\n"
-    "                [--rings RINGS.tsv] [--write-h5]\n"
+    "                [--flow FLOW.tsv] [--rings RINGS.tsv] [--write-h5]\n"
     "       rheo-kin --cells CELLS.csv --links LINKS.csv --dt-min MIN --um-per-px X --m0-um L\n"
     "                [--at X,Y]... [same options]\n"
     "Kinematics of a rheo-sim run (the paper's Methods): mean angular velocity and speed of each\n"
@@ -37,6 +37,9 @@ static void usage(FILE *fp)
     "                   double ring, 16 points on the mid-radius of every other ring)\n"
     "  -o FILE          the summary (default: standard output)\n"
     "  --fields FILE    columns x y (um) component eps_cell_dev (no unit) epsdot_r_dev (1/h) ...\n"
+    "  --flow FILE      one row per sample point: x y (um) vx vy (um/h), the flow's velocity there\n"
+    "                   (intercept of the kernel-weighted least-squares fit v0 + G (r - p)),\n"
+    "                   averaged over the window's frames\n"
     "  --rings FILE     one row per ring (every ring of a concentric run): ring r_in_um r_out_um\n"
     "                   r_um (rms radius) omega_rad_per_h v_um_per_h stable_share; rheo-fit v1\n"
     "                   reads it (--r-in r_in_um --r-out r_out_um --v v_um_per_h)\n"
@@ -97,6 +100,23 @@ static int write_fields(const char *path, const lr_analysis *a, lr_error *err)
   return lr_atomic_commit(&at, err);
 }
 
+/* One row per sample point: the flow's velocity there (where the shear of a contact sits). */
+static int write_flow(const char *path, const lr_analysis *a, lr_error *err)
+{
+  lr_atomic at;
+  if (lr_atomic_open(&at, path, err))
+    return LR_EIO;
+  fputs("x\ty\tvx\tvy\n", at.fp);
+  for (int p = 0; p < a->nsample; p++) {
+    double row[4] = {a->sample[2 * p], a->sample[2 * p + 1], a->velocity[2 * p], a->velocity[2 * p + 1]};
+    for (int k = 0; k < 4; k++) {
+      lr_fprint_num(at.fp, row[k]);
+      fputc(k < 3 ? '\t' : '\n', at.fp);
+    }
+  }
+  return lr_atomic_commit(&at, err);
+}
+
 /* One row per ring: the table rheo-fit v1 takes (--r-in r_in_um --r-out r_out_um --v v_um_per_h),
    e.g. for the concentric rings of the high-throughput single-ring assay. */
 static int write_rings(const char *path, const lr_analysis *a, lr_error *err)
@@ -117,7 +137,7 @@ int main(int argc, char **argv)
 {
   lr_cli_init();
   enum { O_FROM = 256, O_TO, O_SIGMA, O_CUT, O_ICEPT, O_AT, O_FIELDS, O_CELLS,
-         O_LINKS, O_DT, O_PX, O_M0, O_WRITE, O_RINGS };
+         O_LINKS, O_DT, O_PX, O_M0, O_WRITE, O_RINGS, O_FLOW };
   static const struct option longopts[] = {
       {"from", required_argument, 0, O_FROM},   {"to", required_argument, 0, O_TO},
       {"sigma", required_argument, 0, O_SIGMA}, {"cutoff", required_argument, 0, O_CUT},
@@ -127,13 +147,13 @@ int main(int argc, char **argv)
       {"cells", required_argument, 0, O_CELLS}, {"links", required_argument, 0, O_LINKS},
       {"dt-min", required_argument, 0, O_DT},   {"um-per-px", required_argument, 0, O_PX},
       {"m0-um", required_argument, 0, O_M0},    {"write-h5", no_argument, 0, O_WRITE},
-      {"rings", required_argument, 0, O_RINGS},
+      {"rings", required_argument, 0, O_RINGS}, {"flow", required_argument, 0, O_FLOW},
       {0, 0, 0, 0}};
   int write_h5 = 0;
   const char *cells = NULL, *links = NULL;
   double dt_min = NAN, um_px = NAN, m0_um = NAN;
   lr_analysis_options o = {NAN, NAN, 0.75, 3, 0, 0, NULL};
-  const char *out = NULL, *fields = NULL, *rings = NULL;
+  const char *out = NULL, *fields = NULL, *rings = NULL, *flow = NULL;
   double pts[2 * 256];
   lr_error err = {""};
   int c;
@@ -178,6 +198,7 @@ int main(int argc, char **argv)
     case 'o': out = optarg; break;
     case O_FIELDS: fields = optarg; break;
     case O_RINGS: rings = optarg; break;
+    case O_FLOW: flow = optarg; break;
     default: return lr_cli_standard_option(prog, c, argv, usage);
     }
     if (st)
@@ -221,6 +242,8 @@ int main(int argc, char **argv)
     return lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg);
   }
   if (fields && write_fields(fields, &a, &err))
+    st = LR_EIO;
+  if (!st && flow && write_flow(flow, &a, &err))
     st = LR_EIO;
   if (!st && rings && write_rings(rings, &a, &err))
     st = LR_EIO;

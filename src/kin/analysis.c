@@ -10,8 +10,9 @@
 
 void lr_analysis_free(lr_analysis *a)
 {
-  free(a->sample), free(a->eps_dev), free(a->rate_dev), free(a->total_dev), free(a->indirect_dev), free(a->rings);
-  a->sample = a->eps_dev = a->rate_dev = a->total_dev = a->indirect_dev = a->rings = NULL;
+  free(a->sample), free(a->eps_dev), free(a->rate_dev), free(a->total_dev), free(a->indirect_dev), free(a->velocity);
+  free(a->rings);
+  a->sample = a->eps_dev = a->rate_dev = a->total_dev = a->indirect_dev = a->velocity = a->rings = NULL;
 }
 
 /* Neighbour lists of one frame: cells sharing an edge (two consecutive vertices). */
@@ -222,6 +223,7 @@ int lr_analysis_run(const lr_run *r, const lr_analysis_options *o, lr_analysis *
   out->tau_min = kf.tau_min, out->tau_r2 = kf.tau_r2, out->n_points = kf.n_points;
   out->elongation = kf.elongation;
   out->total_dev = kf.total_dev, out->indirect_dev = kf.indirect_dev, out->tau_indirect_min = kf.tau_indirect_min;
+  out->velocity = kf.velocity;
   snprintf(out->note, sizeof out->note, "%s", kf.note);
   return LR_OK;
 }

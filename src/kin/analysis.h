@@ -37,6 +37,7 @@ typedef struct {
   double *eps_dev; /* 3 nsample */
   double *rate_dev; /* 3 nsample */
   double *total_dev, *indirect_dev; /* 3 nsample: flow strain rate, indirect epsdot_r (1/h) */
+  double *velocity;                 /* 2 nsample: the flow's velocity at the point (um/h) */
   double tau_indirect_min;
   char note[256];  /* why a quantity is NaN, "" otherwise */
 } lr_analysis;

@@ -8,13 +8,14 @@
 
 void lr_kin_fields_free(lr_kin_fields *f)
 {
-  free(f->eps_dev), free(f->rate_dev), free(f->total_dev), free(f->indirect_dev);
-  f->eps_dev = f->rate_dev = f->total_dev = f->indirect_dev = NULL;
+  free(f->eps_dev), free(f->rate_dev), free(f->total_dev), free(f->indirect_dev), free(f->velocity);
+  f->eps_dev = f->rate_dev = f->total_dev = f->indirect_dev = f->velocity = NULL;
 }
 
-/* Weighted least-squares gradient of the velocity about (px, py): v = v0 + G (r - p). Returns 0
+/* Weighted least-squares fit of the velocity about (px, py): v = v0 + G (r - p). Returns 0
    when the weighted positions do not span the plane. */
-static int velocity_gradient(const lr_kin_frame *fr, double px, double py, double sigma, double cut, double *g)
+static int velocity_fit(const lr_kin_frame *fr, double px, double py, double sigma, double cut, double *g,
+                             double *v0)
 {
   double a[3][3] = {{0}}, bx[3] = {0}, by[3] = {0};
   for (int c = 0; c < fr->n; c++) {
@@ -35,14 +36,17 @@ static int velocity_gradient(const lr_kin_frame *fr, double px, double py, doubl
     return 0;
   const double *rhs[2] = {bx, by};
   for (int comp = 0; comp < 2; comp++)
-    for (int k = 1; k < 3; k++) { /* solve for unknown k: replace column k by the rhs */
+    for (int k = 0; k < 3; k++) { /* solve for unknown k: replace column k by the rhs */
       double m[3][3];
       for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++)
           m[i][j] = j == k ? rhs[comp][i] : a[i][j];
       double dk = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
                   m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-      g[2 * comp + (k - 1)] = dk / det; /* g = [dvx/dx, dvx/dy, dvy/dx, dvy/dy] */
+      if (k == 0)
+        v0[comp] = dk / det;
+      else
+        g[2 * comp + (k - 1)] = dk / det; /* g = [dvx/dx, dvx/dy, dvy/dx, dvy/dy] */
     }
   return 1;
 }
@@ -64,7 +68,7 @@ static lr_sym2 advection(lr_sym2 se, lr_sym2 sdx, lr_sym2 sdy, double sw, const 
 typedef struct {
   lr_sym2 eps, M, I, T, conv; /* strain, texture, outline moment, link changes, v . grad eps */
   double nlink;               /* mean kernel-weighted number of links */
-  double grad[4];             /* velocity gradients */
+  double grad[4], vel[2];     /* velocity gradients, velocity at the point */
   double ts[9];               /* for the strain's slope in time: n, sum t, sum t^2, sum e_k, sum e_k t */
   int seen, seen_i, seen_g, seen_c;
 } point_sums;
@@ -119,10 +123,11 @@ static void frame_sums(const lr_kin_frame *fr, const double *pt, const lr_kin_fi
     for (int k = 0; k < 3; k++)
       q[3 + k] += e3[k], q[6 + k] += e3[k] * fr->t;
   }
-  double g[4];
-  if (fr->v && velocity_gradient(fr, pt[0], pt[1], o->sigma, o->cutoff, g)) {
+  double g[4], v0[2];
+  if (fr->v && velocity_fit(fr, pt[0], pt[1], o->sigma, o->cutoff, g, v0)) {
     for (int k = 0; k < 4; k++)
       ps->grad[k] += g[k];
+    ps->vel[0] += v0[0], ps->vel[1] += v0[1];
     ps->seen_g++;
     if (sw > 0) {
       ps->conv = lr_sym2_add(ps->conv, advection(se, sdx, sdy, sw, swd, swv, o->sigma));
@@ -161,6 +166,8 @@ static void point_fields(const point_sums *ps, double duration, int p, lr_kin_fi
   }
   lr_sym2 td = lr_sym2_dev(tot), id = lr_sym2_dev(ind);
   double tv[3] = {td.xx, td.yy, td.xy}, iv[3] = {id.xx, id.yy, id.xy};
+  for (int k = 0; k < 2; k++)
+    out->velocity[2 * p + k] = ps->seen_g ? ps->vel[k] / ps->seen_g : NAN;
   for (int c = 0; c < 3; c++) {
     out->eps_dev[3 * p + c] = ev[c], out->rate_dev[3 * p + c] = rv[c];
     out->total_dev[3 * p + c] = tv[c], out->indirect_dev[3 * p + c] = iv[c];
@@ -192,7 +199,8 @@ int lr_kin_fields_compute(const lr_kin_frame *frames, int nf, double duration, c
   out->rate_dev = malloc((size_t)np * 3 * sizeof *out->rate_dev + 1);
   out->total_dev = malloc((size_t)np * 3 * sizeof *out->total_dev + 1);
   out->indirect_dev = malloc((size_t)np * 3 * sizeof *out->indirect_dev + 1);
-  if (!ps || !x || !y || !out->eps_dev || !out->rate_dev || !out->total_dev || !out->indirect_dev) {
+  out->velocity = malloc((size_t)np * 2 * sizeof *out->velocity + 1);
+  if (!ps || !x || !y || !out->eps_dev || !out->rate_dev || !out->total_dev || !out->indirect_dev || !out->velocity) {
     free(ps), free(x), free(y);
     lr_kin_fields_free(out);
     return lr_error_set(err, LR_ENOMEM, "out of memory");

@@ -36,6 +36,8 @@ typedef struct {
   double *total_dev, *indirect_dev; /* 3 nsample: the strain rate of the velocity field and the
                                        indirect estimate total - D eps_cell / Dt (Tlili 2020),
                                        the material rate: time slope plus advection */
+  double *velocity; /* 2 nsample: the kernel-weighted least-squares velocity at the point (um/h),
+                       averaged over the frames; NaN without velocities */
   double tau_indirect_min;
   double tau_min, tau_r2, elongation;
   int n_points;
@@ -47,7 +49,7 @@ typedef struct {
    changes. T = (sum_appearing w l (x) l - sum_disappearing w l (x) l) / (duration N_links), N_links
    the time-averaged kernel-weighted number of links. With velocities, the strain rate of the
    flow is the symmetric part of the kernel-weighted least-squares velocity gradient, averaged
-   over the frames, and D eps_cell / Dt the least-squares slope of the point's strain in time
+   over the frames (its intercept, the velocity at the point, too), and D eps_cell / Dt the least-squares slope of the point's strain in time
    plus the frames' mean advection v . grad eps (v the kernel-weighted cell velocity). */
 int lr_kin_fields_compute(const lr_kin_frame *frames, int nf, double duration, const lr_kin_link *links,
                           long nl, const double *pts, int np, const lr_kin_field_options *o,

@@ -15,7 +15,7 @@ void lr_kin_fields_free(lr_kin_fields *f)
 /* Weighted least-squares fit of the velocity about (px, py): v = v0 + G (r - p). Returns 0
    when the weighted positions do not span the plane. */
 static int velocity_fit(const lr_kin_frame *fr, double px, double py, double sigma, double cut, double *g,
-                             double *v0)
+                        double *v0)
 {
   double a[3][3] = {{0}}, bx[3] = {0}, by[3] = {0};
   for (int c = 0; c < fr->n; c++) {

@@ -49,8 +49,9 @@ typedef struct {
    changes. T = (sum_appearing w l (x) l - sum_disappearing w l (x) l) / (duration N_links), N_links
    the time-averaged kernel-weighted number of links. With velocities, the strain rate of the
    flow is the symmetric part of the kernel-weighted least-squares velocity gradient, averaged
-   over the frames (its intercept, the velocity at the point, too), and D eps_cell / Dt the least-squares slope of the point's strain in time
-   plus the frames' mean advection v . grad eps (v the kernel-weighted cell velocity). */
+   over the frames (its intercept, the velocity at the point, too), and D eps_cell / Dt the
+   least-squares slope of the point's strain in time plus the frames' mean advection
+   v . grad eps (v the kernel-weighted cell velocity). */
 int lr_kin_fields_compute(const lr_kin_frame *frames, int nf, double duration, const lr_kin_link *links,
                           long nl, const double *pts, int np, const lr_kin_field_options *o,
                           lr_kin_fields *out, lr_error *err);

@@ -2,7 +2,7 @@
 # The paper's reproduction, as `make reproduce` and `make reproduce-quick` run it:
 #   reports/reproduce.sh BINDIR SRCDIR OUTDIR [quick]
 # the paper's statistics, the sweeps of data/sweeps (WT, dry, ShIIA, ShIIB, their single-ring assays,
-# the viscosity, shape-index, activity and onset trends), their tables and figures, the mutant example
+# the viscosity, shape-index, activity, onset and neck trends), their tables and figures, the mutant example
 # through rheo-pipeline, and one document OUTDIR/report.tex (report.pdf with pdflatex). quick: 3
 # replicates (2 for the trends) of 24 h. Progress on stderr; the finished runs are reused.
 set -eu
@@ -20,7 +20,7 @@ mkdir -p "$out"
 step "the paper's statistics"
 "$bin/rheo-report" paper-stats --data "$src/data/paper" --out "$out"
 for s in wt dry shiia shiib rings-wt rings-shiia rings-shiib; do step "sweep $s"; sweep $s; done
-for s in trend-eta trend-p0-dry trend-activity trend-onset; do step "sweep $s"; sweep $s 2; done
+for s in trend-eta trend-p0-dry trend-activity trend-onset trend-neck; do step "sweep $s"; sweep $s 2; done
 step "reports"
 "$bin/rheo-report" sweep "$out/wt" --out "$out/wt-report" --data "$src/data/paper" --against "exp WT" --against "sim WT"
 "$bin/rheo-report" sweep "$out/dry" --out "$out/dry-report" --data "$src/data/paper" --against "sim eta=0"
@@ -32,6 +32,7 @@ step "reports"
 "$bin/rheo-report" trend "$out/trend-p0-dry" --x shape_index --out "$out/trends"
 "$bin/rheo-report" trend "$out/trend-activity" --x mu_a_per_h --inverse --by v_a_um_per_h --out "$out/trends"
 "$bin/rheo-report" trend "$out/trend-onset" --x v_a_um_per_h --by shape_index --out "$out/trends"
+"$bin/rheo-report" trend "$out/trend-neck" --x neck_fillet_um --out "$out/trends"
 step "the mutant example (rheo-pipeline)"
 if [ -n "$quick" ]; then
   sed "s/^replicates = .*/replicates = 4/; s/^t_end_h = .*/t_end_h = 24/; s|^base = ../../|base = $src/data/|" \
@@ -46,7 +47,7 @@ parts="$out/paper-statistics.tex $out/wt-report/sweep-vs-paper.tex $out/wt-repor
 parts="$parts $out/dry-report/sweep-vs-paper.tex $out/shiia-report/sweep-vs-paper.tex $out/groups/groups.tex"
 for f in wt-report/omega-over-time wt-report/tau-by-mode wt-report/maxwell wt-report/snapshot rings/v1-bands \
          trends/trend-eta trends/trend-shape_index trends/trend-mu_a_per_h-by-v_a_um_per_h \
-         trends/trend-v_a_um_per_h-by-shape_index ShX/v1-fit; do
+         trends/trend-v_a_um_per_h-by-shape_index trends/trend-neck_fillet_um ShX/v1-fit; do
   [ ! -s "$out/$f.png" ] || parts="$parts $out/$f.png"
 done
 "$bin/rheo-report" document --out "$out/report.tex" --title "liverheo: the paper's double rings, reproduced${quick:+ (quick: few, short runs)}" $parts

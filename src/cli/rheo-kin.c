@@ -109,10 +109,7 @@ static int write_flow(const char *path, const lr_analysis *a, lr_error *err)
   fputs("x\ty\tvx\tvy\n", at.fp);
   for (int p = 0; p < a->nsample; p++) {
     double row[4] = {a->sample[2 * p], a->sample[2 * p + 1], a->velocity[2 * p], a->velocity[2 * p + 1]};
-    for (int k = 0; k < 4; k++) {
-      lr_fprint_num(at.fp, row[k]);
-      fputc(k < 3 ? '\t' : '\n', at.fp);
-    }
+    lr_fprint_row(at.fp, NULL, row, 4);
   }
   return lr_atomic_commit(&at, err);
 }

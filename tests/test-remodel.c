@@ -85,7 +85,7 @@ static void test_notch_closes(void)
 
 /* 8 h of a double ring, the mesh checked every 0.2 h. `rough`: softer cells that do not spread
    to the border, so that cracks open and zip, junctions split and holes close (all three happen
-   in seed 27). */
+   in seed 12). */
 static void test_long_run(int rough)
 {
   lr_params p;
@@ -96,7 +96,7 @@ static void test_long_run(int rough)
     p.k_area = 1, p.k_spread = 0;
   const char *what = rough ? " (soft, no spreading)" : "";
   lr_error err;
-  lr_sim *s = lr_sim_alloc(&p, rough ? 27 : 7, &err);
+  lr_sim *s = lr_sim_alloc(&p, rough ? 12 : 7, &err);
   int nc = s->mesh->nc, ok = 1, checks = 0, live0 = live_vertices(s->mesh), weights_ok = 1;
   long steps = lrint(8 / p.dt_h), every = lrint(0.2 / p.dt_h);
   double *w = malloc((size_t)s->mesh->nv * sizeof *w);

@@ -29,6 +29,7 @@ typedef struct {
   double k_spread;                /* pull of tissue-edge vertices inside the pattern to its edge, xi/h */
   double contact_range_um;        /* self-avoidance range of the tissue edge */
   double k_contact_per_h;         /* self-avoidance stiffness, xi/h */
+  double k_outline_per_h;         /* self-avoidance of each cell's outline, xi/h */
   double k_short_edge;            /* push-back of edges shorter than half t1_length_um, xi/h */
   /* activity */
   double v_a_um_per_h;            /* free speed v_a = F_a / xi */

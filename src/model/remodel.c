@@ -305,7 +305,7 @@ int lr_remodel(lr_sim *s, double moved)
     lr_forces_friction_weights_update(m, s->remodel.touched, s->w);
     for (int c = 0; c < m->nc; c++) /* a changed cell's margin no longer holds */
       if (s->remodel.touched[c])
-        s->guard.margin[c] = -INFINITY;
+        s->guard.margin[c] = -INFINITY, lr_outline_changed(&s->outline, c);
   }
   return LR_OK;
 }

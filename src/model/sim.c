@@ -23,6 +23,7 @@ void lr_sim_free(lr_sim *s)
   lr_wet_solver_free(&s->wet);
   lr_force_work_free(&s->fw);
   lr_contact_free(&s->contact);
+  lr_outline_free(&s->outline);
   gsl_rng_free(s->rng);
   free(s);
 }
@@ -79,6 +80,9 @@ int lr_sim_velocities(lr_sim *s, lr_error *err)
                           shape[2 * c]);
   contact_params(s);
   if (lr_contact_forces(&s->contact, m, s->f, NULL))
+    return lr_error_set(err, LR_ENOMEM, "out of memory");
+  s->outline.delta = s->p.contact_range_um, s->outline.k = s->p.k_outline_per_h;
+  if (lr_outline_forces(&s->outline, m, s->f, NULL))
     return lr_error_set(err, LR_ENOMEM, "out of memory");
   if (s->p.eta > 0 || s->p.eta_cell > 0) {
     /* initial guess: the velocities extrapolated quadratically from the last three solves
@@ -182,6 +186,7 @@ static int advance(lr_sim *s, double h, double weight, lr_error *err)
   int st = lr_guard_folds(s, err);
   if (st)
     return st;
+  lr_outline_moved(&s->outline, m, s->guard.cell_move);
   add_cell_moves(s, h, weight);
   return lr_remodel(s, sqrt(moved2)) ? lr_error_set(err, LR_ENOMEM, "out of memory") : LR_OK;
 }

@@ -8,6 +8,7 @@
 #include "mesh/pattern.h"
 #include "mesh/topo.h"
 #include "model/contact.h"
+#include "model/outline.h"
 #include "model/dissipation.h"
 #include "model/forces.h"
 #include "model/params.h"
@@ -95,6 +96,7 @@ typedef struct {
   double *scratch;  /* 3nc */
   lr_wet_solver wet;
   lr_contact contact;
+  lr_outline outline;
   gsl_rng *rng;
   double t;         /* h; negative during the relaxation */
   long step;

@@ -10,6 +10,7 @@ typedef struct {
   lr_sim *s;
   lr_force_work fw;
   lr_contact contact; /* its own, rebuilt at every call: the run's Verlet list is not touched */
+  lr_outline outline; /* its own, checking every cell: the run's clearances are not touched */
   const double *x;    /* the positions */
 } probe;
 
@@ -22,7 +23,9 @@ static int forces_at(probe *p, double h, const double *u, double *f)
   lr_mechanics k = lr_sim_mechanics(p->s);
   if (lr_forces_compute(m, &k, &p->fw, f, NULL, 0))
     return LR_ENOMEM;
-  return lr_contact_forces(&p->contact, m, f, NULL);
+  if (lr_contact_forces(&p->contact, m, f, NULL))
+    return LR_ENOMEM;
+  return lr_outline_forces(&p->outline, m, f, NULL);
 }
 
 /* u . A u in *out; scratch holds 2 nv. */
@@ -106,6 +109,7 @@ int lr_stiffness_rate(lr_sim *s, int iterations, double *rate, lr_error *err)
   memset(&ws, 0, sizeof ws);
   p.contact.delta = s->contact.delta, p.contact.k = s->contact.k; /* skin 0: built at every call */
   p.contact.max_move = s->contact.max_move, p.contact.stale = 1;
+  p.outline.delta = s->outline.delta, p.outline.k = s->outline.k, p.outline.check_all = 1;
   if (!x || !u || !hu || !fm || !t)
     goto done;
   memcpy(x, m->x, n2 * sizeof *x);
@@ -123,6 +127,7 @@ done:
     memcpy(m->x, x, n2 * sizeof *x);
   lr_force_work_free(&p.fw);
   lr_contact_free(&p.contact);
+  lr_outline_free(&p.outline);
   lr_wet_solver_free(&ws);
   free(x), free(u), free(hu), free(fm), free(t);
   *rate = st ? NAN : lambda;

@@ -159,13 +159,7 @@ int lr_contact_forces(lr_contact *c, const lr_mesh *m, double *f, double *energy
     double s, dx, dy, d = lr_contact_point_segment(m->x + 2 * v, m->x + 2 * a, m->x + 2 * b, &s, &dx, &dy);
     if (d >= c->delta || d == 0)
       continue;
-    /* E = K/2 (delta - d)^2: the vertex is pushed along (p - q)/d, the edge's ends back by
-       their share (1 - s, s) of the closest point */
-    double mag = c->k * (c->delta - d), fx = mag * dx / d, fy = mag * dy / d;
-    energy += 0.5 * c->k * (c->delta - d) * (c->delta - d);
-    f[2 * v] += fx, f[2 * v + 1] += fy;
-    f[2 * a] -= (1 - s) * fx, f[2 * a + 1] -= (1 - s) * fy;
-    f[2 * b] -= s * fx, f[2 * b + 1] -= s * fy;
+    energy += lr_contact_push(f, v, a, b, s, dx, dy, d, c->k, c->delta);
   }
   if (energy_out)
     *energy_out = energy;

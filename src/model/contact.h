@@ -41,6 +41,19 @@ static inline double lr_contact_point_segment(const double *p, const double *a, 
   return sqrt(*dx * *dx + *dy * *dy);
 }
 
+/* The push of E = K/2 (delta - d)^2 between vertex v, at d < delta from the segment a-b (s, dx,
+   dy as lr_contact_point_segment gives them): v along (dx, dy)/d, the segment's ends back by
+   their shares (1 - s, s) of the closest point. Adds it to f (2 nv) and returns the energy. */
+static inline double lr_contact_push(double *f, int v, int a, int b, double s, double dx, double dy, double d,
+                                     double k, double delta)
+{
+  double mag = k * (delta - d), fx = mag * dx / d, fy = mag * dy / d;
+  f[2 * v] += fx, f[2 * v + 1] += fy;
+  f[2 * a] -= (1 - s) * fx, f[2 * a + 1] -= (1 - s) * fy;
+  f[2 * b] -= s * fx, f[2 * b + 1] -= s * fy;
+  return 0.5 * k * (delta - d) * (delta - d);
+}
+
 void lr_contact_free(lr_contact *c);
 
 /* Adds the contact forces to f (2 nv) and puts the contact energy in *energy (may be NULL);

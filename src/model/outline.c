@@ -29,11 +29,7 @@ static double cell_forces(const lr_outline *o, const lr_mesh *m, int c, double *
       dmin = d < dmin ? d : dmin;
       if (d >= o->delta || d == 0)
         continue;
-      double mag = o->k * (o->delta - d), fx = mag * dx / d, fy = mag * dy / d;
-      *energy += 0.5 * o->k * (o->delta - d) * (o->delta - d);
-      f[2 * v] += fx, f[2 * v + 1] += fy;
-      f[2 * a] -= (1 - s) * fx, f[2 * a + 1] -= (1 - s) * fy;
-      f[2 * b] -= s * fx, f[2 * b + 1] -= s * fy;
+      *energy += lr_contact_push(f, v, a, b, s, dx, dy, d, o->k, o->delta);
     }
   }
   return dmin - o->delta;

@@ -21,7 +21,7 @@ const lr_param_key lr_param_keys[] = {
     {"neck_fillet_um", R(neck_fillet_um), 20, 0, 1e4, 0,
      "double ring: smooth-min radius rounding the notches where the rings' outer edges cross"},
     {"double_tissues", I(double_tissues), 1, 1, 2, 0,
-     "double ring: 1, one tissue over both rings (the neck shared); 2, one per ring, touching at the contact without adhering (experimental: most runs jam at the neck; reports/README.md)"},
+     "double ring: 1, one tissue over both rings (the neck shared); 2, one per ring, touching at the contact without adhering (experimental: half the WT seeds end just past the stability limit at the default step; reports/README.md)"},
     {"n_rings", I(n_rings), 2, 1, LR_MAXRINGS, 0, "concentric: number of non-interacting rings"},
     {"ring_gap_um", R(ring_gap_um), 40, 0, 1e5, 1, "concentric: gap between successive rings"},
     {"cell_area_um2", R(cell_area_um2), 50, 0, 1e6, 1, "mean preferred cell area A0"},

@@ -54,6 +54,13 @@ int main(void)
   lr_paramfile_write(fp, &p);
   fclose(fp);
   path = write_file(buf);
+  size_t longest = 0;
+  for (const char *line = buf; *line;) {
+    size_t n = strcspn(line, "\n");
+    longest = n > longest ? n : longest;
+    line += n + (line[n] == '\n');
+  }
+  tap_ok(longest < 200, "lr_paramfile_write: no line reaches inih's 200 characters (INI_MAX_LINE)");
   lr_params_default(&q);
   TAP_OK(lr_paramfile_read(path, &q, &err) == LR_OK);
   int same = 1;

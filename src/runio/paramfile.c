@@ -132,11 +132,32 @@ void lr_paramfile_format(const lr_params *p, const lr_param_key *k, char *buf, s
     snprintf(buf, len, "%.15g", *(const double *)base);
 }
 
+/* A key's doc as comment lines of at most 98 characters, folded at spaces: inih reads lines of
+   at most 200 (INI_MAX_LINE) and takes the rest of a longer one for a line of its own. */
+static void write_doc(FILE *fp, const char *doc)
+{
+  const size_t width = 96;
+  while (*doc) {
+    size_t n = strlen(doc);
+    if (n > width) {
+      n = width;
+      while (n > 0 && doc[n] != ' ')
+        n--;
+      n = n > 0 ? n : width;
+    }
+    fprintf(fp, "# %.*s\n", (int)n, doc);
+    doc += n;
+    while (*doc == ' ')
+      doc++;
+  }
+}
+
 void lr_paramfile_write(FILE *fp, const lr_params *p)
 {
   for (int k = 0; k < lr_param_nkeys; k++) {
     char buf[64];
     lr_paramfile_format(p, &lr_param_keys[k], buf, sizeof buf);
-    fprintf(fp, "# %s\n%s = %s\n", lr_param_keys[k].doc, lr_param_keys[k].name, buf);
+    write_doc(fp, lr_param_keys[k].doc);
+    fprintf(fp, "%s = %s\n", lr_param_keys[k].name, buf);
   }
 }

@@ -2,6 +2,7 @@
 #include "model/outline.h"
 #include "model/contact.h"
 #include "base/error.h"
+#include "base/grow.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -40,12 +41,11 @@ int lr_outline_forces(lr_outline *o, const lr_mesh *m, double *f, double *energy
   double energy = 0;
   if (o->k > 0 && o->delta > 0) {
     if (m->nc > o->cap) {
-      double *c = realloc(o->clear, (size_t)m->nc * sizeof *c);
-      if (!c)
+      if (lr_grow_double(&o->clear, (size_t)m->nc))
         return LR_ENOMEM;
       for (int i = o->cap; i < m->nc; i++)
-        c[i] = 0;
-      o->clear = c, o->cap = m->nc;
+        o->clear[i] = 0;
+      o->cap = m->nc;
     }
     for (int c = 0; c < m->nc; c++)
       if (o->check_all || !(o->clear[c] > 0)) {

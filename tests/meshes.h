@@ -12,23 +12,49 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Two patches of hexagonally packed cells (10 um apart), side by side, with a column of ghosts
-   between them: two tissues whose edges face each other across about one cell width of
-   exterior. The right patch's cells are ring 1, the left's ring 0. */
-static lr_mesh *two_patches(void)
+/* Hexagonally packed cell centres 10 um apart, columns -5..5 and rows -rows..rows (rows at most
+   10); the cells keep(x, y, arg) selects are real, the rest ghosts, and with split the cells at
+   x > 0 are ring 1 (the others ring 0). */
+__attribute__((unused)) static lr_mesh *hex_lattice(int rows, int (*keep)(double x, double y, double arg), double arg,
+                                                    int split)
 {
-  double pts[2 * 200];
-  int real[200], ring[200], n = 0;
-  for (int j = -4; j <= 4; j++)
+  double pts[2 * 11 * 21];
+  int real[11 * 21], ring[11 * 21], n = 0;
+  for (int j = -rows; j <= rows; j++)
     for (int i = -5; i <= 5; i++) {
       double x = 10 * i + (j % 2 ? 5 : 0), y = 8.660254037844386 * j;
       pts[2 * n] = x, pts[2 * n + 1] = y;
-      real[n] = fabs(y) < 20 && fabs(x) > 6 && fabs(x) < 40;
-      ring[n] = x > 0;
+      real[n] = keep(x, y, arg);
+      ring[n] = split && x > 0;
       n++;
     }
   lr_error err;
   return lr_mesh_voronoi(pts, real, ring, n, &err);
+}
+
+__attribute__((unused)) static int in_patches(double x, double y, double arg)
+{
+  (void)arg;
+  return fabs(y) < 20 && fabs(x) > 6 && fabs(x) < 40;
+}
+
+/* Two patches of hexagonally packed cells (10 um apart), side by side, with a column of ghosts
+   between them: two tissues whose edges face each other across about one cell width of
+   exterior. The right patch's cells are ring 1, the left's ring 0. */
+__attribute__((unused)) static lr_mesh *two_patches(void)
+{
+  return hex_lattice(4, in_patches, 0, 1);
+}
+
+__attribute__((unused)) static int in_disk(double x, double y, double radius)
+{
+  return hypot(x, y) < radius;
+}
+
+/* Hexagonally packed cells 10 um apart, those within radius of the origin (one tissue, ring 0). */
+__attribute__((unused)) static lr_mesh *hex_patch(double radius)
+{
+  return hex_lattice(5, in_disk, radius, 0);
 }
 
 /* The patch (0 left, 1 right) of vertex v: its first cell's ring. */

@@ -1,6 +1,7 @@
 /* Contact of tissue-edge vertices: the self-avoidance force and the zips it prepares. */
 #include "simtest.h"
 
+#include "gradient.h"
 #include "meshes.h"
 #include "tap.h"
 
@@ -16,6 +17,13 @@ static lr_mesh *touching_patches(void)
   return m;
 }
 
+static double contact_energy(lr_mesh *m, void *c, double *scratch)
+{
+  double e;
+  lr_contact_forces(c, m, scratch, &e);
+  return e;
+}
+
 /* Self-avoidance: forces are -grad of the returned energy K/2 (delta - d)^2, and the Verlet list
    gives the forces of a fresh search after moves below half its skin. */
 static void test_contact(void)
@@ -23,22 +31,12 @@ static void test_contact(void)
   lr_mesh *m = touching_patches();
   lr_contact c = {.delta = 0.5, .k = 200, .max_move = 0.25, .skin = 0};
   size_t n2 = (size_t)m->nv * 2;
-  double *f = calloc(n2, sizeof *f), *g = calloc(n2, sizeof *g), worst = 0;
-  double e, ep, em;
+  double *f = calloc(n2, sizeof *f), *g = calloc(n2, sizeof *g), e;
   lr_contact_forces(&c, m, f, &e);
   printf("# contact energy %g over %d candidate pairs\n", e, c.npairs);
   tap_ok(e > 1 && c.npairs > 10, "the patches touch: contact energy and candidate pairs");
-  for (size_t i = 0; i < n2; i++) {
-    double x = m->x[i], h = 1e-6;
-    m->x[i] = x + h;
-    lr_contact_forces(&c, m, g, &ep);
-    m->x[i] = x - h;
-    lr_contact_forces(&c, m, g, &em);
-    m->x[i] = x;
-    double fd = -(ep - em) / (2 * h), err = fabs(fd - f[i]) / (fabs(fd) + 1);
-    worst = err > worst ? err : worst;
-  }
-  tap_close(worst, 0, 1e-6, "contact forces = -grad E by central differences");
+  tap_close(worst_gradient_error(m, f, 1e-6, contact_energy, &c), 0, 1e-6,
+            "contact forces = -grad E by central differences");
   lr_contact v = {.delta = 0.5, .k = 200, .max_move = 0.25, .skin = 0.5};
   memset(f, 0, n2 * sizeof *f);
   lr_contact_forces(&v, m, f, NULL); /* builds the list */

@@ -5,6 +5,7 @@
 #include "mesh/meshcheck.h"
 #include "simtest.h"
 
+#include "gradient.h"
 #include "meshes.h"
 #include "tap.h"
 
@@ -25,6 +26,12 @@ static double wet_residual(const lr_mesh *m, const double *w, double xi, double 
   return sqrt(rn / fn);
 }
 
+static double mechanics_energy(lr_mesh *m, void *mech, double *scratch)
+{
+  (void)scratch;
+  return lr_forces_energy(m, mech);
+}
+
 /* Forces against central differences of the energy on a shaken tissue: vertices outside the
    pattern (confinement), edge vertices inside it (spreading), a line tension on the edge,
    edges below the short-edge length (6 um here, so that many are). */
@@ -41,7 +48,7 @@ static void test_forces(lr_geometry g, double r_in, double r_out, const char *wh
     const double *a = m->x + 2 * m->e[e].a, *b = m->x + 2 * m->e[e].b;
     short_edges += hypot(b[0] - a[0], b[1] - a[1]) < mech.l_short;
   }
-  double *f = malloc((size_t)m->nv * 2 * sizeof *f), worst = 0;
+  double *f = malloc((size_t)m->nv * 2 * sizeof *f);
   lr_force_work fw = {0};
   lr_forces_compute(m, &mech, &fw, f, NULL, 0);
   lr_force_work_free(&fw);
@@ -57,18 +64,7 @@ static void test_forces(lr_geometry g, double r_in, double r_out, const char *wh
   snprintf(name, sizeof name, "%s: vertices outside the pattern (%d), edge vertices inside it (%d), short edges (%d)",
            what, outside, spread, short_edges);
   tap_ok(outside > 10 && spread > 10 && short_edges > 10, name);
-  for (int i = 0; i < 2 * m->nv; i++) {
-    if (lr_mesh_vertex_free(m, i / 2))
-      continue;
-    double x = m->x[i], h = 1e-5;
-    m->x[i] = x + h;
-    double ep = lr_forces_energy(m, &mech);
-    m->x[i] = x - h;
-    double em = lr_forces_energy(m, &mech);
-    m->x[i] = x;
-    double fd = -(ep - em) / (2 * h), err = fabs(fd - f[i]) / (fabs(fd) + 1);
-    worst = err > worst ? err : worst;
-  }
+  double worst = worst_gradient_error(m, f, 1e-5, mechanics_energy, &mech);
   snprintf(name, sizeof name, "%s: forces = -grad E by central differences (area, perimeter, confinement, spreading, tension, short edges)", what);
   tap_close(worst, 0, 1e-5, name);
   free(f);

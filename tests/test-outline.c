@@ -2,24 +2,9 @@
    central differences of the energy, and the clearances that let cells go unchecked. */
 #include "model/outline.h"
 
+#include "gradient.h"
 #include "meshes.h"
 #include "tap.h"
-
-/* Hexagonally packed cells 10 um apart, those within radius of the origin. */
-static lr_mesh *hex_patch(double radius)
-{
-  double pts[2 * 200];
-  int real[200], ring[200], n = 0;
-  for (int j = -5; j <= 5; j++)
-    for (int i = -5; i <= 5; i++) {
-      double x = 10 * i + (j % 2 ? 5 : 0), y = 8.660254037844386 * j;
-      pts[2 * n] = x, pts[2 * n + 1] = y;
-      real[n] = hypot(x, y) < radius, ring[n] = 0;
-      n++;
-    }
-  lr_error err;
-  return lr_mesh_voronoi(pts, real, ring, n, &err);
-}
 
 /* One regular hexagon of side a = 10 / sqrt(3) centred at the origin, alone (the outline reads
    only the cells' vertex lists and positions). */
@@ -82,28 +67,26 @@ static lr_mesh *rough_patch(void)
   return m;
 }
 
+static double outline_energy(lr_mesh *m, void *o, double *scratch)
+{
+  double e;
+  lr_outline_forces(o, m, scratch, &e);
+  return e;
+}
+
 static void test_gradient(void)
 {
   lr_mesh *m = rough_patch();
   lr_outline o = {.delta = 4, .k = 200, .check_all = 1};
   size_t n2 = (size_t)m->nv * 2;
-  double *f = calloc(n2, sizeof *f), *g = calloc(n2, sizeof *g), e, ep, em, worst = 0;
+  double *f = calloc(n2, sizeof *f), e;
   lr_outline_forces(&o, m, f, &e);
   printf("# outline energy %g over %d cells\n", e, m->nc);
   tap_ok(e > 10, "the rough patch has pairs within delta");
-  for (size_t i = 0; i < n2; i++) {
-    double x = m->x[i], h = 1e-6;
-    m->x[i] = x + h;
-    lr_outline_forces(&o, m, g, &ep);
-    m->x[i] = x - h;
-    lr_outline_forces(&o, m, g, &em);
-    m->x[i] = x;
-    double fd = -(ep - em) / (2 * h), err = fabs(fd - f[i]) / (fabs(fd) + 1);
-    worst = err > worst ? err : worst;
-  }
-  tap_close(worst, 0, 1e-6, "outline forces = -grad E by central differences");
+  tap_close(worst_gradient_error(m, f, 1e-6, outline_energy, &o), 0, 1e-6,
+            "outline forces = -grad E by central differences");
   lr_outline_free(&o);
-  free(f), free(g);
+  free(f);
   lr_mesh_free(m);
 }
 

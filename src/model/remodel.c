@@ -154,8 +154,8 @@ static int do_zips(lr_sim *s, int *changed)
     int left = lr_mesh_edge_face(m, a, b); /* a -> b is still an edge-edge: no zip changed it */
     if (left < 0 || lr_mesh_edge_face(m, b, a) != LR_OUT)
       continue;
-    if (s->pattern.apart && m->ring[left] != lr_mesh_vertex_ring(m, v))
-      continue; /* the double ring's two tissues touch without adhering */
+    if (m->rings_apart && m->ring[left] != lr_mesh_vertex_ring(m, v))
+      continue; /* separate tissues (concentric rings, the double ring's two) touch without adhering */
     int cells[4] = {m->vf[3 * v], m->vf[3 * v + 1], m->vf[3 * v + 2], left};
     if (touched_any(s, cells, 4))
       continue;

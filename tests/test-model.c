@@ -188,7 +188,7 @@ static void test_parameters_act(void)
   lr_sim *s = make(LR_GEOM_DOUBLE, 90, 100, 1, 0.2);
   lr_error err;
   s->p.v_a_um_per_h = 0, s->p.k_area = s->p.k_perimeter = s->p.k_confine = s->p.k_spread = 0;
-  s->p.k_contact_per_h = 0;
+  s->p.k_contact_per_h = s->p.k_outline_per_h = 0;
   s->evaluated = 0;
   double vmax = 0;
   int st = lr_sim_velocities(s, &err);

@@ -92,6 +92,8 @@ static void test_long_run(int rough)
   lr_params_default(&p);
   p.eta = 0;
   p.cell_area_um2 = 100, p.v_a_um_per_h = 32.9, p.mu_a_per_h = 0.265; /* the first defaults */
+  /* on the overlapping rings, filled neck and outline of the set seed 12 was chosen in */
+  p.center_distance_um = 196, p.neck_fillet_um = 20, p.k_perimeter = 20, p.k_outline_per_h = 200, p.dt_h = 0.0005;
   if (rough)
     p.k_area = 1, p.k_spread = 0;
   const char *what = rough ? " (soft, no spreading)" : "";

@@ -164,6 +164,8 @@ static void test_beyond_stability(void)
   lr_mechanics mech = lr_sim_mechanics(s);
   lr_mesh *m = s->mesh;
   s->p.v_a_um_per_h = 0, s->p.mu_a_per_h = 0; /* passive from here on */
+  /* the control below integrates the elastic forces alone */
+  s->p.k_outline_per_h = s->outline.k = s->p.k_contact_per_h = s->contact.k = 0;
   double lambda = NAN;
   lr_stiffness_rate(s, 400, &lambda, NULL);
   double dt = 2.5 / lambda;

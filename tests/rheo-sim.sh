@@ -15,7 +15,7 @@ check "another seed, other data" sh -c "! h5diff -q '$tmp/a.h5' '$tmp/c.h5'"
 check "6 frames: t = 0 and every 0.1 h" sh -c "h5dump -H -d /frames/time '$tmp/a.h5' | grep -q 'DATASPACE  SIMPLE { ( 6 )'"
 check "parameters are attributes" sh -c "h5dump -a /parameters/v_a_um_per_h '$tmp/a.h5' | grep -q 39.2"
 check "the seed is an attribute" sh -c "h5dump -a /seed '$tmp/a.h5' | grep -q '(0): 3'"
-check "/numerics counts the 0.5 h / 0.0005 h = 1000 steps" sh -c "h5dump -a /numerics/steps '$tmp/a.h5' | grep -q '(0): 1000\$'"
+check "/numerics counts the 0.5 h / 0.0002 h = 2500 steps" sh -c "h5dump -a /numerics/steps '$tmp/a.h5' | grep -q '(0): 2500\$'"
 # the default time step is below explicit Euler's limit 2 / lambda of the wet model (the
 # hexagon's closed form tests the estimate, test-model); a dry run at dt = 0.002 h is not
 check "/numerics: dt times the stiffest rate, below 2 at the defaults" sh -c "h5dump -a /numerics/dt_times_stiffest_rate '$tmp/a.h5' | grep -Eq '\(0\): (0|1)\.'"

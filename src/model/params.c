@@ -8,20 +8,21 @@
 #define R(field) LR_KEY_REAL, offsetof(lr_params, field)
 #define I(field) LR_KEY_INT, offsetof(lr_params, field)
 
-/* Defaults and why (see data/params/default.ini): the WT set. The paper's 10 um band (R_in 90,
-   R_out 100, Results) with cells of 50 um^2 gives trains 1-2 cells across; WT activity from the
-   Fig. 4 single-ring fit (v_a 39.2 um/h, mu_a 0.5 1/h); eta = 0.2 xi, the paper's WT viscosity. */
+/* Defaults and why (see data/params/default.ini and wt.ini): the WT set. The paper's 10 um band
+   (R_in 90, R_out 100, Results) with cells of 50 um^2 gives trains 1-2 cells across; WT activity
+   from the Fig. 4 single-ring fit (v_a 39.2 um/h, mu_a 0.5 1/h); tangent rings, a neck rounded by
+   5 um, eta = 6 xi and K_P = 10 xi/h from double-ring ensembles (wt.ini says how). */
 const lr_param_key lr_param_keys[] = {
     {"geometry", LR_KEY_GEOMETRY, offsetof(lr_params, geometry), LR_GEOM_DOUBLE, 0, 3, 0,
      "single | concentric | double | disk"},
     {"r_in_um", R(r_in_um), 90, 0, 1e5, 0, "inner radius of the (innermost) ring"},
     {"r_out_um", R(r_out_um), 100, 0, 1e5, 1, "outer radius of the (innermost) ring; disk radius"},
-    {"center_distance_um", R(center_distance_um), 196, 0, 1e6, 1,
-     "double ring: distance between the centres (experiments 203; 196 overlaps the bands by 4 um)"},
-    {"neck_fillet_um", R(neck_fillet_um), 20, 0, 1e4, 0,
+    {"center_distance_um", R(center_distance_um), 200, 0, 1e6, 1,
+     "double ring: distance between the centres (experiments 203; at 200 the bands touch, below it they overlap)"},
+    {"neck_fillet_um", R(neck_fillet_um), 5, 0, 1e4, 0,
      "double ring: smooth-min radius rounding the notches where the rings' outer edges cross"},
     {"double_tissues", I(double_tissues), 1, 1, 2, 0,
-     "double ring: 1, one tissue over both rings (the neck shared); 2, one per ring, touching at the contact without adhering (experimental: half the WT seeds end just past the stability limit at the default step; reports/README.md)"},
+     "double ring: 1, one tissue over both rings (the neck shared); 2, one per ring, touching at the contact without adhering (experimental; reports/README.md)"},
     {"n_rings", I(n_rings), 2, 1, LR_MAXRINGS, 0, "concentric: number of non-interacting rings"},
     {"ring_gap_um", R(ring_gap_um), 40, 0, 1e5, 1, "concentric: gap between successive rings"},
     {"cell_area_um2", R(cell_area_um2), 50, 0, 1e6, 1, "mean preferred cell area A0"},
@@ -30,7 +31,7 @@ const lr_param_key lr_param_keys[] = {
      "sum of preferred areas over the pattern area: > 1 presses the tissue against the edges, so no gap opens"},
     {"shape_index", R(shape_index), 3.9, 0, 20, 1, "preferred shape index p0 = P0 / sqrt(A0)"},
     {"k_area_per_um2_h", R(k_area), 3, 0, 1e6, 0, "area stiffness K_A, in xi/(um^2 h)"},
-    {"k_perimeter_per_h", R(k_perimeter), 20, 0, 1e6, 0, "perimeter stiffness K_P, in xi/h"},
+    {"k_perimeter_per_h", R(k_perimeter), 10, 0, 1e6, 0, "perimeter stiffness K_P, in xi/h"},
     {"edge_tension_um_per_h", R(edge_tension), 0, 0, 1e6, 0, "line tension on tissue-edge edges, xi um/h"},
     {"k_confine_per_h", R(k_confine), 100, 0, 1e7, 0, "confinement stiffness outside the pattern, xi/h"},
     {"k_spread_per_h", R(k_spread), 100, 0, 1e7, 0,
@@ -38,7 +39,7 @@ const lr_param_key lr_param_keys[] = {
     {"contact_range_um", R(contact_range_um), 0.5, 0, 100, 0,
      "tissue-edge vertices closer than this to another edge-edge zip with it, or are pushed off when the zip is refused; also the reach of each cell's self-avoidance (k_outline_per_h)"},
     {"k_contact_per_h", R(k_contact_per_h), 200, 0, 1e7, 0, "self-avoidance stiffness, xi/h (0 also turns off zips)"},
-    {"k_outline_per_h", R(k_outline_per_h), 200, 0, 1e7, 0,
+    {"k_outline_per_h", R(k_outline_per_h), 1000, 0, 1e7, 0,
      "each cell's vertices are pushed off its other edges within contact_range_um (E = k/2 (delta - d)^2), xi/h: a squeezed cell cannot pinch or fold a needle's tip (0: off, the paper's energy)"},
     {"k_short_edge_per_h", R(k_short_edge), 0, 0, 1e7, 0,
      "edges shorter than half t1_length_um are pushed back (E = k/2 (l_min - l)^2), xi/h; 300 keeps an edge whose T1 is refused from collapsing (0: off, the paper's energy)"},
@@ -48,7 +49,7 @@ const lr_param_key lr_param_keys[] = {
     {"polarity_tangential", I(polarity_tangential), 0, 0, 1, 0,
      "1: polarities start along each ring's counter-clockwise tangent (0: random, the paper's)"},
     {"xi", R(xi), 1, 0, 1e6, 1, "substrate friction per cell (unit of force per speed)"},
-    {"eta", R(eta), 0.2, 0, 1e6, 0, "junctional viscosity (wet model, Fu et al. 2024); 0 = dry"},
+    {"eta", R(eta), 6, 0, 1e6, 0, "junctional viscosity (wet model, Fu et al. 2024); 0 = dry"},
     {"eta_cell", R(eta_cell), 0, 0, 1e8, 0,
      "cell viscosity (xi): each cell dissipates eta_cell A |sym grad v|^2, its mean velocity gradient's shear and dilation (after Lin, Tlili & Rupprecht 2026; 0: off, the paper's model)"},
     {"cg_tol", R(cg_tol), 1e-6, 0, 1e-2, 1, "relative residual of the wet solve"},
@@ -58,7 +59,7 @@ const lr_param_key lr_param_keys[] = {
      "an edge born in a T1 cannot flip back before this age (no flip-flop)"},
     {"t_relax_h", R(t_relax_h), 1, 0, 1e4, 0, "passive relaxation before t = 0 (not recorded)"},
     {"t_end_h", R(t_end_h), 48, 0, 1e6, 1, "simulated time"},
-    {"dt_h", R(dt_h), 0.0005, 0, 1, 1, "time step (explicit Euler)"},
+    {"dt_h", R(dt_h), 0.0002, 0, 1, 1, "time step (explicit Euler)"},
     {"t_out_h", R(t_out_h), 0.1, 0, 1e6, 1, "time between recorded frames"},
     {"max_move_um", R(max_move_um), 0.25, 0, 1e3, 1, "cap of one vertex move per step (half the T1 length)"},
 };

@@ -27,8 +27,6 @@ static void rate(const char *name, lr_geometry g, double r_out, double eta, doub
   lr_params p;
   lr_params_default(&p);
   p.geometry = g, p.eta = eta, p.t_relax_h = 0.2;
-  if (eta == 0) /* the dry model is stiffer: the default step is past explicit Euler's limit */
-    p.dt_h = 0.0002;
   if (p0 > 0)
     p.shape_index = p0;
   if (g == LR_GEOM_DISK)
@@ -82,11 +80,11 @@ int main(void)
 {
   lr_heap_keep(); /* as rheo-sim */
   rate("double ring", LR_GEOM_DOUBLE, 0, 0, 0, 10000);
-  rate("double ring", LR_GEOM_DOUBLE, 0, 0.2, 0, 10000);
+  rate("double ring", LR_GEOM_DOUBLE, 0, 6, 0, 10000);
   rate("disk ~1e3 cells", LR_GEOM_DISK, 170, 0, 0, 1000);
-  rate("disk ~1e3 cells", LR_GEOM_DISK, 170, 0.2, 0, 1000);
+  rate("disk ~1e3 cells", LR_GEOM_DISK, 170, 6, 0, 1000);
   rate("disk ~1e4 cells", LR_GEOM_DISK, 538, 0, 0, 100);
-  rate("disk ~1e4 cells", LR_GEOM_DISK, 538, 0.2, 0, 100);
+  rate("disk ~1e4 cells", LR_GEOM_DISK, 538, 6, 0, 100);
   /* p0 = 3.7 (solid-like cells): the bulk of an active disk then folds rarely, which separates
      the cost of the machinery from that of the fold guard at the default p0 = 3.9 */
   rate("disk ~1e3 cells, p0 3.7", LR_GEOM_DISK, 170, 0, 3.7, 1000);

@@ -119,6 +119,15 @@ int main(void)
   tap_close(stretch.velocity[0], vwant, 1e-9, "uniform stretch: vx = mean r x / (1 + r t)");
   tap_close(stretch.velocity[1], 0, 1e-9, "uniform stretch: vy = 0");
   lr_kin_fields_free(&stretch);
+  /* a stretch to twice the length in the hour, without rearrangement: the texture's strain
+     eps_xx = ((1 + r t)^2 / 2 - 1) / 2 changes at r (1 + r t) / 2, not at the flow's sym G =
+     r / (1 + r t) (which the first-order rate would take for all of it), so the indirect
+     rearrangement rate must vanish at every order */
+  stretch = fields(0, 0, 1, xy, v, ptr, nb);
+  tap_close(stretch.indirect_dev[0], 0, 1e-9, "stretch to twice the length: indirect xx = 0");
+  tap_close(stretch.indirect_dev[2], 0, 1e-9, "stretch to twice the length: indirect xy = 0");
+  tap_ok(fabs(stretch.total_dev[0]) > 0.1, "and the flow's strain rate is not (|total_dev xx| > 0.1 1/h)");
+  lr_kin_fields_free(&stretch);
   free(xy), free(v), free(ptr), free(nb);
   return tap_done();
 }

@@ -64,9 +64,19 @@ static lr_sym2 advection(lr_sym2 se, lr_sym2 sdx, lr_sym2 sdy, double sw, const 
   return lr_sym2_add(lr_sym2_scale(gx, vx), lr_sym2_scale(gy, vy));
 }
 
+/* The affine part of the strain's rate beyond sym G: links carried by the flow, dM/dt = G M +
+   M G^T, change eps = (M - M0) / (2 M0) at sym G + G eps + eps G^T, exactly (g as velocity_fit
+   leaves it). */
+static lr_sym2 affine_change(const double *g, lr_sym2 e)
+{
+  return (lr_sym2){2 * (g[0] * e.xx + g[1] * e.xy), g[0] * e.xy + g[1] * e.yy + g[2] * e.xx + g[3] * e.xy,
+                   2 * (g[2] * e.xy + g[3] * e.yy)};
+}
+
 /* One sample point's sums over the frames (and the link changes). */
 typedef struct {
   lr_sym2 eps, M, I, T, conv; /* strain, texture, outline moment, link changes, v . grad eps */
+  lr_sym2 affine;             /* G eps + eps G^T, the affine flow's change of the strain beyond sym G */
   double nlink;               /* mean kernel-weighted number of links */
   double grad[4], vel[2];     /* velocity gradients, velocity at the point */
   double ts[9];               /* for the strain's slope in time: n, sum t, sum t^2, sum e_k, sum e_k t */
@@ -131,6 +141,7 @@ static void frame_sums(const lr_kin_frame *fr, const double *pt, const lr_kin_fi
     ps->seen_g++;
     if (sw > 0) {
       ps->conv = lr_sym2_add(ps->conv, advection(se, sdx, sdy, sw, swd, swv, o->sigma));
+      ps->affine = lr_sym2_add(ps->affine, affine_change(g, lr_sym2_scale(se, 1 / sw)));
       ps->seen_c++;
     }
   }
@@ -150,7 +161,8 @@ static void point_fields(const point_sums *ps, double duration, int p, lr_kin_fi
                      : (lr_sym2){NAN, NAN, NAN};
   lr_sym2 rd = lr_sym2_dev(rate);
   double ev[3] = {ed.xx, ed.yy, ed.xy}, rv[3] = {rd.xx, rd.yy, rd.xy};
-  /* indirect: total strain rate sym(G) minus D eps_cell / Dt (time slope plus advection) */
+  /* indirect: what the affine flow would do to the strain, sym G + G eps + eps G^T, minus what
+     it did, D eps_cell / Dt (time slope plus advection) */
   lr_sym2 tot = {NAN, NAN, NAN}, ind = {NAN, NAN, NAN};
   if (ps->seen_g) {
     const double *g = ps->grad, *q = ps->ts;
@@ -160,8 +172,8 @@ static void point_fields(const point_sums *ps, double duration, int p, lr_kin_fi
       de[j] = den > 0 ? (q[0] * q[6 + j] - q[1] * q[3 + j]) / den : NAN;
     ind = (lr_sym2){tot.xx - de[0], tot.xy - de[1], tot.yy - de[2]};
     if (ps->seen_c) {
-      lr_sym2 c = lr_sym2_scale(ps->conv, 1.0 / ps->seen_c);
-      ind = (lr_sym2){ind.xx - c.xx, ind.xy - c.xy, ind.yy - c.yy};
+      lr_sym2 c = lr_sym2_scale(ps->conv, 1.0 / ps->seen_c), af = lr_sym2_scale(ps->affine, 1.0 / ps->seen_c);
+      ind = (lr_sym2){ind.xx - c.xx + af.xx, ind.xy - c.xy + af.xy, ind.yy - c.yy + af.yy};
     }
   }
   lr_sym2 td = lr_sym2_dev(tot), id = lr_sym2_dev(ind);

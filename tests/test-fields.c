@@ -32,6 +32,8 @@ static void lattice_links(int *ptr, int *nb)
   ptr[N * N] = k;
 }
 
+static int no_flow; /* 1: the frames report the cells at rest, whatever their motion */
+
 /* Frame f: x = X + ux(X, t), y = Y (1 + c X) scaled by (1 + rate t) along x; velocities exact. */
 static void place(double *xy, double *v, double t, double V, double c, double rate)
 {
@@ -40,7 +42,7 @@ static void place(double *xy, double *v, double t, double V, double c, double ra
       double X = i * A, Y = j * A, s = 1 + rate * t;
       xy[2 * (i * N + j)] = X * s + V * t;
       xy[2 * (i * N + j) + 1] = Y * (1 + c * X);
-      v[2 * (i * N + j)] = V + rate * X, v[2 * (i * N + j) + 1] = 0;
+      v[2 * (i * N + j)] = no_flow ? 0 : V + rate * X, v[2 * (i * N + j) + 1] = 0;
     }
 }
 
@@ -127,6 +129,19 @@ int main(void)
   tap_close(stretch.indirect_dev[0], 0, 1e-9, "stretch to twice the length: indirect xx = 0");
   tap_close(stretch.indirect_dev[2], 0, 1e-9, "stretch to twice the length: indirect xy = 0");
   tap_ok(fabs(stretch.total_dev[0]) > 0.1, "and the flow's strain rate is not (|total_dev xx| > 0.1 1/h)");
+  lr_kin_fields_free(&stretch);
+  /* the same texture change without a flow: all of it is the rearrangements', and -1/2
+     (M^-1 .)_sym makes it a rate as for T: with M_xx = A^2 (1 + r t)^2 / 2 and M_yy fixed, the
+     deviatoric xx is -1/4 of the slope of M_xx over its mean, -(2 r + r^2) / (4 mean (1 + r t)^2)
+     (the slope of (1 + r t)^2 over frames symmetric about t = 1/2 is 2 r + r^2) */
+  no_flow = 1;
+  stretch = fields(0, 0, 1, xy, v, ptr, nb);
+  no_flow = 0;
+  double s2 = 0;
+  for (int f = 0; f < NF; f++)
+    s2 += pow(1 + f / (NF - 1.0), 2) / NF;
+  tap_close(stretch.indirect_dev[0], -3 / (4 * s2), 1e-9,
+            "texture stretched without a flow: indirect xx = -1/2 (M^-1 dM/dt) dev");
   lr_kin_fields_free(&stretch);
   free(xy), free(v), free(ptr), free(nb);
   return tap_done();

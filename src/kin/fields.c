@@ -152,7 +152,7 @@ static void frame_sums(const lr_kin_frame *fr, const double *pt, const lr_kin_fi
 }
 
 /* Point p's fields from its sums: strain, rearrangement rate, total and indirect rates. */
-static void point_fields(const point_sums *ps, double duration, int p, lr_kin_fields *out)
+static void point_fields(const point_sums *ps, double duration, double m0, int p, lr_kin_fields *out)
 {
   double k = ps->seen ? 1.0 / ps->seen : NAN;
   lr_sym2 ed = lr_sym2_dev(lr_sym2_scale(ps->eps, k));
@@ -162,7 +162,8 @@ static void point_fields(const point_sums *ps, double duration, int p, lr_kin_fi
   lr_sym2 rd = lr_sym2_dev(rate);
   double ev[3] = {ed.xx, ed.yy, ed.xy}, rv[3] = {rd.xx, rd.yy, rd.xy};
   /* indirect: what the affine flow would do to the strain, sym G + G eps + eps G^T, minus what
-     it did, D eps_cell / Dt (time slope plus advection) */
+     it did, D eps_cell / Dt (time slope plus advection); that is the rearrangements' change of
+     the texture over -2 M0, which -1/2 (M^-1 .)_sym turns into a rate as it does T */
   lr_sym2 tot = {NAN, NAN, NAN}, ind = {NAN, NAN, NAN};
   if (ps->seen_g) {
     const double *g = ps->grad, *q = ps->ts;
@@ -175,6 +176,8 @@ static void point_fields(const point_sums *ps, double duration, int p, lr_kin_fi
       lr_sym2 c = lr_sym2_scale(ps->conv, 1.0 / ps->seen_c), af = lr_sym2_scale(ps->affine, 1.0 / ps->seen_c);
       ind = (lr_sym2){ind.xx - c.xx + af.xx, ind.xy - c.xy + af.xy, ind.yy - c.yy + af.yy};
     }
+    if (ps->seen)
+      ind = lr_kin_rearrangement_rate(lr_sym2_scale(ps->M, 1.0 / ps->seen), lr_sym2_scale(ind, -2 * m0));
   }
   lr_sym2 td = lr_sym2_dev(tot), id = lr_sym2_dev(ind);
   double tv[3] = {td.xx, td.yy, td.xy}, iv[3] = {id.xx, id.yy, id.xy};
@@ -231,7 +234,7 @@ int lr_kin_fields_compute(const lr_kin_frame *frames, int nf, double duration, c
   int nel = 0, ni;
   double el = 0, r2i;
   for (int p = 0; p < np; p++) {
-    point_fields(&ps[p], duration, p, out);
+    point_fields(&ps[p], duration, o->m0, p, out);
     if (ps[p].seen_i)
       el += lr_kin_elongation(lr_sym2_scale(ps[p].I, 1.0 / ps[p].seen_i)), nel++;
   }

@@ -2,8 +2,10 @@
    at speed V, has no strain rate, no rearrangement and no change of strain along the cells'
    paths, so the indirect rearrangement rate (total - D eps/Dt) must vanish, although the strain
    at a fixed point changes at V d eps/dx; a lattice at rest with a fixed strain has zero rates;
-   a lattice stretched uniformly has the total strain rate of the stretch; the velocity fit's
-   intercept is the flow's velocity at the point in each. */
+   a lattice stretched uniformly has the total strain rate of the stretch, and no indirect
+   rearrangement rate even when stretched to twice its length; a texture that changes with no
+   flow is all rearrangement, at -1/2 (M^-1 dM/dt); the velocity fit's intercept is the flow's
+   velocity at the point in each. */
 #include "kin/fields.h"
 #include "kin/kinematics.h"
 #include "tap.h"

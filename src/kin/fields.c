@@ -155,9 +155,9 @@ static void frame_sums(const lr_kin_frame *fr, const double *pt, const lr_kin_fi
 static void point_fields(const point_sums *ps, double duration, double m0, int p, lr_kin_fields *out)
 {
   double k = ps->seen ? 1.0 / ps->seen : NAN;
-  lr_sym2 ed = lr_sym2_dev(lr_sym2_scale(ps->eps, k));
+  lr_sym2 ed = lr_sym2_dev(lr_sym2_scale(ps->eps, k)), texture = lr_sym2_scale(ps->M, k);
   lr_sym2 rate = ps->nlink > 0 && duration > 0
-                     ? lr_kin_rearrangement_rate(lr_sym2_scale(ps->M, k), lr_sym2_scale(ps->T, 1 / (duration * ps->nlink)))
+                     ? lr_kin_rearrangement_rate(texture, lr_sym2_scale(ps->T, 1 / (duration * ps->nlink)))
                      : (lr_sym2){NAN, NAN, NAN};
   lr_sym2 rd = lr_sym2_dev(rate);
   double ev[3] = {ed.xx, ed.yy, ed.xy}, rv[3] = {rd.xx, rd.yy, rd.xy};
@@ -177,7 +177,7 @@ static void point_fields(const point_sums *ps, double duration, double m0, int p
       ind = (lr_sym2){ind.xx - c.xx + af.xx, ind.xy - c.xy + af.xy, ind.yy - c.yy + af.yy};
     }
     if (ps->seen)
-      ind = lr_kin_rearrangement_rate(lr_sym2_scale(ps->M, 1.0 / ps->seen), lr_sym2_scale(ind, -2 * m0));
+      ind = lr_kin_rearrangement_rate(texture, lr_sym2_scale(ind, -2 * m0));
   }
   lr_sym2 td = lr_sym2_dev(tot), id = lr_sym2_dev(ind);
   double tv[3] = {td.xx, td.yy, td.xy}, iv[3] = {id.xx, id.yy, id.xy};

@@ -167,7 +167,8 @@ dist_examples_DATA = data/examples/tracked-cells.csv data/examples/tracked-links
 mutantexampledir = $(pkgdatadir)/examples/mutant
 dist_mutantexample_DATA = data/examples/mutant/ShX.ini data/examples/mutant/rings.csv data/examples/mutant/doubles.csv data/examples/mutant/make-example.sh
 paramsdir = $(pkgdatadir)/params
-dist_params_DATA = data/params/default.ini data/params/shiia.ini data/params/shiib.ini
+dist_params_DATA = data/params/default.ini data/params/wt.ini data/params/dry.ini \
+	data/params/shiia.ini data/params/shiib.ini
 calibrationdir = $(pkgdatadir)/calibration
 dist_calibration_DATA = data/calibration/wt.ini
 sweepsdir = $(pkgdatadir)/sweeps

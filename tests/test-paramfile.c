@@ -10,15 +10,19 @@
 #include <string.h>
 #include <unistd.h>
 
-static const char *write_file(const char *text)
+static const char *write_named(const char *name, const char *text)
 {
-  static char path[64];
-  snprintf(path, sizeof path, "/tmp/test-paramfile-%d.ini", (int)getpid());
-  FILE *fp = fopen(path, "w");
+  static char path[4][96];
+  static int turn;
+  char *out = path[turn++ % 4];
+  snprintf(out, sizeof path[0], "/tmp/test-paramfile-%d%s.ini", (int)getpid(), name);
+  FILE *fp = fopen(out, "w");
   fputs(text, fp);
   fclose(fp);
-  return path;
+  return out;
 }
+
+static const char *write_file(const char *text) { return write_named("", text); }
 
 int main(void)
 {
@@ -46,6 +50,38 @@ int main(void)
   tap_ok(lr_paramfile_read("/nonexistent/p.ini", &q, &err) != LR_OK && strstr(err.msg, "/nonexistent/p.ini"),
          "a missing file is named");
   tap_ok(lr_paramfile_set("eta", &q, &err) != LR_OK, "an override without '=' is refused");
+
+  /* base: the named file's keys first, this file's over them, chains relative to each file */
+  char text[256], dir[64];
+  snprintf(dir, sizeof dir, "/tmp/test-paramfile-%d", (int)getpid());
+  write_named("-a", "eta = 2\nk_perimeter_per_h = 7\nv_a_um_per_h = 30\n");
+  snprintf(text, sizeof text, "base = %s-a.ini\n[dissipation]\neta = 3\n", dir + 5);
+  write_named("-b", text); /* a path relative to /tmp, where the files are */
+  snprintf(text, sizeof text, "base = %s-b.ini   # the middle file\nk_perimeter_per_h = 8\n", dir + 5);
+  path = write_named("-c", text);
+  lr_params_default(&q);
+  TAP_OK(lr_paramfile_read(path, &q, &err) == LR_OK);
+  tap_close(q.v_a_um_per_h, 30, 0, "base: a key of the base's base is read (v_a 30)");
+  tap_close(q.eta, 3, 0, "base: the middle file overrides its base (eta 3)");
+  tap_close(q.k_perimeter, 8, 0, "base: the file overrides both bases (K_P 8)");
+  tap_close(q.mu_a_per_h, 0.5, 0, "base: a key in no file keeps its default (mu_a 0.5)");
+  path = write_named("-d", "eta = 1\nbase = nothing.ini\n");
+  tap_ok(lr_paramfile_read(path, &q, &err) != LR_OK && strstr(err.msg, ":2: key 'base'"),
+         "base after another key: FILE:2: key 'base'");
+  snprintf(text, sizeof text, "base = %s-e.ini\n", dir + 5);
+  path = write_named("-e", text);
+  tap_ok(lr_paramfile_read(path, &q, &err) != LR_OK && strstr(err.msg, "nested bases"),
+         "a file that is its own base is refused (a cycle)");
+  write_named("-a", "eta = two\n");
+  snprintf(text, sizeof text, "base = %s-a.ini\n", dir + 5);
+  path = write_named("-f", text);
+  tap_ok(lr_paramfile_read(path, &q, &err) != LR_OK && strstr(err.msg, "-f.ini:1: base: ") &&
+             strstr(err.msg, "-a.ini:1: key 'eta'"),
+         "an error in the base names both files, their lines and the key");
+  for (const char *n = "abcdef"; *n; n++) {
+    snprintf(text, sizeof text, "%s-%c.ini", dir, *n);
+    remove(text);
+  }
 
   /* the round trip: every key of a changed set, written and read back over the defaults */
   p.geometry = LR_GEOM_CONCENTRIC, p.n_rings = 3, p.dt_h = 0.000123456789012345, p.shape_index = 3.7;

@@ -1,6 +1,8 @@
 /* Parameter files: INI parsing through inih, with range checks from the key table. */
 #include "runio/paramfile.h"
 
+#include "io/inivalue.h"
+
 #include <errno.h>
 #include <ini.h>
 #include <math.h>
@@ -42,15 +44,43 @@ static int set_value(const lr_param_key *k, const char *value, lr_params *p, cha
   return LR_OK;
 }
 
+enum { MAX_BASE_DEPTH = 8 };
+
 typedef struct {
   lr_params *p;
+  const char *path;
+  int depth;             /* bases read on the way to this file */
+  int nkeys;             /* keys set so far */
   char first[LR_ERRLEN]; /* the first error, without its line */
 } parse_ctx;
+
+static int read_file(const char *path, lr_params *p, int depth, lr_error *err);
+
+/* base = FILE: that file's keys first (path relative to this file), this file's over them. */
+static int read_base(parse_ctx *c, const char *value)
+{
+  char path[4096], clean[4096];
+  lr_error err = {0};
+  value = lr_ini_clean(value, clean, sizeof clean);
+  if (c->nkeys > 0)
+    return lr_ini_fail(c->first, sizeof c->first, "key 'base': must come before every other key");
+  if (lr_ini_relative(c->path, value, path, sizeof path))
+    return lr_ini_fail(c->first, sizeof c->first, "key 'base': '%s' is empty or too long a path", value);
+  if (c->depth + 1 >= MAX_BASE_DEPTH)
+    return lr_ini_fail(c->first, sizeof c->first, "key 'base': more than %d nested bases (a cycle?)",
+                       MAX_BASE_DEPTH);
+  if (read_file(path, c->p, c->depth + 1, &err))
+    return lr_ini_fail(c->first, sizeof c->first, "base: %s", err.msg);
+  c->nkeys++;
+  return 1;
+}
 
 static int handler(void *user, const char *section, const char *name, const char *value)
 {
   parse_ctx *c = user;
   (void)section;
+  if (strcmp(name, "base") == 0)
+    return read_base(c, value);
   const lr_param_key *k = lr_params_find(name);
   char why[256];
   if (!k) {
@@ -65,16 +95,17 @@ static int handler(void *user, const char *section, const char *name, const char
       snprintf(c->first, sizeof c->first, "key '%s': %s", name, why);
     return 0;
   }
+  c->nkeys++;
   return 1;
 }
 
-int lr_paramfile_read(const char *path, lr_params *p, lr_error *err)
+static int read_file(const char *path, lr_params *p, int depth, lr_error *err)
 {
   FILE *fp = fopen(path, "r");
   if (!fp)
     return lr_error_set(err, LR_EIO, "%s: %s", path, strerror(errno));
   lr_params trial = *p;
-  parse_ctx c = {&trial, ""};
+  parse_ctx c = {&trial, path, depth, 0, ""};
   int line = ini_parse_file(fp, handler, &c);
   fclose(fp);
   if (line != 0)
@@ -87,6 +118,11 @@ int lr_paramfile_read(const char *path, lr_params *p, lr_error *err)
   }
   *p = trial;
   return LR_OK;
+}
+
+int lr_paramfile_read(const char *path, lr_params *p, lr_error *err)
+{
+  return read_file(path, p, 0, err);
 }
 
 int lr_paramfile_set_key(const char *key, const char *value, lr_params *p, lr_error *err)

@@ -8,8 +8,9 @@
 
 #include <stdio.h>
 
-/* Reads path (sections are optional and only group keys) over the current values of *p.
-   Unknown keys, malformed or out-of-range values are errors "FILE:LINE: key 'K': ...". */
+/* Reads path (sections are optional and only group keys) over the current values of *p. A first
+   key "base = FILE" (relative to path) reads FILE first, so path's keys override its. Unknown
+   keys, malformed or out-of-range values are errors "FILE:LINE: key 'K': ...". */
 int lr_paramfile_read(const char *path, lr_params *p, lr_error *err);
 
 /* Applies one "key=value" override; errors are "key 'K': ..." or "'TEXT': not key=value". */

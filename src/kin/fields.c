@@ -53,11 +53,11 @@ static int velocity_fit(const lr_kin_frame *fr, double px, double py, double sig
 
 /* The frame's advection of the kernel-averaged strain, v . grad eps, which the material rate of
    change D eps/Dt = d eps/dt + v . grad eps adds to the rate at the point: grad eps =
-   sum_c grad w_c (e_c - eps) / sum_c w_c with grad w_c = (r_c - p) w_c / sigma^2 (Gaussian). */
-static lr_sym2 advection(lr_sym2 se, lr_sym2 sdx, lr_sym2 sdy, double sw, const double *swd, const double *swv,
+   sum_c grad w_c (e_c - eps) / sum_c w_c with grad w_c = (r_c - p) w_c / sigma^2 (Gaussian); e is
+   the kernel average eps. */
+static lr_sym2 advection(lr_sym2 e, lr_sym2 sdx, lr_sym2 sdy, double sw, const double *swd, const double *swv,
                          double sigma)
 {
-  lr_sym2 e = lr_sym2_scale(se, 1 / sw);
   double s2 = sigma * sigma, vx = swv[0] / sw, vy = swv[1] / sw;
   lr_sym2 gx = lr_sym2_scale(lr_sym2_add(sdx, lr_sym2_scale(e, -swd[0])), 1 / (s2 * sw));
   lr_sym2 gy = lr_sym2_scale(lr_sym2_add(sdy, lr_sym2_scale(e, -swd[1])), 1 / (s2 * sw));
@@ -123,8 +123,8 @@ static void frame_sums(const lr_kin_frame *fr, const double *pt, const lr_kin_fi
     }
   }
   ps->nlink += sl / nf;
+  lr_sym2 ef = sw > 0 ? lr_sym2_scale(se, 1 / sw) : se;
   if (sw > 0) {
-    lr_sym2 ef = lr_sym2_scale(se, 1 / sw);
     ps->eps = lr_sym2_add(ps->eps, ef);
     ps->M = lr_sym2_add(ps->M, lr_sym2_scale(sm, 1 / sw));
     ps->seen++;
@@ -140,8 +140,8 @@ static void frame_sums(const lr_kin_frame *fr, const double *pt, const lr_kin_fi
     ps->vel[0] += v0[0], ps->vel[1] += v0[1];
     ps->seen_g++;
     if (sw > 0) {
-      ps->conv = lr_sym2_add(ps->conv, advection(se, sdx, sdy, sw, swd, swv, o->sigma));
-      ps->affine = lr_sym2_add(ps->affine, affine_change(g, lr_sym2_scale(se, 1 / sw)));
+      ps->conv = lr_sym2_add(ps->conv, advection(ef, sdx, sdy, sw, swd, swv, o->sigma));
+      ps->affine = lr_sym2_add(ps->affine, affine_change(g, ef));
       ps->seen_c++;
     }
   }
@@ -181,8 +181,8 @@ static void point_fields(const point_sums *ps, double duration, double m0, int p
   }
   lr_sym2 td = lr_sym2_dev(tot), id = lr_sym2_dev(ind);
   double tv[3] = {td.xx, td.yy, td.xy}, iv[3] = {id.xx, id.yy, id.xy};
-  for (int k = 0; k < 2; k++)
-    out->velocity[2 * p + k] = ps->seen_g ? ps->vel[k] / ps->seen_g : NAN;
+  for (int d = 0; d < 2; d++)
+    out->velocity[2 * p + d] = ps->seen_g ? ps->vel[d] / ps->seen_g : NAN;
   for (int c = 0; c < 3; c++) {
     out->eps_dev[3 * p + c] = ev[c], out->rate_dev[3 * p + c] = rv[c];
     out->total_dev[3 * p + c] = tv[c], out->indirect_dev[3 * p + c] = iv[c];

@@ -1,8 +1,8 @@
 #!/bin/sh
 # rheo-calibrate: it recovers a known parameter from targets simulated with it (single rings,
 # 3 replicates of 4 h: v_a = 32.9 um/h searched in 20-45); step 1's activity is rheo-fit v1's;
-# a second run retraces the search; a failed evaluation stops it; bad calibration files stop it
-# with FILE:LINE and the key.
+# a second run retraces the search; a limit adds its penalty; a failed evaluation stops it; bad
+# calibration files stop it with FILE:LINE and the key.
 . "${top_srcdir:-.}/tests/lib.sh"
 
 bin=$(cd "$bin" && pwd) top_srcdir=$(cd "$top_srcdir" && pwd)
@@ -30,6 +30,26 @@ check "rheo-sim reads best.ini" "$bin/rheo-sim" c1/best.ini --set t_end_h=0.2 --
 cp c1/history.tsv history-1.tsv
 check "run again: the same search, reusing the runs" "$bin/rheo-calibrate" c.ini -o c1 --jobs 2 --quiet
 check "... the same history, byte for byte" cmp history-1.tsv c1/history.tsv
+# limits: a median past its limit adds 1e4 median / max to the distance; one within adds nothing
+median() { # median FILE COLUMN: over the data rows, by sort (not the library's median)
+  awk -F'\t' -v col="$2" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == col) c = i; next } { print $c }' "$1" |
+    sort -g | awk '{ x[NR] = $1 } END { print NR % 2 ? x[(NR + 1) / 2] : (x[NR / 2] + x[NR / 2 + 1]) / 2 }'
+}
+cal l1.ini "evaluations = 2" "v_a_um_per_h = 20:45" "v_mean = $target
+[limits]
+n_t1 = 1e9
+elongation = 1e-6"
+sed -i 's/^evaluations = 12/evaluations = 2/' l1.ini
+"$bin/rheo-calibrate" l1.ini -o l1 --jobs 2 --quiet 2> l1.err
+el=$(median c1/evals/e000/summary.tsv elongation)
+close "limits: the history gives the median elongation over the first candidate's runs ($el)" \
+  "$(field l1/history.tsv 1 median_elongation)" "$el" 1e-9
+close "... and its median T1 count" "$(field l1/history.tsv 1 median_n_t1)" "$(median c1/evals/e000/summary.tsv n_t1)" 1e-9
+want=$(awk -v d="$(field c1/history.tsv 1 distance)" -v m="$el" 'BEGIN { printf "%.12g", d + 1e4 * m / 1e-6 }')
+close "... past elongation <= 1e-6, its distance is the limitless one + 1e4 median / 1e-6 ($want); n_t1 <= 1e9 adds nothing" \
+  "$(field l1/history.tsv 1 distance)" "$want" 1e-9
+check "... best.ini says the best is past that limit" grep -q "^# limit elongation <= 1e-06: median .*(past it" l1/best.ini
+check "... and a warning says no candidate kept it" grep -q "warning: no candidate kept elongation <= 1e-06" l1.err
 # step 1: the single-ring fit gives the activity of every candidate
 cp "$top_srcdir/data/examples/mutant/rings.csv" rings.csv
 cal s1.ini "single_ring = rings.csv" "shape_index = 3.7:4.0" "v_mean = $target"
@@ -59,6 +79,14 @@ cal b6.ini "replicate = 3"
 bad "an unknown [calibration] key" "b6.ini:7: key 'replicate': unknown key in \[calibration\]" b6.ini
 cal b7.ini "single_ring = gone.csv"
 bad "a missing single-ring table" "gone.csv" b7.ini
+cal b9.ini "" "" "v_mean = $target
+[limits]
+t1_count = 100"
+bad "an unknown limit" "b9.ini:13: key 't1_count': not a limit" b9.ini
+cal b10.ini "" "" "v_mean = $target
+[limits]
+n_t1 = 0"
+bad "a limit that is not > 0" "b10.ini:13: key 'n_t1': '0' is not a number > 0" b10.ini
 printf '[calibration]\nreplicates = 3\n[parameters]\neta = 0:1\n' > b8.ini
 bad "no targets" "needs at least one \[parameters\] key and one \[targets\] key" b8.ini
 check "nothing was simulated for a bad file" test ! -e badout/evals

@@ -2,6 +2,7 @@
 #include "calib/calibfile.h"
 
 #include "io/inivalue.h"
+#include "kin/analysis.h"
 #include "model/params.h"
 #include "runio/paramfile.h"
 
@@ -140,6 +141,28 @@ static int target_key(parse_ctx *p, const char *name, const char *value)
   return 1;
 }
 
+/* COLUMN = MAX: a numeric summary column of rheo-kin or dt_lambda. */
+static int limit_key(parse_ctx *p, const char *name, const char *value)
+{
+  lr_calibration *c = p->c;
+  double x;
+  int known = !strcmp(name, "dt_lambda");
+  for (int k = 1; k < LR_ANALYSIS_NSUMMARY && !known; k++) /* 0 is the mode, not a number */
+    known = !strcmp(name, lr_analysis_summary_names[k]);
+  if (!known)
+    return fail(p, "key '%s': not a limit (a numeric summary column such as n_t1, or dt_lambda)", name);
+  if (numbers(value, ',', &x, 1) != 1 || !(x > 0))
+    return fail(p, "key '%s': '%s' is not a number > 0", name, value);
+  for (int j = 0; j < c->nlimits; j++)
+    if (!strcmp(c->limit[j].column, name))
+      return fail(p, "key '%s': given twice", name);
+  if (c->nlimits == LR_CALIB_MAXLIMITS)
+    return fail(p, "key '%s': more than %d limits", name, LR_CALIB_MAXLIMITS);
+  snprintf(c->limit[c->nlimits].column, sizeof c->limit[0].column, "%s", name);
+  c->limit[c->nlimits++].max = x;
+  return 1;
+}
+
 static int handler(void *user, const char *section, const char *name, const char *raw)
 {
   parse_ctx *p = user;
@@ -151,7 +174,9 @@ static int handler(void *user, const char *section, const char *name, const char
     return parameter_key(p, name, v);
   if (!strcmp(section, "targets"))
     return target_key(p, name, v);
-  return fail(p, "section [%s]: unknown section (calibration, parameters, targets)", section);
+  if (!strcmp(section, "limits"))
+    return limit_key(p, name, v);
+  return fail(p, "section [%s]: unknown section (calibration, parameters, targets, limits)", section);
 }
 
 int lr_calibration_read(const char *path, lr_calibration *c, lr_error *err)

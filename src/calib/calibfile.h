@@ -1,6 +1,6 @@
 /* Calibration files of rheo-calibrate: the single-ring table of step 1 and the simulation
-   settings ([calibration]), the parameters to search with their bounds ([parameters]) and the
-   double-ring targets with their sd and n ([targets]). The format is in rheo-calibrate(1). */
+   settings ([calibration]), the parameters to search with their bounds ([parameters]), the
+   double-ring targets with their sd and n ([targets]) and the runs' health limits ([limits]). The format is in rheo-calibrate(1). */
 #ifndef LR_CALIBFILE_H
 #define LR_CALIBFILE_H
 
@@ -8,6 +8,7 @@
 
 #define LR_CALIB_MAXPARAMS 8
 #define LR_CALIB_MAXTARGETS 16
+#define LR_CALIB_MAXLIMITS 8
 
 /* A target quantity: an ensemble statistic of the simulated double rings. */
 typedef enum {
@@ -28,6 +29,13 @@ typedef struct {
   double low, high, start;
 } lr_calib_param;
 
+/* A health limit: the median over an ensemble's runs of a summary column (or dt_lambda) above
+   max makes the candidate infeasible. */
+typedef struct {
+  char column[32];
+  double max;
+} lr_calib_limit;
+
 typedef struct {
   char path[4096];
   char single_ring[4096]; /* "" when not given: v_a and mu_a stay the base set's */
@@ -36,9 +44,10 @@ typedef struct {
   double t_end_h;         /* default 48 */
   unsigned long seed;     /* the same seeds for every candidate (common random numbers); 1 */
   int evaluations;        /* the search's budget of ensembles (default 30) */
-  int nparams, ntargets;
+  int nparams, ntargets, nlimits;
   lr_calib_param param[LR_CALIB_MAXPARAMS];
   lr_target target[LR_CALIB_MAXTARGETS];
+  lr_calib_limit limit[LR_CALIB_MAXLIMITS];
 } lr_calibration;
 
 /* Reads and checks path; errors "FILE:LINE: key 'K': ...". */

@@ -17,6 +17,10 @@
 
 enum { MISSING_Z2 = 100 }; /* a target the ensemble lacks (no SDR run, ...) counts as z = 10 */
 
+/* Past a limit the distance grows by this times median / max, more than any z^2 sum of a
+   feasible candidate the search meets, so a feasible one always ranks first. */
+static const double LIMIT_PENALTY = 1e4;
+
 int lr_calibrate_prepare(const char *path, const char *dir, int jobs, const char *version, int quiet,
                          lr_calibrator *k, lr_error *err)
 {
@@ -121,7 +125,27 @@ static void score(const lr_target *t, const lr_sweep_result *res, int n, lr_targ
   free(x);
 }
 
-int lr_calibrate_evaluate(lr_calibrator *k, const double *x, double *distance, lr_target_result *res, lr_error *err)
+/* The median over the finished runs of limit l's column (NaN when none has it). */
+static double limit_median(const lr_calib_limit *l, const lr_sweep_result *res, int n)
+{
+  int col = 0;
+  while (col < LR_ANALYSIS_NSUMMARY && strcmp(lr_analysis_summary_names[col], l->column))
+    col++;
+  double *x = malloc(((size_t)n + 1) * sizeof *x), med = NAN;
+  size_t m = 0;
+  for (int r = 0; r < n && x; r++) {
+    double v = !res[r].ok ? NAN : col < LR_ANALYSIS_NSUMMARY ? res[r].summary[col] : res[r].dt_lambda;
+    if (isfinite(v))
+      x[m++] = v;
+  }
+  if (m)
+    med = lr_describe_median_inplace(x, m);
+  free(x);
+  return med;
+}
+
+int lr_calibrate_evaluate(lr_calibrator *k, const double *x, double *distance, lr_target_result *res,
+                          double *medians, lr_error *err)
 {
   char path[4300], out[4300];
   int e = k->nevals++;
@@ -141,6 +165,11 @@ int lr_calibrate_evaluate(lr_calibrator *k, const double *x, double *distance, l
       score(&k->cal.target[t], r, n, &res[t]);
       *distance += isfinite(res[t].z) ? res[t].z * res[t].z : MISSING_Z2;
     }
+    for (int l = 0; l < k->cal.nlimits; l++) {
+      medians[l] = limit_median(&k->cal.limit[l], r, n);
+      if (medians[l] > k->cal.limit[l].max)
+        *distance += LIMIT_PENALTY * medians[l] / fmax(k->cal.limit[l].max, 1e-300);
+    }
   }
   free(r), free(sw);
   return st;
@@ -150,12 +179,12 @@ int lr_calibrate_evaluate(lr_calibrator *k, const double *x, double *distance, l
 static double objective(unsigned n, const double *u, double *grad, void *data)
 {
   lr_calibrator *k = data;
-  double x[LR_CALIB_MAXPARAMS], d = INFINITY;
+  double x[LR_CALIB_MAXPARAMS], d = INFINITY, med[LR_CALIB_MAXLIMITS];
   lr_target_result res[LR_CALIB_MAXTARGETS];
   (void)grad;
   for (unsigned j = 0; j < n; j++)
     x[j] = k->cal.param[j].low + u[j] * (k->cal.param[j].high - k->cal.param[j].low);
-  if (k->error.msg[0] || lr_calibrate_evaluate(k, x, &d, res, &k->error)) {
+  if (k->error.msg[0] || lr_calibrate_evaluate(k, x, &d, res, med, &k->error)) {
     if (!k->error.msg[0])
       snprintf(k->error.msg, sizeof k->error.msg, "an evaluation failed");
     nlopt_force_stop(k->search);
@@ -165,19 +194,25 @@ static double objective(unsigned n, const double *u, double *grad, void *data)
     k->best_distance = d;
     memcpy(k->best, x, n * sizeof *x);
     memcpy(k->best_result, res, (size_t)k->cal.ntargets * sizeof *res);
+    memcpy(k->best_median, med, (size_t)k->cal.nlimits * sizeof *med);
   }
+  const lr_calib_limit *past = NULL;
+  for (int l = 0; l < k->cal.nlimits && !past; l++)
+    past = med[l] > k->cal.limit[l].max ? &k->cal.limit[l] : NULL;
   if (k->history) {
     fprintf(k->history, "%d", k->nevals - 1);
     lr_fprint_fields(k->history, x, (int)n);
     lr_fprint_fields(k->history, &d, 1);
     for (int t = 0; t < k->cal.ntargets; t++)
       lr_fprint_fields(k->history, &res[t].mean, 1);
+    lr_fprint_fields(k->history, med, k->cal.nlimits);
     fputc('\n', k->history);
     fflush(k->history);
   }
   if (!k->quiet)
-    fprintf(stderr, "rheo-calibrate: evaluation %d of at most %d: distance %.4g (best %.4g)\n", k->nevals,
-            k->cal.evaluations, d, k->best_distance);
+    fprintf(stderr, "rheo-calibrate: evaluation %d of at most %d: distance %.4g (best %.4g)%s%s%s\n", k->nevals,
+            k->cal.evaluations, d, k->best_distance, past ? ", past the limit on " : "", past ? past->column : "",
+            past ? " (median over its runs)" : "");
   return d;
 }
 
@@ -196,6 +231,8 @@ int lr_calibrate_search(lr_calibrator *k, lr_error *err)
   fputs("\tdistance", k->history);
   for (int t = 0; t < k->cal.ntargets; t++)
     fprintf(k->history, "\tsim_%s", k->cal.target[t].name);
+  for (int l = 0; l < k->cal.nlimits; l++)
+    fprintf(k->history, "\tmedian_%s", k->cal.limit[l].column);
   fputc('\n', k->history);
   double u[LR_CALIB_MAXPARAMS], lo[LR_CALIB_MAXPARAMS], hi[LR_CALIB_MAXPARAMS], step[LR_CALIB_MAXPARAMS], f;
   for (int j = 0; j < n; j++) {
@@ -243,6 +280,9 @@ int lr_calibrate_report(lr_calibrator *k, lr_error *err)
     return LR_EIO;
   fprintf(a.fp, "# rheo-calibrate %s: the best of %d evaluations (distance %.4g over %d targets)\n", k->cal.path,
           k->nsearch, k->best_distance, k->cal.ntargets);
+  for (int l = 0; l < k->cal.nlimits; l++)
+    fprintf(a.fp, "# limit %s <= %g: median %.6g over its runs (%s)\n", k->cal.limit[l].column, k->cal.limit[l].max,
+            k->best_median[l], k->best_median[l] > k->cal.limit[l].max ? "past it: no candidate kept every limit" : "kept");
   lr_paramfile_write(a.fp, &best);
   if (lr_atomic_commit(&a, err))
     return LR_EIO;
@@ -271,13 +311,13 @@ int lr_calibrate_report(lr_calibrator *k, lr_error *err)
   for (int j = 0; j < k->cal.nparams && !st; j++)
     for (int s = -1; s <= 1 && !st; s += 2) {
       const lr_calib_param *q = &k->cal.param[j];
-      double x[LR_CALIB_MAXPARAMS], d;
+      double x[LR_CALIB_MAXPARAMS], d, med[LR_CALIB_MAXLIMITS];
       lr_target_result res[LR_CALIB_MAXTARGETS];
       memcpy(x, k->best, sizeof x);
       x[j] = fmin(q->high, fmax(q->low, x[j] + s * 0.1 * (q->high - q->low)));
       if (x[j] == k->best[j])
         continue;
-      if ((st = lr_calibrate_evaluate(k, x, &d, res, err)))
+      if ((st = lr_calibrate_evaluate(k, x, &d, res, med, err)))
         break;
       fprintf(a.fp, "%s", q->key);
       lr_fprint_fields(a.fp, (double[3]){x[j], d, d - base_d}, 3);

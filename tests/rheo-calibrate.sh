@@ -25,7 +25,12 @@ check "targets.tsv: the best ensemble is consistent with the target" \
 check "history.tsv: one row per search evaluation, at most the budget of 12" \
   sh -c "n=\$(tail -n +2 c1/history.tsv | wc -l); [ \$n -ge 3 ] && [ \$n -le 12 ]"
 check "neighbours.tsv: best +- 10% of the range, both further from the targets" \
-  awk -F'\t' 'NR > 1 { n++; if (!($4 > 0)) bad = 1 } END { exit bad || n != 2 }' c1/neighbours.tsv
+  awk -F'\t' 'NR > 1 && $1 != "seed" { n++; if (!($4 > 0)) bad = 1 } END { exit bad || n != 2 }' c1/neighbours.tsv
+check "neighbours.tsv: a last row, the best at the next seeds (4, after 3 replicates from 1)" \
+  awk -F'\t' 'END { exit !($1 == "seed" && $2 == 4 && $3 >= 0) }' c1/neighbours.tsv
+last=$(ls c1/evals/*.ini | tail -n 1)
+check "... simulated with the best's v_a from seed 4" sh -c "grep -q '^seed = 4\$' $last &&
+  grep -q '^v_a_um_per_h = $(awk '$1 == "v_a_um_per_h" { print substr($3, 1, 8) }' c1/best.ini)' $last"
 check "rheo-sim reads best.ini" "$bin/rheo-sim" c1/best.ini --set t_end_h=0.2 --quiet -o b.h5
 cp c1/history.tsv history-1.tsv
 check "run again: the same search, reusing the runs" "$bin/rheo-calibrate" c.ini -o c1 --jobs 2 --quiet

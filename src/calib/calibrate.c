@@ -60,7 +60,7 @@ void lr_calibrate_free(lr_calibrator *k)
 
 /* The candidate's sweep file: the base set with every key that differs from the defaults, step
    1's activity, t_end_h and the candidate's values, all under [set]. */
-static int write_sweep(const lr_calibrator *k, const double *x, const char *path, lr_error *err)
+static int write_sweep(const lr_calibrator *k, const double *x, unsigned long seed, const char *path, lr_error *err)
 {
   lr_atomic a;
   if (lr_atomic_open(&a, path, err))
@@ -71,7 +71,7 @@ static int write_sweep(const lr_calibrator *k, const double *x, const char *path
     fprintf(a.fp, "base = %s\n", abs ? abs : k->cal.base);
     free(abs);
   }
-  fprintf(a.fp, "replicates = %d\nseed = %lu\n[set]\nt_end_h = %.17g\n", k->cal.replicates, k->cal.seed, k->cal.t_end_h);
+  fprintf(a.fp, "replicates = %d\nseed = %lu\n[set]\nt_end_h = %.17g\n", k->cal.replicates, seed, k->cal.t_end_h);
   if (k->fitted)
     fprintf(a.fp, "v_a_um_per_h = %.17g\nmu_a_per_h = %.17g\n", k->base.v_a_um_per_h, k->base.mu_a_per_h);
   for (int j = 0; j < k->cal.nparams; j++)
@@ -144,8 +144,8 @@ static double limit_median(const lr_calib_limit *l, const lr_sweep_result *res, 
   return med;
 }
 
-int lr_calibrate_evaluate(lr_calibrator *k, const double *x, double *distance, lr_target_result *res,
-                          double *medians, lr_error *err)
+int lr_calibrate_evaluate(lr_calibrator *k, const double *x, unsigned long seed, double *distance,
+                          lr_target_result *res, double *medians, lr_error *err)
 {
   char path[4300], out[4300];
   int e = k->nevals++;
@@ -154,7 +154,7 @@ int lr_calibrate_evaluate(lr_calibrator *k, const double *x, double *distance, l
   lr_sweep *sw = malloc(sizeof *sw);
   if (!sw)
     return lr_error_set(err, LR_ENOMEM, "out of memory");
-  int st = lr_mkdir_p(out, err) || write_sweep(k, x, path, err) ? LR_EIO : lr_sweep_read(path, sw, err);
+  int st = lr_mkdir_p(out, err) || write_sweep(k, x, seed, path, err) ? LR_EIO : lr_sweep_read(path, sw, err);
   int n = st ? 0 : lr_sweep_nruns(sw), failed;
   lr_sweep_result *r = st ? NULL : calloc((size_t)n, sizeof *r);
   if (!st && !r)
@@ -184,7 +184,7 @@ static double objective(unsigned n, const double *u, double *grad, void *data)
   (void)grad;
   for (unsigned j = 0; j < n; j++)
     x[j] = k->cal.param[j].low + u[j] * (k->cal.param[j].high - k->cal.param[j].low);
-  if (k->error.msg[0] || lr_calibrate_evaluate(k, x, &d, res, med, &k->error)) {
+  if (k->error.msg[0] || lr_calibrate_evaluate(k, x, k->cal.seed, &d, res, med, &k->error)) {
     if (!k->error.msg[0])
       snprintf(k->error.msg, sizeof k->error.msg, "an evaluation failed");
     nlopt_force_stop(k->search);
@@ -317,12 +317,22 @@ int lr_calibrate_report(lr_calibrator *k, lr_error *err)
       x[j] = fmin(q->high, fmax(q->low, x[j] + s * 0.1 * (q->high - q->low)));
       if (x[j] == k->best[j])
         continue;
-      if ((st = lr_calibrate_evaluate(k, x, &d, res, med, err)))
+      if ((st = lr_calibrate_evaluate(k, x, k->cal.seed, &d, res, med, err)))
         break;
       fprintf(a.fp, "%s", q->key);
       lr_fprint_fields(a.fp, (double[3]){x[j], d, d - base_d}, 3);
       fputc('\n', a.fp);
     }
+  /* the best again on the next block of seeds: how far the distance moves by chance alone */
+  if (!st) {
+    double d, med[LR_CALIB_MAXLIMITS], first = (double)(k->cal.seed + (unsigned long)k->cal.replicates);
+    lr_target_result res[LR_CALIB_MAXTARGETS];
+    if (!(st = lr_calibrate_evaluate(k, k->best, k->cal.seed + (unsigned long)k->cal.replicates, &d, res, med, err))) {
+      fputs("seed", a.fp);
+      lr_fprint_fields(a.fp, (double[3]){first, d, d - base_d}, 3);
+      fputc('\n', a.fp);
+    }
+  }
   if (st) {
     lr_atomic_abort(&a);
     return st;

@@ -46,18 +46,19 @@ typedef struct {
 int lr_calibrate_prepare(const char *path, const char *dir, int jobs, const char *version, int quiet,
                          lr_calibrator *k, lr_error *err);
 
-/* One candidate (values of the searched keys): its ensemble in DIR/evals/eNNN (a sweep file
-   beside it) and its distance to the targets, plus a penalty for each limit whose median over
+/* One candidate (values of the searched keys) with seeds from seed on: its ensemble in
+   DIR/evals/eNNN (a sweep file beside it) and its distance to the targets, plus a penalty for each limit whose median over
    the runs is past it (medians has room for every limit); res has room for every target. */
-int lr_calibrate_evaluate(lr_calibrator *k, const double *x, double *distance, lr_target_result *res,
-                          double *medians, lr_error *err);
+int lr_calibrate_evaluate(lr_calibrator *k, const double *x, unsigned long seed, double *distance,
+                          lr_target_result *res, double *medians, lr_error *err);
 
 /* Step 2: the search within the file's evaluation budget; the best in k->best. */
 int lr_calibrate_search(lr_calibrator *k, lr_error *err);
 
 /* Writes DIR/best.ini (every key of the best set), DIR/targets.tsv (target against the best
    ensemble: z, p and a verdict) and DIR/neighbours.tsv (the distance at best +- 10% of each
-   range: how sharply the targets pin each parameter). */
+   range, how sharply the targets pin each parameter, and at the best with the next block of
+   seeds, how far chance alone moves it). */
 int lr_calibrate_report(lr_calibrator *k, lr_error *err);
 
 void lr_calibrate_free(lr_calibrator *k);

@@ -1,6 +1,7 @@
 /* Calibration files of rheo-calibrate: the single-ring table of step 1 and the simulation
    settings ([calibration]), the parameters to search with their bounds ([parameters]), the
-   double-ring targets with their sd and n ([targets]) and the runs' health limits ([limits]). The format is in rheo-calibrate(1). */
+   double-ring targets with their sd and n ([targets]) and the runs' health limits ([limits]).
+   The format is in rheo-calibrate(1). */
 #ifndef LR_CALIBFILE_H
 #define LR_CALIBFILE_H
 

@@ -168,7 +168,7 @@ int lr_calibrate_evaluate(lr_calibrator *k, const double *x, unsigned long seed,
     for (int l = 0; l < k->cal.nlimits; l++) {
       medians[l] = limit_median(&k->cal.limit[l], r, n);
       if (medians[l] > k->cal.limit[l].max)
-        *distance += LIMIT_PENALTY * medians[l] / fmax(k->cal.limit[l].max, 1e-300);
+        *distance += LIMIT_PENALTY * medians[l] / k->cal.limit[l].max; /* max > 0 (calibfile) */
     }
   }
   free(r), free(sw);
@@ -325,11 +325,12 @@ int lr_calibrate_report(lr_calibrator *k, lr_error *err)
     }
   /* the best again on the next block of seeds: how far the distance moves by chance alone */
   if (!st) {
-    double d, med[LR_CALIB_MAXLIMITS], first = (double)(k->cal.seed + (unsigned long)k->cal.replicates);
+    unsigned long next = k->cal.seed + (unsigned long)k->cal.replicates;
+    double d, med[LR_CALIB_MAXLIMITS];
     lr_target_result res[LR_CALIB_MAXTARGETS];
-    if (!(st = lr_calibrate_evaluate(k, k->best, k->cal.seed + (unsigned long)k->cal.replicates, &d, res, med, err))) {
+    if (!(st = lr_calibrate_evaluate(k, k->best, next, &d, res, med, err))) {
       fputs("seed", a.fp);
-      lr_fprint_fields(a.fp, (double[3]){first, d, d - base_d}, 3);
+      lr_fprint_fields(a.fp, (double[3]){(double)next, d, d - base_d}, 3);
       fputc('\n', a.fp);
     }
   }

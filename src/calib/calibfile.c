@@ -146,10 +146,7 @@ static int limit_key(parse_ctx *p, const char *name, const char *value)
 {
   lr_calibration *c = p->c;
   double x;
-  int known = !strcmp(name, "dt_lambda");
-  for (int k = 1; k < LR_ANALYSIS_NSUMMARY && !known; k++) /* 0 is the mode, not a number */
-    known = !strcmp(name, lr_analysis_summary_names[k]);
-  if (!known)
+  if (strcmp(name, "dt_lambda") && lr_analysis_summary_column(name) <= 0) /* 0 is the mode, not a number */
     return fail(p, "key '%s': not a limit (a numeric summary column such as n_t1, or dt_lambda)", name);
   if (numbers(value, ',', &x, 1) != 1 || !(x > 0))
     return fail(p, "key '%s': '%s' is not a number > 0", name, value);

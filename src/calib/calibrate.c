@@ -84,9 +84,7 @@ static int stable(const char *mode) { return strcmp(mode, "oscillating") && strc
 /* The ensemble's statistic of target t, against it. */
 static void score(const lr_target *t, const lr_sweep_result *res, int n, lr_target_result *out)
 {
-  int col = 0;
-  while (col < LR_ANALYSIS_NSUMMARY && strcmp(lr_analysis_summary_names[col], t->column))
-    col++;
+  int col = lr_analysis_summary_column(t->column);
   double *x = malloc(((size_t)n + 1) * sizeof *x);
   size_t m = 0, odr = 0;
   for (int r = 0; r < n && x; r++) {
@@ -95,7 +93,7 @@ static void score(const lr_target *t, const lr_sweep_result *res, int n, lr_targ
     if (t->kind == LR_TARGET_SHARE) {
       if (!strcmp(res[r].mode, "ODR") || !strcmp(res[r].mode, "SDR"))
         m++, odr += !strcmp(res[r].mode, "ODR");
-    } else if ((!t->mode[0] || !strcmp(res[r].mode, t->mode)) && col < LR_ANALYSIS_NSUMMARY &&
+    } else if ((!t->mode[0] || !strcmp(res[r].mode, t->mode)) && col >= 0 &&
                isfinite(res[r].summary[col]))
       x[m++] = res[r].summary[col];
   }
@@ -128,13 +126,11 @@ static void score(const lr_target *t, const lr_sweep_result *res, int n, lr_targ
 /* The median over the finished runs of limit l's column (NaN when none has it). */
 static double limit_median(const lr_calib_limit *l, const lr_sweep_result *res, int n)
 {
-  int col = 0;
-  while (col < LR_ANALYSIS_NSUMMARY && strcmp(lr_analysis_summary_names[col], l->column))
-    col++;
+  int col = lr_analysis_summary_column(l->column); /* -1: dt_lambda */
   double *x = malloc(((size_t)n + 1) * sizeof *x), med = NAN;
   size_t m = 0;
   for (int r = 0; r < n && x; r++) {
-    double v = !res[r].ok ? NAN : col < LR_ANALYSIS_NSUMMARY ? res[r].summary[col] : res[r].dt_lambda;
+    double v = !res[r].ok ? NAN : col >= 0 ? res[r].summary[col] : res[r].dt_lambda;
     if (isfinite(v))
       x[m++] = v;
   }

@@ -47,8 +47,9 @@ int lr_calibrate_prepare(const char *path, const char *dir, int jobs, const char
                          lr_calibrator *k, lr_error *err);
 
 /* One candidate (values of the searched keys) with seeds from seed on: its ensemble in
-   DIR/evals/eNNN (a sweep file beside it) and its distance to the targets, plus a penalty for each limit whose median over
-   the runs is past it (medians has room for every limit); res has room for every target. */
+   DIR/evals/eNNN (a sweep file beside it) and its distance to the targets, plus a penalty for
+   each limit whose median over the runs is past it (medians has room for every limit); res has
+   room for every target. */
 int lr_calibrate_evaluate(lr_calibrator *k, const double *x, unsigned long seed, double *distance,
                           lr_target_result *res, double *medians, lr_error *err);
 

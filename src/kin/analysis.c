@@ -232,6 +232,14 @@ const char *const lr_analysis_summary_names[LR_ANALYSIS_NSUMMARY] = {
     "mode", "omega1", "omega2", "v1", "v2", "v_mean", "tau_min", "tau_r2", "n_points", "elongation",
     "n_t1", "from_h", "to_h", "tau_indirect_min"};
 
+int lr_analysis_summary_column(const char *name)
+{
+  for (int k = 0; k < LR_ANALYSIS_NSUMMARY; k++)
+    if (!strcmp(lr_analysis_summary_names[k], name))
+      return k;
+  return -1;
+}
+
 void lr_analysis_summary(const lr_analysis *a, double *v)
 {
   double row[LR_ANALYSIS_NSUMMARY] = {a->has_mode ? (double)a->mode : NAN, a->omega[0], a->omega[1], a->v[0],

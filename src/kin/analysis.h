@@ -55,6 +55,9 @@ void lr_analysis_free(lr_analysis *a);
 #define LR_ANALYSIS_NSUMMARY 14
 extern const char *const lr_analysis_summary_names[LR_ANALYSIS_NSUMMARY];
 
+/* The index of the summary column called name; -1 when there is none. */
+int lr_analysis_summary_column(const char *name);
+
 /* The summary as numbers (mode: 0 ODR, 1 SDR, 2 unstable, 3 oscillating, NaN without a mode). */
 void lr_analysis_summary(const lr_analysis *a, double *values);
 

@@ -145,15 +145,6 @@ int lr_pipeline_write_inputs(const lr_pipeline *pl, const char *dir, lr_error *e
   return LR_OK;
 }
 
-/* Column k of lr_analysis_summary by name. */
-static int summary_column(const char *name)
-{
-  for (int k = 0; k < LR_ANALYSIS_NSUMMARY; k++)
-    if (!strcmp(lr_analysis_summary_names[k], name))
-      return k;
-  return -1;
-}
-
 static int stable(const char *mode) { return !strcmp(mode, "ODR") || !strcmp(mode, "SDR"); }
 
 /* Quantity q of the stable runs of res into x; the count. */
@@ -191,7 +182,7 @@ int lr_pipeline_compare(const lr_pipeline *pl, const lr_sweep_result *mutant, in
   int nrows = 0;
   size_t k1, n1, k2, n2;
   for (int q = 0; q < 4; q++) {
-    int col = summary_column(sim_q[q]);
+    int col = lr_analysis_summary_column(sim_q[q]);
     size_t na = stable_values(mutant, nmutant, col, x), nb = stable_values(base, nbase, col, y);
     lr_comparison_samples(&rows[nrows++], label[q], ga, x, na, gb, y, nb);
   }
@@ -204,7 +195,7 @@ int lr_pipeline_compare(const lr_pipeline *pl, const lr_sweep_result *mutant, in
     for (int q = 0; q < 4; q++) {
       if (!meas[q])
         continue;
-      size_t na = stable_values(mutant, nmutant, summary_column(sim_q[q]), x), nb = 0;
+      size_t na = stable_values(mutant, nmutant, lr_analysis_summary_column(sim_q[q]), x), nb = 0;
       for (size_t i = 0; i < mr->n; i++)
         if (stable(mr->mode[i]))
           y[nb++] = meas[q][i];

@@ -1,7 +1,7 @@
 #!/bin/sh
 # rheo-calibrate: it recovers a known parameter from targets simulated with it (single rings,
 # 3 replicates of 4 h: v_a = 32.9 um/h searched in 20-45); step 1's activity is rheo-fit v1's;
-# a second run retraces the search; a limit adds its penalty; a failed evaluation stops it; bad
+# a second run retraces the search; a limit adds its penalty, the failed runs' share too; a failed evaluation stops it; bad
 # calibration files stop it with FILE:LINE and the key.
 . "${top_srcdir:-.}/tests/lib.sh"
 
@@ -55,6 +55,17 @@ close "... past elongation <= 1e-6, its distance is the limitless one + 1e4 medi
   "$(field l1/history.tsv 1 distance)" "$want" 1e-9
 check "... best.ini says the best is past that limit" grep -q "^# limit elongation <= 1e-06: median .*(past it" l1/best.ini
 check "... and a warning says no candidate kept it" grep -q "warning: no candidate kept elongation <= 1e-06" l1.err
+# the failed-runs limit: a candidate whose every run fails (r_in_um past the base's r_out_um,
+# 100) has share 1 of failed runs, so 1e4 * 1 / 0.5 plus 100 for its missing target
+cal f1.ini "evaluations = 1" "r_in_um = 95:120:110" "v_mean = $target
+[limits]
+failed = 0.5"
+sed -i 's/^evaluations = 12/evaluations = 1/' f1.ini
+"$bin/rheo-calibrate" f1.ini -o f1 --jobs 2 --quiet 2> f1.err
+check "failed limit: history.tsv's share_failed is 1 when every run fails" test "$(field f1/history.tsv 1 share_failed)" = 1
+close "... and the distance is 100 (the missing target) + 1e4 * 1 / 0.5" "$(field f1/history.tsv 1 distance)" 20100 1e-12
+check "... best.ini says so" grep -q "^# limit failed <= 0.5: share 1 over its runs (past it" f1/best.ini
+check "... and the warning names the share" grep -q "warning: no candidate kept failed <= 0.5 (the best's share is 1)" f1.err
 # step 1: the single-ring fit gives the activity of every candidate
 cp "$top_srcdir/data/examples/mutant/rings.csv" rings.csv
 cal s1.ini "single_ring = rings.csv" "shape_index = 3.7:4.0" "v_mean = $target"

@@ -141,13 +141,14 @@ static int target_key(parse_ctx *p, const char *name, const char *value)
   return 1;
 }
 
-/* COLUMN = MAX: a numeric summary column of rheo-kin or dt_lambda. */
+/* COLUMN = MAX: a numeric summary column of rheo-kin, dt_lambda or failed (a share). */
 static int limit_key(parse_ctx *p, const char *name, const char *value)
 {
   lr_calibration *c = p->c;
   double x;
-  if (strcmp(name, "dt_lambda") && lr_analysis_summary_column(name) <= 0) /* 0 is the mode, not a number */
-    return fail(p, "key '%s': not a limit (a numeric summary column such as n_t1, or dt_lambda)", name);
+  int share = !strcmp(name, "failed");
+  if (!share && strcmp(name, "dt_lambda") && lr_analysis_summary_column(name) <= 0) /* 0 is the mode */
+    return fail(p, "key '%s': not a limit (a numeric summary column such as n_t1, dt_lambda or failed)", name);
   if (numbers(value, ',', &x, 1) != 1 || !(x > 0))
     return fail(p, "key '%s': '%s' is not a number > 0", name, value);
   for (int j = 0; j < c->nlimits; j++)
@@ -156,6 +157,7 @@ static int limit_key(parse_ctx *p, const char *name, const char *value)
   if (c->nlimits == LR_CALIB_MAXLIMITS)
     return fail(p, "key '%s': more than %d limits", name, LR_CALIB_MAXLIMITS);
   snprintf(c->limit[c->nlimits].column, sizeof c->limit[0].column, "%s", name);
+  c->limit[c->nlimits].share = share;
   c->limit[c->nlimits++].max = x;
   return 1;
 }

@@ -30,11 +30,13 @@ typedef struct {
   double low, high, start;
 } lr_calib_param;
 
-/* A health limit: the median over an ensemble's runs of a summary column (or dt_lambda) above
-   max makes the candidate infeasible. */
+/* A health limit: the median over an ensemble's runs of a summary column (or dt_lambda), or
+   with column "failed" the share of its runs that did not finish, above max makes the
+   candidate infeasible. */
 typedef struct {
   char column[32];
   double max;
+  int share; /* 1: "failed", a share of the runs, not a median */
 } lr_calib_limit;
 
 typedef struct {

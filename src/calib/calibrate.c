@@ -17,7 +17,7 @@
 
 enum { MISSING_Z2 = 100 }; /* a target the ensemble lacks (no SDR run, ...) counts as z = 10 */
 
-/* Past a limit the distance grows by this times median / max, more than any z^2 sum of a
+/* Past a limit the distance grows by this times value / max, more than any z^2 sum of a
    feasible candidate the search meets, so a feasible one always ranks first. */
 static const double LIMIT_PENALTY = 1e4;
 
@@ -123,9 +123,16 @@ static void score(const lr_target *t, const lr_sweep_result *res, int n, lr_targ
   free(x);
 }
 
-/* The median over the finished runs of limit l's column (NaN when none has it). */
-static double limit_median(const lr_calib_limit *l, const lr_sweep_result *res, int n)
+/* Limit l's value: the share of the n runs that failed, or the median over the finished runs of
+   its column (NaN when none has it). */
+static double limit_value(const lr_calib_limit *l, const lr_sweep_result *res, int n)
 {
+  if (l->share) {
+    int failed = 0;
+    for (int r = 0; r < n; r++)
+      failed += !res[r].ok;
+    return n ? (double)failed / n : NAN;
+  }
   int col = lr_analysis_summary_column(l->column); /* -1: dt_lambda */
   double *x = malloc(((size_t)n + 1) * sizeof *x), med = NAN;
   size_t m = 0;
@@ -140,8 +147,10 @@ static double limit_median(const lr_calib_limit *l, const lr_sweep_result *res, 
   return med;
 }
 
+const char *lr_calib_limit_label(const lr_calib_limit *l) { return l->share ? "share" : "median"; }
+
 int lr_calibrate_evaluate(lr_calibrator *k, const double *x, unsigned long seed, double *distance,
-                          lr_target_result *res, double *medians, lr_error *err)
+                          lr_target_result *res, double *limit_values, lr_error *err)
 {
   char path[4300], out[4300];
   int e = k->nevals++;
@@ -162,9 +171,9 @@ int lr_calibrate_evaluate(lr_calibrator *k, const double *x, unsigned long seed,
       *distance += isfinite(res[t].z) ? res[t].z * res[t].z : MISSING_Z2;
     }
     for (int l = 0; l < k->cal.nlimits; l++) {
-      medians[l] = limit_median(&k->cal.limit[l], r, n);
-      if (medians[l] > k->cal.limit[l].max)
-        *distance += LIMIT_PENALTY * medians[l] / k->cal.limit[l].max; /* max > 0 (calibfile) */
+      limit_values[l] = limit_value(&k->cal.limit[l], r, n);
+      if (limit_values[l] > k->cal.limit[l].max)
+        *distance += LIMIT_PENALTY * limit_values[l] / k->cal.limit[l].max; /* max > 0 (calibfile) */
     }
   }
   free(r), free(sw);
@@ -190,7 +199,7 @@ static double objective(unsigned n, const double *u, double *grad, void *data)
     k->best_distance = d;
     memcpy(k->best, x, n * sizeof *x);
     memcpy(k->best_result, res, (size_t)k->cal.ntargets * sizeof *res);
-    memcpy(k->best_median, med, (size_t)k->cal.nlimits * sizeof *med);
+    memcpy(k->best_limit_value, med, (size_t)k->cal.nlimits * sizeof *med);
   }
   const lr_calib_limit *past = NULL;
   for (int l = 0; l < k->cal.nlimits && !past; l++)
@@ -208,7 +217,7 @@ static double objective(unsigned n, const double *u, double *grad, void *data)
   if (!k->quiet)
     fprintf(stderr, "rheo-calibrate: evaluation %d of at most %d: distance %.4g (best %.4g)%s%s%s\n", k->nevals,
             k->cal.evaluations, d, k->best_distance, past ? ", past the limit on " : "", past ? past->column : "",
-            past ? " (median over its runs)" : "");
+            past ? (past->share ? " (share of its runs)" : " (median over its runs)") : "");
   return d;
 }
 
@@ -228,7 +237,7 @@ int lr_calibrate_search(lr_calibrator *k, lr_error *err)
   for (int t = 0; t < k->cal.ntargets; t++)
     fprintf(k->history, "\tsim_%s", k->cal.target[t].name);
   for (int l = 0; l < k->cal.nlimits; l++)
-    fprintf(k->history, "\tmedian_%s", k->cal.limit[l].column);
+    fprintf(k->history, "\t%s_%s", lr_calib_limit_label(&k->cal.limit[l]), k->cal.limit[l].column);
   fputc('\n', k->history);
   double u[LR_CALIB_MAXPARAMS], lo[LR_CALIB_MAXPARAMS], hi[LR_CALIB_MAXPARAMS], step[LR_CALIB_MAXPARAMS], f;
   for (int j = 0; j < n; j++) {
@@ -277,8 +286,8 @@ int lr_calibrate_report(lr_calibrator *k, lr_error *err)
   fprintf(a.fp, "# rheo-calibrate %s: the best of %d evaluations (distance %.4g over %d targets)\n", k->cal.path,
           k->nsearch, k->best_distance, k->cal.ntargets);
   for (int l = 0; l < k->cal.nlimits; l++)
-    fprintf(a.fp, "# limit %s <= %g: median %.6g over its runs (%s)\n", k->cal.limit[l].column, k->cal.limit[l].max,
-            k->best_median[l], k->best_median[l] > k->cal.limit[l].max ? "past it: no candidate kept every limit" : "kept");
+    fprintf(a.fp, "# limit %s <= %g: %s %.6g over its runs (%s)\n", k->cal.limit[l].column, k->cal.limit[l].max,
+            lr_calib_limit_label(&k->cal.limit[l]), k->best_limit_value[l], k->best_limit_value[l] > k->cal.limit[l].max ? "past it: no candidate kept every limit" : "kept");
   lr_paramfile_write(a.fp, &best);
   if (lr_atomic_commit(&a, err))
     return LR_EIO;

@@ -2,8 +2,9 @@
    searches the named parameters (bounded, derivative-free: NLopt's COBYLA) for the double-ring
    ensemble closest to the targets, every candidate simulated with the same seeds (common random
    numbers) through the sweep library, the distance sum_k z_k^2 with z_k = (sim - target) / se_k
-   and se_k^2 = sd_target^2 / n_target + sd_sim^2 / n_sim, plus 1e4 median / max for each health
-   limit (the median over the runs of a summary column, such as the T1 count) that is past. */
+   and se_k^2 = sd_target^2 / n_target + sd_sim^2 / n_sim, plus 1e4 value / max for each health
+   limit (the median over the runs of a summary column such as the T1 count, or the share of
+   failed runs) that is past. */
 #ifndef LR_CALIBRATE_H
 #define LR_CALIBRATE_H
 
@@ -35,7 +36,7 @@ typedef struct {
   int nsearch;             /* of them, the search's */
   double best_distance, best[LR_CALIB_MAXPARAMS];
   lr_target_result best_result[LR_CALIB_MAXTARGETS];
-  double best_median[LR_CALIB_MAXLIMITS]; /* the best ensemble's medians of the limits' columns */
+  double best_limit_value[LR_CALIB_MAXLIMITS]; /* the best ensemble's value of each limit */
   FILE *history;           /* DIR/history.tsv, one row per evaluation */
   lr_error error;          /* a failed evaluation stops the search with this */
   void *search;            /* the running search (an nlopt_opt), for that stop */
@@ -48,10 +49,13 @@ int lr_calibrate_prepare(const char *path, const char *dir, int jobs, const char
 
 /* One candidate (values of the searched keys) with seeds from seed on: its ensemble in
    DIR/evals/eNNN (a sweep file beside it) and its distance to the targets, plus a penalty for
-   each limit whose median over the runs is past it (medians has room for every limit); res has
-   room for every target. */
+   each limit whose value over the runs is past it (limit_values has room for every limit); res
+   has room for every target. */
 int lr_calibrate_evaluate(lr_calibrator *k, const double *x, unsigned long seed, double *distance,
-                          lr_target_result *res, double *medians, lr_error *err);
+                          lr_target_result *res, double *limit_values, lr_error *err);
+
+/* "share" for the failed-runs limit, "median" for a column's (history.tsv's column prefix). */
+const char *lr_calib_limit_label(const lr_calib_limit *l);
 
 /* Step 2: the search within the file's evaluation budget; the best in k->best. */
 int lr_calibrate_search(lr_calibrator *k, lr_error *err);

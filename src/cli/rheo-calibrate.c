@@ -23,13 +23,14 @@ static void usage(FILE *fp)
     "elongation or tau_indirect_min, alone or with _ODR or _SDR, or frac_ODR): the distance is\n"
     "sum z^2, z = (sim - target) / sqrt(sd_t^2/n_t + sd_sim^2/n_sim), searched by NLopt's COBYLA\n"
     "within [calibration] evaluations ensembles. [limits] (COLUMN = MAX; a numeric summary column\n"
-    "such as n_t1, or dt_lambda) keep the search to healthy ensembles: where the median over the\n"
-    "runs is past MAX, the distance grows by 1e4 median/MAX. Format: rheo-calibrate(1).\n"
+    "such as n_t1, or dt_lambda; or failed, the share of runs that did not finish) keep the\n"
+    "search to healthy ensembles: where the median over the runs (the share) is past MAX, the\n"
+    "distance grows by 1e4 value/MAX. Format: rheo-calibrate(1).\n"
     "Writes into DIR:\n"
     "  best.ini        every key of the best set (rheo-sim reads it)\n"
     "  targets.tsv     target against the best ensemble: z, Welch's or Fisher's p, a verdict\n"
     "  history.tsv     every evaluation: the parameters, the distance, the simulated targets,\n"
-    "                  the limits' medians\n"
+    "                  the limits' values\n"
     "  neighbours.tsv  the distance at best +- 10%% of each range (how sharply it is pinned),\n"
     "                  and at the best with the next block of seeds (how much is chance)\n"
     "  evals/eNNN.ini and evals/eNNN/   each candidate's sweep file and rheo-sweep output\n"
@@ -66,9 +67,10 @@ int main(int argc, char **argv)
   if (st)
     return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
   for (int l = 0; l < k.cal.nlimits; l++)
-    if (k.best_median[l] > k.cal.limit[l].max)
-      fprintf(stderr, "%s: warning: no candidate kept %s <= %g (the best's median is %.4g): widen the search or "
-              "the limit\n", prog, k.cal.limit[l].column, k.cal.limit[l].max, k.best_median[l]);
+    if (k.best_limit_value[l] > k.cal.limit[l].max)
+      fprintf(stderr, "%s: warning: no candidate kept %s <= %g (the best's %s is %.4g): widen the search or "
+              "the limit\n", prog, k.cal.limit[l].column, k.cal.limit[l].max, lr_calib_limit_label(&k.cal.limit[l]),
+              k.best_limit_value[l]);
   if (!quiet) {
     fprintf(stderr, "%s: best of %d evaluations, distance %.4g over %d targets:", prog, k.nsearch, k.best_distance,
             k.cal.ntargets);

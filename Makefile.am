@@ -102,7 +102,8 @@ unit_tests = tests/test-describe tests/test-ttest tests/test-anova tests/test-fr
 	tests/test-pool tests/test-adjust tests/test-bootstrap tests/test-table tests/test-roundoff \
 	tests/test-ringlaw tests/test-ringfit tests/test-mesh tests/test-model \
 	tests/test-kinematics tests/test-vec2 tests/test-runrecord tests/test-sweepfile tests/test-error tests/test-fields tests/test-forces tests/test-stiffness tests/test-contact tests/test-outline \
-	tests/test-pattern tests/test-nls tests/test-paramfile tests/test-guard tests/test-tracks tests/test-remodel tests/test-runfile
+	tests/test-pattern tests/test-nls tests/test-paramfile tests/test-guard tests/test-tracks tests/test-remodel tests/test-runfile \
+	tests/test-analysis
 check_PROGRAMS = $(unit_tests) tests/bench-bootstrap tests/bench-sim
 program_tests = tests/rheo-stats.sh tests/rheo-stats-errors.sh tests/paper-stats.sh tests/rheo-fit.sh tests/rheo-sim.sh tests/rheo-kin.sh tests/rheo-sweep.sh tests/rheo-pipeline.sh tests/rheo-calibrate.sh tests/readme.sh
 TESTS = $(unit_tests) $(program_tests)
@@ -140,6 +141,7 @@ tests_test_guard_SOURCES = tests/test-guard.c
 tests_test_tracks_SOURCES = tests/test-tracks.c
 tests_test_remodel_SOURCES = tests/test-remodel.c
 tests_test_runfile_SOURCES = tests/test-runfile.c
+tests_test_analysis_SOURCES = tests/test-analysis.c
 tests_bench_bootstrap_SOURCES = tests/bench-bootstrap.c
 tests_bench_sim_SOURCES = tests/bench-sim.c
 

@@ -70,6 +70,14 @@ done
 "$bin/rheo-fit" v1 "$tmp/rings.tsv" --r-in r_in_um --r-out r_out_um --v v_um_per_h > "$tmp/fit.tsv" 2>/dev/null
 close "rheo-fit v1 on the rings gives back v_a within 5%" "$(field "$tmp/fit.tsv" 1 estimate)" 32.9 0.05
 close "... and mu_a within 5% (0.05 x 0.265 absolute)" "$(field "$tmp/fit.tsv" 2 estimate)" 0.265 0.01325
+# --frame-links: the rearrangements between frames (test-analysis checks the counting)
+"$bin/rheo-kin" "$tmp/conc.h5" --frame-links 1 > "$tmp/cs1.tsv" 2>/dev/null
+check "--frame-links 1: n_t1 stays the logged count" test "$(field "$tmp/cs1.tsv" 1 n_t1)" = "$(field "$tmp/cs.tsv" 1 n_t1)"
+fails "--frame-links past the window's 51 frames (10-20 h every 0.2 h)" "link changes every 60 frames: the window holds only 51 frames" \
+  "$bin/rheo-kin" "$tmp/conc.h5" --frame-links 60
+fails "--frame-links 0" "option --frame-links: 0 is not a whole number" "$bin/rheo-kin" "$tmp/conc.h5" --frame-links 0
+fails "--frame-links with tracked cells" "--frame-links needs a run file" "$bin/rheo-kin" --cells "$top_srcdir/data/examples/tracked-cells.csv" \
+  --links "$top_srcdir/data/examples/tracked-links.csv" --dt-min 10 --um-per-px 1 --m0-um 30 --frame-links 2
 fails "--rings with tracked cells" "needs a run file" "$bin/rheo-kin" --cells "$top_srcdir/data/examples/tracked-cells.csv" \
   --links "$top_srcdir/data/examples/tracked-links.csv" --dt-min 10 --um-per-px 1 --m0-um 30 --rings "$tmp/x.tsv"
 

@@ -204,6 +204,13 @@ want=$(awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next } $c["sta
 got=$(awk 'NR > 1 && /^$/ { exit } !/^#/ && NF { printf "%.6g ", $2 }' "$tmp/rings/v1-bands.dat" | cut -d' ' -f1-$(echo "$want" | wc -w))
 check "rings: the first run's plotted speeds are rheo-kin --rings' stable rings ($want)" test "$got " = "$want"
 fails "rings: double rings (one radius) cannot be fitted" "the V1 fit failed: every point is at one radius" "$bin/rheo-report" rings X="$tmp/j1" --out "$tmp/rings2"
+# [kinematics] frame_links: rheo-kin --frame-links in commands.sh and in the summary
+params=$(cd "$top_srcdir/data/params" && pwd)
+{ sed "s|^base = .*|base = $params/default.ini|" "$smoke"; printf 'frame_links = 2\n'; } > "$tmp/fl.ini"
+sweep "$tmp/fl.ini" -o "$tmp/fl" --replicates 1 --jobs 2
+check "frame_links = 2: commands.sh analyses with --frame-links 2" grep -q -- '--frame-links 2 ' "$tmp/fl/commands.sh"
+"$bin/rheo-kin" "$tmp/fl/runs/p001-r000.h5" --from 1 --frame-links 2 > "$tmp/kinfl.tsv"
+close "... and the summary's tau_min is rheo-kin --frame-links 2's" "$(field "$tmp/fl/summary.tsv" 2 tau_min)" "$(field "$tmp/kinfl.tsv" 1 tau_min)" 1e-10
 # command-line overrides: --replicates and --set (as [set]), in the tables and in commands.sh
 sweep "$smoke" -o "$tmp/ov" --replicates 1 --set cell_area_um2=90 --jobs 2
 check "--replicates 1: two runs" test "$(wc -l < "$tmp/ov/summary.tsv")" -eq 3

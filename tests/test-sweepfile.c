@@ -94,7 +94,10 @@ int main(void)
   /* kinematics options */
   st = lr_sweep_read(file("kin.ini", "[kinematics]\nfrom_h = 24\nsigma_cells = 1.5\nintercept = 1\n"), &sw, &err);
   tap_ok(st == LR_OK && sw.kin.from_h == 24 && isnan(sw.kin.to_h) && sw.kin.sigma_cells == 1.5 &&
-             sw.kin.cutoff_sigmas == 3 && sw.kin.intercept == 1, "[kinematics]: given keys and defaults");
+             sw.kin.cutoff_sigmas == 3 && sw.kin.intercept == 1 && sw.kin.frame_links == 0,
+         "[kinematics]: given keys and defaults");
+  st = lr_sweep_read(file("kin2.ini", "[kinematics]\nframe_links = 2\n"), &sw, &err);
+  tap_ok(st == LR_OK && sw.kin.frame_links == 2, "[kinematics]: frame_links = 2");
 
   bad("unknown key in [sweep]", "[sweep]\nreplicate = 3\n", "bad.ini:2: key 'replicate': unknown key");
   bad("unknown parameter", "[vary]\n\neta = 0.1\nr_inner_um = 1, 2\n", "bad.ini:4: key 'r_inner_um': unknown parameter key (did you mean 'r_in_um'?)");
@@ -113,6 +116,8 @@ int main(void)
   file("params/worse.ini", "eta = x\n");
   bad("bad base file names its line", "[sweep]\nbase = params/worse.ini\n", "worse.ini:1: key 'eta'");
   bad("bad kinematics key", "[kinematics]\nsigma = 1\n", "bad.ini:2: key 'sigma': unknown key in [kinematics]");
+  bad("frame_links not a whole number", "[kinematics]\nframe_links = 1.5\n",
+      "bad.ini:2: key 'frame_links': '1.5' is out of range");
 
   char cmd[700];
   snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);

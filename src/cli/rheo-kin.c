@@ -21,8 +21,8 @@ static void usage(FILE *fp)
 {
   fprintf(fp,
     "Usage: rheo-kin RUN.h5 [--from HOURS] [--to HOURS] [--sigma CELLS] [--cutoff SIGMAS]\n"
-    "                [--intercept] [--at X,Y]... [-o SUMMARY.tsv] [--fields FIELDS.tsv]\n"
-    "                [--flow FLOW.tsv] [--rings RINGS.tsv] [--write-h5]\n"
+    "                [--intercept] [--frame-links K] [--at X,Y]... [-o SUMMARY.tsv]\n"
+    "                [--fields FIELDS.tsv] [--flow FLOW.tsv] [--rings RINGS.tsv] [--write-h5]\n"
     "       rheo-kin --cells CELLS.csv --links LINKS.csv --dt-min MIN --um-per-px X --m0-um L\n"
     "                [--at X,Y]... [same options]\n"
     "Kinematics of a rheo-sim run (the paper's Methods): mean angular velocity and speed of each\n"
@@ -33,6 +33,10 @@ static void usage(FILE *fp)
     "  --from, --to H   steady window (default: the last half of the run)\n"
     "  --sigma CELLS    kernel sd in cell lengths sqrt(A0) (default 0.75, the paper's)\n"
     "  --cutoff S       kernel cut-off in sigmas (default 3)\n"
+    "  --frame-links K  rearrangements from the neighbour pairs that differ between every K-th\n"
+    "                   frame of the window, as tracked experiments count them (default: every\n"
+    "                   logged T1 and tissue-edge change; a pair that meets and parts between\n"
+    "                   two compared frames is missed, so tau grows with K)\n"
     "  --at X,Y         a sample point in um (repeatable; default: a grid across the contact of a\n"
     "                   double ring, 16 points on the mid-radius of every other ring)\n"
     "  -o FILE          the summary (default: standard output)\n"
@@ -134,7 +138,7 @@ int main(int argc, char **argv)
 {
   lr_cli_init();
   enum { O_FROM = 256, O_TO, O_SIGMA, O_CUT, O_ICEPT, O_AT, O_FIELDS, O_CELLS,
-         O_LINKS, O_DT, O_PX, O_M0, O_WRITE, O_RINGS, O_FLOW };
+         O_LINKS, O_DT, O_PX, O_M0, O_WRITE, O_RINGS, O_FLOW, O_FRAMES };
   static const struct option longopts[] = {
       {"from", required_argument, 0, O_FROM},   {"to", required_argument, 0, O_TO},
       {"sigma", required_argument, 0, O_SIGMA}, {"cutoff", required_argument, 0, O_CUT},
@@ -145,11 +149,11 @@ int main(int argc, char **argv)
       {"dt-min", required_argument, 0, O_DT},   {"um-per-px", required_argument, 0, O_PX},
       {"m0-um", required_argument, 0, O_M0},    {"write-h5", no_argument, 0, O_WRITE},
       {"rings", required_argument, 0, O_RINGS}, {"flow", required_argument, 0, O_FLOW},
-      {0, 0, 0, 0}};
+      {"frame-links", required_argument, 0, O_FRAMES}, {0, 0, 0, 0}};
   int write_h5 = 0;
   const char *cells = NULL, *links = NULL;
   double dt_min = NAN, um_px = NAN, m0_um = NAN;
-  lr_analysis_options o = {NAN, NAN, 0.75, 3, 0, 0, NULL};
+  lr_analysis_options o = {NAN, NAN, 0.75, 3, 0, 0, NULL, 0};
   const char *out = NULL, *fields = NULL, *rings = NULL, *flow = NULL;
   double pts[2 * 256];
   lr_error err = {""};
@@ -175,6 +179,14 @@ int main(int argc, char **argv)
         st = lr_error_set(&err, LR_EINVAL, "option --cutoff: %g is not > 0", o.cutoff_sigmas);
       break;
     case O_ICEPT: o.intercept = 1; break;
+    case O_FRAMES: {
+      double k;
+      st = lr_cli_double("--frame-links", optarg, &k, &err);
+      if (!st && !(k >= 1 && k <= 1e6 && k == floor(k)))
+        st = lr_error_set(&err, LR_EINVAL, "option --frame-links: %s is not a whole number of frames >= 1", optarg);
+      o.frame_links = st ? 0 : (int)k;
+      break;
+    }
     case O_AT: {
       char *end;
       if (o.npts == 256)
@@ -212,6 +224,8 @@ int main(int argc, char **argv)
       return lr_cli_fail(prog, LR_EXIT_USAGE, "unexpected argument '%s' with --cells", argv[optind]);
     if (rings)
       return lr_cli_fail(prog, LR_EXIT_USAGE, "--rings needs a run file: tracked cells have no rings");
+    if (o.frame_links)
+      return lr_cli_fail(prog, LR_EXIT_USAGE, "--frame-links needs a run file: tracked cells' links are a frame's");
     st = lr_analysis_tracked(cells, links, dt_min, um_px, m0_um, &o, &a, &err);
     if (st)
       return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);

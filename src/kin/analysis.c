@@ -181,6 +181,47 @@ static long window_links(const lr_run *r, int f0, int f1, lr_kin_link *links, lr
   return nl;
 }
 
+/* Whether c is among a's neighbours in frame f before position end (end < 0: anywhere). */
+static int is_neighbour(const lr_kin_frame *f, int a, int c, int end)
+{
+  for (int k = f->nb_ptr[a]; k < (end < 0 ? f->nb_ptr[a + 1] : end); k++)
+    if (f->nb[k] == c)
+      return 1;
+  return 0;
+}
+
+/* The links that differ between frames `every` apart (from the first), each at its
+   frame's positions: a link of the earlier frame missing from the later one disappeared, one
+   of the later frame missing from the earlier appeared. Into *links (allocated); returns their
+   number, or -1 when out of memory. */
+static long frame_links(const lr_kin_frame *fr, int nf, int every, lr_kin_link **links)
+{
+  long nl = 0, cap = 1024;
+  lr_kin_link *l = malloc((size_t)cap * sizeof *l);
+  for (int i = every; i < nf && l; i += every)
+    for (int appeared = 0; appeared < 2 && l; appeared++) {
+      const lr_kin_frame *g = &fr[appeared ? i : i - every], *h = &fr[appeared ? i - every : i];
+      for (int a = 0; a < g->n && l; a++)
+        for (int k = g->nb_ptr[a]; k < g->nb_ptr[a + 1]; k++) {
+          int c = g->nb[k];
+          if (c <= a || is_neighbour(g, a, c, k) || is_neighbour(h, a, c, -1))
+            continue;
+          if (nl == cap) {
+            lr_kin_link *m = realloc(l, (size_t)(cap *= 2) * sizeof *l);
+            if (!m) {
+              free(l), l = NULL;
+              break;
+            }
+            l = m;
+          }
+          const double *pa = g->xy + 2 * a, *pc = g->xy + 2 * c;
+          l[nl++] = (lr_kin_link){0.5 * (pa[0] + pc[0]), 0.5 * (pa[1] + pc[1]), pc[0] - pa[0], pc[1] - pa[1], appeared};
+        }
+    }
+  *links = l;
+  return l ? nl : -1;
+}
+
 int lr_analysis_run(const lr_run *r, const lr_analysis_options *o, lr_analysis *out, lr_error *err)
 {
   memset(out, 0, sizeof *out);
@@ -208,9 +249,20 @@ int lr_analysis_run(const lr_run *r, const lr_analysis_options *o, lr_analysis *
   if (!st)
     st = window_build(r, f0, f1, &w, err);
   lr_kin_fields kf;
+  long nl = st ? 0 : window_links(r, f0, f1, links, out);
+  double duration = r->time[f1] - r->time[f0];
+  if (!st && o->frame_links > f1 - f0)
+    st = lr_error_set(err, LR_EINVAL, "link changes every %d frames: the window holds only %d frames", o->frame_links,
+                      f1 - f0 + 1);
+  if (!st && o->frame_links > 0) {
+    int k = o->frame_links, last = f0 + (f1 - f0) / k * k; /* the last frame compared */
+    duration = r->time[last] - r->time[f0];
+    free(links);
+    if ((nl = frame_links(w.fr, f1 - f0 + 1, k, &links)) < 0)
+      st = lr_error_set(err, LR_ENOMEM, "out of memory");
+  }
   if (!st)
-    st = lr_kin_fields_compute(w.fr, f1 - f0 + 1, r->time[f1] - r->time[f0], links, window_links(r, f0, f1, links, out),
-                               pts, np, &fo, &kf, err);
+    st = lr_kin_fields_compute(w.fr, f1 - f0 + 1, duration, links, nl, pts, np, &fo, &kf, err);
   window_free(&w), free(links);
   if (st) {
     free(pts);

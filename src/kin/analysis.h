@@ -14,6 +14,10 @@ typedef struct {
   int intercept;        /* fit tau with a free intercept */
   int npts;             /* user sample points (0: the default points) */
   const double *pts;    /* 2 npts */
+  int frame_links;      /* 0: the run's logged topological changes; K > 0: the links that
+                           differ between every K-th frame of the window, as tracked
+                           experiments count them (a pair that meets and parts between two
+                           such frames is missed) */
 } lr_analysis_options;
 
 typedef struct {

@@ -130,11 +130,15 @@ static int kinematics_key(parse_ctx *c, const char *name, const char *value)
     o->cutoff_sigmas = x;
   else if (!strcmp(name, "intercept") && (x == 0 || x == 1))
     o->intercept = (int)x;
-  else if (!strcmp(name, "sigma_cells") || !strcmp(name, "cutoff_sigmas") || !strcmp(name, "intercept"))
-    return fail(c, "key '%s': '%s' is out of range (sigma_cells, cutoff_sigmas > 0; intercept 0 or 1)", name, value);
+  else if (!strcmp(name, "frame_links") && x >= 0 && x <= 1e6 && x == floor(x))
+    o->frame_links = (int)x;
+  else if (!strcmp(name, "sigma_cells") || !strcmp(name, "cutoff_sigmas") || !strcmp(name, "intercept") ||
+           !strcmp(name, "frame_links"))
+    return fail(c, "key '%s': '%s' is out of range (sigma_cells, cutoff_sigmas > 0; intercept 0 or 1; "
+                   "frame_links a whole number >= 0)", name, value);
   else
     return fail(c, "key '%s': unknown key in [kinematics] (from_h, to_h, sigma_cells, cutoff_sigmas, "
-                   "intercept)", name);
+                   "intercept, frame_links)", name);
   return 1;
 }
 
@@ -218,7 +222,7 @@ int lr_sweep_read(const char *path, lr_sweep *sw, lr_error *err)
   memset(sw, 0, sizeof *sw);
   snprintf(sw->path, sizeof sw->path, "%s", path);
   sw->replicates = 1, sw->seed = 1;
-  sw->kin = (lr_analysis_options){NAN, NAN, 0.75, 3, 0, 0, NULL};
+  sw->kin = (lr_analysis_options){NAN, NAN, 0.75, 3, 0, 0, NULL, 0};
   FILE *fp = fopen(path, "r");
   if (!fp)
     return lr_error_set(err, LR_EIO, "%s: %s", path, strerror(errno));

@@ -150,8 +150,10 @@ int lr_sweep_write_commands(const lr_sweep *sw, const char *dir, const char *pat
       fprintf(a.fp, " --from %.17g", o->from_h);
     if (!isnan(o->to_h))
       fprintf(a.fp, " --to %.17g", o->to_h);
-    fprintf(a.fp, " --sigma %.17g --cutoff %.17g%s >/dev/null\n", o->sigma_cells, o->cutoff_sigmas,
-            o->intercept ? " --intercept" : "");
+    fprintf(a.fp, " --sigma %.17g --cutoff %.17g%s", o->sigma_cells, o->cutoff_sigmas, o->intercept ? " --intercept" : "");
+    if (o->frame_links)
+      fprintf(a.fp, " --frame-links %d", o->frame_links);
+    fputs(" >/dev/null\n", a.fp);
   }
   free(base);
   return lr_atomic_commit(&a, err);

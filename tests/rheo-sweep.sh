@@ -211,6 +211,18 @@ sweep "$tmp/fl.ini" -o "$tmp/fl" --replicates 1 --jobs 2
 check "frame_links = 2: commands.sh analyses with --frame-links 2" grep -q -- '--frame-links 2 ' "$tmp/fl/commands.sh"
 "$bin/rheo-kin" "$tmp/fl/runs/p001-r000.h5" --from 1 --frame-links 2 > "$tmp/kinfl.tsv"
 close "... and the summary's tau_min is rheo-kin --frame-links 2's" "$(field "$tmp/fl/summary.tsv" 2 tau_min)" "$(field "$tmp/kinfl.tsv" 1 tau_min)" 1e-10
+# finished runs analysed otherwise than the sweep file says are not taken as they are
+sed "s|^base = .*|base = $params/default.ini|" "$smoke" > "$tmp/fl0.ini"
+fails "a finished run analysed with other [kinematics]: an error that names it and how to redo it" \
+  "p000-r000.h5: analysed with other \[kinematics\] than the sweep's: frame_links 2 in the file, 0 in the sweep (rheo-kin .* --write-h5 --from 1 --sigma 0.75 --cutoff 3 analyses it again" \
+  "$bin/rheo-sweep" "$tmp/fl0.ini" -o "$tmp/fl" --replicates 1 --quiet
+sed 's/^from_h = 1 /from_h = 2 /' "$tmp/fl.ini" > "$tmp/fl2.ini"
+fails "... and with another window" "the window 1 to 3 h in the file, 2 to 3 h in the sweep" \
+  "$bin/rheo-sweep" "$tmp/fl2.ini" -o "$tmp/fl" --replicates 1 --quiet
+for r in p000-r000 p001-r000; do "$bin/rheo-kin" "$tmp/fl/runs/$r.h5" --write-h5 --from 1 --sigma 0.75 --cutoff 3 > /dev/null; done
+sweep "$tmp/fl0.ini" -o "$tmp/fl" --replicates 1
+"$bin/rheo-kin" "$tmp/fl/runs/p001-r000.h5" --from 1 > "$tmp/kin0.tsv"
+close "... analysed again by rheo-kin, the sweep takes them: tau_min as rheo-kin's" "$(field "$tmp/fl/summary.tsv" 2 tau_min)" "$(field "$tmp/kin0.tsv" 1 tau_min)" 1e-10
 # command-line overrides: --replicates and --set (as [set]), in the tables and in commands.sh
 sweep "$smoke" -o "$tmp/ov" --replicates 1 --set cell_area_um2=90 --jobs 2
 check "--replicates 1: two runs" test "$(wc -l < "$tmp/ov/summary.tsv")" -eq 3

@@ -248,7 +248,7 @@ int main(int argc, char **argv)
   }
   if (a.note[0])
     fprintf(stderr, "%s: %s\n", prog, a.note);
-  if (write_h5 && !cells && (st = lr_analysis_store(argv[optind], &a, &err))) {
+  if (write_h5 && !cells && (st = lr_analysis_store(argv[optind], &a, &o, &err))) {
     lr_analysis_free(&a);
     return lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg);
   }

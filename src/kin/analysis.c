@@ -305,12 +305,40 @@ const char *lr_analysis_mode_text(const lr_analysis *a)
   return a->has_mode ? lr_kin_mode_name(a->mode) : a->no_rings ? "-" : a->geometry;
 }
 
-int lr_analysis_store(const char *path, const lr_analysis *a, lr_error *err)
+const char *const lr_analysis_option_names[LR_ANALYSIS_NOPTIONS] = {"sigma_cells", "cutoff_sigmas", "intercept",
+                                                                    "frame_links"};
+
+void lr_analysis_option_values(const lr_analysis_options *o, double *v)
 {
-  double vals[LR_ANALYSIS_NSUMMARY], *fl = malloc(((size_t)a->nsample * 3 * 7 + 1) * sizeof *fl);
+  v[0] = o->sigma_cells, v[1] = o->cutoff_sigmas, v[2] = o->intercept, v[3] = o->frame_links;
+}
+
+void lr_analysis_option_args(const lr_analysis_options *o, char *buf, size_t len)
+{
+  size_t n = 0;
+  buf[0] = '\0';
+  if (!isnan(o->from_h))
+    n += (size_t)snprintf(buf + n, len - n, " --from %.17g", o->from_h);
+  if (!isnan(o->to_h) && n < len)
+    n += (size_t)snprintf(buf + n, len - n, " --to %.17g", o->to_h);
+  if (n < len)
+    n += (size_t)snprintf(buf + n, len - n, " --sigma %.17g --cutoff %.17g%s", o->sigma_cells, o->cutoff_sigmas,
+                          o->intercept ? " --intercept" : "");
+  if (o->frame_links && n < len)
+    snprintf(buf + n, len - n, " --frame-links %d", o->frame_links);
+}
+
+int lr_analysis_store(const char *path, const lr_analysis *a, const lr_analysis_options *o, lr_error *err)
+{
+  enum { N = LR_ANALYSIS_NSUMMARY + LR_ANALYSIS_NOPTIONS };
+  double vals[N], *fl = malloc(((size_t)a->nsample * 3 * 7 + 1) * sizeof *fl);
+  const char *names[N];
   if (!fl)
     return lr_error_set(err, LR_ENOMEM, "%s: out of memory for the analysis fields", path);
   lr_analysis_summary(a, vals);
+  lr_analysis_option_values(o, vals + LR_ANALYSIS_NSUMMARY);
+  memcpy(names, lr_analysis_summary_names, sizeof lr_analysis_summary_names);
+  memcpy(names + LR_ANALYSIS_NSUMMARY, lr_analysis_option_names, sizeof lr_analysis_option_names);
   for (int p = 0; p < a->nsample; p++)
     for (int k = 0; k < 3; k++) {
       double *row = fl + 7 * (3 * p + k);
@@ -318,8 +346,7 @@ int lr_analysis_store(const char *path, const lr_analysis *a, lr_error *err)
       row[3] = a->eps_dev[3 * p + k], row[4] = a->rate_dev[3 * p + k];
       row[5] = a->total_dev[3 * p + k], row[6] = a->indirect_dev[3 * p + k];
     }
-  int st = lr_run_write_analysis(path, lr_analysis_summary_names, vals, LR_ANALYSIS_NSUMMARY, fl,
-                                 3 * a->nsample, 7, err);
+  int st = lr_run_write_analysis(path, names, vals, N, fl, 3 * a->nsample, 7, err);
   free(fl);
   return st;
 }

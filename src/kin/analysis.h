@@ -68,9 +68,20 @@ void lr_analysis_summary(const lr_analysis *a, double *values);
 /* The mode column's text: the double ring's mode, else the geometry ("-" for tracked cells). */
 const char *lr_analysis_mode_text(const lr_analysis *a);
 
-/* Stores the summary (attributes) and the fields (rows x, y, component 0/1/2 for xx/yy/xy,
-   eps_cell_dev, then the rates in 1/h epsdot_r_dev, epsdot_total_dev, epsdot_r_indirect_dev) in run file path under
-   /analysis, replacing what was there. */
-int lr_analysis_store(const char *path, const lr_analysis *a, lr_error *err);
+/* The options that shape the fields beside the window (which the summary holds), as /analysis
+   stores them: sigma_cells cutoff_sigmas intercept frame_links. */
+#define LR_ANALYSIS_NOPTIONS 4
+extern const char *const lr_analysis_option_names[LR_ANALYSIS_NOPTIONS];
+void lr_analysis_option_values(const lr_analysis_options *o, double *values);
+
+/* rheo-kin's options that give o's window, kernel, intercept and frame_links (not its sample
+   points), each after a space, into buf. */
+void lr_analysis_option_args(const lr_analysis_options *o, char *buf, size_t len);
+
+/* Stores the summary and the options o it was made with (attributes) and the fields (rows x,
+   y, component 0/1/2 for xx/yy/xy, eps_cell_dev, then the rates in 1/h epsdot_r_dev,
+   epsdot_total_dev, epsdot_r_indirect_dev) in run file path under /analysis, replacing what
+   was there. */
+int lr_analysis_store(const char *path, const lr_analysis *a, const lr_analysis_options *o, lr_error *err);
 
 #endif

@@ -106,7 +106,7 @@ static int simulate(const lr_sweep *sw, const lr_params *p, unsigned long seed, 
       char msg[LR_ERRLEN];
       snprintf(msg, sizeof msg, "%s", fail->msg);
       st = lr_error_set(fail, st == LR_EIO ? LR_ENUM : st, "kinematics: %s", msg);
-    } else if (!(st = lr_analysis_store(part, &a, fail))) {
+    } else if (!(st = lr_analysis_store(part, &a, &sw->kin, fail))) {
       res->ok = 1;
       snprintf(res->mode, sizeof res->mode, "%s", lr_analysis_mode_text(&a));
       lr_analysis_summary(&a, res->summary);
@@ -195,8 +195,35 @@ static int differs(hid_t f, const lr_params *p, unsigned long seed, char *why, s
   return 0;
 }
 
-/* A finished run file: TODO when it is not one, -1 when its parameters are not the sweep's. */
-static int read_run(const char *path, const lr_params *p, unsigned long seed, lr_sweep_result *res, lr_error *err)
+static int near(double a, double b) { return fabs(a - b) <= 1e-9 * (fabs(b) > 1 ? fabs(b) : 1); }
+
+/* The first option of the file's /analysis that differs from kin (in why); 0 when all agree.
+   The window is the summary's (from_h, to_h); a file without the other options (written before
+   they were stored) is taken to have the sweep's. */
+static int other_kinematics(hid_t f, const lr_analysis_options *kin, double t_end_h, const double *summary, char *why,
+                            size_t len)
+{
+  double want[LR_ANALYSIS_NOPTIONS], got;
+  lr_analysis_option_values(kin, want);
+  for (int k = 0; k < LR_ANALYSIS_NOPTIONS; k++)
+    if (!lr_h5_attr(f, "/analysis", lr_analysis_option_names[k], H5T_NATIVE_DOUBLE, &got) && got != want[k]) {
+      snprintf(why, len, "%s %g in the file, %g in the sweep", lr_analysis_option_names[k], got, want[k]);
+      return 1;
+    }
+  int c_from = lr_analysis_summary_column("from_h"), c_to = lr_analysis_summary_column("to_h");
+  double from = isnan(kin->from_h) ? 0.5 * t_end_h : kin->from_h, to = isnan(kin->to_h) ? t_end_h : kin->to_h;
+  if (!near(summary[c_from], from) || !near(summary[c_to], to)) {
+    snprintf(why, len, "the window %g to %g h in the file, %g to %g h in the sweep", summary[c_from], summary[c_to],
+             from, to);
+    return 1;
+  }
+  return 0;
+}
+
+/* A finished run file: TODO when it is not one, -1 when its parameters or its analysis's
+   options are not the sweep's. */
+static int read_run(const char *path, const lr_params *p, unsigned long seed, const lr_analysis_options *kin,
+                    lr_sweep_result *res, lr_error *err)
 {
   lr_h5_setup();
   hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
@@ -212,6 +239,13 @@ static int read_run(const char *path, const lr_params *p, unsigned long seed, lr
       state = LR_SWEEP_TODO;
   if (state == LR_SWEEP_DONE && differs(f, p, seed, why, sizeof why))
     state = -1, lr_error_set(err, LR_EINVAL, "%s: %s (remove it to run it again)", path, why);
+  else if (state == LR_SWEEP_DONE && other_kinematics(f, kin, p->t_end_h, res->summary, why, sizeof why))
+  {
+    char args[256];
+    lr_analysis_option_args(kin, args, sizeof args);
+    state = -1, lr_error_set(err, LR_EINVAL, "%s: analysed with other [kinematics] than the sweep's: %s (rheo-kin %s "
+                             "--write-h5%s analyses it again, or remove it)", path, why, path, args);
+  }
   if (lr_h5_attr(f, "/numerics", "dt_times_stiffest_rate", H5T_NATIVE_DOUBLE, &res->dt_lambda))
     res->dt_lambda = NAN;
   H5Fclose(f);
@@ -255,7 +289,7 @@ int lr_sweep_run_state(const lr_sweep *sw, const char *dir, int run, lr_sweep_re
   lr_sweep_run_path(sw, dir, run, ".h5", final, sizeof final);
   lr_sweep_run_path(sw, dir, run, ".failed", failed, sizeof failed);
   if (access(final, F_OK) == 0)
-    return read_run(final, &p, seed, res, err);
+    return read_run(final, &p, seed, &sw->kin, res, err);
   fingerprint(&p, seed, print, sizeof print);
   return read_failure(failed, print, res, err);
 }

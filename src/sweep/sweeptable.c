@@ -130,7 +130,8 @@ int lr_sweep_write_commands(const lr_sweep *sw, const char *dir, const char *pat
   fprintf(a.fp, "#!/bin/sh\n# Each run of the sweep %s alone: rheo-sim gives the bits of %s/runs/ID.h5\n"
                 "# (here written to ID.h5 in the working directory), rheo-kin its /analysis.\n", sw->path, dir);
   int idx[LR_SWEEP_MAXKEYS];
-  const lr_analysis_options *o = &sw->kin;
+  char kin[256];
+  lr_analysis_option_args(&sw->kin, kin, sizeof kin);
   char *base = sw->base[0] ? realpath(sw->base, NULL) : NULL; /* the commands run anywhere */
   for (int r = 0; r < lr_sweep_nruns(sw); r++) {
     char id[32];
@@ -145,15 +146,8 @@ int lr_sweep_write_commands(const lr_sweep *sw, const char *dir, const char *pat
       fprintf(a.fp, "--set %s=%s ", sw->fixed_key[k], sw->fixed_value[k]);
     for (int k = 0; k < sw->naxes; k++)
       fprintf(a.fp, "--set %s=%s ", sw->axis[k].key, sw->axis[k].values[idx[k]]);
-    fprintf(a.fp, "--seed %lu --quiet -o %s.h5 && rheo-kin %s.h5 --write-h5", lr_sweep_seed(sw, r), id, id);
-    if (!isnan(o->from_h))
-      fprintf(a.fp, " --from %.17g", o->from_h);
-    if (!isnan(o->to_h))
-      fprintf(a.fp, " --to %.17g", o->to_h);
-    fprintf(a.fp, " --sigma %.17g --cutoff %.17g%s", o->sigma_cells, o->cutoff_sigmas, o->intercept ? " --intercept" : "");
-    if (o->frame_links)
-      fprintf(a.fp, " --frame-links %d", o->frame_links);
-    fputs(" >/dev/null\n", a.fp);
+    fprintf(a.fp, "--seed %lu --quiet -o %s.h5 && rheo-kin %s.h5 --write-h5%s >/dev/null\n", lr_sweep_seed(sw, r), id,
+            id, kin);
   }
   free(base);
   return lr_atomic_commit(&a, err);

@@ -76,8 +76,10 @@ static void build(toy_run *t, int nf)
   for (int e = 0; e < nf - 1; e++) {
     t->ev_time[e] = e + 0.5;
     const double *c = t->center + (e + 1) * NC * 2;
-    for (int k = 0; k < 4; k++)
-      t->ev_centers[8 * e + 2 * k] = c[2 * cells[4 * e + k]], t->ev_centers[8 * e + 2 * k + 1] = c[2 * cells[4 * e + k] + 1];
+    for (int k = 0; k < 4; k++) {
+      const double *ck = c + 2 * cells[4 * e + k];
+      t->ev_centers[8 * e + 2 * k] = ck[0], t->ev_centers[8 * e + 2 * k + 1] = ck[1];
+    }
   }
   t->run = (lr_run){.geometry = "disk", .complete = 1, .nv = NV, .nc = NC, .nr = 0, .nf = nf, .ne = nf - 1,
                     .cell_area = 12, .time = t->time, .center = t->center, .velocity = t->velocity,
@@ -124,6 +126,7 @@ int main(void)
   tap_ok(fr2[0] == 0 && fr2[1] == 0 && fr2[2] == 0, "frames two apart have the same neighbours: no rearrangement");
   check(fr[0] < 0, "consecutive frames: the left-right link is back and longer, epsdot_r,xx %.4g < 0", fr[0], NULL);
   st = analyse(&t, 3, fr, &err);
-  check(st == LR_EINVAL && strstr(err.msg, "every 3 frames"), "more frames apart than the window holds: %s", 0, err.msg);
+  check(st == LR_EINVAL && strstr(err.msg, "every 3 frames"), "more frames apart than the window holds: %s", 0,
+        err.msg);
   return tap_done();
 }

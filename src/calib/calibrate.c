@@ -285,9 +285,12 @@ int lr_calibrate_report(lr_calibrator *k, lr_error *err)
     return LR_EIO;
   fprintf(a.fp, "# rheo-calibrate %s: the best of %d evaluations (distance %.4g over %d targets)\n", k->cal.path,
           k->nsearch, k->best_distance, k->cal.ntargets);
-  for (int l = 0; l < k->cal.nlimits; l++)
-    fprintf(a.fp, "# limit %s <= %g: %s %.6g over its runs (%s)\n", k->cal.limit[l].column, k->cal.limit[l].max,
-            lr_calib_limit_label(&k->cal.limit[l]), k->best_limit_value[l], k->best_limit_value[l] > k->cal.limit[l].max ? "past it: no candidate kept every limit" : "kept");
+  for (int l = 0; l < k->cal.nlimits; l++) {
+    const lr_calib_limit *lim = &k->cal.limit[l];
+    double v = k->best_limit_value[l];
+    fprintf(a.fp, "# limit %s <= %g: %s %.6g over its runs (%s)\n", lim->column, lim->max, lr_calib_limit_label(lim), v,
+            v > lim->max ? "past it: no candidate kept every limit" : "kept");
+  }
   lr_paramfile_write(a.fp, &best);
   if (lr_atomic_commit(&a, err))
     return LR_EIO;

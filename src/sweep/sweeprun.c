@@ -239,8 +239,7 @@ static int read_run(const char *path, const lr_params *p, unsigned long seed, co
       state = LR_SWEEP_TODO;
   if (state == LR_SWEEP_DONE && differs(f, p, seed, why, sizeof why))
     state = -1, lr_error_set(err, LR_EINVAL, "%s: %s (remove it to run it again)", path, why);
-  else if (state == LR_SWEEP_DONE && other_kinematics(f, kin, p->t_end_h, res->summary, why, sizeof why))
-  {
+  else if (state == LR_SWEEP_DONE && other_kinematics(f, kin, p->t_end_h, res->summary, why, sizeof why)) {
     char args[256];
     lr_analysis_option_args(kin, args, sizeof args);
     state = -1, lr_error_set(err, LR_EINVAL, "%s: analysed with other [kinematics] than the sweep's: %s (rheo-kin %s "

@@ -454,6 +454,13 @@ int lr_runfile_close(lr_runfile *f, const lr_sim *s, int complete, lr_error *err
     const char *names[7] = {"steps", "substeps", "capped_moves", "held_moves", "refused_t1", "cg_iterations", "relaxations"};
     for (int k = 0; k < 7 && g >= 0; k++)
       attr_num(g, names[k], H5T_NATIVE_LLONG, &counts[k], &bad);
+    /* refused_t1 by reason (lr_t1_refusal; its OK slot counts the detachments that would wound) */
+    const char *why[6] = {"refused_wound", "refused_splits_tissue", "refused_triangle", "refused_full",
+                          "refused_adjacent", "refused_invalid"};
+    for (int k = 0; k < 6 && g >= 0; k++) {
+      long long c = n->refused_by[k];
+      attr_num(g, why[k], H5T_NATIVE_LLONG, &c, &bad);
+    }
     if (g >= 0 && isfinite(s->stiffest_rate)) {
       double dt_rate = s->p.dt_h * s->stiffest_rate;
       attr_num(g, "stiffest_rate_per_h", H5T_NATIVE_DOUBLE, &s->stiffest_rate, &bad);

@@ -214,15 +214,23 @@ close "... and the summary's tau_min is rheo-kin --frame-links 2's" "$(field "$t
 # finished runs analysed otherwise than the sweep file says are not taken as they are
 sed "s|^base = .*|base = $params/default.ini|" "$smoke" > "$tmp/fl0.ini"
 fails "a finished run analysed with other [kinematics]: an error that names it and how to redo it" \
-  "p000-r000.h5: analysed with other \[kinematics\] than the sweep's: frame_links 2 in the file, 0 in the sweep (rheo-kin .* --write-h5 --from 1 --sigma 0.75 --cutoff 3 analyses it again" \
+  "p000-r000.h5: analysed with other \[kinematics\] than the sweep's: frame_links 2 in the file, 0 in the sweep (--reanalyse or rheo-kin .* --write-h5 --from 1 --sigma 0.75 --cutoff 3 analyses it again" \
   "$bin/rheo-sweep" "$tmp/fl0.ini" -o "$tmp/fl" --replicates 1 --quiet
 sed 's/^from_h = 1 /from_h = 2 /' "$tmp/fl.ini" > "$tmp/fl2.ini"
 fails "... and with another window" "the window 1 to 3 h in the file, 2 to 3 h in the sweep" \
   "$bin/rheo-sweep" "$tmp/fl2.ini" -o "$tmp/fl" --replicates 1 --quiet
-for r in p000-r000 p001-r000; do "$bin/rheo-kin" "$tmp/fl/runs/$r.h5" --write-h5 --from 1 --sigma 0.75 --cutoff 3 > /dev/null; done
-sweep "$tmp/fl0.ini" -o "$tmp/fl" --replicates 1
+cp "$tmp/fl/runs/p001-r000.h5" "$tmp/before.h5"
+{ cat "$tmp/fl0.ini"; printf 'frame_links = 1000\n'; } > "$tmp/fl1000.ini"
+fails "--reanalyse with kinematics the runs cannot give: the sweep stops first" \
+  "p000-r000.h5: with the sweep's \[kinematics\]: link changes every 1000 frames: the window holds only 21 frames" \
+  "$bin/rheo-sweep" "$tmp/fl1000.ini" -o "$tmp/fl" --replicates 1 --quiet --reanalyse
+check "... and the runs are as they were (h5diff)" h5diff "$tmp/before.h5" "$tmp/fl/runs/p001-r000.h5"
+sweep "$tmp/fl0.ini" -o "$tmp/fl" --replicates 1 --reanalyse
 "$bin/rheo-kin" "$tmp/fl/runs/p001-r000.h5" --from 1 > "$tmp/kin0.tsv"
-close "... analysed again by rheo-kin, the sweep takes them: tau_min as rheo-kin's" "$(field "$tmp/fl/summary.tsv" 2 tau_min)" "$(field "$tmp/kin0.tsv" 1 tau_min)" 1e-10
+close "--reanalyse: the runs analysed with the sweep's kinematics (tau_min as rheo-kin's)" "$(field "$tmp/fl/summary.tsv" 2 tau_min)" "$(field "$tmp/kin0.tsv" 1 tau_min)" 1e-10
+check "... their simulations kept (h5diff /frames)" h5diff "$tmp/before.h5" "$tmp/fl/runs/p001-r000.h5" /frames /frames
+check "... and /analysis says frame_links 0" sh -c "h5dump -a /analysis/frame_links '$tmp/fl/runs/p001-r000.h5' | grep -q '(0): 0\$'"
+fails "--reanalyse with --merge" "give --reanalyse to the shards" "$bin/rheo-sweep" "$tmp/fl0.ini" -o "$tmp/fl" --merge --reanalyse
 # command-line overrides: --replicates and --set (as [set]), in the tables and in commands.sh
 sweep "$smoke" -o "$tmp/ov" --replicates 1 --set cell_area_um2=90 --jobs 2
 check "--replicates 1: two runs" test "$(wc -l < "$tmp/ov/summary.tsv")" -eq 3

@@ -29,7 +29,7 @@ static void usage(FILE *fp)
 {
   fprintf(fp,
     "Usage: rheo-sweep SWEEP.ini -o DIR [--jobs N] [--shard K/N | --merge] [--quiet]\n"
-    "                  [--replicates N] [--set KEY=VALUE]...\n"
+    "                  [--replicates N] [--set KEY=VALUE]... [--reanalyse]\n"
     "Runs every run of a sweep (points x replicates of rheo-sim, each with rheo-kin's analysis)\n"
     "and writes one table per ensemble. The sweep file's format: rheo-sweep(1).\n"
     "\n"
@@ -43,14 +43,16 @@ static void usage(FILE *fp)
     "  --quiet           no progress line and no final line (failures are still reported)\n"
     "  --replicates N    replicates per point instead of the sweep file's (a quick look)\n"
     "  --set KEY=VALUE   a parameter fixed for every run, over [set] (repeatable; not a varied key)\n"
+    "  --reanalyse       analyse again, with the sweep file's [kinematics], the finished runs\n"
+    "                    analysed otherwise (their simulations kept; without it they are an error)\n"
     "  --help, --version\n"
     "\n"
     "Run r (from 0) is point r / replicates, replicate r %% replicates, with seed = base seed + r:\n"
     "DIR/commands.sh has the rheo-sim and rheo-kin commands that redo any run alone, bit for bit.\n"
     "Started again with the same command, a sweep redoes only the runs that did not finish (a\n"
     "killed sweep leaves no half-written table or run file); a finished run of other parameters\n"
-    "than the sweep file's, or analysed with other [kinematics], is an error (it names the\n"
-    "rheo-kin command that analyses it again). The tables do not depend on --jobs, --shard or MPI.\n"
+    "than the sweep file's, or analysed with other [kinematics] (unless --reanalyse), is an\n"
+    "error. The tables do not depend on --jobs, --shard or MPI.\n"
     "Under MPI (built with ./configure --with-mpi): mpirun -n N rheo-sweep SWEEP.ini -o DIR.\n"
     "\n"
     "Exit status: 0 every run succeeded, 1 some runs failed (their status column says why) or a\n"
@@ -248,13 +250,13 @@ static int sweep(const lr_sweep *sw, const char *dir, int jobs, int shard_k, int
 int main(int argc, char **argv)
 {
   lr_cli_init();
-  enum { O_JOBS = 256, O_SHARD, O_MERGE, O_QUIET, O_KILL, O_REPLICATES, O_SET };
+  enum { O_JOBS = 256, O_SHARD, O_MERGE, O_QUIET, O_KILL, O_REPLICATES, O_SET, O_REANALYSE };
   static const struct option longopts[] = {
       {"output", required_argument, 0, 'o'}, {"jobs", required_argument, 0, O_JOBS},
       {"shard", required_argument, 0, O_SHARD}, {"merge", no_argument, 0, O_MERGE},
       {"quiet", no_argument, 0, O_QUIET},    {"kill-after-runs", required_argument, 0, O_KILL},
       {"replicates", required_argument, 0, O_REPLICATES}, {"set", required_argument, 0, O_SET},
-      LR_CLI_STANDARD_OPTIONS,
+      {"reanalyse", no_argument, 0, O_REANALYSE}, LR_CLI_STANDARD_OPTIONS,
       {0, 0, 0, 0}};
   int rank = 0, ranks = 1;
 #ifdef LR_WITH_MPI
@@ -274,7 +276,7 @@ int main(int argc, char **argv)
   const char *dir = NULL;
   long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
   unsigned long jobs = ncpu > 0 ? (unsigned long)ncpu : 1;
-  int shard_k = 1, shard_n = 1, merge = 0, quiet = 0, c, seen_jobs = 0, seen_shard = 0, seen_replicates = 0, nsets = 0;
+  int shard_k = 1, shard_n = 1, merge = 0, quiet = 0, reanalyse = 0, c, seen_jobs = 0, seen_shard = 0, seen_replicates = 0, nsets = 0;
   unsigned long replicates = 0;
   const char *sets[16];
   lr_error err = {""};
@@ -303,6 +305,7 @@ int main(int argc, char **argv)
         return finish(lr_cli_fail(prog, LR_EXIT_USAGE, "%s", err.msg));
       break;
     case O_QUIET: quiet = 1; break;
+    case O_REANALYSE: reanalyse = 1; break;
     case O_REPLICATES:
       if (seen_replicates++ || lr_cli_ulong("--replicates", optarg, &replicates, &err) || replicates < 1 ||
           replicates > 100000)
@@ -324,6 +327,8 @@ int main(int argc, char **argv)
     return finish(lr_cli_fail(prog, LR_EXIT_USAGE, "give the output directory with -o DIR"));
   if (merge && seen_shard)
     return finish(lr_cli_fail(prog, LR_EXIT_USAGE, "--merge writes the tables of all shards: give no --shard"));
+  if (merge && reanalyse)
+    return finish(lr_cli_fail(prog, LR_EXIT_USAGE, "--merge runs nothing: give --reanalyse to the shards"));
   static lr_sweep sw;
   int st = lr_sweep_read(argv[optind], &sw, &err);
   if (st)
@@ -339,6 +344,7 @@ int main(int argc, char **argv)
   }
   if (replicates)
     sw.replicates = (int)replicates;
+  sw.reanalyse = reanalyse;
   char runs[4200];
   snprintf(runs, sizeof runs, "%s/runs", dir);
   if (rank == 0 && lr_mkdir_p(runs, &err))

@@ -222,17 +222,37 @@ static long frame_links(const lr_kin_frame *fr, int nf, int every, lr_kin_link *
   return l ? nl : -1;
 }
 
+/* The window of o over frames at time[nf]: its bounds and first and last frames; an error when
+   it holds fewer than 2 frames, or fewer than frame_links + 1. */
+static int window(const double *time, int nf, const lr_analysis_options *o, double *from, double *to, int *f0,
+                  int *f1, lr_error *err)
+{
+  double tend = nf > 0 ? time[nf - 1] : 0;
+  *from = isnan(o->from_h) ? 0.5 * tend : o->from_h;
+  *to = isnan(o->to_h) ? tend : o->to_h;
+  if (lr_kin_window(time, nf, *from, *to, f0, f1))
+    return lr_error_set(err, LR_EINVAL, "the window %g to %g h holds fewer than 2 frames (run: 0 to %g h)", *from,
+                        *to, tend);
+  if (o->frame_links > *f1 - *f0)
+    return lr_error_set(err, LR_EINVAL, "link changes every %d frames: the window holds only %d frames",
+                        o->frame_links, *f1 - *f0 + 1);
+  return LR_OK;
+}
+
+int lr_analysis_check_window(const double *time, int nf, const lr_analysis_options *o, lr_error *err)
+{
+  double from, to;
+  int f0, f1;
+  return window(time, nf, o, &from, &to, &f0, &f1, err);
+}
+
 int lr_analysis_run(const lr_run *r, const lr_analysis_options *o, lr_analysis *out, lr_error *err)
 {
   memset(out, 0, sizeof *out);
-  double tend = r->time[r->nf - 1];
-  out->from_h = isnan(o->from_h) ? 0.5 * tend : o->from_h;
-  out->to_h = isnan(o->to_h) ? tend : o->to_h;
-  int f0, f1;
-  if (lr_kin_window(r->time, r->nf, out->from_h, out->to_h, &f0, &f1))
-    return lr_error_set(err, LR_EINVAL, "the window %g to %g h holds fewer than 2 frames (run: 0 to %g h)",
-                        out->from_h, out->to_h, tend);
-  int st = ring_velocities(r, f0, f1, out, err);
+  int f0, f1, st = window(r->time, r->nf, o, &out->from_h, &out->to_h, &f0, &f1, err);
+  if (st)
+    return st;
+  st = ring_velocities(r, f0, f1, out, err);
   if (st)
     return st;
   double L = sqrt(r->cell_area);
@@ -251,9 +271,6 @@ int lr_analysis_run(const lr_run *r, const lr_analysis_options *o, lr_analysis *
   lr_kin_fields kf;
   long nl = st ? 0 : window_links(r, f0, f1, links, out);
   double duration = r->time[f1] - r->time[f0];
-  if (!st && o->frame_links > f1 - f0)
-    st = lr_error_set(err, LR_EINVAL, "link changes every %d frames: the window holds only %d frames", o->frame_links,
-                      f1 - f0 + 1);
   if (!st && o->frame_links > 0) {
     int k = o->frame_links, last = f0 + (f1 - f0) / k * k; /* the last frame compared */
     duration = r->time[last] - r->time[f0];

@@ -52,6 +52,10 @@ typedef struct {
    (every ring of a concentric run).
    out is released with lr_analysis_free, after a failure too (it may hold arrays then). */
 int lr_analysis_run(const lr_run *r, const lr_analysis_options *o, lr_analysis *out, lr_error *err);
+
+/* The check lr_analysis_run makes first, on a run's frame times alone: o's window holds at
+   least 2 frames, and frame_links + 1. */
+int lr_analysis_check_window(const double *time, int nf, const lr_analysis_options *o, lr_error *err);
 void lr_analysis_free(lr_analysis *a);
 
 /* The summary columns, as rheo-kin prints them and /analysis stores them: mode omega1 omega2

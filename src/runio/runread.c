@@ -181,3 +181,19 @@ int lr_run_read_fields(const char *path, double **rows, int *nrows, lr_error *er
   *nrows = (int)(n / 7);
   return LR_OK;
 }
+
+int lr_run_read_times(const char *path, double **time, int *nf, lr_error *err)
+{
+  *time = NULL, *nf = 0;
+  lr_h5_setup();
+  hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0)
+    return lr_error_set(err, LR_EIO, "%s: cannot open the run file", path);
+  size_t n = 0;
+  *time = read_all(f, "/frames/time", H5T_NATIVE_DOUBLE, sizeof(double), &n, path, err);
+  H5Fclose(f);
+  if (!*time)
+    return LR_EINVAL;
+  *nf = (int)n;
+  return LR_OK;
+}

@@ -36,6 +36,9 @@ void lr_run_free(lr_run *run);
 int lr_run_write_analysis(const char *path, const char *const *names, const double *values, int n,
                           const double *fields, int rows, int cols, lr_error *err);
 
+/* Reads /frames/time into a new array of *nf times. */
+int lr_run_read_times(const char *path, double **time, int *nf, lr_error *err);
+
 /* Reads /analysis/fields (rows x 7, as lr_run_write_analysis wrote them) into a new array. */
 int lr_run_read_fields(const char *path, double **rows, int *nrows, lr_error *err);
 

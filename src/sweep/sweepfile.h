@@ -29,8 +29,10 @@ typedef struct {
   int naxes, nfixed;
   lr_sweep_axis axis[LR_SWEEP_MAXKEYS];
   char fixed_key[LR_SWEEP_MAXKEYS][64], fixed_value[LR_SWEEP_MAXKEYS][64]; /* [set] */
-  lr_analysis_options kin; /* window, sigma, cut-off, intercept ([kinematics]) */
+  lr_analysis_options kin; /* window, sigma, cut-off, intercept, frame_links ([kinematics]) */
   int npoints;
+  int reanalyse; /* 1: a finished run analysed with other kinematics is analysed again, its
+                    simulation kept (rheo-sweep --reanalyse); 0: that is an error */
 } lr_sweep;
 
 /* Reads and checks a sweep file; errors are "FILE:LINE: ...". The base file is read too, so a

@@ -120,6 +120,72 @@ static int simulate(const lr_sweep *sw, const lr_params *p, unsigned long seed, 
   return st;
 }
 
+static int differs(hid_t f, const lr_params *p, unsigned long seed, char *why, size_t len);
+
+/* 1 when path is a complete run file of p and seed. */
+static int finished_run_of(const char *path, const lr_params *p, unsigned long seed)
+{
+  lr_h5_setup();
+  hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+  int complete = 0;
+  char why[512];
+  int yes = f >= 0 && !lr_h5_attr(f, "/", "complete", H5T_NATIVE_INT, &complete) && complete == 1 &&
+            !differs(f, p, seed, why, sizeof why);
+  if (f >= 0)
+    H5Fclose(f);
+  H5Eclear2(H5E_DEFAULT);
+  return yes;
+}
+
+/* Copies file from to to; LR_EIO with the file's name in fail. */
+static int copy_file(const char *from, const char *to, lr_error *fail)
+{
+  FILE *in = fopen(from, "rb"), *out = in ? fopen(to, "wb") : NULL;
+  char buf[1 << 16];
+  size_t n;
+  int st = in && out ? LR_OK : lr_error_set(fail, LR_EIO, "%s: cannot copy to %s: %s", from, to, strerror(errno));
+  while (!st && (n = fread(buf, 1, sizeof buf, in)) > 0)
+    if (fwrite(buf, 1, n, out) != n)
+      st = lr_error_set(fail, LR_EIO, "%s: cannot write: %s", to, strerror(errno));
+  if (!st && ferror(in))
+    st = lr_error_set(fail, LR_EIO, "%s: cannot read: %s", from, strerror(errno));
+  if (out && fclose(out) && !st)
+    st = lr_error_set(fail, LR_EIO, "%s: cannot write: %s", to, strerror(errno));
+  if (in)
+    fclose(in);
+  return st;
+}
+
+/* A finished run of p and seed analysed again with the sweep's kinematics, into part (a copy
+   of final); its simulation is kept. LR_EIO for a file error, another status when the
+   analysis fails (message in fail). */
+static int reanalyse(const lr_sweep *sw, const char *final, const char *part, lr_sweep_result *res, lr_error *fail)
+{
+  lr_run run;
+  lr_analysis a;
+  int st = copy_file(final, part, fail);
+  if (!st)
+    st = lr_run_read(part, &run, fail);
+  if (!st) {
+    if (!(st = lr_analysis_run(&run, &sw->kin, &a, fail)) && !(st = lr_analysis_store(part, &a, &sw->kin, fail))) {
+      res->ok = 1;
+      snprintf(res->mode, sizeof res->mode, "%s", lr_analysis_mode_text(&a));
+      lr_analysis_summary(&a, res->summary);
+    }
+    lr_analysis_free(&a);
+    lr_run_free(&run);
+  }
+  if (!st) {
+    hid_t f = H5Fopen(part, H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0 || lr_h5_attr(f, "/numerics", "dt_times_stiffest_rate", H5T_NATIVE_DOUBLE, &res->dt_lambda))
+      res->dt_lambda = NAN;
+    if (f >= 0)
+      H5Fclose(f);
+    H5Eclear2(H5E_DEFAULT);
+  }
+  return st;
+}
+
 int lr_sweep_run_one(const lr_sweep *sw, const char *dir, int run, const char *version,
                      lr_sweep_result *res, lr_error *err)
 {
@@ -133,8 +199,13 @@ int lr_sweep_run_one(const lr_sweep *sw, const char *dir, int run, const char *v
   lr_error fail = {""};
   int st = lr_sweep_point_params(sw, run / sw->replicates, &p, &fail);
   fingerprint(&p, seed, print, sizeof print);
+  int again = !st && sw->reanalyse && finished_run_of(final, &p, seed);
   if (!st)
-    st = simulate(sw, &p, seed, part, version, res, &fail);
+    st = again ? reanalyse(sw, final, part, res, &fail) : simulate(sw, &p, seed, part, version, res, &fail);
+  if (st && again) { /* the run stays as it was, and the sweep stops */
+    remove(part);
+    return lr_error_set(err, LR_EIO, "%s: analysed again: %s (the run is kept as it was)", final, fail.msg);
+  }
   if (st == LR_EIO)
     return lr_error_set(err, LR_EIO, "%s", fail.msg);
   if (st) {
@@ -223,13 +294,13 @@ static int other_kinematics(hid_t f, const lr_analysis_options *kin, double t_en
 /* A finished run file: TODO when it is not one, -1 when its parameters or its analysis's
    options are not the sweep's. */
 static int read_run(const char *path, const lr_params *p, unsigned long seed, const lr_analysis_options *kin,
-                    lr_sweep_result *res, lr_error *err)
+                    int reanalyse, lr_sweep_result *res, lr_error *err)
 {
   lr_h5_setup();
   hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
   if (f < 0)
     return LR_SWEEP_TODO;
-  int complete = 0, state = LR_SWEEP_DONE;
+  int complete = 0, state = LR_SWEEP_DONE, again = 0;
   char geometry[16], why[512];
   if (lr_h5_attr(f, "/", "complete", H5T_NATIVE_INT, &complete) || complete != 1 ||
       lr_h5_attr_string(f, "/", "geometry", geometry, sizeof geometry))
@@ -242,13 +313,24 @@ static int read_run(const char *path, const lr_params *p, unsigned long seed, co
   else if (state == LR_SWEEP_DONE && other_kinematics(f, kin, p->t_end_h, res->summary, why, sizeof why)) {
     char args[256];
     lr_analysis_option_args(kin, args, sizeof args);
-    state = -1, lr_error_set(err, LR_EINVAL, "%s: analysed with other [kinematics] than the sweep's: %s (rheo-kin %s "
-                             "--write-h5%s analyses it again, or remove it)", path, why, path, args);
+    if (reanalyse)
+      state = LR_SWEEP_TODO, again = 1; /* lr_sweep_run_one analyses it again */
+    else
+      state = -1, lr_error_set(err, LR_EINVAL, "%s: analysed with other [kinematics] than the sweep's: %s (--reanalyse "
+                               "or rheo-kin %s --write-h5%s analyses it again)", path, why, path, args);
   }
   if (lr_h5_attr(f, "/numerics", "dt_times_stiffest_rate", H5T_NATIVE_DOUBLE, &res->dt_lambda))
     res->dt_lambda = NAN;
   H5Fclose(f);
   H5Eclear2(H5E_DEFAULT);
+  if (again) { /* a window the run cannot give stops the sweep now, before anything changes */
+    double *time;
+    int nf;
+    lr_error e;
+    if (lr_run_read_times(path, &time, &nf, &e) || lr_analysis_check_window(time, nf, kin, &e))
+      state = -1, lr_error_set(err, LR_EINVAL, "%s: with the sweep's [kinematics]: %s", path, e.msg);
+    free(time);
+  }
   if (state == LR_SWEEP_DONE) {
     double m = res->summary[0];
     res->ok = 1;
@@ -288,7 +370,7 @@ int lr_sweep_run_state(const lr_sweep *sw, const char *dir, int run, lr_sweep_re
   lr_sweep_run_path(sw, dir, run, ".h5", final, sizeof final);
   lr_sweep_run_path(sw, dir, run, ".failed", failed, sizeof failed);
   if (access(final, F_OK) == 0)
-    return read_run(final, &p, seed, &sw->kin, res, err);
+    return read_run(final, &p, seed, &sw->kin, sw->reanalyse, res, err);
   fingerprint(&p, seed, print, sizeof print);
   return read_failure(failed, print, res, err);
 }

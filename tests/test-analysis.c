@@ -90,7 +90,8 @@ static void build(toy_run *t, int nf)
 static int analyse(const toy_run *t, int frame_links, double *rate, lr_error *err)
 {
   double origin[2] = {0, 0};
-  lr_analysis_options o = {0, t->run.nf - 1, 0.75, 3, 0, 1, origin, frame_links};
+  lr_analysis_options o = {.from_h = 0, .to_h = t->run.nf - 1, .sigma_cells = 0.75, .cutoff_sigmas = 3,
+                           .npts = 1, .pts = origin, .frame_links = frame_links};
   lr_analysis a;
   int st = lr_analysis_run(&t->run, &o, &a, err);
   if (!st)

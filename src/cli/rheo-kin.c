@@ -153,7 +153,7 @@ int main(int argc, char **argv)
   int write_h5 = 0;
   const char *cells = NULL, *links = NULL;
   double dt_min = NAN, um_px = NAN, m0_um = NAN;
-  lr_analysis_options o = {NAN, NAN, 0.75, 3, 0, 0, NULL, 0};
+  lr_analysis_options o = LR_ANALYSIS_PAPER;
   const char *out = NULL, *fields = NULL, *rings = NULL, *flow = NULL;
   double pts[2 * 256];
   lr_error err = {""};

@@ -20,6 +20,10 @@ typedef struct {
                            such frames is missed) */
 } lr_analysis_options;
 
+/* The paper's options: the last half of the run, a kernel of sd 0.75 cell lengths cut at 3 sd,
+   tau through the origin, the default sample points, the logged rearrangements. */
+#define LR_ANALYSIS_PAPER {.from_h = NAN, .to_h = NAN, .sigma_cells = 0.75, .cutoff_sigmas = 3}
+
 typedef struct {
   double from_h, to_h;
   lr_mode mode;

@@ -76,7 +76,7 @@ static int read_rings(const lr_group_source *g, ring_points *p, lr_error *err)
     snprintf(path, sizeof path, "%s/runs/%s.h5", g->sweepdir, lr_table_cell(t, row, cid));
     lr_run run;
     lr_analysis a;
-    lr_analysis_options o = {NAN, NAN, 0.75, 3, 0, 0, NULL, 0};
+    lr_analysis_options o = LR_ANALYSIS_PAPER;
     if ((st = lr_run_read(path, &run, err)))
       break;
     st = lr_analysis_run(&run, &o, &a, err);

@@ -222,7 +222,7 @@ int lr_sweep_read(const char *path, lr_sweep *sw, lr_error *err)
   memset(sw, 0, sizeof *sw);
   snprintf(sw->path, sizeof sw->path, "%s", path);
   sw->replicates = 1, sw->seed = 1;
-  sw->kin = (lr_analysis_options){NAN, NAN, 0.75, 3, 0, 0, NULL, 0};
+  sw->kin = (lr_analysis_options)LR_ANALYSIS_PAPER;
   FILE *fp = fopen(path, "r");
   if (!fp)
     return lr_error_set(err, LR_EIO, "%s: %s", path, strerror(errno));

@@ -222,14 +222,19 @@ static long frame_links(const lr_kin_frame *fr, int nf, int every, lr_kin_link *
   return l ? nl : -1;
 }
 
+void lr_analysis_window_bounds(const lr_analysis_options *o, double t_end, double *from, double *to)
+{
+  *from = isnan(o->from_h) ? 0.5 * t_end : o->from_h;
+  *to = isnan(o->to_h) ? t_end : o->to_h;
+}
+
 /* The window of o over frames at time[nf]: its bounds and first and last frames; an error when
    it holds fewer than 2 frames, or fewer than frame_links + 1. */
 static int window(const double *time, int nf, const lr_analysis_options *o, double *from, double *to, int *f0,
                   int *f1, lr_error *err)
 {
   double tend = nf > 0 ? time[nf - 1] : 0;
-  *from = isnan(o->from_h) ? 0.5 * tend : o->from_h;
-  *to = isnan(o->to_h) ? tend : o->to_h;
+  lr_analysis_window_bounds(o, tend, from, to);
   if (lr_kin_window(time, nf, *from, *to, f0, f1))
     return lr_error_set(err, LR_EINVAL, "the window %g to %g h holds fewer than 2 frames (run: 0 to %g h)", *from,
                         *to, tend);

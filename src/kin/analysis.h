@@ -57,6 +57,9 @@ typedef struct {
    out is released with lr_analysis_free, after a failure too (it may hold arrays then). */
 int lr_analysis_run(const lr_run *r, const lr_analysis_options *o, lr_analysis *out, lr_error *err);
 
+/* The window o gives a run ending at t_end (h): its from_h and to_h, or the last half. */
+void lr_analysis_window_bounds(const lr_analysis_options *o, double t_end, double *from, double *to);
+
 /* The check lr_analysis_run makes first, on a run's frame times alone: o's window holds at
    least 2 frames, and frame_links + 1. */
 int lr_analysis_check_window(const double *time, int nf, const lr_analysis_options *o, lr_error *err);

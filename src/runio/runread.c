@@ -166,34 +166,31 @@ int lr_run_write_analysis(const char *path, const char *const *names, const doub
   return st ? lr_error_set(err, LR_EIO, "%s: cannot write the analysis group", path) : LR_OK;
 }
 
-int lr_run_read_fields(const char *path, double **rows, int *nrows, lr_error *err)
+/* A whole dataset of doubles of run file path into a new array of *n. */
+static int read_doubles(const char *path, const char *name, double **out, size_t *n, lr_error *err)
 {
-  *rows = NULL, *nrows = 0;
+  *out = NULL, *n = 0;
   lr_h5_setup();
   hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
   if (f < 0)
     return lr_error_set(err, LR_EIO, "%s: cannot open the run file", path);
-  size_t n = 0;
-  *rows = read_all(f, "/analysis/fields", H5T_NATIVE_DOUBLE, sizeof(double), &n, path, err);
+  *out = read_all(f, name, H5T_NATIVE_DOUBLE, sizeof(double), n, path, err);
   H5Fclose(f);
-  if (!*rows)
-    return LR_EINVAL;
-  *nrows = (int)(n / 7);
-  return LR_OK;
+  return *out ? LR_OK : LR_EINVAL;
+}
+
+int lr_run_read_fields(const char *path, double **rows, int *nrows, lr_error *err)
+{
+  size_t n;
+  int st = read_doubles(path, "/analysis/fields", rows, &n, err);
+  *nrows = st ? 0 : (int)(n / 7);
+  return st;
 }
 
 int lr_run_read_times(const char *path, double **time, int *nf, lr_error *err)
 {
-  *time = NULL, *nf = 0;
-  lr_h5_setup();
-  hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0)
-    return lr_error_set(err, LR_EIO, "%s: cannot open the run file", path);
-  size_t n = 0;
-  *time = read_all(f, "/frames/time", H5T_NATIVE_DOUBLE, sizeof(double), &n, path, err);
-  H5Fclose(f);
-  if (!*time)
-    return LR_EINVAL;
-  *nf = (int)n;
-  return LR_OK;
+  size_t n;
+  int st = read_doubles(path, "/frames/time", time, &n, err);
+  *nf = st ? 0 : (int)n;
+  return st;
 }

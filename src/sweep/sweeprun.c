@@ -122,8 +122,15 @@ static int simulate(const lr_sweep *sw, const lr_params *p, unsigned long seed, 
 
 static int differs(hid_t f, const lr_params *p, unsigned long seed, char *why, size_t len);
 
-/* 1 when path is a complete run file of p and seed. */
-static int finished_run_of(const char *path, const lr_params *p, unsigned long seed)
+/* The run's dt times its stiffest rate at the end (NaN when /numerics lacks it). */
+static double file_dt_lambda(hid_t f)
+{
+  double x;
+  return lr_h5_attr(f, "/numerics", "dt_times_stiffest_rate", H5T_NATIVE_DOUBLE, &x) ? NAN : x;
+}
+
+/* 1 when path is a complete run file of p and seed; its dt_lambda in res. */
+static int finished_run_of(const char *path, const lr_params *p, unsigned long seed, lr_sweep_result *res)
 {
   lr_h5_setup();
   hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
@@ -131,6 +138,8 @@ static int finished_run_of(const char *path, const lr_params *p, unsigned long s
   char why[512];
   int yes = f >= 0 && !lr_h5_attr(f, "/", "complete", H5T_NATIVE_INT, &complete) && complete == 1 &&
             !differs(f, p, seed, why, sizeof why);
+  if (yes)
+    res->dt_lambda = file_dt_lambda(f);
   if (f >= 0)
     H5Fclose(f);
   H5Eclear2(H5E_DEFAULT);
@@ -156,9 +165,9 @@ static int copy_file(const char *from, const char *to, lr_error *fail)
   return st;
 }
 
-/* A finished run of p and seed analysed again with the sweep's kinematics, into part (a copy
-   of final); its simulation is kept. LR_EIO for a file error, another status when the
-   analysis fails (message in fail). */
+/* A finished run analysed again with the sweep's kinematics, into part (a copy of final); its
+   simulation is kept, res->dt_lambda already set. LR_EIO for a file error, another status when
+   the analysis fails (message in fail). */
 static int reanalyse(const lr_sweep *sw, const char *final, const char *part, lr_sweep_result *res, lr_error *fail)
 {
   lr_run run;
@@ -174,14 +183,6 @@ static int reanalyse(const lr_sweep *sw, const char *final, const char *part, lr
     }
     lr_analysis_free(&a);
     lr_run_free(&run);
-  }
-  if (!st) {
-    hid_t f = H5Fopen(part, H5F_ACC_RDONLY, H5P_DEFAULT);
-    if (f < 0 || lr_h5_attr(f, "/numerics", "dt_times_stiffest_rate", H5T_NATIVE_DOUBLE, &res->dt_lambda))
-      res->dt_lambda = NAN;
-    if (f >= 0)
-      H5Fclose(f);
-    H5Eclear2(H5E_DEFAULT);
   }
   return st;
 }
@@ -199,7 +200,7 @@ int lr_sweep_run_one(const lr_sweep *sw, const char *dir, int run, const char *v
   lr_error fail = {""};
   int st = lr_sweep_point_params(sw, run / sw->replicates, &p, &fail);
   fingerprint(&p, seed, print, sizeof print);
-  int again = !st && sw->reanalyse && finished_run_of(final, &p, seed);
+  int again = !st && sw->reanalyse && finished_run_of(final, &p, seed, res);
   if (!st)
     st = again ? reanalyse(sw, final, part, res, &fail) : simulate(sw, &p, seed, part, version, res, &fail);
   if (st && again) { /* the run stays as it was, and the sweep stops */
@@ -282,7 +283,8 @@ static int other_kinematics(hid_t f, const lr_analysis_options *kin, double t_en
       return 1;
     }
   int c_from = lr_analysis_summary_column("from_h"), c_to = lr_analysis_summary_column("to_h");
-  double from = isnan(kin->from_h) ? 0.5 * t_end_h : kin->from_h, to = isnan(kin->to_h) ? t_end_h : kin->to_h;
+  double from, to;
+  lr_analysis_window_bounds(kin, t_end_h, &from, &to);
   if (!near(summary[c_from], from) || !near(summary[c_to], to)) {
     snprintf(why, len, "the window %g to %g h in the file, %g to %g h in the sweep", summary[c_from], summary[c_to],
              from, to);
@@ -311,16 +313,16 @@ static int read_run(const char *path, const lr_params *p, unsigned long seed, co
   if (state == LR_SWEEP_DONE && differs(f, p, seed, why, sizeof why))
     state = -1, lr_error_set(err, LR_EINVAL, "%s: %s (remove it to run it again)", path, why);
   else if (state == LR_SWEEP_DONE && other_kinematics(f, kin, p->t_end_h, res->summary, why, sizeof why)) {
-    char args[256];
-    lr_analysis_option_args(kin, args, sizeof args);
     if (reanalyse)
       state = LR_SWEEP_TODO, again = 1; /* lr_sweep_run_one analyses it again */
-    else
+    else {
+      char args[256];
+      lr_analysis_option_args(kin, args, sizeof args);
       state = -1, lr_error_set(err, LR_EINVAL, "%s: analysed with other [kinematics] than the sweep's: %s (--reanalyse "
                                "or rheo-kin %s --write-h5%s analyses it again)", path, why, path, args);
+    }
   }
-  if (lr_h5_attr(f, "/numerics", "dt_times_stiffest_rate", H5T_NATIVE_DOUBLE, &res->dt_lambda))
-    res->dt_lambda = NAN;
+  res->dt_lambda = file_dt_lambda(f);
   H5Fclose(f);
   H5Eclear2(H5E_DEFAULT);
   if (again) { /* a window the run cannot give stops the sweep now, before anything changes */

@@ -36,6 +36,7 @@ src_libliverheo_a_SOURCES = \
 	src/model/contact.c src/model/contact.h \
 	src/model/outline.c src/model/outline.h \
 	src/model/dissipation.c src/model/dissipation.h \
+	src/model/implicit.c src/model/implicit.h \
 	src/model/sim.c src/model/sim.h \
 	src/model/guard.c src/model/guard.h \
 	src/model/remodel.c src/model/remodel.h \
@@ -103,7 +104,7 @@ unit_tests = tests/test-describe tests/test-ttest tests/test-anova tests/test-fr
 	tests/test-ringlaw tests/test-ringfit tests/test-mesh tests/test-model \
 	tests/test-kinematics tests/test-vec2 tests/test-runrecord tests/test-sweepfile tests/test-error tests/test-fields tests/test-forces tests/test-stiffness tests/test-contact tests/test-outline \
 	tests/test-pattern tests/test-nls tests/test-paramfile tests/test-guard tests/test-tracks tests/test-remodel tests/test-runfile \
-	tests/test-analysis
+	tests/test-analysis tests/test-implicit
 check_PROGRAMS = $(unit_tests) tests/bench-bootstrap tests/bench-sim
 program_tests = tests/rheo-stats.sh tests/rheo-stats-errors.sh tests/paper-stats.sh tests/rheo-fit.sh tests/rheo-sim.sh tests/rheo-kin.sh tests/rheo-sweep.sh tests/rheo-pipeline.sh tests/rheo-calibrate.sh tests/readme.sh
 TESTS = $(unit_tests) $(program_tests)
@@ -131,6 +132,7 @@ tests_test_sweepfile_SOURCES = tests/test-sweepfile.c
 tests_test_error_SOURCES = tests/test-error.c
 tests_test_fields_SOURCES = tests/test-fields.c
 tests_test_forces_SOURCES = tests/test-forces.c
+tests_test_implicit_SOURCES = tests/test-implicit.c
 tests_test_stiffness_SOURCES = tests/test-stiffness.c
 tests_test_contact_SOURCES = tests/test-contact.c
 tests_test_outline_SOURCES = tests/test-outline.c

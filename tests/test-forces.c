@@ -101,7 +101,7 @@ static void test_viscous(void)
   lr_forces_friction_weights(m, w);
   memset(v, 0, (size_t)n2 * sizeof *v);
   lr_wet_solver ws = {0};
-  TAP_OK(lr_dissipation_velocity_wet(&ws, m, fw.edge_u, w, 1, 0.7, 0, f, 1e-10, v) == 0);
+  TAP_OK(lr_dissipation_velocity_wet(&ws, m, fw.edge_u, w, 1, 0.7, 0, NULL, f, 1e-10, v) == 0);
   tap_ok(wet_residual(m, w, 1, 0.7, v, f) <= 1e-10, "wet solve residual |F - A v| / |F| below its tolerance");
   printf("# CG iterations from rest: %d\n", ws.iterations);
   /* the preconditioner kept from that geometry (it is refreshed every LR_WET_REFRESH solves)
@@ -112,7 +112,7 @@ static void test_viscous(void)
   lr_forces_compute(m, &mech, &fw, f, s->pol, 32.9);
   int age = ws.age;
   memset(v, 0, (size_t)n2 * sizeof *v);
-  TAP_OK(lr_dissipation_velocity_wet(&ws, m, fw.edge_u, w, 1, 0.7, 0, f, 1e-10, v) == 0);
+  TAP_OK(lr_dissipation_velocity_wet(&ws, m, fw.edge_u, w, 1, 0.7, 0, NULL, f, 1e-10, v) == 0);
   tap_ok(age == 1 && ws.age == 2 && wet_residual(m, w, 1, 0.7, v, f) <= 1e-10,
          "with the preconditioner of another geometry the residual is still below its tolerance");
   /* a guess wrong at one vertex only (as after a T1): the local relaxation mends it without
@@ -126,7 +126,7 @@ static void test_viscous(void)
     memcpy(v, exact, (size_t)n2 * sizeof *v);
     v[2 * bad] += 0.3, v[2 * bad + 1] -= 0.2;
     ws.no_relax = k;
-    TAP_OK(lr_dissipation_velocity_wet(&ws, m, fw.edge_u, w, 1, 0.7, 0, f, 1e-8, v) == 0);
+    TAP_OK(lr_dissipation_velocity_wet(&ws, m, fw.edge_u, w, 1, 0.7, 0, NULL, f, 1e-8, v) == 0);
     its[k] = ws.iterations, relaxed[k] = ws.relaxed;
     res[k] = wet_residual(m, w, 1, 0.7, v, f);
   }
@@ -142,7 +142,7 @@ static void test_viscous(void)
   lr_forces_compute(m, &mech, &fw, f, s->pol, 32.9);
   lr_dissipation_velocity_dry(m, w, 1, f, vd);
   memset(v, 0, (size_t)n2 * sizeof *v);
-  TAP_OK(lr_dissipation_velocity_wet(&ws, m, fw.edge_u, w, 1, 0, 0, f, 1e-13, v) == 0);
+  TAP_OK(lr_dissipation_velocity_wet(&ws, m, fw.edge_u, w, 1, 0, 0, NULL, f, 1e-13, v) == 0);
   worst = 0;
   for (int i = 0; i < n2; i++)
     worst = fmax(worst, fabs(v[i] - vd[i]) / (fabs(vd[i]) + 1));
@@ -239,7 +239,7 @@ static void test_cell_viscosity(void)
   lr_forces_compute(m, &mech, &fw, f, s->pol, 32.9);
   lr_forces_friction_weights(m, w);
   lr_wet_solver ws = {0};
-  TAP_OK(lr_dissipation_velocity_wet(&ws, m, fw.edge_u, w, 1, 0.7, eta_c, f, 1e-10, vel) == LR_OK);
+  TAP_OK(lr_dissipation_velocity_wet(&ws, m, fw.edge_u, w, 1, 0.7, eta_c, NULL, f, 1e-10, vel) == LR_OK);
   lr_dissipation_viscous_force(m, 0.7, vel, edge);
   lr_dissipation_cell_force(m, eta_c, vel, cell, &rate);
   double rn = 0, fn = 0;

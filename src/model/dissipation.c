@@ -16,6 +16,64 @@ void lr_wet_solver_free(lr_wet_solver *s)
   memset(s, 0, sizeof *s);
 }
 
+void lr_rank1_free(lr_rank1 *h)
+{
+  free(h->start), free(h->vertex), free(h->kappa), free(h->g);
+  memset(h, 0, sizeof *h);
+}
+
+void lr_rank1_clear(lr_rank1 *h)
+{
+  h->n = 0;
+  if (h->start)
+    h->start[0] = h->start[1] = 0;
+}
+
+int lr_rank1_open(lr_rank1 *h, double kappa1, double kappa2, int n)
+{
+  if (h->n + 2 > h->cap_terms) {
+    int cap = 2 * (h->n + 2);
+    if (lr_grow_int(&h->start, (size_t)cap + 1) || lr_grow_double(&h->kappa, 2 * (size_t)cap))
+      return LR_ENOMEM;
+    if (h->cap_terms == 0)
+      h->start[0] = 0;
+    h->cap_terms = cap;
+  }
+  int used = h->start[h->n];
+  if (used + n > h->cap_entries) {
+    int cap = 2 * (used + n);
+    if (lr_grow_int(&h->vertex, (size_t)cap) || lr_grow_double(&h->g, 4 * (size_t)cap))
+      return LR_ENOMEM;
+    h->cap_entries = cap;
+  }
+  h->kappa[2 * h->n] = kappa1, h->kappa[2 * h->n + 1] = kappa2;
+  h->start[h->n + 1] = used;
+  return LR_OK;
+}
+
+double lr_rank1_apply(const lr_rank1 *h, const double *x, double *q)
+{
+  const int *start = h->start, *vertex = h->vertex; /* locals: q's stores could alias h */
+  const double *g = h->g, *kappa = h->kappa;
+  double sum = 0;
+  for (int k = 0, n = h->n; k < n; k++) {
+    int e0 = start[k], e1 = start[k + 1];
+    lr_v2 d = {0, 0}; /* (g1 . x, g2 . x) */
+    for (int e = e0; e < e1; e++) {
+      lr_v2 xv = lr_v2_get(x, vertex[e]), g1 = lr_v2_get(g, 2 * e), g2 = lr_v2_get(g, 2 * e + 1);
+      lr_v2 prod1 = g1 * xv, prod2 = g2 * xv;
+      d += (lr_v2){prod1[0] + prod1[1], prod2[0] + prod2[1]};
+    }
+    lr_v2 kd = lr_v2_get(kappa, k) * d;
+    for (int e = e0; e < e1; e++) {
+      int v = vertex[e];
+      lr_v2_set(q, v, lr_v2_get(q, v) + kd[0] * lr_v2_get(g, 2 * e) + kd[1] * lr_v2_get(g, 2 * e + 1));
+    }
+    sum += kd[0] * d[0] + kd[1] * d[1];
+  }
+  return sum;
+}
+
 /* q += eta sum_edges t (t . (x_a - x_b)) (e_a - e_b); returns eta sum_edges (t . (x_a - x_b))^2 */
 static double add_edges(const lr_mesh *m, const double *t, double eta, const double *x, double *q)
 {
@@ -235,10 +293,10 @@ static void first_pass(lr_wet_solver *s, const lr_mesh *m, const double *w, doub
 }
 
 /* The preconditioner: the inverted symmetric 2x2 diagonal blocks xi w_i I + eta sum t t^T
-   (+ eta_c / (2 A) (|c|^2 I + c c^T) for each cell's weight c at the vertex) (stored as xx, xy,
-   yy) in s->pinv. */
+   (+ eta_c / (2 A) (|c|^2 I + c c^T) for each cell's weight c at the vertex, + kappa g g^T for
+   each rank-1 entry) (stored as xx, xy, yy) in s->pinv. */
 static void precondition(lr_wet_solver *s, const lr_mesh *m, const double *t, const double *w, double xi, double eta,
-                         double eta_c)
+                         double eta_c, const lr_rank1 *h)
 {
   double *pb = s->pinv;
   for (int i = 0; i < m->nv; i++) {
@@ -260,6 +318,13 @@ static void precondition(lr_wet_solver *s, const lr_mesh *m, const double *t, co
       b[0] += f * (c2 + cx * cx), b[1] += f * cx * cy, b[2] += f * (c2 + cy * cy);
     }
   }
+  for (int k = 0; h && k < h->n; k++)
+    for (int e = h->start[k]; e < h->start[k + 1]; e++)
+      for (int part = 0; part < 2; part++) {
+        double *b = pb + 3 * h->vertex[e], gx = h->g[4 * e + 2 * part], gy = h->g[4 * e + 2 * part + 1];
+        double kappa = h->kappa[2 * k + part];
+        b[0] += kappa * gx * gx, b[1] += kappa * gx * gy, b[2] += kappa * gy * gy;
+      }
   for (int i = 0; i < m->nv; i++) {
     double *b = pb + 3 * i, inv = 1 / (b[0] * b[2] - b[1] * b[1]), b0 = b[0];
     b[0] = b[2] * inv, b[2] = b0 * inv, b[1] = -b[1] * inv;
@@ -273,7 +338,8 @@ static void precondition(lr_wet_solver *s, const lr_mesh *m, const double *t, co
    diagonal part of p . A p, from the first pass) until |r| <= goal or 10 nv + 20 iterations;
    *rr ends as |r|^2. Returns the iterations. */
 static int conjugate_gradients(lr_wet_solver *s, const lr_mesh *m, const double *t, const double *w, double xi,
-                               double eta, double eta_c, double goal, double rz, double pq0, double *rr, double *v)
+                               double eta, double eta_c, const lr_rank1 *h, double goal, double rz, double pq0,
+                               double *rr, double *v)
 {
   double *r = s->r, *z = s->z, *p = s->p, *q = s->q, *pb = s->pinv;
   int it = 0, maxit = 10 * m->nv + 20;
@@ -295,6 +361,8 @@ static int conjugate_gradients(lr_wet_solver *s, const lr_mesh *m, const double 
     pq += add_edges(m, t, eta, p, q);
     if (eta_c > 0)
       pq += add_cells(m, s->cw, s->carea, eta_c, p, q);
+    if (h)
+      pq += lr_rank1_apply(h, p, q);
     double alpha = rz / pq, rz_new = 0;
     *rr = 0;
     for (int i = 0; i < m->nv; i++) {
@@ -311,8 +379,10 @@ static int conjugate_gradients(lr_wet_solver *s, const lr_mesh *m, const double 
 }
 
 int lr_dissipation_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const double *w, double xi,
-                                double eta, double eta_c, const double *f, double tol, double *v)
+                                double eta, double eta_c, const lr_rank1 *h, const double *f, double tol, double *v)
 {
+  if (h && h->n == 0)
+    h = NULL;
   if (reserve(s, m))
     return LR_ENOMEM;
   if (eta_c > 0)
@@ -322,7 +392,7 @@ int lr_dissipation_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double
   /* the preconditioner is recomputed every LR_WET_REFRESH solves or when asked (any fixed SPD
      preconditioner gives the same tolerance; its blocks change slowly) */
   if (s->stale || s->age >= LR_WET_REFRESH)
-    precondition(s, m, t, w, xi, eta, eta_c);
+    precondition(s, m, t, w, xi, eta, eta_c, h);
   s->age++;
   /* r = f - A v, and the vertices where it exceeds the local relaxation's threshold */
   for (int i = 0; i < m->nv; i++) {
@@ -333,6 +403,13 @@ int lr_dissipation_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double
   add_edges(m, t, -eta, v, r);
   if (eta_c > 0)
     add_cells(m, s->cw, s->carea, -eta_c, v, r);
+  if (h) {
+    double *hv = s->z; /* free until the first pass */
+    memset(hv, 0, (size_t)n2 * sizeof *hv);
+    lr_rank1_apply(h, v, hv);
+    for (int i = 0; i < n2; i++)
+      r[i] -= hv[i];
+  }
   fnorm = sqrt(fnorm);
   if (fnorm == 0) {
     memset(v, 0, (size_t)n2 * sizeof *v);
@@ -341,7 +418,7 @@ int lr_dissipation_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double
     return LR_OK;
   }
   /* the local relaxation knows the edges' couplings only */
-  double goal = tol * fnorm, lim2 = s->no_relax || eta_c > 0 ? INFINITY : LR_WET_RELAX * goal * goal;
+  double goal = tol * fnorm, lim2 = s->no_relax || eta_c > 0 || h ? INFINITY : LR_WET_RELAX * goal * goal;
   double rr = 0, rz = 0, sum[3] = {0, 0, 0};
   int *queue = s->queue, *inq = s->queue + m->nv + 1, nq = 0;
   for (int i = 0; i < m->nv; i++) {
@@ -358,7 +435,7 @@ int lr_dissipation_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double
     first_pass(s, m, w, xi, sum);
     rz = sum[0], rr = sum[1];
   }
-  int it = conjugate_gradients(s, m, t, w, xi, eta, eta_c, goal, rz, sum[2], &rr, v);
+  int it = conjugate_gradients(s, m, t, w, xi, eta, eta_c, h, goal, rz, sum[2], &rr, v);
   s->iterations = it;
   s->residual = sqrt(rr) / fnorm;
   return sqrt(rr) <= goal ? LR_OK : LR_ENUM;

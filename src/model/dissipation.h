@@ -14,6 +14,38 @@
 
 #include "mesh/mesh.h"
 
+/* Low-rank terms added to the solve's matrix (the stiffness that the linearly implicit step
+   takes in, model/implicit): term k is kappa_k1 (g_k1 . v) g_k1 + kappa_k2 (g_k2 . v) g_k2, two
+   rank-1 parts over the same vertices (a cell's area and perimeter share its vertices; a term
+   with one part has kappa_k2 = 0), with the entries start[k] .. start[k + 1] - 1, each a vertex
+   and its g_k1, g_k2 (4 doubles). */
+typedef struct {
+  int n, cap_terms, cap_entries;
+  int *start, *vertex; /* n + 1 term starts; start[n] entries' vertices */
+  double *kappa, *g;   /* 2 coefficients a term; 4 doubles an entry */
+} lr_rank1;
+
+void lr_rank1_free(lr_rank1 *h);
+void lr_rank1_clear(lr_rank1 *h);
+
+/* Opens a term of coefficients kappa1, kappa2 with room for up to n entries; LR_ENOMEM when it
+   cannot. */
+int lr_rank1_open(lr_rank1 *h, double kappa1, double kappa2, int n);
+
+/* Adds an entry (vertex v, g1, g2) to the open term. */
+static inline void lr_rank1_add(lr_rank1 *h, int v, double g1x, double g1y, double g2x, double g2y)
+{
+  int e = h->start[h->n + 1]++;
+  double *g = h->g + 4 * e;
+  h->vertex[e] = v, g[0] = g1x, g[1] = g1y, g[2] = g2x, g[3] = g2y;
+}
+
+/* Closes the open term. */
+static inline void lr_rank1_close(lr_rank1 *h) { h->n++; }
+
+/* q += the terms times x; returns x . that. */
+double lr_rank1_apply(const lr_rank1 *h, const double *x, double *q);
+
 #define LR_WET_REFRESH 8 /* solves between preconditioner updates */
 #define LR_WET_RELAX 0.25 /* relaxed locally first: vertices whose |r_i|^2 exceeds this times
                              the goal's, at most 2 nv relaxations a solve */
@@ -38,15 +70,16 @@ void lr_wet_solver_free(lr_wet_solver *s);
 /* Dry: v_i = F_i / (xi w_i). */
 void lr_dissipation_velocity_dry(const lr_mesh *m, const double *w, double xi, const double *f, double *v);
 
-/* Wet: solves A v = f with A = diag(xi w_i) + eta L_t + eta_c L_cells to relative residual tol,
-   t (2 ne) the unit vectors of the edges m->e (as lr_forces_compute leaves them), v holding the
-   initial guess on entry. Where the guess's residual is large at a few vertices (after a
-   topological change), block Gauss-Seidel relaxes them locally before CG (without a cell
-   viscosity). The block-Jacobi preconditioner is kept for LR_WET_REFRESH solves (s->stale
-   forces a new one, and a new vertex-edge incidence; set it after a topological change).
+/* Wet: solves A v = f with A = diag(xi w_i) + eta L_t + eta_c L_cells (+ the rank-1 terms of h
+   unless h is NULL) to relative residual tol, t (2 ne) the unit vectors of the edges m->e (as
+   lr_forces_compute leaves them), v holding the initial guess on entry. Where the guess's
+   residual is large at a few vertices (after a topological change), block Gauss-Seidel relaxes
+   them locally before CG (with the edges' couplings only: not with a cell viscosity or rank-1
+   terms). The block-Jacobi preconditioner is kept for LR_WET_REFRESH solves (s->stale forces a
+   new one, and a new vertex-edge incidence; set it after a topological change).
    Returns 0, LR_ENOMEM, or LR_ENUM when CG does not converge in 10 nv iterations. */
 int lr_dissipation_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const double *w, double xi,
-                                double eta, double eta_c, const double *f, double tol, double *v);
+                                double eta, double eta_c, const lr_rank1 *h, const double *f, double tol, double *v);
 
 /* The viscous force on each vertex, eta sum_j t_ij (t_ij . (v_j - v_i)) (for tests). */
 void lr_dissipation_viscous_force(const lr_mesh *m, double eta, const double *v, double *out);

@@ -59,7 +59,9 @@ const lr_param_key lr_param_keys[] = {
      "an edge born in a T1 cannot flip back before this age (no flip-flop)"},
     {"t_relax_h", R(t_relax_h), 1, 0, 1e4, 0, "passive relaxation before t = 0 (not recorded)"},
     {"t_end_h", R(t_end_h), 48, 0, 1e6, 1, "simulated time"},
-    {"dt_h", R(dt_h), 0.0002, 0, 1, 1, "time step (explicit Euler)"},
+    {"dt_h", R(dt_h), 0.0002, 0, 1, 1, "time step"},
+    {"semi_implicit", I(semi_implicit), 0, 0, 1, 0,
+     "1: the area, perimeter and outline stiffness enter the velocity solve, (A + dt H) v = F (linearly implicit Euler): dt may pass explicit Euler's limit (0: explicit Euler)"},
     {"t_out_h", R(t_out_h), 0.1, 0, 1e6, 1, "time between recorded frames"},
     {"max_move_um", R(max_move_um), 0.25, 0, 1e3, 1, "cap of one vertex move per step (half the T1 length)"},
 };

@@ -48,6 +48,7 @@ typedef struct {
   /* time */
   double t_relax_h;               /* passive relaxation before t = 0 (not recorded) */
   double t_end_h, dt_h, t_out_h;
+  int semi_implicit;              /* 1: the stiff elastic terms enter the velocity solve (model/implicit) */
   double max_move_um;             /* cap of a vertex move per step */
 } lr_params;
 

@@ -5,6 +5,7 @@
 #include "base/vec2.h"
 #include "mesh/voronoi.h"
 #include "model/guard.h"
+#include "model/implicit.h"
 #include "model/remodel.h"
 
 #include <gsl/gsl_randist.h>
@@ -21,6 +22,7 @@ void lr_sim_free(lr_sim *s)
   free(s->scratch), free(s->remodel.touched), free(s->guard.held), free(s->integ.flips), free(s->guard.queued), free(s->guard.guard_list), free(s->guard.margin), free(s->guard.move2), free(s->guard.cell_move), free(s->remodel.events), free(s->guard.x_old), free(s->remodel.born), free(s->remodel.partner);
   free(s->remodel.edge_next), free(s->remodel.edge_start);
   lr_wet_solver_free(&s->wet);
+  lr_rank1_free(&s->stiff);
   lr_force_work_free(&s->fw);
   lr_contact_free(&s->contact);
   lr_outline_free(&s->outline);
@@ -84,15 +86,21 @@ int lr_sim_velocities(lr_sim *s, lr_error *err)
   s->outline.delta = s->p.contact_range_um, s->outline.k = s->p.k_outline_per_h;
   if (lr_outline_forces(&s->outline, m, s->f, NULL))
     return lr_error_set(err, LR_ENOMEM, "out of memory");
-  if (s->p.eta > 0 || s->p.eta_cell > 0) {
+  const lr_rank1 *stiff = NULL;
+  if (s->p.semi_implicit) {
+    if (lr_implicit_terms(&s->stiff, m, &s->outline, s->p.k_area, s->p.k_perimeter, s->p.dt_h))
+      return lr_error_set(err, LR_ENOMEM, "out of memory");
+    stiff = &s->stiff;
+  }
+  if (s->p.eta > 0 || s->p.eta_cell > 0 || stiff) {
     /* initial guess: the velocities extrapolated quadratically from the last three solves
        (fewer CG iterations than a linear extrapolation or the last velocities) */
     double *guess = s->integ.v_prev2; /* the oldest buffer takes the guess; the others shift */
     for (int i = 0; i < m->nv; i++)
       lr_v2_set(guess, i, 3 * (lr_v2_get(s->v, i) - lr_v2_get(s->integ.v_prev, i)) + lr_v2_get(guess, i));
     s->integ.v_prev2 = s->integ.v_prev, s->integ.v_prev = s->v, s->v = guess;
-    int st = lr_dissipation_velocity_wet(&s->wet, m, s->fw.edge_u, s->w, s->p.xi, s->p.eta, s->p.eta_cell, s->f,
-                                         s->p.cg_tol, s->v);
+    int st = lr_dissipation_velocity_wet(&s->wet, m, s->fw.edge_u, s->w, s->p.xi, s->p.eta, s->p.eta_cell, stiff,
+                                         s->f, s->p.cg_tol, s->v);
     s->count.cg_iterations += s->wet.iterations;
     s->count.relaxations += s->wet.relaxed;
     if (st)

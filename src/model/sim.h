@@ -1,5 +1,5 @@
 /* The simulation: an active (polar), dry or wet vertex model confined on a pattern, stepped by
-   explicit Euler, with T1 transitions in the bulk and on the tissue edge logged as events. */
+   explicit (or linearly implicit) Euler, with T1 transitions in the bulk and on the tissue edge logged as events. */
 #ifndef LR_SIM_H
 #define LR_SIM_H
 
@@ -95,6 +95,7 @@ typedef struct {
   double one_over[LR_MESH_MAXV + 1]; /* 1 / n (the polarity's neighbour counts) */
   double *scratch;  /* 3nc */
   lr_wet_solver wet;
+  lr_rank1 stiff;   /* the linearly implicit step's terms (p.semi_implicit), of the last evaluation */
   lr_contact contact;
   lr_outline outline;
   gsl_rng *rng;

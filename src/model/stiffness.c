@@ -1,6 +1,8 @@
 /* The stiffest mode's relaxation rate by power iteration. */
 #include "model/stiffness.h"
 
+#include "model/implicit.h"
+
 #include <gsl/gsl_rng.h>
 #include <math.h>
 #include <stdlib.h>
@@ -12,6 +14,7 @@ typedef struct {
   lr_contact contact; /* its own, rebuilt at every call: the run's Verlet list is not touched */
   lr_outline outline; /* its own, checking every cell: the run's clearances are not touched */
   const double *x;    /* the positions */
+  lr_rank1 stiff;     /* the implicit step's terms at the positions (semi_implicit), else empty */
 } probe;
 
 /* Passive forces at x + h u (no traction: it does not depend on the positions). */
@@ -28,8 +31,9 @@ static int forces_at(probe *p, double h, const double *u, double *f)
   return lr_outline_forces(&p->outline, m, f, NULL);
 }
 
-/* u . A u in *out; scratch holds 2 nv. */
-static int dissipation(const lr_sim *s, const double *t, const double *u, double *scratch, double *out)
+/* u . A u in *out (A with the implicit step's dt H); scratch holds 2 nv. */
+static int dissipation(const lr_sim *s, const lr_rank1 *stiff, const double *t, const double *u, double *scratch,
+                       double *out)
 {
   const lr_mesh *m = s->mesh;
   double sum = 0, cells = 0;
@@ -43,6 +47,10 @@ static int dissipation(const lr_sim *s, const double *t, const double *u, double
     }
   if (s->p.eta_cell > 0 && lr_dissipation_cell_force(m, s->p.eta_cell, u, scratch, &cells))
     return LR_ENOMEM;
+  if (stiff->n > 0) {
+    memset(scratch, 0, 2 * (size_t)m->nv * sizeof *scratch);
+    sum += lr_rank1_apply(stiff, u, scratch);
+  }
   *out = sum + cells;
   return LR_OK;
 }
@@ -77,14 +85,15 @@ static int power(probe *p, lr_wet_solver *ws, const double *t, double shift, int
     for (size_t i = 0; i < n2; i++)
       hu[i] = -(hu[i] - fm[i]) / (2 * h), uhu += u[i] * hu[i];
     double uau;
-    if (dissipation(s, t, u, fm, &uau))
+    if (dissipation(s, &p->stiff, t, u, fm, &uau))
       return LR_ENOMEM;
     lambda = uhu / uau;
     memcpy(fm, u, n2 * sizeof *u); /* u <- A^-1 H u + shift u */
-    if (s->p.eta > 0 || s->p.eta_cell > 0) {
+    if (s->p.eta > 0 || s->p.eta_cell > 0 || p->stiff.n > 0) {
       memset(u, 0, n2 * sizeof *u);
       ws->stale = 1;
-      if (lr_dissipation_velocity_wet(ws, m, t, s->w, s->p.xi, s->p.eta, s->p.eta_cell, hu, 1e-10, u) == LR_ENOMEM)
+      if (lr_dissipation_velocity_wet(ws, m, t, s->w, s->p.xi, s->p.eta, s->p.eta_cell, &p->stiff, hu, 1e-10, u) ==
+          LR_ENOMEM)
         return LR_ENOMEM;
     } else
       lr_dissipation_velocity_dry(m, s->w, s->p.xi, hu, u);
@@ -117,6 +126,8 @@ int lr_stiffness_rate(lr_sim *s, int iterations, double *rate, lr_error *err)
   if (forces_at(&p, 0, u, hu)) /* the edge units at the positions */
     goto done;
   memcpy(t, p.fw.edge_u, 2 * (size_t)m->ne * sizeof *t);
+  if (s->p.semi_implicit && lr_implicit_terms(&p.stiff, m, &p.outline, s->p.k_area, s->p.k_perimeter, s->p.dt_h))
+    goto done;
   st = power(&p, &ws, t, 0, iterations, u, hu, fm, &lambda);
   /* a fluid tissue (P < P0) has modes of negative rate, which may dominate: then A^-1 H +
      |lambda_min| I, whose largest eigenvalue is lambda_max + |lambda_min| */
@@ -128,6 +139,7 @@ done:
   lr_force_work_free(&p.fw);
   lr_contact_free(&p.contact);
   lr_outline_free(&p.outline);
+  lr_rank1_free(&p.stiff);
   lr_wet_solver_free(&ws);
   free(x), free(u), free(hu), free(fm), free(t);
   *rate = st ? NAN : lambda;

@@ -1,0 +1,21 @@
+/* The linearly implicit step (backward Euler linearised about the positions): (A + dt H) v = F(x),
+   x += dt v, with H the stiff parts of the energy's Hessian in their Gauss-Newton form, positive
+   semi-definite: K_A grad A_J grad A_J^T and K_P grad P_J grad P_J^T of each cell J, and
+   k_outline grad d grad d^T of each of a cell's vertex-edge pairs within reach (model/outline).
+   A mode of H alone is multiplied by 1 / (1 + dt lambda) a step, stable at any dt, where
+   explicit Euler's 1 - dt lambda needs dt lambda < 2; the rest of the Hessian (the curvatures
+   K_A (A - A0) grad grad A and K_P (P - P0) grad grad P, the confinement, the tissue edge's
+   contact) stays explicit. */
+#ifndef LR_IMPLICIT_H
+#define LR_IMPLICIT_H
+
+#include "mesh/mesh.h"
+#include "model/dissipation.h"
+#include "model/outline.h"
+
+/* Fills h with dt H at the mesh's positions; o is the outline after its forces at them (its
+   clearances say which cells have pairs), or NULL. Returns 0 or LR_ENOMEM. */
+int lr_implicit_terms(lr_rank1 *h, const lr_mesh *m, const lr_outline *o, double k_area, double k_perimeter,
+                      double dt);
+
+#endif

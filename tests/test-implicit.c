@@ -1,5 +1,5 @@
 /* The linearly implicit step by its laws: its terms are the Gauss-Newton parts of the energy's
-   Hessian (each g the gradient of a cell's area or perimeter or of an outline pair's distance,
+   Hessian (each g the gradient of a cell's area or perimeter or of a contact pair's distance,
    by central differences; at A = A0 the area term is the whole Hessian, against central
    differences of the forces), the wet solve with them against a dense Cholesky solve (GSL), a
    double ring held past explicit Euler's limit, and the single-ring law V1 at ten times the
@@ -49,7 +49,7 @@ static void test_terms(void)
   shake(s, 1.0);
   lr_mesh *m = s->mesh;
   lr_rank1 h = {0};
-  TAP_OK(lr_implicit_terms(&h, m, NULL, 3, 10, 0.002) == LR_OK);
+  TAP_OK(lr_implicit_terms(&h, m, NULL, NULL, 3, 10, 0.002) == LR_OK);
   TAP_OK(h.n == m->nc);
   double wa = 0, wp = 0, kappa = 0;
   for (int c = 0; c < m->nc; c++) {
@@ -70,7 +70,7 @@ static void test_terms(void)
   lr_outline o = {.delta = 0.5, .k = 1000, .check_all = 1};
   double *f = calloc(2 * (size_t)m->nv, sizeof *f);
   lr_outline_forces(&o, m, f, NULL);
-  TAP_OK(lr_implicit_terms(&h, m, &o, 0, 0, 0.002) == LR_OK);
+  TAP_OK(lr_implicit_terms(&h, m, &o, NULL, 0, 0, 0.002) == LR_OK);
   int found = -1;
   for (int k = 0; k < h.n && found < 0; k++)
     if (h.start[k + 1] - h.start[k] == 3 && h.vertex[h.start[k]] == l[0] && h.vertex[h.start[k] + 1] == l[n / 2])
@@ -80,6 +80,12 @@ static void test_terms(void)
   tap_close(found >= 0 ? worst_term_error(m, &h, found, 0, pair_distance, pair) : 1, 0, 1e-6,
             "the outline term: g = grad d (vertex, edge ends) by central differences");
   tap_close(found >= 0 ? h.kappa[2 * found] + h.kappa[2 * found + 1] : 0, 2, 1e-15, "its coefficient is dt k_outline");
+  /* the same pair as a tissue-edge contact pair (its list as lr_contact_forces leaves it) */
+  lr_contact contact = {.delta = 0.5, .k = 200, .pairs = pair, .npairs = 1};
+  TAP_OK(lr_implicit_terms(&h, m, NULL, &contact, 0, 0, 0.002) == LR_OK && h.n == 1);
+  tap_close(h.n == 1 ? worst_term_error(m, &h, 0, 0, pair_distance, pair) : 1, 0, 1e-6,
+            "the contact term: g = grad d (vertex, edge ends) by central differences");
+  tap_close(h.n == 1 ? h.kappa[0] + h.kappa[1] : 0, 0.4, 1e-15, "its coefficient is dt k_contact");
   free(f);
   lr_outline_free(&o);
   lr_rank1_free(&h);
@@ -102,7 +108,7 @@ static void test_solve(void)
   double dt = 0.01, eps = 1e-6;
   int n2 = 2 * m->nv;
   lr_rank1 h = {0};
-  lr_implicit_terms(&h, m, NULL, mech.k_area, 0, dt);
+  lr_implicit_terms(&h, m, NULL, NULL, mech.k_area, 0, dt);
   gsl_matrix *dense = gsl_matrix_calloc((size_t)n2, (size_t)n2);
   double *fp = malloc((size_t)n2 * sizeof *fp), *fm = malloc((size_t)n2 * sizeof *fm);
   double *hu = calloc((size_t)n2, sizeof *hu), *x0 = malloc((size_t)n2 * sizeof *x0), worst = 0;

@@ -18,11 +18,11 @@ static int cell_terms(lr_rank1 *h, const lr_mesh *m, int c, double ka, double kp
   if (lr_rank1_open(h, ka, kp, n))
     return LR_ENOMEM;
   const double *last = m->x + 2 * l[n - 1], *x = m->x + 2 * l[0];
-  double ux = x[0] - last[0], uy = x[1] - last[1], len = hypot(ux, uy);
+  double ux = x[0] - last[0], uy = x[1] - last[1], len = sqrt(ux * ux + uy * uy);
   ux = len > 0 ? ux / len : 0, uy = len > 0 ? uy / len : 0; /* the edge into vertex 0 */
   for (int k = 0; k < n; k++) {
     const double *prev = m->x + 2 * l[(k + n - 1) % n], *a = m->x + 2 * l[k], *b = m->x + 2 * l[(k + 1) % n];
-    double wx = b[0] - a[0], wy = b[1] - a[1], lw = hypot(wx, wy);
+    double wx = b[0] - a[0], wy = b[1] - a[1], lw = sqrt(wx * wx + wy * wy);
     wx = lw > 0 ? wx / lw : 0, wy = lw > 0 ? wy / lw : 0;
     lr_rank1_add(h, l[k], 0.5 * (b[1] - prev[1]), -0.5 * (b[0] - prev[0]), ux - wx, uy - wy);
     ux = wx, uy = wy;
@@ -31,35 +31,40 @@ static int cell_terms(lr_rank1 *h, const lr_mesh *m, int c, double ka, double kp
   return LR_OK;
 }
 
-/* Cell c's outline pairs within reach (as lr_outline_forces finds them): grad d is n at the
-   vertex and -(1 - s) n, -s n at the edge's ends, n the unit vector from the edge to it. */
+/* The term of a vertex v within delta of the segment a-b (the outline's and the tissue edge's
+   contact law, model/contact.h): grad d is n at the vertex and -(1 - s) n, -s n at the edge's
+   ends, n the unit vector from the edge to it. */
+static int pair_term(lr_rank1 *h, const lr_mesh *m, int v, int a, int b, double delta, double kappa)
+{
+  double s, dx, dy, d = lr_contact_point_segment(m->x + 2 * v, m->x + 2 * a, m->x + 2 * b, &s, &dx, &dy);
+  if (d >= delta || d == 0)
+    return LR_OK;
+  if (lr_rank1_open(h, kappa, 0, 3))
+    return LR_ENOMEM;
+  double nx = dx / d, ny = dy / d;
+  lr_rank1_add(h, v, nx, ny, 0, 0);
+  lr_rank1_add(h, a, -(1 - s) * nx, -(1 - s) * ny, 0, 0);
+  lr_rank1_add(h, b, -s * nx, -s * ny, 0, 0);
+  lr_rank1_close(h);
+  return LR_OK;
+}
+
+/* Cell c's outline pairs within reach (as lr_outline_forces finds them). */
 static int outline_terms(lr_rank1 *h, const lr_mesh *m, const lr_outline *o, int c, double kappa)
 {
   const int *l = m->cv + (size_t)c * LR_MESH_MAXV;
   int n = m->cn[c];
   for (int j = 0; j < n; j++) {
     int a = l[j], b = l[j + 1 < n ? j + 1 : 0];
-    for (int i = 0; i < n; i++) {
-      int v = l[i];
-      if (v == a || v == b)
-        continue;
-      double s, dx, dy, d = lr_contact_point_segment(m->x + 2 * v, m->x + 2 * a, m->x + 2 * b, &s, &dx, &dy);
-      if (d >= o->delta || d == 0)
-        continue;
-      if (lr_rank1_open(h, kappa, 0, 3))
+    for (int i = 0; i < n; i++)
+      if (l[i] != a && l[i] != b && pair_term(h, m, l[i], a, b, o->delta, kappa))
         return LR_ENOMEM;
-      double nx = dx / d, ny = dy / d;
-      lr_rank1_add(h, v, nx, ny, 0, 0);
-      lr_rank1_add(h, a, -(1 - s) * nx, -(1 - s) * ny, 0, 0);
-      lr_rank1_add(h, b, -s * nx, -s * ny, 0, 0);
-      lr_rank1_close(h);
-    }
   }
   return LR_OK;
 }
 
-int lr_implicit_terms(lr_rank1 *h, const lr_mesh *m, const lr_outline *o, double k_area, double k_perimeter,
-                      double dt)
+int lr_implicit_terms(lr_rank1 *h, const lr_mesh *m, const lr_outline *o, const lr_contact *contact,
+                      double k_area, double k_perimeter, double dt)
 {
   lr_rank1_clear(h);
   int outline = o && o->k > 0 && o->delta > 0;
@@ -68,6 +73,11 @@ int lr_implicit_terms(lr_rank1 *h, const lr_mesh *m, const lr_outline *o, double
       return LR_ENOMEM;
     /* a cell with a pair within delta has a negative clearance */
     if (outline && c < o->cap && o->clear[c] < 0 && outline_terms(h, m, o, c, dt * o->k))
+      return LR_ENOMEM;
+  }
+  for (int i = 0; contact && contact->k > 0 && i < contact->npairs; i++) {
+    const int *pair = contact->pairs + 3 * i;
+    if (pair_term(h, m, pair[0], pair[1], pair[2], contact->delta, dt * contact->k))
       return LR_ENOMEM;
   }
   return LR_OK;

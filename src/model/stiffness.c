@@ -126,7 +126,7 @@ int lr_stiffness_rate(lr_sim *s, int iterations, double *rate, lr_error *err)
   if (forces_at(&p, 0, u, hu)) /* the edge units at the positions */
     goto done;
   memcpy(t, p.fw.edge_u, 2 * (size_t)m->ne * sizeof *t);
-  if (s->p.semi_implicit && lr_implicit_terms(&p.stiff, m, &p.outline, s->p.k_area, s->p.k_perimeter, s->p.dt_h))
+  if (s->p.semi_implicit && lr_implicit_terms(&p.stiff, m, &p.outline, &p.contact, s->p.k_area, s->p.k_perimeter, s->p.dt_h))
     goto done;
   st = power(&p, &ws, t, 0, iterations, u, hu, fm, &lambda);
   /* a fluid tissue (P < P0) has modes of negative rate, which may dominate: then A^-1 H +

@@ -15,17 +15,18 @@ check "another seed, other data" sh -c "! h5diff -q '$tmp/a.h5' '$tmp/c.h5'"
 check "6 frames: t = 0 and every 0.1 h" sh -c "h5dump -H -d /frames/time '$tmp/a.h5' | grep -q 'DATASPACE  SIMPLE { ( 6 )'"
 check "parameters are attributes" sh -c "h5dump -a /parameters/v_a_um_per_h '$tmp/a.h5' | grep -q 39.2"
 check "the seed is an attribute" sh -c "h5dump -a /seed '$tmp/a.h5' | grep -q '(0): 3'"
-check "/numerics counts the 0.5 h / 0.0002 h = 2500 steps" sh -c "h5dump -a /numerics/steps '$tmp/a.h5' | grep -q '(0): 2500\$'"
+check "/numerics counts the 0.5 h / 0.001 h = 500 steps" sh -c "h5dump -a /numerics/steps '$tmp/a.h5' | grep -q '(0): 500\$'"
 # long T1 edges and a fast tissue: some T1s are refused
-"$bin/rheo-sim" $short --set t1_length_um=2.5 --set v_a_um_per_h=80 --seed 3 -o "$tmp/w.h5"
+"$bin/rheo-sim" $short --set t1_length_um=2.5 --set v_a_um_per_h=80 --seed 1 -o "$tmp/w.h5"
 check "/numerics: refused_t1 (> 0 here) is the sum of its six reasons" sh -c "for a in refused_t1 refused_wound refused_splits_tissue refused_triangle refused_full refused_adjacent refused_invalid; do h5dump -a /numerics/\$a '$tmp/w.h5' | sed -n 's/.*(0): //p'; done | awk 'NR == 1 { t = \$1; next } { s += \$1 } END { exit !(NR == 7 && t > 0 && s == t) }'"
-# the default time step is below explicit Euler's limit 2 / lambda of the wet model (the
-# hexagon's closed form tests the estimate, test-model); a dry run at dt = 0.002 h is not
+# the default time step is below the implicit step's limit 2 / lambda of the wet model (the
+# hexagon's closed form tests the estimate, test-model); an explicit dry run at dt = 0.002 h
+# is not
 check "/numerics: dt times the stiffest rate, below 2 at the defaults" sh -c "h5dump -a /numerics/dt_times_stiffest_rate '$tmp/a.h5' | grep -Eq '\(0\): (0|1)\.'"
-"$bin/rheo-sim" $short --set eta=0 --set dt_h=0.002 --seed 3 -o "$tmp/s.h5"
-"$bin/rheo-sim" --set t_end_h=0.5 --set t_relax_h=0.1 --set eta=0 --set dt_h=0.002 --seed 3 -o "$tmp/s2.h5" 2> "$tmp/s2.err"
+"$bin/rheo-sim" $short --set eta=0 --set dt_h=0.002 --set semi_implicit=0 --seed 3 -o "$tmp/s.h5"
+"$bin/rheo-sim" --set t_end_h=0.5 --set t_relax_h=0.1 --set eta=0 --set dt_h=0.002 --set semi_implicit=0 --seed 3 -o "$tmp/s2.h5" 2> "$tmp/s2.err"
 check "... and above 2 for a dry run at dt = 0.002 h" sh -c "h5dump -a /numerics/dt_times_stiffest_rate '$tmp/s.h5' | grep -Eq '\(0\): ([2-9]|[1-9][0-9]+)\.'"
-check "... where rheo-sim warns and names a stable dt_h" grep -q "warning: dt_h = 0.002 is past explicit Euler's stability limit.*use dt_h <= 0.000" "$tmp/s2.err"
+check "... where rheo-sim warns and names a stable dt_h" grep -q "warning: dt_h = 0.002 is past the step's stability limit.*use dt_h <= 0.000" "$tmp/s2.err"
 rc=0
 "$bin/rheo-sim" --set t_end_h=0.2 --set t_relax_h=0.1 -o "$tmp/s3.h5" 2> "$tmp/s3.err" || rc=$?
 check "... and not at the defaults (a run that succeeds)" sh -c "[ $rc -eq 0 ] && ! grep -q warning '$tmp/s3.err'"

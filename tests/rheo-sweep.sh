@@ -107,13 +107,13 @@ check "... its two runs say why" test "$(grep -c 'must be smaller than r_out_um'
 check "... the other point's two runs are ok" test "$(awk -F'\t' '$6 == "ok"' "$tmp/b/summary.tsv" | wc -l)" -eq 2
 check "... and each failure is reported on stderr" test "$(grep -c 'failed: r_in_um = 150' "$tmp/b.err")" -eq 2
 
-# a step past explicit Euler's limit: the warning counts the runs whose dt_lambda > 2
-printf '[sweep]\nreplicates = 2\nseed = 1\n[set]\nt_end_h = 0.3\nt_out_h = 0.1\ndt_h = 0.003\n' > "$tmp/stiff.ini"
+# an explicit step past its limit: the warning counts the runs whose dt_lambda > 2
+printf '[sweep]\nreplicates = 2\nseed = 1\n[set]\nt_end_h = 0.3\nt_out_h = 0.1\ndt_h = 0.003\nsemi_implicit = 0\n' > "$tmp/stiff.ini"
 sweep "$tmp/stiff.ini" -o "$tmp/stiff" 2> "$tmp/stiff.err"
 past=$(awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
   $c["status"] == "ok" && $c["dt_lambda"] > 2' "$tmp/stiff/summary.tsv" | wc -l)
 check "runs past the stability limit: warned, with summary.tsv's count ($past of 2)" \
-  grep -q "warning: $past of 2 runs ended past explicit Euler's stability limit" "$tmp/stiff.err"
+  grep -q "warning: $past of 2 runs ended past the step's stability limit" "$tmp/stiff.err"
 check "... and there are some" test "$past" -gt 0
 check "... which points.tsv counts" test "$(field "$tmp/stiff/points.tsv" 1 n_past_limit)" = "$past"
 check "a stable sweep gives no such warning" sh -c "! '$bin/rheo-sweep' '$smoke' -o '$tmp/j1' 2>&1 | grep -q 'stability limit'"

@@ -18,7 +18,9 @@ static double rms_speed(const lr_mesh *m, const double *v)
 /* One regular hexagon of circumradius r at A0 and P0 (so H = K_A g g^T + K_P h h^T, both along
    the breathing mode rho: g = sqrt(3) r / 2 rho, h = rho, |rho|^2 = 6), alone (w = 1/6 at each
    vertex): lambda = (3/4 K_A r^2 + K_P) |rho|^2 / (xi / 6 + eta mu), mu = 1 the breathing mode's
-   eigenvalue of sum_edges t t^T (each edge stretches at unit rate), by symmetry an eigenvector. */
+   eigenvalue of sum_edges t t^T (each edge stretches at unit rate), by symmetry an eigenvector.
+   With the linearly implicit step (semi_implicit) H's Gauss-Newton part is all of it here, so
+   H u = lambda' (A + dt H) u gives lambda' = lambda / (1 + dt lambda). */
 static void test_stiffest_rate(void)
 {
   const double r = 6, k_a = 3, k_p = 20;
@@ -42,11 +44,13 @@ static void test_stiffest_rate(void)
   s.p.edge_tension = s.p.k_confine = s.p.k_spread = s.p.k_short_edge = 0;
   lr_forces_friction_weights(m, w);
   const double etas[2] = {0, 0.2};
-  for (int k = 0; k < 2; k++) {
-    s.p.xi = 1, s.p.eta = etas[k];
-    double want = (0.75 * k_a * r * r + k_p) * 6 / (1.0 / 6 + etas[k]);
-    char name[128];
-    snprintf(name, sizeof name, "stiffest rate of a regular hexagon, %s: (3/4 K_A r^2 + K_P) 6 / (xi/6 + eta)", k ? "wet" : "dry");
+  for (int k = 0; k < 4; k++) {
+    s.p.xi = 1, s.p.eta = etas[k % 2], s.p.semi_implicit = k >= 2, s.p.dt_h = 0.001;
+    double want = (0.75 * k_a * r * r + k_p) * 6 / (1.0 / 6 + etas[k % 2]);
+    want = k >= 2 ? want / (1 + s.p.dt_h * want) : want;
+    char name[160];
+    snprintf(name, sizeof name, "stiffest rate of a regular hexagon, %s: (3/4 K_A r^2 + K_P) 6 / (xi/6 + eta)%s",
+             k % 2 ? "wet" : "dry", k >= 2 ? ", implicit step: lambda / (1 + dt lambda)" : "");
     double got = NAN;
     lr_stiffness_rate(&s, 50, &got, NULL);
     tap_close(got / want, 1, 1e-6, name);
@@ -63,7 +67,7 @@ static void test_stiffest_rate_dense(void)
   lr_mesh *m = two_patches();
   lr_params p;
   lr_params_default(&p);
-  p.geometry = LR_GEOM_DISK, p.r_out_um = 200;
+  p.geometry = LR_GEOM_DISK, p.r_out_um = 200, p.semi_implicit = 0;
   lr_sim s = {.p = p};
   lr_params_pattern(&p, &s.pattern);
   double a0[64], w[256], perimeter = 0; /* the patches: 30 cells, 56 vertices */
@@ -164,6 +168,7 @@ static void test_beyond_stability(void)
   lr_mechanics mech = lr_sim_mechanics(s);
   lr_mesh *m = s->mesh;
   s->p.v_a_um_per_h = 0, s->p.mu_a_per_h = 0; /* passive from here on */
+  s->p.semi_implicit = 0; /* explicit Euler's substeps are under test */
   /* the control below integrates the elastic forces alone */
   s->p.k_outline_per_h = s->outline.k = s->p.k_contact_per_h = s->contact.k = 0;
   double lambda = NAN;

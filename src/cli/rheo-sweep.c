@@ -240,7 +240,7 @@ static int sweep(const lr_sweep *sw, const char *dir, int jobs, int shard_k, int
     for (int r = 0; r < lr_sweep_nruns(sw); r++)
       unstable += lr_sweep_past_limit(&res[r]);
     if (unstable)
-      fprintf(stderr, "%s: warning: %d of %d runs ended past explicit Euler's stability limit "
+      fprintf(stderr, "%s: warning: %d of %d runs ended past the step's stability limit "
                       "(dt_lambda > %g in %s/summary.tsv): the step did not resolve them; rerun them "
                       "with a smaller dt_h\n", prog, unstable, lr_sweep_nruns(sw), LR_EULER_LIMIT, dir);
   }

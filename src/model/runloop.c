@@ -33,7 +33,7 @@ int lr_sim_run(lr_sim *s, const lr_run_hooks *h, lr_error *err)
     if (h->on_frame)
       st = h->on_frame(s, h->user, err);
   }
-  /* how close dt came to explicit Euler's limit, at the end (100 power iterations: within ~1%) */
+  /* how close dt came to the step's stability limit, at the end (100 power iterations: within ~1%) */
   if (!st)
     st = lr_stiffness_rate(s, 100, &s->stiffest_rate, err);
   return st;
@@ -51,7 +51,7 @@ int lr_sim_run_warning(const lr_sim *s, char *buf, size_t len)
     return 1;
   }
   if (dt_rate > LR_EULER_LIMIT) { /* the run leant on its halved steps */
-    snprintf(buf, len, "dt_h = %g is past explicit Euler's stability limit for the stiffest mode at "
+    snprintf(buf, len, "dt_h = %g is past the step's stability limit for the stiffest mode at "
                        "the end (2 / lambda = %.2g h; %ld substeps kept the run bounded): use dt_h <= %.2g",
              s->p.dt_h, LR_EULER_LIMIT / s->stiffest_rate, lr_sim_counts_of(s)->substeps, 1.5 / s->stiffest_rate);
     return 1;

@@ -358,7 +358,8 @@ static int conjugate_gradients(lr_wet_solver *s, const lr_mesh *m, const double 
         pq += d * lr_v2_dot(pi, pi);
       }
     }
-    pq += add_edges(m, t, eta, p, q);
+    if (eta > 0) /* 0 with the implicit step's dry model */
+      pq += add_edges(m, t, eta, p, q);
     if (eta_c > 0)
       pq += add_cells(m, s->cw, s->carea, eta_c, p, q);
     if (h)
@@ -400,7 +401,8 @@ int lr_dissipation_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double
     lr_v2_set(r, i, fi - xi * w[i] * lr_v2_get(v, i));
     fnorm += lr_v2_dot(fi, fi);
   }
-  add_edges(m, t, -eta, v, r);
+  if (eta > 0)
+    add_edges(m, t, -eta, v, r);
   if (eta_c > 0)
     add_cells(m, s->cw, s->carea, -eta_c, v, r);
   if (h) {

@@ -1,8 +1,8 @@
 /* Benchmark of the simulator: cell-steps per second (cells x steps / wall second, one core, the
    best of three rounds, after 1.5 h of settling) for the dry and the wet model on the double
    ring and on disks of about 10^3 and 10^4 cells, and the wall time of a 48-hour double-ring run
-   with output every t_out; with each, dt times the stiffest mode's rate (explicit Euler is
-   stable below 2) and the process's peak memory so far. Prints numbers only. */
+   with output every t_out; with each, dt times the stiffest mode's rate (the step is stable
+   below 2) and the process's peak memory so far. Prints numbers only. */
 #include "base/clock.h"
 #include "base/heap.h"
 #include "runio/runfile.h"
@@ -60,7 +60,7 @@ static void rate(const char *name, lr_geometry g, double r_out, double eta, doub
     double dt = lr_clock_now() - t0;
     best = dt < best ? dt : best;
   }
-  /* how close dt is to explicit Euler's limit (lambda dt < 2); not for the wet 1e4 disk (~3 s) */
+  /* how close dt is to the step's limit (lambda dt < 2); not for the wet 1e4 disk (~3 s) */
   char stability[32] = "   -"; /* not measured */
   double lambda;
   if (!(eta > 0 && s->mesh->nc > 5000) && lr_stiffness_rate(s, 100, &lambda, NULL) == LR_OK)

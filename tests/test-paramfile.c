@@ -47,6 +47,18 @@ int main(void)
          "a value out of range: FILE:1: key 'eta'");
   path = write_file("eta 0.2\n");
   tap_ok(lr_paramfile_read(path, &q, &err) != LR_OK && strstr(err.msg, ":1"), "a line without '=': FILE:1");
+  /* inih reads lines into INI_MAX_LINE = 200 bytes (ini.h), newline and NUL included: 198
+     characters are read whole; a longer line would be split, so it is refused by its number */
+  char longer[512];
+  snprintf(longer, sizeof longer, "eta = 0.5\n# %0197d\neta = 0.3\n", 0); /* 199 characters */
+  path = write_file(longer);
+  lr_params_default(&q);
+  tap_ok(lr_paramfile_read(path, &q, &err) != LR_OK && strstr(err.msg, ":2: line longer than 198 characters") &&
+             q.eta == 6,
+         "a line of 199 characters: FILE:2: line longer than 198 characters, no key read");
+  snprintf(longer, sizeof longer, "eta = 0.5\n# %0196d\neta = 0.3\n", 0); /* 198 characters */
+  path = write_file(longer);
+  tap_ok(lr_paramfile_read(path, &q, &err) == LR_OK && q.eta == 0.3, "a line of 198 characters is read whole");
   tap_ok(lr_paramfile_read("/nonexistent/p.ini", &q, &err) != LR_OK && strstr(err.msg, "/nonexistent/p.ini"),
          "a missing file is named");
   tap_ok(lr_paramfile_set("eta", &q, &err) != LR_OK, "an override without '=' is refused");

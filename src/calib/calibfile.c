@@ -187,7 +187,7 @@ int lr_calibration_read(const char *path, lr_calibration *c, lr_error *err)
   if (!fp)
     return lr_error_set(err, LR_EIO, "%s: %s", path, strerror(errno));
   parse_ctx p = {c, ""};
-  int line = ini_parse_file(fp, handler, &p);
+  int line = lr_ini_parse_file(fp, handler, &p, p.first, sizeof p.first);
   fclose(fp);
   if (line != 0)
     return lr_error_set(err, LR_EINVAL, "%s:%d: %s", path, line, p.first[0] ? p.first : "not a key = value line");

@@ -6,6 +6,20 @@
 #include <stdio.h>
 #include <string.h>
 
+int lr_ini_parse_file(FILE *fp, ini_handler handler, void *user, char *first, size_t len)
+{
+  int line = 1, chars = 0, ch;
+  while ((ch = getc(fp)) != EOF)
+    if (ch == '\n')
+      line++, chars = 0;
+    else if (++chars > LR_INI_MAX_CHARS) {
+      snprintf(first, len, "line longer than %d characters", LR_INI_MAX_CHARS);
+      return line;
+    }
+  rewind(fp);
+  return ini_parse_file(fp, handler, user);
+}
+
 int lr_ini_fail(char *first, size_t len, const char *fmt, ...)
 {
   if (!first[0]) {

@@ -4,7 +4,16 @@
 #ifndef LR_INIVALUE_H
 #define LR_INIVALUE_H
 
+#include <ini.h>
 #include <stddef.h>
+#include <stdio.h>
+
+#define LR_INI_MAX_CHARS (INI_MAX_LINE - 2) /* inih's line buffer holds the newline and a NUL */
+
+/* ini_parse_file, but a line longer than LR_INI_MAX_CHARS (which inih would split into two) is
+   an error before any key is read: its number is returned and why it failed put in first (len
+   bytes). */
+int lr_ini_parse_file(FILE *fp, ini_handler handler, void *user, char *first, size_t len);
 
 /* Keeps the first error in first (len bytes; inih adds the line) and returns 0, inih's "stop". */
 int lr_ini_fail(char *first, size_t len, const char *fmt, ...) __attribute__((format(printf, 3, 4)));

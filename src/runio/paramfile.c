@@ -106,7 +106,7 @@ static int read_file(const char *path, lr_params *p, int depth, lr_error *err)
     return lr_error_set(err, LR_EIO, "%s: %s", path, strerror(errno));
   lr_params trial = *p;
   parse_ctx c = {&trial, path, depth, 0, ""};
-  int line = ini_parse_file(fp, handler, &c);
+  int line = lr_ini_parse_file(fp, handler, &c, c.first, sizeof c.first);
   fclose(fp);
   if (line != 0)
     return lr_error_set(err, LR_EINVAL, "%s:%d: %s", path, line,

@@ -227,7 +227,7 @@ int lr_sweep_read(const char *path, lr_sweep *sw, lr_error *err)
   if (!fp)
     return lr_error_set(err, LR_EIO, "%s: %s", path, strerror(errno));
   parse_ctx c = {sw, ""};
-  int line = ini_parse_file(fp, handler, &c);
+  int line = lr_ini_parse_file(fp, handler, &c, c.first, sizeof c.first);
   fclose(fp);
   if (line != 0)
     return lr_error_set(err, LR_EINVAL, "%s:%d: %s", path, line, c.first[0] ? c.first : "not a key = value line");

@@ -231,6 +231,13 @@ close "--reanalyse: the runs analysed with the sweep's kinematics (tau_min as rh
 check "... their simulations kept (h5diff /frames)" h5diff "$tmp/before.h5" "$tmp/fl/runs/p001-r000.h5" /frames /frames
 check "... and /analysis says frame_links 0" sh -c "h5dump -a /analysis/frame_links '$tmp/fl/runs/p001-r000.h5' | grep -q '(0): 0\$'"
 fails "--reanalyse with --merge" "give --reanalyse to the shards" "$bin/rheo-sweep" "$tmp/fl0.ini" -o "$tmp/fl" --merge --reanalyse
+if [ -n "${MPIRUN:-}" ] && [ -x "$MPIRUN" ]; then # the same under MPI: the ranks analyse again
+  sweep "$tmp/fl.ini" -o "$tmp/flm" --replicates 1 --jobs 2
+  "$MPIRUN" --allow-run-as-root --oversubscribe -n 2 "$bin/rheo-sweep" "$tmp/fl0.ini" -o "$tmp/flm" --replicates 1 --quiet --reanalyse
+  check "mpirun -n 2 --reanalyse: the local --reanalyse's summary, byte for byte" cmp "$tmp/fl/summary.tsv" "$tmp/flm/summary.tsv"
+else
+  echo "ok $((n = n + 1)) - mpirun -n 2 --reanalyse: the local --reanalyse's summary, byte for byte # SKIP not built with --with-mpi"
+fi
 # command-line overrides: --replicates and --set (as [set]), in the tables and in commands.sh
 sweep "$smoke" -o "$tmp/ov" --replicates 1 --set cell_area_um2=90 --jobs 2
 check "--replicates 1: two runs" test "$(wc -l < "$tmp/ov/summary.tsv")" -eq 3

@@ -3,7 +3,7 @@
    by central differences; at A = A0 the area term is the whole Hessian, against central
    differences of the forces), the wet solve with them against a dense Cholesky solve (GSL), a
    double ring held past explicit Euler's limit, and the single-ring law V1 at ten times the
-   explicit step. */
+   explicit WT step (0.0002 h). */
 #include "model/implicit.h"
 #include "model/stiffness.h"
 #include "simtest.h"
@@ -172,9 +172,9 @@ static void test_solve(void)
   lr_sim_free(s);
 }
 
-/* The WT double ring after 2 h: at fifteen times the WT set's step its stiffest mode is past
-   explicit Euler's limit (dt lambda > 2), while the implicit step's dissipation holds it (the
-   rate of A^-1 H with A + dt H: below 2 / dt); run on, it stays bounded without substeps. */
+/* The WT double ring after 2 h at dt 0.003 h: its stiffest mode is past explicit Euler's limit
+   (dt lambda > 2), while the implicit step's dissipation holds it (the rate of A^-1 H with
+   A + dt H: below 2 / dt); run on, it stays bounded with few substeps. */
 static void test_stiff_ring(void)
 {
   lr_params p;
@@ -205,7 +205,7 @@ static void test_stiff_ring(void)
 }
 
 /* V1(r) = v_a mu_a r / sqrt(mu_a^2 r^2 + v_a^2) (paper Eq. vfinal) on a dry single ring at
-   r = r_c, with the step ten times the explicit one. */
+   r = r_c, with the step ten times the explicit WT step. */
 static void test_v1(void)
 {
   const double va = 32.9, mua = 0.265, r = va / mua; /* paper: WT single-ring fit */

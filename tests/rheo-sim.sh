@@ -32,6 +32,8 @@ rc=0
 check "... and not at the defaults (a run that succeeds)" sh -c "[ $rc -eq 0 ] && ! grep -q warning '$tmp/s3.err'"
 check "the default ini parses" "$bin/rheo-sim" "$top_srcdir/data/params/default.ini" $short -o "$tmp/d.h5"
 check "and matches the built-in defaults" h5diff "$tmp/d.h5" "$tmp/a.h5" /parameters /parameters
+printf 'eta = 0.5\n' | "$bin/rheo-sim" /dev/stdin $short -o "$tmp/pipe.h5"
+check "a parameter file from a pipe (/dev/stdin) is read (eta 0.5)" sh -c "h5dump -a /parameters/eta '$tmp/pipe.h5' | grep -q '(0): 0.5\$'"
 
 "$bin/rheo-sim" --set t_end_h=5 --set t_relax_h=0.1 --quiet --kill-at-frame 3 -o "$tmp/k.h5" 2>/dev/null && not_ok "killed run exits non-zero" || ok "killed run exits non-zero"
 check "a killed run leaves a readable file" h5dump -H "$tmp/k.h5"

@@ -6,18 +6,36 @@
 #include <stdio.h>
 #include <string.h>
 
+typedef struct {
+  FILE *fp;
+  int line, too_long;
+} line_reader;
+
+/* fgets for inih, which stops at a line that fills its buffer without ending in it (inih would
+   read the rest as a line of its own) and notes its number; one pass, so pipes work too. */
+static char *read_line(char *str, int num, void *stream)
+{
+  line_reader *r = stream;
+  if (!fgets(str, num, r->fp))
+    return NULL;
+  r->line++;
+  size_t n = strlen(str);
+  if (n + 1 == (size_t)num && str[n - 1] != '\n' && !feof(r->fp)) {
+    r->too_long = r->line;
+    return NULL;
+  }
+  return str;
+}
+
 int lr_ini_parse_file(FILE *fp, ini_handler handler, void *user, char *first, size_t len)
 {
-  int line = 1, chars = 0, ch;
-  while ((ch = getc(fp)) != EOF)
-    if (ch == '\n')
-      line++, chars = 0;
-    else if (++chars > LR_INI_MAX_CHARS) {
-      snprintf(first, len, "line longer than %d characters", LR_INI_MAX_CHARS);
-      return line;
-    }
-  rewind(fp);
-  return ini_parse_file(fp, handler, user);
+  line_reader r = {fp, 0, 0};
+  int line = ini_parse_stream(read_line, &r, handler, user);
+  if (line == 0 && r.too_long) {
+    snprintf(first, len, "line longer than %d characters", LR_INI_MAX_CHARS);
+    return r.too_long;
+  }
+  return line;
 }
 
 int lr_ini_fail(char *first, size_t len, const char *fmt, ...)

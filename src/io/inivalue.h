@@ -10,8 +10,8 @@
 
 #define LR_INI_MAX_CHARS (INI_MAX_LINE - 2) /* inih's line buffer holds the newline and a NUL */
 
-/* ini_parse_file, but a line longer than LR_INI_MAX_CHARS (which inih would split into two) is
-   an error before any key is read: its number is returned and why it failed put in first (len
+/* ini_parse_file, but a line longer than LR_INI_MAX_CHARS (which inih would split into two)
+   stops the parse as an error: its number is returned and why it failed put in first (len
    bytes). */
 int lr_ini_parse_file(FILE *fp, ini_handler handler, void *user, char *first, size_t len);
 

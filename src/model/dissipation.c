@@ -22,12 +22,7 @@ void lr_rank1_free(lr_rank1 *h)
   memset(h, 0, sizeof *h);
 }
 
-void lr_rank1_clear(lr_rank1 *h)
-{
-  h->n = 0;
-  if (h->start)
-    h->start[0] = h->start[1] = 0;
-}
+void lr_rank1_clear(lr_rank1 *h) { h->n = 0; /* start[0] stays 0 from the first lr_rank1_open */ }
 
 int lr_rank1_open(lr_rank1 *h, double kappa1, double kappa2, int n)
 {

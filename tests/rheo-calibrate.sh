@@ -1,7 +1,7 @@
 #!/bin/sh
 # rheo-calibrate: it recovers a known parameter from targets simulated with it (single rings,
 # 3 replicates of 4 h: v_a = 32.9 um/h searched in 20-45); step 1's activity is rheo-fit v1's;
-# a second run retraces the search; a limit adds its penalty, the failed runs' share too; a failed evaluation stops it; bad
+# a second run retraces the search; a limit adds its penalty (a median's, a share of runs past a max, the failed runs' share); a failed evaluation stops it; bad
 # calibration files stop it with FILE:LINE and the key.
 . "${top_srcdir:-.}/tests/lib.sh"
 
@@ -55,6 +55,27 @@ close "... past elongation <= 1e-6, its distance is the limitless one + 1e4 medi
   "$(field l1/history.tsv 1 distance)" "$want" 1e-9
 check "... best.ini says the best is past that limit" grep -q "^# limit elongation <= 1e-06: median .*(past it" l1/best.ini
 check "... and a warning says no candidate kept it" grep -q "warning: no candidate kept elongation <= 1e-06" l1.err
+# a share of the runs past a max: COLUMN = MAX, SHARE; the share counted here from the first
+# candidate's summary (runs whose elongation is above its median)
+past=$(awk -F'\t' -v m="$el" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "elongation") c = i; next }
+  { n++; p += $c > m } END { printf "%.12g", p / n }' c1/evals/e000/summary.tsv)
+cal sh1.ini "evaluations = 1" "v_a_um_per_h = 20:45" "v_mean = $target
+[limits]
+elongation = $el, 0.25"
+sed -i 's/^evaluations = 12/evaluations = 1/' sh1.ini
+"$bin/rheo-calibrate" sh1.ini -o sh1 --jobs 2 --quiet 2> sh1.err
+close "share limit: history.tsv's past_elongation is the share of the runs past the max ($past)" \
+  "$(field sh1/history.tsv 1 past_elongation)" "$past" 1e-12
+want=$(awk -v d="$(field c1/history.tsv 1 distance)" -v s="$past" 'BEGIN { printf "%.12g", (s > 0.25 ? d + 1e4 * s / 0.25 : d) }')
+close "... past a share of 0.25 it adds 1e4 share / 0.25 to the distance ($want)" "$(field sh1/history.tsv 1 distance)" "$want" 1e-9
+elg=$(awk -v x="$el" 'BEGIN { printf "%g", x }')
+check "... best.ini names the limit's form" grep -q "^# limit elongation <= $elg in all but 0.25 of the runs: past " sh1/best.ini
+cal sh2.ini "evaluations = 1" "v_a_um_per_h = 20:45" "v_mean = $target
+[limits]
+elongation = $el, 0.9"
+sed -i 's/^evaluations = 12/evaluations = 1/' sh2.ini
+"$bin/rheo-calibrate" sh2.ini -o sh2 --jobs 2 --quiet 2> sh2.err
+close "... within a share of 0.9 it adds nothing" "$(field sh2/history.tsv 1 distance)" "$(field c1/history.tsv 1 distance)" 1e-12
 # the failed-runs limit: a candidate whose every run fails (r_in_um past the base's r_out_um,
 # 100) has share 1 of failed runs, so 1e4 * 1 / 0.5 plus 100 for its missing target
 cal f1.ini "evaluations = 1" "r_in_um = 95:120:110" "v_mean = $target
@@ -102,7 +123,15 @@ bad "an unknown limit" "b9.ini:13: key 't1_count': not a limit" b9.ini
 cal b10.ini "" "" "v_mean = $target
 [limits]
 n_t1 = 0"
-bad "a limit that is not > 0" "b10.ini:13: key 'n_t1': '0' is not a number > 0" b10.ini
+bad "a limit that is not > 0" "b10.ini:13: key 'n_t1': '0' is not MAX > 0 or MAX, SHARE" b10.ini
+cal b11.ini "" "" "v_mean = $target
+[limits]
+n_t1 = 5000, 1.5"
+bad "a share of runs past the limit outside (0, 1)" "b11.ini:13: key 'n_t1': the share of runs past 5000, 1.5, is not in (0, 1)" b11.ini
+cal b12.ini "" "" "v_mean = $target
+[limits]
+failed = 0.5, 0.1"
+bad "a share given to the failed-runs limit" "b12.ini:13: key 'failed': '0.5, 0.1' is not a number > 0" b12.ini
 printf '[calibration]\nreplicates = 3\n[parameters]\neta = 0:1\n' > b8.ini
 bad "no targets" "needs at least one \[parameters\] key and one \[targets\] key" b8.ini
 check "nothing was simulated for a bad file" test ! -e badout/evals

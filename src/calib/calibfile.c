@@ -141,7 +141,7 @@ static int target_key(parse_ctx *p, const char *name, const char *value)
   return 1;
 }
 
-/* COLUMN = MAX: a numeric summary column of rheo-kin, dt_lambda or failed (a share). */
+/* COLUMN = MAX[, SHARE]: a numeric summary column of rheo-kin, dt_lambda or failed (a share). */
 static int limit_key(parse_ctx *p, const char *name, const char *value)
 {
   lr_calibration *c = p->c;
@@ -149,8 +149,14 @@ static int limit_key(parse_ctx *p, const char *name, const char *value)
   int share = !strcmp(name, "failed");
   if (!share && strcmp(name, "dt_lambda") && lr_analysis_summary_column(name) <= 0) /* 0 is the mode */
     return fail(p, "key '%s': not a limit (a numeric summary column such as n_t1, dt_lambda or failed)", name);
-  if (numbers(value, ',', &x, 1) != 1 || !(x > 0))
-    return fail(p, "key '%s': '%s' is not a number > 0", name, value);
+  double xs[2];
+  int nx = numbers(value, ',', xs, 2);
+  x = xs[0];
+  if (nx < 1 || nx > 2 || !(x > 0) || (share && nx != 1))
+    return fail(p, share ? "key '%s': '%s' is not a number > 0" : "key '%s': '%s' is not MAX > 0 or MAX, SHARE", name,
+                value);
+  if (nx == 2 && !(xs[1] > 0 && xs[1] < 1))
+    return fail(p, "key '%s': the share of runs past %g, %g, is not in (0, 1)", name, x, xs[1]);
   for (int j = 0; j < c->nlimits; j++)
     if (!strcmp(c->limit[j].column, name))
       return fail(p, "key '%s': given twice", name);
@@ -158,6 +164,7 @@ static int limit_key(parse_ctx *p, const char *name, const char *value)
     return fail(p, "key '%s': more than %d limits", name, LR_CALIB_MAXLIMITS);
   snprintf(c->limit[c->nlimits].column, sizeof c->limit[0].column, "%s", name);
   c->limit[c->nlimits].share = share;
+  c->limit[c->nlimits].runs_share = nx == 2 ? xs[1] : 0;
   c->limit[c->nlimits++].max = x;
   return 1;
 }

@@ -30,13 +30,14 @@ typedef struct {
   double low, high, start;
 } lr_calib_param;
 
-/* A health limit: the median over an ensemble's runs of a summary column (or dt_lambda), or
-   with column "failed" the share of its runs that did not finish, above max makes the
-   candidate infeasible. */
+/* A health limit: the median over an ensemble's runs of a summary column (or dt_lambda) above
+   max, or with runs_share > 0 more than that share of its finished runs above max, or with
+   column "failed" more than max of its runs not finished, makes the candidate infeasible. */
 typedef struct {
   char column[32];
   double max;
-  int share; /* 1: "failed", a share of the runs, not a median */
+  double runs_share; /* COLUMN = MAX, SHARE; 0: the median form */
+  int share;         /* 1: "failed", a share of the runs, not a median */
 } lr_calib_limit;
 
 typedef struct {

@@ -123,8 +123,8 @@ static void score(const lr_target *t, const lr_sweep_result *res, int n, lr_targ
   free(x);
 }
 
-/* Limit l's value: the share of the n runs that failed, or the median over the finished runs of
-   its column (NaN when none has it). */
+/* Limit l's value: the share of the n runs that failed, the share of the finished runs whose
+   column is past max (runs_share), or the median over them (NaN when none has it). */
 static double limit_value(const lr_calib_limit *l, const lr_sweep_result *res, int n)
 {
   if (l->share) {
@@ -141,13 +141,31 @@ static double limit_value(const lr_calib_limit *l, const lr_sweep_result *res, i
     if (isfinite(v))
       x[m++] = v;
   }
-  if (m)
+  if (m && l->runs_share > 0) {
+    size_t past = 0;
+    for (size_t i = 0; i < m; i++)
+      past += x[i] > l->max;
+    med = (double)past / (double)m;
+  } else if (m)
     med = lr_describe_median_inplace(x, m);
   free(x);
   return med;
 }
 
-const char *lr_calib_limit_label(const lr_calib_limit *l) { return l->share ? "share" : "median"; }
+const char *lr_calib_limit_label(const lr_calib_limit *l)
+{
+  return l->share ? "share" : l->runs_share > 0 ? "past" : "median";
+}
+
+double lr_calib_limit_bound(const lr_calib_limit *l) { return l->runs_share > 0 ? l->runs_share : l->max; }
+
+void lr_calib_limit_describe(const lr_calib_limit *l, char *buf, size_t len)
+{
+  if (l->runs_share > 0)
+    snprintf(buf, len, "%s <= %g in all but %g of the runs", l->column, l->max, l->runs_share);
+  else
+    snprintf(buf, len, "%s <= %g", l->column, l->max);
+}
 
 int lr_calibrate_evaluate(lr_calibrator *k, const double *x, unsigned long seed, double *distance,
                           lr_target_result *res, double *limit_values, lr_error *err)
@@ -172,8 +190,9 @@ int lr_calibrate_evaluate(lr_calibrator *k, const double *x, unsigned long seed,
     }
     for (int l = 0; l < k->cal.nlimits; l++) {
       limit_values[l] = limit_value(&k->cal.limit[l], r, n);
-      if (limit_values[l] > k->cal.limit[l].max)
-        *distance += LIMIT_PENALTY * limit_values[l] / k->cal.limit[l].max; /* max > 0 (calibfile) */
+      double bound = lr_calib_limit_bound(&k->cal.limit[l]); /* > 0 (calibfile) */
+      if (limit_values[l] > bound)
+        *distance += LIMIT_PENALTY * limit_values[l] / bound;
     }
   }
   free(r), free(sw);
@@ -203,7 +222,7 @@ static double objective(unsigned n, const double *u, double *grad, void *data)
   }
   const lr_calib_limit *past = NULL;
   for (int l = 0; l < k->cal.nlimits && !past; l++)
-    past = med[l] > k->cal.limit[l].max ? &k->cal.limit[l] : NULL;
+    past = med[l] > lr_calib_limit_bound(&k->cal.limit[l]) ? &k->cal.limit[l] : NULL;
   if (k->history) {
     fprintf(k->history, "%d", k->nevals - 1);
     lr_fprint_fields(k->history, x, (int)n);
@@ -217,7 +236,7 @@ static double objective(unsigned n, const double *u, double *grad, void *data)
   if (!k->quiet)
     fprintf(stderr, "rheo-calibrate: evaluation %d of at most %d: distance %.4g (best %.4g)%s%s%s\n", k->nevals,
             k->cal.evaluations, d, k->best_distance, past ? ", past the limit on " : "", past ? past->column : "",
-            past ? (past->share ? " (share of its runs)" : " (median over its runs)") : "");
+            past ? (past->share || past->runs_share > 0 ? " (share of its runs)" : " (median over its runs)") : "");
   return d;
 }
 
@@ -288,8 +307,10 @@ int lr_calibrate_report(lr_calibrator *k, lr_error *err)
   for (int l = 0; l < k->cal.nlimits; l++) {
     const lr_calib_limit *lim = &k->cal.limit[l];
     double v = k->best_limit_value[l];
-    fprintf(a.fp, "# limit %s <= %g: %s %.6g over its runs (%s)\n", lim->column, lim->max, lr_calib_limit_label(lim), v,
-            v > lim->max ? "past it: no candidate kept every limit" : "kept");
+    char what[128];
+    lr_calib_limit_describe(lim, what, sizeof what);
+    fprintf(a.fp, "# limit %s: %s %.6g over its runs (%s)\n", what, lr_calib_limit_label(lim), v,
+            v > lr_calib_limit_bound(lim) ? "past it: no candidate kept every limit" : "kept");
   }
   lr_paramfile_write(a.fp, &best);
   if (lr_atomic_commit(&a, err))

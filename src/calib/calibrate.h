@@ -54,8 +54,15 @@ int lr_calibrate_prepare(const char *path, const char *dir, int jobs, const char
 int lr_calibrate_evaluate(lr_calibrator *k, const double *x, unsigned long seed, double *distance,
                           lr_target_result *res, double *limit_values, lr_error *err);
 
-/* "share" for the failed-runs limit, "median" for a column's (history.tsv's column prefix). */
+/* "share" for the failed-runs limit, "past" for a share of runs past a column's max, "median"
+   for a column's median (history.tsv's column prefix). */
 const char *lr_calib_limit_label(const lr_calib_limit *l);
+
+/* What the limit's value may not pass: its share (runs_share or failed) or the median's max. */
+double lr_calib_limit_bound(const lr_calib_limit *l);
+
+/* "n_t1 <= 5000", or "n_t1 <= 5000 in all but 0.125 of the runs", in buf. */
+void lr_calib_limit_describe(const lr_calib_limit *l, char *buf, size_t len);
 
 /* Step 2: the search within the file's evaluation budget; the best in k->best. */
 int lr_calibrate_search(lr_calibrator *k, lr_error *err);

@@ -67,10 +67,12 @@ int main(int argc, char **argv)
   if (st)
     return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
   for (int l = 0; l < k.cal.nlimits; l++)
-    if (k.best_limit_value[l] > k.cal.limit[l].max)
-      fprintf(stderr, "%s: warning: no candidate kept %s <= %g (the best's %s is %.4g): widen the search or "
-              "the limit\n", prog, k.cal.limit[l].column, k.cal.limit[l].max, lr_calib_limit_label(&k.cal.limit[l]),
-              k.best_limit_value[l]);
+    if (k.best_limit_value[l] > lr_calib_limit_bound(&k.cal.limit[l])) {
+      char what[128];
+      lr_calib_limit_describe(&k.cal.limit[l], what, sizeof what);
+      fprintf(stderr, "%s: warning: no candidate kept %s (the best's %s is %.4g): widen the search or the limit\n",
+              prog, what, lr_calib_limit_label(&k.cal.limit[l]), k.best_limit_value[l]);
+    }
   if (!quiet) {
     fprintf(stderr, "%s: best of %d evaluations, distance %.4g over %d targets:", prog, k.nsearch, k.best_distance,
             k.cal.ntargets);

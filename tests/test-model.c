@@ -217,6 +217,28 @@ static void test_ring_omega(void)
   lr_sim_free(s);
 }
 
+/* On the double ring's one tissue cells cross the neck: a cell counts for the ring it is in.
+   Every third cell is labelled with the other ring (as if it had crossed) while each band
+   still turns rigidly at its own rate: each ring's angular velocity stays its band's. */
+static void test_ring_omega_crossed(void)
+{
+  lr_sim *s = make(LR_GEOM_DOUBLE, 90, 100, 1, 0.2);
+  const double w[2] = {0.27, -0.41};
+  lr_mesh *m = s->mesh;
+  for (int c = 0; c < m->nc; c++) {
+    double cx, cy;
+    lr_mesh_center(m, c, &cx, &cy);
+    int in = cx > 0; /* the rings' centres are (-100, 0) and (100, 0) */
+    const lr_ring *r = &s->pattern.ring[in];
+    s->cmove[2 * c] = -w[in] * (cy - r->cy), s->cmove[2 * c + 1] = w[in] * (cx - r->cx);
+    if (c % 3 == 0)
+      m->ring[c] = 1 - m->ring[c];
+  }
+  tap_close(lr_sim_ring_omega(s, 0), w[0], 1e-12, "cells labelled with the other ring count for the ring they are in");
+  tap_close(lr_sim_ring_omega(s, 1), w[1], 1e-12, "... in both rings");
+  lr_sim_free(s);
+}
+
 /* The recorded cell velocity is the motion of the last step: the solver's velocity where every
    move went through (no cap, no held move, no substep), and at most n max_move_um / dt where
    the cap binds (n the step's substeps, each moving a vertex at most the cap), whatever the
@@ -287,6 +309,7 @@ int main(void)
   test_initial_trains();
   test_long_cells_double();
   test_ring_omega();
+  test_ring_omega_crossed();
   test_recorded_motion();
   test_parameters_act();
   test_determinism();

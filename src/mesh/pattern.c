@@ -13,6 +13,19 @@ const char *lr_pattern_geometry_name(lr_geometry g)
   return names[g];
 }
 
+int lr_pattern_ring_at(const lr_pattern *p, int ring, double x, double y)
+{
+  if (p->kind != LR_GEOM_DOUBLE || p->apart)
+    return ring;
+  double d[2];
+  for (int k = 0; k < 2; k++) { /* the signed distance to band k, max(r_in - rho, rho - r_out) */
+    const lr_ring *r = &p->ring[k];
+    double rho = hypot(x - r->cx, y - r->cy);
+    d[k] = fmax(r->r_in - rho, rho - r->r_out);
+  }
+  return d[1 - ring] < d[ring] ? 1 - ring : ring;
+}
+
 double lr_pattern_distance_neck(const lr_pattern *p, int ring, double x, double y, double *gx, double *gy)
 {
   if (p->kind != LR_GEOM_DOUBLE)

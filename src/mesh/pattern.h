@@ -104,6 +104,11 @@ static inline int lr_pattern_shared(const lr_pattern *p, int ring, double x, dou
   return p->kind == LR_GEOM_DOUBLE && p->apart && lr_pattern_inside(p, 1 - ring, x, y);
 }
 
+/* The ring whose band (x, y) lies in, or lies nearest to: on the double ring's one tissue cells
+   cross the neck, so a cell belongs to the ring it is in, not to the one it started in
+   (`ring`, which is kept on a tie and wherever each ring holds a tissue of its own). */
+int lr_pattern_ring_at(const lr_pattern *p, int ring, double x, double y);
+
 /* Seed points for a tissue of cells of area about cell_area (um^2): rows of centres along each
    ring (hexagonal order, alternate rows staggered), jittered by jitter times the spacing, with
    ghost rows outside every edge so that the Voronoi cells of the centres fill the pattern;

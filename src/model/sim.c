@@ -277,10 +277,10 @@ double lr_sim_ring_omega(const lr_sim *s, int k)
   double sum = 0;
   int n = 0;
   for (int c = 0; c < m->nc; c++) {
-    if (m->ring[c] != k)
-      continue;
     double cx, cy;
     lr_mesh_center(m, c, &cx, &cy);
+    if (lr_pattern_ring_at(&s->pattern, m->ring[c], cx, cy) != k)
+      continue;
     double dx = cx - r->cx, dy = cy - r->cy, d2 = dx * dx + dy * dy;
     if (d2 > 0) {
       sum += (dx * s->cmove[2 * c + 1] - dy * s->cmove[2 * c]) / d2;

@@ -102,7 +102,7 @@ endif
 unit_tests = tests/test-describe tests/test-ttest tests/test-anova tests/test-fraction \
 	tests/test-pool tests/test-adjust tests/test-bootstrap tests/test-table tests/test-roundoff \
 	tests/test-ringlaw tests/test-ringfit tests/test-mesh tests/test-model \
-	tests/test-kinematics tests/test-vec2 tests/test-runrecord tests/test-sweepfile tests/test-error tests/test-fields tests/test-forces tests/test-stiffness tests/test-contact tests/test-outline \
+	tests/test-kinematics tests/test-vec2 tests/test-runrecord tests/test-sweepfile tests/test-sweeprun tests/test-error tests/test-fields tests/test-forces tests/test-stiffness tests/test-contact tests/test-outline \
 	tests/test-pattern tests/test-nls tests/test-paramfile tests/test-guard tests/test-tracks tests/test-remodel tests/test-runfile \
 	tests/test-analysis tests/test-implicit
 check_PROGRAMS = $(unit_tests) tests/bench-bootstrap tests/bench-sim
@@ -129,6 +129,7 @@ tests_test_kinematics_SOURCES = tests/test-kinematics.c
 tests_test_vec2_SOURCES = tests/test-vec2.c
 tests_test_runrecord_SOURCES = tests/test-runrecord.c
 tests_test_sweepfile_SOURCES = tests/test-sweepfile.c
+tests_test_sweeprun_SOURCES = tests/test-sweeprun.c
 tests_test_error_SOURCES = tests/test-error.c
 tests_test_fields_SOURCES = tests/test-fields.c
 tests_test_forces_SOURCES = tests/test-forces.c

@@ -7,6 +7,7 @@
 #include "simtest.h"
 #include "tap.h"
 
+#include <hdf5.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -103,6 +104,66 @@ static void test_round_trip(const char *dir)
   lr_sim_free(s);
 }
 
+/* Replaces dataset `name` of the file with n values of `type` (a 1-D dataset: the reader counts
+   values, not shapes). */
+static int rewrite(const char *path, const char *name, hid_t type, const void *data, hsize_t n)
+{
+  hid_t f = H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT);
+  if (f < 0)
+    return 1;
+  H5Ldelete(f, name, H5P_DEFAULT);
+  hid_t sp = H5Screate_simple(1, &n, NULL), d = H5Dcreate2(f, name, type, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  int st = d < 0 || H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0;
+  if (d >= 0)
+    H5Dclose(d);
+  H5Sclose(sp);
+  return H5Fclose(f) < 0 || st;
+}
+
+/* A file whose writer counted each cell for the ring it started in: every third cell labelled
+   with the other ring, each band turning rigidly at its own rate, /frames/ring_omega zero. The
+   reader counts the cells in each band: each ring's angular velocity is its band's rate. A
+   dataset of the wrong size is an error that names it. */
+static void test_ring_omega_by_band(const char *dir)
+{
+  char path[512];
+  snprintf(path, sizeof path, "%s/crossed.h5", dir);
+  lr_sim *s = make(LR_GEOM_DOUBLE, 90, 100, 1, 0.2);
+  lr_error err = {""};
+  lr_runfile *f = s ? lr_runfile_create(path, s, "test", &err) : NULL;
+  int st = !f || lr_runfile_frame(f, s, &err);
+  st = (f && lr_runfile_close(f, s, 1, &err)) || st;
+  int nc = s ? s->mesh->nc : 0, *label = malloc((size_t)(nc + 1) * sizeof *label);
+  double *vel = malloc(2 * (size_t)(nc + 1) * sizeof *vel), zero[2] = {0, 0};
+  const double w[2] = {0.27, -0.41};
+  for (int c = 0; c < nc && !st; c++) {
+    double cx, cy;
+    lr_mesh_center(s->mesh, c, &cx, &cy);
+    int in = cx > 0; /* the rings' centres are (-100, 0) and (100, 0) */
+    const lr_ring *r = &s->pattern.ring[in];
+    vel[2 * c] = -w[in] * (cy - r->cy), vel[2 * c + 1] = w[in] * (cx - r->cx);
+    label[c] = c % 3 ? in : 1 - in;
+  }
+  st = st || rewrite(path, "/frames/cell_velocity", H5T_NATIVE_DOUBLE, vel, 2 * (hsize_t)nc) ||
+       rewrite(path, "/cells/ring", H5T_NATIVE_INT, label, (hsize_t)nc) ||
+       rewrite(path, "/frames/ring_omega", H5T_NATIVE_DOUBLE, zero, 2);
+  lr_run run;
+  int rst = st || lr_run_read(path, &run, &err);
+  if (rst)
+    printf("# %s\n", err.msg);
+  tap_ok(!rst && fabs(run.omega[0] - w[0]) < 1e-12 && fabs(run.omega[1] - w[1]) < 1e-12,
+         "a double ring's ring velocities count the cells in each band, whatever the file stored");
+  if (!rst)
+    lr_run_free(&run);
+  err.msg[0] = 0;
+  st = rewrite(path, "/frames/ring_omega", H5T_NATIVE_DOUBLE, zero, 1) || !lr_run_read(path, &run, &err);
+  printf("# %s\n", err.msg);
+  tap_ok(st == 0 && strstr(err.msg, path) && strstr(err.msg, "'/frames/ring_omega' holds 1 values, not the 2"),
+         "a dataset of the wrong size: the error names the file and the dataset");
+  free(vel), free(label);
+  lr_sim_free(s);
+}
+
 static void test_incomplete(const char *dir)
 {
   char path[512];
@@ -175,11 +236,12 @@ int main(void)
   }
   test_round_trip(dir);
   test_analysis(dir);
+  test_ring_omega_by_band(dir);
   test_incomplete(dir);
   test_errors(dir);
-  const char *files[] = {"run.h5", "unfinished.h5", "not-hdf5.h5"};
+  const char *files[] = {"run.h5", "crossed.h5", "unfinished.h5", "not-hdf5.h5"};
   char path[600];
-  for (int k = 0; k < 3; k++) {
+  for (int k = 0; k < 4; k++) {
     snprintf(path, sizeof path, "%s/%s", dir, files[k]);
     unlink(path);
   }

@@ -328,11 +328,11 @@ const char *lr_analysis_mode_text(const lr_analysis *a)
 }
 
 const char *const lr_analysis_option_names[LR_ANALYSIS_NOPTIONS] = {"sigma_cells", "cutoff_sigmas", "intercept",
-                                                                    "frame_links"};
+                                                                    "frame_links", "ring_velocity_by_band"};
 
 void lr_analysis_option_values(const lr_analysis_options *o, double *v)
 {
-  v[0] = o->sigma_cells, v[1] = o->cutoff_sigmas, v[2] = o->intercept, v[3] = o->frame_links;
+  v[0] = o->sigma_cells, v[1] = o->cutoff_sigmas, v[2] = o->intercept, v[3] = o->frame_links, v[4] = 1;
 }
 
 void lr_analysis_option_args(const lr_analysis_options *o, char *buf, size_t len)

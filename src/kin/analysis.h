@@ -80,8 +80,10 @@ void lr_analysis_summary(const lr_analysis *a, double *values);
 const char *lr_analysis_mode_text(const lr_analysis *a);
 
 /* The options that shape the fields beside the window (which the summary holds), as /analysis
-   stores them: sigma_cells cutoff_sigmas intercept frame_links. */
-#define LR_ANALYSIS_NOPTIONS 4
+   stores them: sigma_cells cutoff_sigmas intercept frame_links, and ring_velocity_by_band,
+   always 1 (the ring velocities count the cells in each band; an analysis without it counted
+   each cell for the ring it started in). */
+#define LR_ANALYSIS_NOPTIONS 5
 extern const char *const lr_analysis_option_names[LR_ANALYSIS_NOPTIONS];
 void lr_analysis_option_values(const lr_analysis_options *o, double *values);
 

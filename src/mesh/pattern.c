@@ -26,6 +26,22 @@ int lr_pattern_ring_at(const lr_pattern *p, int ring, double x, double y)
   return d[1 - ring] < d[ring] ? 1 - ring : ring;
 }
 
+double lr_pattern_ring_omega(const lr_pattern *p, int k, const int *label, const double *center,
+                             const double *velocity, int nc)
+{
+  const lr_ring *r = &p->ring[k];
+  double sum = 0;
+  int n = 0;
+  for (int c = 0; c < nc; c++) {
+    double dx = center[2 * c] - r->cx, dy = center[2 * c + 1] - r->cy, d2 = dx * dx + dy * dy;
+    if (d2 > 0 && lr_pattern_ring_at(p, label[c], center[2 * c], center[2 * c + 1]) == k) {
+      sum += (dx * velocity[2 * c + 1] - dy * velocity[2 * c]) / d2;
+      n++;
+    }
+  }
+  return n ? sum / n : NAN;
+}
+
 double lr_pattern_distance_neck(const lr_pattern *p, int ring, double x, double y, double *gx, double *gy)
 {
   if (p->kind != LR_GEOM_DOUBLE)

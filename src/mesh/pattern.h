@@ -109,6 +109,12 @@ static inline int lr_pattern_shared(const lr_pattern *p, int ring, double x, dou
    (`ring`, which is kept on a tie and wherever each ring holds a tissue of its own). */
 int lr_pattern_ring_at(const lr_pattern *p, int ring, double x, double y);
 
+/* Angular velocity (rad/h) of ring k about its centre: the mean of (r - c) x v / |r - c|^2 over
+   the cells in its band (lr_pattern_ring_at), r a cell's centre and v its velocity (center and
+   velocity: nc x 2), label[i] the ring cell i started in. NaN when no cell is in it. */
+double lr_pattern_ring_omega(const lr_pattern *p, int k, const int *label, const double *center,
+                             const double *velocity, int nc);
+
 /* Seed points for a tissue of cells of area about cell_area (um^2): rows of centres along each
    ring (hexagonal order, alternate rows staggered), jittered by jitter times the spacing, with
    ghost rows outside every edge so that the Voronoi cells of the centres fill the pattern;

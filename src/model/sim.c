@@ -273,21 +273,14 @@ lr_mechanics lr_sim_mechanics(const lr_sim *s)
 double lr_sim_ring_omega(const lr_sim *s, int k)
 {
   const lr_mesh *m = s->mesh;
-  const lr_ring *r = &s->pattern.ring[k];
-  double sum = 0;
-  int n = 0;
-  for (int c = 0; c < m->nc; c++) {
-    double cx, cy;
-    lr_mesh_center(m, c, &cx, &cy);
-    if (lr_pattern_ring_at(&s->pattern, m->ring[c], cx, cy) != k)
-      continue;
-    double dx = cx - r->cx, dy = cy - r->cy, d2 = dx * dx + dy * dy;
-    if (d2 > 0) {
-      sum += (dx * s->cmove[2 * c + 1] - dy * s->cmove[2 * c]) / d2;
-      n++;
-    }
-  }
-  return n ? sum / n : NAN;
+  double *center = malloc(2 * ((size_t)m->nc + 1) * sizeof *center);
+  if (!center)
+    return NAN;
+  for (int c = 0; c < m->nc; c++)
+    lr_mesh_center(m, c, &center[2 * c], &center[2 * c + 1]);
+  double omega = lr_pattern_ring_omega(&s->pattern, k, m->ring, center, s->cmove, m->nc);
+  free(center);
+  return omega;
 }
 
 const lr_sim_counts *lr_sim_counts_of(const lr_sim *s) { return &s->count; }

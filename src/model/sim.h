@@ -127,9 +127,8 @@ int lr_sim_step(lr_sim *s, lr_error *err);
    the next lr_sim_step uses this evaluation, so the positions must not change in between. */
 int lr_sim_velocities(lr_sim *s, lr_error *err);
 
-/* Angular velocity (rad/h) of ring k about its centre: mean over the cells in its band
-   (lr_pattern_ring_at) of (r - c) x v / |r - c|^2, r the cell centre and v the cell's velocity
-   over the last step. */
+/* Angular velocity (rad/h) of ring k about its centre: lr_pattern_ring_omega of the cells'
+   centres and their velocity over the last step (NaN when out of memory). */
 double lr_sim_ring_omega(const lr_sim *s, int k);
 
 /* The run's counts so far. */

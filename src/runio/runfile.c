@@ -363,7 +363,7 @@ static int pack(lr_runfile *f, lr_sim *s, frame *fr)
   memcpy(vel, s->cmove, 2 * (size_t)m->nc * sizeof *vel);
   memcpy(pol, s->theta, (size_t)m->nc * sizeof *pol);
   for (int k = 0; k < f->nr; k++)
-    om[k] = lr_sim_ring_omega(s, k);
+    om[k] = lr_pattern_ring_omega(&s->pattern, k, m->ring, center, vel, m->nc);
   /* compressed rows: ptr[c] .. ptr[c+1] index this frame's block of cell_vertex_index */
   int *ptr = fr->i, *idx = fr->i + m->nc + 1;
   ptr[0] = 0;

@@ -1,6 +1,7 @@
 /* Reading run files back. */
 #include "runio/runread.h"
 
+#include "mesh/pattern.h"
 #include "runio/h5setup.h"
 
 #include <errno.h>
@@ -58,6 +59,20 @@ static int read_string_attr(hid_t f, const char *name, char *out, size_t size, c
              : LR_OK;
 }
 
+/* The double ring's ring velocities from the frames' cell centres and velocities, each cell
+   counted for the band it is in (lr_pattern_ring_omega), whatever /frames/ring_omega holds:
+   files whose writer counted each cell for the ring it started in read as new ones. */
+static void ring_omega_by_band(lr_run *r, int apart)
+{
+  lr_pattern p = {.kind = LR_GEOM_DOUBLE, .nrings = r->nr < LR_MAXRINGS ? r->nr : LR_MAXRINGS, .apart = apart};
+  for (int k = 0; k < p.nrings; k++)
+    p.ring[k] = (lr_ring){r->ring_center[2 * k], r->ring_center[2 * k + 1], r->ring_rin[k], r->ring_rout[k]};
+  for (int f = 0; f < r->nf && p.nrings == 2; f++)
+    for (int k = 0; k < 2; k++)
+      r->omega[(size_t)f * r->nr + k] = lr_pattern_ring_omega(&p, k, r->cell_ring, r->center + (size_t)f * 2 * r->nc,
+                                                              r->velocity + (size_t)f * 2 * r->nc, r->nc);
+}
+
 int lr_run_read(const char *path, lr_run *r, lr_error *err)
 {
   memset(r, 0, sizeof *r);
@@ -88,6 +103,9 @@ int lr_run_read(const char *path, lr_run *r, lr_error *err)
     st = read_attr(f, "/", "n_rings", H5T_NATIVE_INT, &r->nr, path, err);
   if (!st)
     st = read_attr(f, "/parameters", "cell_area_um2", H5T_NATIVE_DOUBLE, &r->cell_area, path, err);
+  int tissues = 1;
+  if (!st && lr_h5_attr(f, "/parameters", "double_tissues", H5T_NATIVE_INT, &tissues))
+    tissues = 1; /* the key came after the one-tissue double ring */
   size_t n;
   struct {
     const char *name;
@@ -111,8 +129,11 @@ int lr_run_read(const char *path, lr_run *r, lr_error *err)
       {"/events/cells", (void **)&r->ev_cells, H5T_NATIVE_INT, sizeof(int), 0},
       {"/events/centers", (void **)&r->ev_centers, H5T_NATIVE_DOUBLE, sizeof(double), 0},
   };
-  for (size_t k = 0; !st && k < sizeof sets / sizeof sets[0]; k++) {
+  enum { NSETS = sizeof sets / sizeof sets[0] };
+  size_t got[NSETS] = {0};
+  for (size_t k = 0; !st && k < NSETS; k++) {
     *sets[k].dst = read_all(f, sets[k].name, sets[k].type, sets[k].elem, &n, path, err);
+    got[k] = n;
     if (!*sets[k].dst)
       st = LR_EINVAL;
     else if (!strcmp(sets[k].name, "/frames/time"))
@@ -123,10 +144,19 @@ int lr_run_read(const char *path, lr_run *r, lr_error *err)
   H5Fclose(f);
   if (!st && r->nf == 0)
     st = lr_error_set(err, LR_EINVAL, "%s: the run has no frames", path);
+  /* the sizes the readers index by (sets[0..8]: rings, cells, frames) */
+  size_t nf = (size_t)r->nf, nc = (size_t)r->nc, nr = (size_t)r->nr;
+  const size_t want[9] = {2 * nr, nr, nr, nc, nf, 2 * nf * nc, 2 * nf * nc, 2 * nf * (size_t)r->nv, nf * nr};
+  for (size_t k = 0; !st && k < 9; k++)
+    if (got[k] != want[k])
+      st = lr_error_set(err, LR_EINVAL, "%s: dataset '%s' holds %zu values, not the %zu its %d frames, %d cells "
+                        "and %d rings make", path, sets[k].name, got[k], want[k], r->nf, r->nc, r->nr);
   for (int i = 1; !st && i < r->nf; i++)
     if (!(r->time[i] > r->time[i - 1]))
       st = lr_error_set(err, LR_EINVAL, "%s: frames out of order at frame %d (t = %g after %g)", path,
                         i, r->time[i], r->time[i - 1]);
+  if (!st && !strcmp(r->geometry, "double"))
+    ring_omega_by_band(r, tissues == 2);
   if (st)
     lr_run_free(r);
   return st;

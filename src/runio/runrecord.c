@@ -91,7 +91,8 @@ int lr_run_record_frame(lr_run_record *r, lr_sim *s, lr_error *err)
     lr_mesh_center(m, c, &center[2 * c], &center[2 * c + 1]);
   memcpy(run->velocity + nf * 2 * nc, s->cmove, 2 * nc * sizeof(double));
   for (size_t k = 0; k < nr; k++)
-    run->omega[nf * nr + k] = lr_sim_ring_omega(s, (int)k);
+    run->omega[nf * nr + k] =
+        lr_pattern_ring_omega(&s->pattern, (int)k, m->ring, center, run->velocity + nf * 2 * nc, m->nc);
   long long start = nf ? run->start[nf - 1] + run->ptr[nf * (nc + 1) - 1] : 0;
   int *ptr = run->ptr + nf * (nc + 1), *idx = run->index + start;
   ptr[0] = 0;

@@ -277,11 +277,17 @@ static int other_kinematics(hid_t f, const lr_analysis_options *kin, double t_en
 {
   double want[LR_ANALYSIS_NOPTIONS], got;
   lr_analysis_option_values(kin, want);
-  for (int k = 0; k < LR_ANALYSIS_NOPTIONS; k++)
-    if (!lr_h5_attr(f, "/analysis", lr_analysis_option_names[k], H5T_NATIVE_DOUBLE, &got) && got != want[k]) {
+  for (int k = 0; k < LR_ANALYSIS_NOPTIONS; k++) {
+    if (lr_h5_attr(f, "/analysis", lr_analysis_option_names[k], H5T_NATIVE_DOUBLE, &got)) {
+      snprintf(why, len, "no %s in the file (an older analysis), %g in the sweep", lr_analysis_option_names[k],
+               want[k]);
+      return 1;
+    }
+    if (got != want[k]) {
       snprintf(why, len, "%s %g in the file, %g in the sweep", lr_analysis_option_names[k], got, want[k]);
       return 1;
     }
+  }
   int c_from = lr_analysis_summary_column("from_h"), c_to = lr_analysis_summary_column("to_h");
   double from, to;
   lr_analysis_window_bounds(kin, t_end_h, &from, &to);

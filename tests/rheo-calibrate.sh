@@ -35,6 +35,10 @@ check "rheo-sim reads best.ini" "$bin/rheo-sim" c1/best.ini --set t_end_h=0.2 --
 cp c1/history.tsv history-1.tsv
 check "run again: the same search, reusing the runs" "$bin/rheo-calibrate" c.ini -o c1 --jobs 2 --quiet
 check "... the same history, byte for byte" cmp history-1.tsv c1/history.tsv
+first=$(ls c1/evals/e000/runs/*.h5 | head -n 1)
+"$bin/rheo-kin" "$first" --write-h5 --sigma 1.5 > /dev/null 2>&1
+check "a run analysed otherwise (rheo-kin --sigma 1.5): the rerun analyses it again" "$bin/rheo-calibrate" c.ini -o c1 --jobs 2 --quiet
+check "... and retraces the same search" cmp history-1.tsv c1/history.tsv
 # limits: a median past its limit adds 1e4 median / max to the distance; one within adds nothing
 median() { # median FILE COLUMN: over the data rows, by sort (not the library's median)
   awk -F'\t' -v col="$2" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == col) c = i; next } { print $c }' "$1" |

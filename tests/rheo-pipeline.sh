@@ -92,6 +92,10 @@ fails "groups: NAME=DIR" "is not NAME=SWEEP_DIR" "$bin/rheo-report" groups WT="$
 cp "$o/comparison.tsv" "$tmp/comparison-1.tsv"
 check "run again, it reuses the runs and gives the same comparison" pipe "$tmp/in/ShX.ini" -o "$o"
 check "the same comparison.tsv, byte for byte" cmp "$tmp/comparison-1.tsv" "$o/comparison.tsv"
+first=$(ls "$o"/mutant/runs/*.h5 | head -n 1)
+"$bin/rheo-kin" "$first" --write-h5 --sigma 1.5 > /dev/null 2>&1
+check "a run analysed otherwise (rheo-kin --sigma 1.5): the rerun analyses it again" pipe "$tmp/in/ShX.ini" -o "$o"
+check "... and gives the same comparison.tsv" cmp "$tmp/comparison-1.tsv" "$o/comparison.tsv"
 
 # bad inputs: one line naming the file and what is wrong, and nothing simulated
 bad() { # bad NAME PATTERN MUTANT.ini

@@ -178,7 +178,7 @@ int lr_calibrate_evaluate(lr_calibrator *k, const double *x, unsigned long seed,
   if (!sw)
     return lr_error_set(err, LR_ENOMEM, "out of memory");
   int st = lr_mkdir_p(out, err) || write_sweep(k, x, seed, path, err) ? LR_EIO : lr_sweep_read(path, sw, err);
-  sw->reanalyse = 1; /* a finished run analysed by an older rheo-kin is analysed again, not an error */
+  sw->reanalyse = 1; /* a finished run analysed otherwise (an older rheo-kin) is analysed again */
   int n = st ? 0 : lr_sweep_nruns(sw), failed;
   lr_sweep_result *r = st ? NULL : calloc((size_t)n, sizeof *r);
   if (!st && !r)

@@ -78,7 +78,7 @@ static int run_sweep(const char *dir, const char *name, int jobs, int quiet, lr_
   int st = lr_sweep_read(path, sw, err);
   if (st)
     return st;
-  sw->reanalyse = 1; /* a finished run analysed by an older rheo-kin is analysed again, not an error */
+  sw->reanalyse = 1; /* a finished run analysed otherwise (an older rheo-kin) is analysed again */
   int n = lr_sweep_nruns(sw);
   if (!(*res = calloc((size_t)n, sizeof **res)))
     return lr_error_set(err, LR_ENOMEM, "out of memory");

@@ -106,22 +106,22 @@ int lr_run_read(const char *path, lr_run *r, lr_error *err)
   int tissues = 1;
   if (!st && lr_h5_attr(f, "/parameters", "double_tissues", H5T_NATIVE_INT, &tissues))
     tissues = 1; /* the key came after the one-tissue double ring */
-  size_t n;
+  size_t n, nc = (size_t)r->nc, nr = (size_t)r->nr, nv = (size_t)r->nv;
   struct {
     const char *name;
     void **dst;
     hid_t type;
-    size_t elem, per; /* expected elements per frame (0: not per frame) */
+    size_t elem, want; /* values the readers index by, per frame for /frames/ (0: not checked) */
   } sets[] = {
-      {"/rings/center", (void **)&r->ring_center, H5T_NATIVE_DOUBLE, sizeof(double), 0},
-      {"/rings/r_in", (void **)&r->ring_rin, H5T_NATIVE_DOUBLE, sizeof(double), 0},
-      {"/rings/r_out", (void **)&r->ring_rout, H5T_NATIVE_DOUBLE, sizeof(double), 0},
-      {"/cells/ring", (void **)&r->cell_ring, H5T_NATIVE_INT, sizeof(int), 0},
+      {"/rings/center", (void **)&r->ring_center, H5T_NATIVE_DOUBLE, sizeof(double), 2 * nr},
+      {"/rings/r_in", (void **)&r->ring_rin, H5T_NATIVE_DOUBLE, sizeof(double), nr},
+      {"/rings/r_out", (void **)&r->ring_rout, H5T_NATIVE_DOUBLE, sizeof(double), nr},
+      {"/cells/ring", (void **)&r->cell_ring, H5T_NATIVE_INT, sizeof(int), nc},
       {"/frames/time", (void **)&r->time, H5T_NATIVE_DOUBLE, sizeof(double), 1},
-      {"/frames/cell_center", (void **)&r->center, H5T_NATIVE_DOUBLE, sizeof(double), 0},
-      {"/frames/cell_velocity", (void **)&r->velocity, H5T_NATIVE_DOUBLE, sizeof(double), 0},
-      {"/frames/vertex_position", (void **)&r->vertex, H5T_NATIVE_DOUBLE, sizeof(double), 0},
-      {"/frames/ring_omega", (void **)&r->omega, H5T_NATIVE_DOUBLE, sizeof(double), 0},
+      {"/frames/cell_center", (void **)&r->center, H5T_NATIVE_DOUBLE, sizeof(double), 2 * nc},
+      {"/frames/cell_velocity", (void **)&r->velocity, H5T_NATIVE_DOUBLE, sizeof(double), 2 * nc},
+      {"/frames/vertex_position", (void **)&r->vertex, H5T_NATIVE_DOUBLE, sizeof(double), 2 * nv},
+      {"/frames/ring_omega", (void **)&r->omega, H5T_NATIVE_DOUBLE, sizeof(double), nr},
       {"/frames/cell_vertex_ptr", (void **)&r->ptr, H5T_NATIVE_INT, sizeof(int), 0},
       {"/frames/cell_vertex_start", (void **)&r->start, H5T_NATIVE_LLONG, sizeof(long long), 0},
       {"/frames/cell_vertex_index", (void **)&r->index, H5T_NATIVE_INT, sizeof(int), 0},
@@ -144,13 +144,12 @@ int lr_run_read(const char *path, lr_run *r, lr_error *err)
   H5Fclose(f);
   if (!st && r->nf == 0)
     st = lr_error_set(err, LR_EINVAL, "%s: the run has no frames", path);
-  /* the sizes the readers index by (sets[0..8]: rings, cells, frames) */
-  size_t nf = (size_t)r->nf, nc = (size_t)r->nc, nr = (size_t)r->nr;
-  const size_t want[9] = {2 * nr, nr, nr, nc, nf, 2 * nf * nc, 2 * nf * nc, 2 * nf * (size_t)r->nv, nf * nr};
-  for (size_t k = 0; !st && k < 9; k++)
-    if (got[k] != want[k])
+  for (size_t k = 0; !st && k < NSETS; k++) {
+    size_t want = sets[k].want * (strncmp(sets[k].name, "/frames/", 8) ? 1 : (size_t)r->nf);
+    if (sets[k].want && got[k] != want)
       st = lr_error_set(err, LR_EINVAL, "%s: dataset '%s' holds %zu values, not the %zu its %d frames, %d cells "
-                        "and %d rings make", path, sets[k].name, got[k], want[k], r->nf, r->nc, r->nr);
+                        "and %d rings make", path, sets[k].name, got[k], want, r->nf, r->nc, r->nr);
+  }
   for (int i = 1; !st && i < r->nf; i++)
     if (!(r->time[i] > r->time[i - 1]))
       st = lr_error_set(err, LR_EINVAL, "%s: frames out of order at frame %d (t = %g after %g)", path,

@@ -1,6 +1,7 @@
 /* The run file read back against the simulation that wrote it: the parameters, rings and cells
-   at creation, and every frame's time, vertices, cell centres, polarities and ring angular
-   velocities as the simulation held them when the frame was taken; `complete` says whether the
+   at creation, and every frame's time, vertices, vertex velocities (the solve's; NaN where a
+   slot is unused, as its position), cell centres, polarities and ring angular velocities as the
+   simulation held them when the frame was taken; `complete` says whether the
    run was closed as finished; a file that cannot be created or read names itself. */
 #include "runio/runfile.h"
 #include "runio/runread.h"
@@ -17,7 +18,7 @@ enum { NFRAMES = 3, STEPS = 400 };
 
 /* What the simulation held at one frame. */
 typedef struct {
-  double t, *x, *center, *theta, omega[2];
+  double t, *x, *v, *center, *theta, omega[2];
 } held;
 
 static void take(held *h, lr_sim *s)
@@ -27,7 +28,9 @@ static void take(held *h, lr_sim *s)
   h->x = malloc(2 * (size_t)m->nv * sizeof *h->x);
   h->center = malloc(2 * (size_t)m->nc * sizeof *h->center);
   h->theta = malloc((size_t)m->nc * sizeof *h->theta);
+  h->v = malloc(2 * (size_t)m->nv * sizeof *h->v);
   memcpy(h->x, m->x, 2 * (size_t)m->nv * sizeof *h->x);
+  memcpy(h->v, s->v, 2 * (size_t)m->nv * sizeof *h->v);
   memcpy(h->theta, s->theta, (size_t)m->nc * sizeof *h->theta);
   for (int c = 0; c < m->nc; c++)
     lr_mesh_center(m, c, &h->center[2 * c], &h->center[2 * c + 1]);
@@ -78,16 +81,21 @@ static void test_round_trip(const char *dir)
   for (int c = 0; c < nc; c++)
     cell_ring &= run.cell_ring[c] == s->mesh->ring[c];
   tap_ok(cell_ring, "each cell's ring");
-  int times = 1, vertices = 1, centres = 1, omegas = 1, lists = 1;
+  int times = 1, vertices = 1, velocities = run.vertex_velocity != NULL, centres = 1, omegas = 1, lists = 1;
   for (int k = 0; k < NFRAMES; k++) {
     times &= run.time[k] == h[k].t;
     vertices &= same(run.vertex + 2 * (size_t)nv * k, h[k].x, 2 * (size_t)nv);
+    for (int i = 0; i < 2 * nv && velocities; i++) {
+      double got = run.vertex_velocity[2 * (size_t)nv * k + i];
+      velocities &= isnan(h[k].x[i]) ? isnan(got) : got == h[k].v[i];
+    }
     centres &= same(run.center + 2 * (size_t)nc * k, h[k].center, 2 * (size_t)nc);
     omegas &= run.omega[2 * k] == h[k].omega[0] && run.omega[2 * k + 1] == h[k].omega[1];
     lists &= run.ptr[(size_t)k * (nc + 1)] == 0;
   }
   tap_ok(times && run.time[0] < run.time[1] && run.time[1] < run.time[2], "frame times as taken, increasing");
   tap_ok(vertices, "vertex positions bit for bit");
+  tap_ok(velocities, "vertex velocities bit for bit, NaN in unused slots");
   tap_ok(centres, "cell centres bit for bit");
   tap_ok(omegas, "ring angular velocities bit for bit");
   /* the last frame's cell lists against the mesh, which has not changed since */
@@ -99,7 +107,7 @@ static void test_round_trip(const char *dir)
   }
   tap_ok(lists, "the last frame's cell-vertex lists are the mesh's");
   for (int k = 0; k < NFRAMES; k++)
-    free(h[k].x), free(h[k].center), free(h[k].theta);
+    free(h[k].x), free(h[k].v), free(h[k].center), free(h[k].theta);
   lr_run_free(&run);
   lr_sim_free(s);
 }
@@ -161,6 +169,36 @@ static void test_ring_omega_by_band(const char *dir)
   tap_ok(st == 0 && strstr(err.msg, path) && strstr(err.msg, "'/frames/ring_omega' holds 1 values, not the 2"),
          "a dataset of the wrong size: the error names the file and the dataset");
   free(vel), free(label);
+  lr_sim_free(s);
+}
+
+/* A file written before the vertex velocities were recorded reads without them; one whose
+   vertex velocities are of the wrong size is an error that names them. */
+static void test_vertex_velocity_optional(const char *dir)
+{
+  char path[512];
+  snprintf(path, sizeof path, "%s/older.h5", dir);
+  lr_sim *s = make(LR_GEOM_SINGLE, 90, 100, 1, 0.2);
+  lr_error err = {""};
+  lr_runfile *f = lr_runfile_create(path, s, "test", &err);
+  int st = !f || lr_runfile_frame(f, s, &err);
+  st = (f && lr_runfile_close(f, s, 1, &err)) || st;
+  hid_t h = st ? -1 : H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT);
+  st = st || h < 0 || H5Ldelete(h, "/frames/vertex_velocity", H5P_DEFAULT) < 0;
+  if (h >= 0)
+    H5Fclose(h);
+  lr_run run;
+  int rst = st || lr_run_read(path, &run, &err);
+  tap_ok(!rst && run.vertex_velocity == NULL && run.vertex != NULL,
+         "a file without vertex velocities reads, without them");
+  if (!rst)
+    lr_run_free(&run);
+  double three[3] = {0, 0, 0};
+  err.msg[0] = 0;
+  st = rewrite(path, "/frames/vertex_velocity", H5T_NATIVE_DOUBLE, three, 3) || !lr_run_read(path, &run, &err);
+  printf("# %s\n", err.msg);
+  tap_ok(st == 0 && strstr(err.msg, "'/frames/vertex_velocity' holds 3 values"),
+         "vertex velocities of the wrong size: the error names them");
   lr_sim_free(s);
 }
 
@@ -237,6 +275,7 @@ int main(void)
   test_round_trip(dir);
   test_analysis(dir);
   test_ring_omega_by_band(dir);
+  test_vertex_velocity_optional(dir);
   test_incomplete(dir);
   test_errors(dir);
   const char *files[] = {"run.h5", "crossed.h5", "unfinished.h5", "not-hdf5.h5"};

@@ -50,6 +50,7 @@ static void compare(const lr_run *a, const lr_run *b, const char *what)
       {"cell centres", a->center, b->center, 2 * nf * nc * sizeof(double)},
       {"cell velocities", a->velocity, b->velocity, 2 * nf * nc * sizeof(double)},
       {"vertices", a->vertex, b->vertex, 2 * nf * nv * sizeof(double)},
+      {"vertex velocities", a->vertex_velocity, b->vertex_velocity, 2 * nf * nv * sizeof(double)},
       {"ring omegas", a->omega, b->omega, nf * nr * sizeof(double)},
       {"vertex-list rows", a->ptr, b->ptr, nf * (nc + 1) * sizeof(int)},
       {"vertex-list starts", a->start, b->start, nf * sizeof(long long)},

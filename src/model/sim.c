@@ -285,6 +285,13 @@ double lr_sim_ring_omega(const lr_sim *s, int k)
 
 const lr_sim_counts *lr_sim_counts_of(const lr_sim *s) { return &s->count; }
 
+void lr_sim_vertex_velocities(const lr_sim *s, double *v)
+{
+  const lr_mesh *m = s->mesh;
+  for (int i = 0; i < m->nv; i++)
+    lr_v2_set(v, i, lr_mesh_vertex_free(m, i) ? (lr_v2){NAN, NAN} : lr_v2_get(s->v, i));
+}
+
 const lr_event *lr_sim_events(const lr_sim *s, int *n)
 {
   *n = s->remodel.nevents;

@@ -131,6 +131,10 @@ int lr_sim_velocities(lr_sim *s, lr_error *err);
    centres and their velocity over the last step (NaN when out of memory). */
 double lr_sim_ring_omega(const lr_sim *s, int k);
 
+/* Each vertex's velocity from the last step's force balance (um/h) into v (2 nv); NaN for an
+   unused slot, as its position. */
+void lr_sim_vertex_velocities(const lr_sim *s, double *v);
+
 /* The run's counts so far. */
 const lr_sim_counts *lr_sim_counts_of(const lr_sim *s);
 

@@ -20,9 +20,9 @@
 #define LR_FRAME_SLOTS 8
 
 /* The growing datasets, in the order of `growing` below. */
-enum { F_TIME, F_VERTEX_POSITION, F_CELL_CENTER, F_CELL_VELOCITY, F_POLARITY, F_CELL_VERTEX_PTR,
-       F_CELL_VERTEX_START, F_CELL_VERTEX_INDEX, F_RING_OMEGA, E_TIME, E_KIND, E_CELLS, E_CENTERS,
-       LR_NDATASETS };
+enum { F_TIME, F_VERTEX_POSITION, F_VERTEX_VELOCITY, F_CELL_CENTER, F_CELL_VELOCITY, F_POLARITY,
+       F_CELL_VERTEX_PTR, F_CELL_VERTEX_START, F_CELL_VERTEX_INDEX, F_RING_OMEGA, E_TIME, E_KIND, E_CELLS,
+       E_CENTERS, LR_NDATASETS };
 
 /* One frame as the writer appends it. */
 typedef struct {
@@ -30,8 +30,8 @@ typedef struct {
   long long start; /* this frame's first row of cell_vertex_index */
   int nidx;        /* and its number of rows */
   hsize_t nev;     /* events logged since the last frame */
-  double *d;       /* vertex positions (2 nv), cell centres (2 nc), velocities (2 nc),
-                      polarities (nc), ring angular velocities (nr) */
+  double *d;       /* vertex positions and velocities (2 nv each), cell centres (2 nc),
+                      velocities (2 nc), polarities (nc), ring angular velocities (nr) */
   int *i;          /* cell_vertex_ptr (nc + 1), cell_vertex_index (nidx) */
   double *ev_d;    /* event times (nev), centres (8 nev) */
   int *ev_i;       /* event kinds (nev), cells (4 nev) */
@@ -209,6 +209,7 @@ static void create_growing(hid_t root, lr_runfile *f, const char **bad)
   } growing[LR_NDATASETS] = {
       {"frames/time", H5T_NATIVE_DOUBLE, 1, {0}},
       {"frames/vertex_position", H5T_NATIVE_DOUBLE, 3, {0, nv, 2}},
+      {"frames/vertex_velocity", H5T_NATIVE_DOUBLE, 3, {0, nv, 2}},
       {"frames/cell_center", H5T_NATIVE_DOUBLE, 3, {0, nc, 2}},
       {"frames/cell_velocity", H5T_NATIVE_DOUBLE, 3, {0, nc, 2}},
       {"frames/polarity", H5T_NATIVE_DOUBLE, 2, {0, nc}},
@@ -287,10 +288,11 @@ static int frame_error(const lr_runfile *f, long index, int why, lr_error *err)
 /* Appends one frame's rows and flushes now and then: the writer's work. */
 static int write_frame(lr_runfile *f, const frame *fr)
 {
-  const double *x = fr->d, *center = x + 2 * f->nv, *vel = center + 2 * f->nc, *pol = vel + 2 * f->nc,
-               *om = pol + f->nc;
+  const double *x = fr->d, *xv = x + 2 * f->nv, *center = xv + 2 * f->nv, *vel = center + 2 * f->nc,
+               *pol = vel + 2 * f->nc, *om = pol + f->nc;
   int st = append(f->ds[F_TIME], H5T_NATIVE_DOUBLE, 1, &fr->t);
   st |= append(f->ds[F_VERTEX_POSITION], H5T_NATIVE_DOUBLE, 1, x);
+  st |= append(f->ds[F_VERTEX_VELOCITY], H5T_NATIVE_DOUBLE, 1, xv);
   st |= append(f->ds[F_CELL_CENTER], H5T_NATIVE_DOUBLE, 1, center);
   st |= append(f->ds[F_CELL_VELOCITY], H5T_NATIVE_DOUBLE, 1, vel);
   st |= append(f->ds[F_POLARITY], H5T_NATIVE_DOUBLE, 1, pol);
@@ -346,7 +348,7 @@ static int pack(lr_runfile *f, lr_sim *s, frame *fr)
 {
   const lr_mesh *m = s->mesh;
   if (!fr->d) { /* first use */
-    fr->d = malloc((2 * (size_t)f->nv + 5 * (size_t)f->nc + LR_MAXRINGS) * sizeof *fr->d);
+    fr->d = malloc((4 * (size_t)f->nv + 5 * (size_t)f->nc + LR_MAXRINGS) * sizeof *fr->d);
     fr->i = malloc(((size_t)f->nc * (LR_MESH_MAXV + 1) + 1) * sizeof *fr->i);
     if (!fr->d || !fr->i) {
       free(fr->d), free(fr->i);
@@ -354,10 +356,11 @@ static int pack(lr_runfile *f, lr_sim *s, frame *fr)
       return LR_ENOMEM;
     }
   }
-  double *x = fr->d, *center = x + 2 * f->nv, *vel = center + 2 * f->nc, *pol = vel + 2 * f->nc,
-         *om = pol + f->nc;
+  double *x = fr->d, *xv = x + 2 * f->nv, *center = xv + 2 * f->nv, *vel = center + 2 * f->nc,
+         *pol = vel + 2 * f->nc, *om = pol + f->nc;
   fr->t = s->t;
   memcpy(x, m->x, 2 * (size_t)f->nv * sizeof *x);
+  lr_sim_vertex_velocities(s, xv);
   for (int c = 0; c < m->nc; c++)
     lr_mesh_center(m, c, &center[2 * c], &center[2 * c + 1]);
   memcpy(vel, s->cmove, 2 * (size_t)m->nc * sizeof *vel);

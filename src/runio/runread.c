@@ -45,8 +45,8 @@ static int read_attr(hid_t loc, const char *obj, const char *name, hid_t type, v
 void lr_run_free(lr_run *r)
 {
   free(r->ring_center), free(r->ring_rin), free(r->ring_rout), free(r->cell_ring), free(r->time);
-  free(r->center), free(r->velocity), free(r->vertex), free(r->omega), free(r->ptr), free(r->start);
-  free(r->index), free(r->ev_time), free(r->ev_cells), free(r->ev_centers);
+  free(r->center), free(r->velocity), free(r->vertex), free(r->vertex_velocity), free(r->omega), free(r->ptr);
+  free(r->start), free(r->index), free(r->ev_time), free(r->ev_cells), free(r->ev_centers);
   memset(r, 0, sizeof *r);
 }
 
@@ -112,26 +112,32 @@ int lr_run_read(const char *path, lr_run *r, lr_error *err)
     void **dst;
     hid_t type;
     size_t elem, want; /* values the readers index by, per frame for /frames/ (0: not checked) */
+    int optional;      /* absent from older files: left NULL */
   } sets[] = {
-      {"/rings/center", (void **)&r->ring_center, H5T_NATIVE_DOUBLE, sizeof(double), 2 * nr},
-      {"/rings/r_in", (void **)&r->ring_rin, H5T_NATIVE_DOUBLE, sizeof(double), nr},
-      {"/rings/r_out", (void **)&r->ring_rout, H5T_NATIVE_DOUBLE, sizeof(double), nr},
-      {"/cells/ring", (void **)&r->cell_ring, H5T_NATIVE_INT, sizeof(int), nc},
-      {"/frames/time", (void **)&r->time, H5T_NATIVE_DOUBLE, sizeof(double), 1},
-      {"/frames/cell_center", (void **)&r->center, H5T_NATIVE_DOUBLE, sizeof(double), 2 * nc},
-      {"/frames/cell_velocity", (void **)&r->velocity, H5T_NATIVE_DOUBLE, sizeof(double), 2 * nc},
-      {"/frames/vertex_position", (void **)&r->vertex, H5T_NATIVE_DOUBLE, sizeof(double), 2 * nv},
-      {"/frames/ring_omega", (void **)&r->omega, H5T_NATIVE_DOUBLE, sizeof(double), nr},
-      {"/frames/cell_vertex_ptr", (void **)&r->ptr, H5T_NATIVE_INT, sizeof(int), 0},
-      {"/frames/cell_vertex_start", (void **)&r->start, H5T_NATIVE_LLONG, sizeof(long long), 0},
-      {"/frames/cell_vertex_index", (void **)&r->index, H5T_NATIVE_INT, sizeof(int), 0},
-      {"/events/time", (void **)&r->ev_time, H5T_NATIVE_DOUBLE, sizeof(double), 0},
-      {"/events/cells", (void **)&r->ev_cells, H5T_NATIVE_INT, sizeof(int), 0},
-      {"/events/centers", (void **)&r->ev_centers, H5T_NATIVE_DOUBLE, sizeof(double), 0},
+      {"/rings/center", (void **)&r->ring_center, H5T_NATIVE_DOUBLE, sizeof(double), 2 * nr, 0},
+      {"/rings/r_in", (void **)&r->ring_rin, H5T_NATIVE_DOUBLE, sizeof(double), nr, 0},
+      {"/rings/r_out", (void **)&r->ring_rout, H5T_NATIVE_DOUBLE, sizeof(double), nr, 0},
+      {"/cells/ring", (void **)&r->cell_ring, H5T_NATIVE_INT, sizeof(int), nc, 0},
+      {"/frames/time", (void **)&r->time, H5T_NATIVE_DOUBLE, sizeof(double), 1, 0},
+      {"/frames/cell_center", (void **)&r->center, H5T_NATIVE_DOUBLE, sizeof(double), 2 * nc, 0},
+      {"/frames/cell_velocity", (void **)&r->velocity, H5T_NATIVE_DOUBLE, sizeof(double), 2 * nc, 0},
+      {"/frames/vertex_position", (void **)&r->vertex, H5T_NATIVE_DOUBLE, sizeof(double), 2 * nv, 0},
+      {"/frames/vertex_velocity", (void **)&r->vertex_velocity, H5T_NATIVE_DOUBLE, sizeof(double), 2 * nv, 1},
+      {"/frames/ring_omega", (void **)&r->omega, H5T_NATIVE_DOUBLE, sizeof(double), nr, 0},
+      {"/frames/cell_vertex_ptr", (void **)&r->ptr, H5T_NATIVE_INT, sizeof(int), 0, 0},
+      {"/frames/cell_vertex_start", (void **)&r->start, H5T_NATIVE_LLONG, sizeof(long long), 0, 0},
+      {"/frames/cell_vertex_index", (void **)&r->index, H5T_NATIVE_INT, sizeof(int), 0, 0},
+      {"/events/time", (void **)&r->ev_time, H5T_NATIVE_DOUBLE, sizeof(double), 0, 0},
+      {"/events/cells", (void **)&r->ev_cells, H5T_NATIVE_INT, sizeof(int), 0, 0},
+      {"/events/centers", (void **)&r->ev_centers, H5T_NATIVE_DOUBLE, sizeof(double), 0, 0},
   };
   enum { NSETS = sizeof sets / sizeof sets[0] };
   size_t got[NSETS] = {0};
   for (size_t k = 0; !st && k < NSETS; k++) {
+    if (sets[k].optional && H5Lexists(f, sets[k].name, H5P_DEFAULT) <= 0) {
+      H5Eclear2(H5E_DEFAULT);
+      continue;
+    }
     *sets[k].dst = read_all(f, sets[k].name, sets[k].type, sets[k].elem, &n, path, err);
     got[k] = n;
     if (!*sets[k].dst)
@@ -146,7 +152,7 @@ int lr_run_read(const char *path, lr_run *r, lr_error *err)
     st = lr_error_set(err, LR_EINVAL, "%s: the run has no frames", path);
   for (size_t k = 0; !st && k < NSETS; k++) {
     size_t want = sets[k].want * (strncmp(sets[k].name, "/frames/", 8) ? 1 : (size_t)r->nf);
-    if (sets[k].want && got[k] != want)
+    if (sets[k].want && *sets[k].dst && got[k] != want)
       st = lr_error_set(err, LR_EINVAL, "%s: dataset '%s' holds %zu values, not the %zu its %d frames, %d cells "
                         "and %d rings make", path, sets[k].name, got[k], want, r->nf, r->nc, r->nr);
   }

@@ -16,6 +16,7 @@ typedef struct {
   double *time;      /* nf */
   double *center, *velocity; /* nf x nc x 2 */
   double *vertex;    /* nf x nv x 2 */
+  double *vertex_velocity; /* nf x nv x 2; NULL in files written before it was recorded */
   double *omega;     /* nf x nr */
   int *ptr;          /* nf x (nc + 1) */
   long long *start;  /* nf */

@@ -48,6 +48,7 @@ static int reserve(lr_run_record *r, size_t n, size_t ne)
     size_t c = 2 * r->cap_frames + 64;
     if (resize(&run->time, c, sizeof(double)) || resize(&run->center, c * 2 * nc, sizeof(double)) ||
         resize(&run->velocity, c * 2 * nc, sizeof(double)) || resize(&run->vertex, c * 2 * nv, sizeof(double)) ||
+        resize(&run->vertex_velocity, c * 2 * nv, sizeof(double)) ||
         resize(&run->omega, c * nr, sizeof(double)) || resize(&run->ptr, c * (nc + 1), sizeof(int)) ||
         resize(&run->start, c, sizeof(long long)))
       return LR_ENOMEM;
@@ -86,6 +87,7 @@ int lr_run_record_frame(lr_run_record *r, lr_sim *s, lr_error *err)
     return lr_error_set(err, LR_ENOMEM, "out of memory for the run's record (frame %zu)", nf);
   run->time[nf] = s->t;
   memcpy(run->vertex + nf * 2 * nv, m->x, 2 * nv * sizeof(double));
+  lr_sim_vertex_velocities(s, run->vertex_velocity + nf * 2 * nv);
   double *center = run->center + nf * 2 * nc;
   for (int c = 0; c < m->nc; c++)
     lr_mesh_center(m, c, &center[2 * c], &center[2 * c + 1]);

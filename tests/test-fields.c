@@ -5,7 +5,9 @@
    a lattice stretched uniformly has the total strain rate of the stretch, and no indirect
    rearrangement rate even when stretched to twice its length; a texture that changes with no
    flow is all rearrangement, at -1/2 (M^-1 dM/dt); the velocity fit's intercept is the flow's
-   velocity at the point in each. */
+   velocity at the point in each. Two halves of the lattice that part rigidly have no strain rate
+   by the cells' own gradients, where the plane through the cells' velocities sees a stretch;
+   given the stretch's exact gradients, the cells' give its closed form. */
 #include "kin/fields.h"
 #include "kin/kinematics.h"
 #include "tap.h"
@@ -17,8 +19,9 @@
 enum { N = 30, NF = 11 };
 static const double A = 10; /* lattice spacing, um */
 
-/* A square lattice of N x N cells with 4 neighbours each (CSR). */
-static void lattice_links(int *ptr, int *nb)
+/* A square lattice of N x N cells with 4 neighbours each (CSR); cut: no links between the
+   halves i < N/2 and i >= N/2. */
+static void lattice_links(int *ptr, int *nb, int cut)
 {
   int k = 0;
   for (int i = 0; i < N; i++)
@@ -27,7 +30,7 @@ static void lattice_links(int *ptr, int *nb)
       int di[4] = {1, -1, 0, 0}, dj[4] = {0, 0, 1, -1};
       for (int d = 0; d < 4; d++) {
         int a = i + di[d], b = j + dj[d];
-        if (a >= 0 && a < N && b >= 0 && b < N)
+        if (a >= 0 && a < N && b >= 0 && b < N && !(cut && (a < N / 2) != (i < N / 2)))
           nb[k++] = a * N + b;
       }
     }
@@ -55,7 +58,7 @@ static lr_kin_fields fields_at(double V, double c, double rate, double *xy, doub
   for (int f = 0; f < NF; f++) {
     double t = f / (NF - 1.0);
     place(xy + 2 * N * N * f, v + 2 * N * N * f, t, V, c, rate);
-    fr[f] = (lr_kin_frame){N * N, xy + 2 * N * N * f, ptr, nb, NULL, NULL, v + 2 * N * N * f, t};
+    fr[f] = (lr_kin_frame){N * N, xy + 2 * N * N * f, ptr, nb, NULL, NULL, v + 2 * N * N * f, t, NULL};
   }
   double pt[2] = {N * A / 2 + dx, N * A / 2 * (1 + c * N * A / 2)};
   lr_kin_field_options o = {A, 3 * A, A * A, 0};
@@ -71,11 +74,59 @@ static lr_kin_fields fields(double V, double c, double rate, double *xy, double 
   return fields_at(V, c, rate, xy, v, ptr, nb, 0);
 }
 
+/* The halves i < N/2 and i >= N/2 of the lattice at rest (not linked to each other) parting at
+   -U and +U along x, the cells' own gradients in grad (each rigid: 0) unless it is NULL; the
+   fields at the point between the halves. */
+static lr_kin_fields parting(double U, double *grad, double *xy, double *v, int *ptr, int *nb)
+{
+  lr_kin_frame fr[NF];
+  for (int f = 0; f < NF; f++) {
+    double t = f / (NF - 1.0), *x = xy + 2 * N * N * f, *u = v + 2 * N * N * f;
+    for (int c = 0; c < N * N; c++) {
+      double side = c / N < N / 2 ? -1 : 1;
+      x[2 * c] = (c / N) * A + side * U * t, x[2 * c + 1] = (c % N) * A;
+      u[2 * c] = side * U, u[2 * c + 1] = 0;
+    }
+    for (int k = 0; grad && k < 4 * N * N; k++)
+      grad[4 * N * N * f + k] = 0;
+    fr[f] = (lr_kin_frame){N * N, x, ptr, nb, NULL, NULL, u, t, grad ? grad + 4 * N * N * f : NULL};
+  }
+  double pt[2] = {(N / 2 - 0.5) * A, N * A / 2};
+  lr_kin_field_options o = {A, 3 * A, A * A, 0};
+  lr_kin_fields out;
+  lr_error err;
+  if (lr_kin_fields_compute(fr, NF, 1, NULL, 0, pt, 1, &o, &out, &err))
+    printf("# lr_kin_fields_compute: %s\n", err.msg), exit(1);
+  return out;
+}
+
+/* The uniform stretch of fields() with each cell's exact gradient dv_x/dx = r / (1 + r t) given. */
+static lr_kin_fields stretch_by_cells(double r, double *grad, double *xy, double *v, int *ptr, int *nb)
+{
+  lr_kin_frame fr[NF];
+  for (int f = 0; f < NF; f++) {
+    double t = f / (NF - 1.0);
+    place(xy + 2 * N * N * f, v + 2 * N * N * f, t, 0, 0, r);
+    for (int c = 0; c < N * N; c++) {
+      double *g = grad + 4 * (N * N * f + c);
+      g[0] = r / (1 + r * t), g[1] = g[2] = g[3] = 0;
+    }
+    fr[f] = (lr_kin_frame){N * N, xy + 2 * N * N * f, ptr, nb, NULL, NULL, v + 2 * N * N * f, t, grad + 4 * N * N * f};
+  }
+  double pt[2] = {N * A / 2, N * A / 2};
+  lr_kin_field_options o = {A, 3 * A, A * A, 0};
+  lr_kin_fields out;
+  lr_error err;
+  if (lr_kin_fields_compute(fr, NF, 1, NULL, 0, pt, 1, &o, &out, &err))
+    printf("# lr_kin_fields_compute: %s\n", err.msg), exit(1);
+  return out;
+}
+
 int main(void)
 {
   double *xy = malloc(sizeof(double) * 2 * N * N * NF), *v = malloc(sizeof(double) * 2 * N * N * NF);
   int *ptr = malloc(sizeof(int) * (N * N + 1)), *nb = malloc(sizeof(int) * 4 * N * N);
-  lattice_links(ptr, nb);
+  lattice_links(ptr, nb, 0);
   double V = 20, c = 0.004;
 
   /* the strain of the lattice at rest, and its x-gradient by finite differences of the field */
@@ -145,6 +196,24 @@ int main(void)
   tap_close(stretch.indirect_dev[0], -3 / (4 * s2), 1e-9,
             "texture stretched without a flow: indirect xx = -1/2 (M^-1 dM/dt) dev");
   lr_kin_fields_free(&stretch);
-  free(xy), free(v), free(ptr), free(nb);
+
+  /* two halves parting rigidly at -U and +U: the cells' own gradients see no strain rate, the
+     plane fitted through the cells' velocities across the gap does */
+  double U = 5, *grad = malloc(sizeof(double) * 4 * N * N * NF);
+  lattice_links(ptr, nb, 1);
+  lr_kin_fields apart = parting(U, grad, xy, v, ptr, nb);
+  tap_close(apart.total_dev[0], 0, 1e-12, "halves parting, the cells' gradients: total xx = 0");
+  tap_close(apart.velocity[0], 0, 1e-9, "halves parting: vx = 0 between them (the plane's intercept)");
+  lr_kin_fields_free(&apart);
+  apart = parting(U, NULL, xy, v, ptr, nb);
+  tap_ok(apart.total_dev[0] > 0.25 * U / A, "halves parting, the plane: total xx > U / (4 A) (it sees a stretch)");
+  lr_kin_fields_free(&apart);
+  lattice_links(ptr, nb, 0);
+  stretch = stretch_by_cells(r, grad, xy, v, ptr, nb);
+  tap_close(stretch.total_dev[0], want, 1e-12,
+            "uniform stretch by the cells' gradients: total_dev xx = mean r / (2 (1 + r t))");
+  tap_close(stretch.indirect_dev[0], 0, 1e-9, "uniform stretch by the cells' gradients: indirect xx = 0");
+  lr_kin_fields_free(&stretch);
+  free(grad), free(xy), free(v), free(ptr), free(nb);
   return tap_done();
 }

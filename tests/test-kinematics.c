@@ -3,8 +3,10 @@
    eps = (F F^T - I)/2); a T1 losing a link along x and gaining one along y gives
    epsdot_r,xx > 0 with the magnitude of the formula; an anisotropic M with a non-commuting T
    checks the symmetrisation (expected worked by hand); synthetic Maxwell data give back tau;
-   a rectangle's boundary moment has its closed form; rigid rotation gives the applied omega;
-   constructed angular-velocity series give each mode. */
+   a rectangle's boundary moment has its closed form; an affine velocity field on an irregular
+   pentagon gives back its gradient (the divergence theorem is exact for it), a clockwise
+   outline none; rigid rotation gives the applied omega; constructed angular-velocity series
+   give each mode. */
 #include "kin/kinematics.h"
 #include "tap.h"
 
@@ -96,5 +98,22 @@ int main(void)
   for (int i = 0; i < 200; i++)
     w0[i] = i < 100 ? 0.2 : -0.2, w1[i] = 0.2;
   TAP_OK(lr_kin_mode(w0, w1, 200) == LR_MODE_UNSTABLE); /* one reversal: no stable sign */
+
+  /* v = v0 + G x on a counter-clockwise irregular pentagon: the cell's gradient is G */
+  double pent[10] = {0, 0, 7, -1, 9, 4, 4, 8, -1, 5}, pv[10], G[4] = {0.3, -1.2, 0.7, -0.45}, gc[4];
+  for (int k = 0; k < 5; k++) {
+    pv[2 * k] = 2 + G[0] * pent[2 * k] + G[1] * pent[2 * k + 1];
+    pv[2 * k + 1] = -3 + G[2] * pent[2 * k] + G[3] * pent[2 * k + 1];
+  }
+  TAP_OK(lr_kin_cell_gradient(pent, pv, 5, gc) == 1);
+  static const char *const gname[4] = {"affine field: dvx/dx = G_xx", "affine field: dvx/dy = G_xy",
+                                       "affine field: dvy/dx = G_yx", "affine field: dvy/dy = G_yy"};
+  for (int k = 0; k < 4; k++)
+    tap_close(gc[k], G[k], 1e-13, gname[k]);
+  double cw[10], cwv[10]; /* the same outline clockwise: no positive area, no gradient */
+  for (int k = 0; k < 5; k++)
+    for (int d = 0; d < 2; d++)
+      cw[2 * k + d] = pent[2 * (4 - k) + d], cwv[2 * k + d] = pv[2 * (4 - k) + d];
+  TAP_OK(lr_kin_cell_gradient(cw, cwv, 5, gc) == 0 && isnan(gc[0]));
   return tap_done();
 }

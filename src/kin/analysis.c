@@ -117,12 +117,25 @@ static int ring_velocities(const lr_run *r, int f0, int f1, lr_analysis *out, lr
 typedef struct {
   lr_kin_frame *fr;
   int *nbp, *nb, *vc, *pp;
-  double *poly;
+  double *poly, *grad, *pv; /* outlines; the cells' velocity gradients and one outline's velocities */
 } window_frames;
 
 static void window_free(window_frames *w)
 {
-  free(w->fr), free(w->nbp), free(w->nb), free(w->vc), free(w->pp), free(w->poly);
+  free(w->fr), free(w->nbp), free(w->nb), free(w->vc), free(w->pp), free(w->poly), free(w->grad), free(w->pv);
+}
+
+/* Frame f's cells' velocity gradients from their outlines' vertex velocities into g (4 nc). */
+static void cell_gradients(const lr_run *r, int f, const double *poly, double *pv, double *g)
+{
+  const int *ptr = r->ptr + (size_t)f * (r->nc + 1), *idx = r->index + r->start[f];
+  const double *vv = r->vertex_velocity + (size_t)f * r->nv * 2;
+  for (int c = 0; c < r->nc; c++) {
+    int n = ptr[c + 1] - ptr[c];
+    for (int k = 0; k < n; k++)
+      pv[2 * k] = vv[2 * idx[ptr[c] + k]], pv[2 * k + 1] = vv[2 * idx[ptr[c] + k] + 1];
+    lr_kin_cell_gradient(poly + 2 * ptr[c], pv, n, g + 4 * (size_t)c);
+  }
 }
 
 static int window_build(const lr_run *r, int f0, int f1, window_frames *w, lr_error *err)
@@ -135,7 +148,11 @@ static int window_build(const lr_run *r, int f0, int f1, window_frames *w, lr_er
   w->nbp = malloc((size_t)nw * (r->nc + 1) * sizeof *w->nbp), w->nb = malloc((size_t)nw * r->nc * 24 * sizeof *w->nb);
   w->vc = malloc((size_t)r->nv * 3 * sizeof *w->vc), w->pp = malloc((size_t)nw * (r->nc + 1) * sizeof *w->pp);
   w->poly = malloc((size_t)(total + 1) * 2 * sizeof *w->poly);
-  if (!w->fr || !w->nbp || !w->nb || !w->vc || !w->pp || !w->poly)
+  if (r->vertex_velocity) {
+    w->grad = malloc((size_t)nw * r->nc * 4 * sizeof *w->grad);
+    w->pv = malloc((size_t)r->nv * 2 * sizeof *w->pv); /* a cell has at most nv vertices */
+  }
+  if (!w->fr || !w->nbp || !w->nb || !w->vc || !w->pp || !w->poly || (r->vertex_velocity && (!w->grad || !w->pv)))
     return lr_error_set(err, LR_ENOMEM, "out of memory");
   for (int f = f0; f <= f1; f++) {
     int i = f - f0, *fnbp = w->nbp + (size_t)i * (r->nc + 1), *fnb = w->nb + (size_t)i * r->nc * 24;
@@ -147,8 +164,11 @@ static int window_build(const lr_run *r, int f0, int f1, window_frames *w, lr_er
       fpp[c] = ptr[c];
     for (int k = 0; k < ptr[r->nc]; k++)
       w->poly[2 * (used + k)] = vx[2 * idx[k]], w->poly[2 * (used + k) + 1] = vx[2 * idx[k] + 1];
+    double *grad = w->grad ? w->grad + (size_t)i * r->nc * 4 : NULL;
+    if (grad)
+      cell_gradients(r, f, w->poly + 2 * used, w->pv, grad);
     w->fr[i] = (lr_kin_frame){r->nc, r->center + (size_t)f * r->nc * 2, fnbp, fnb, fpp, w->poly + 2 * used,
-                              r->velocity + (size_t)f * r->nc * 2, r->time[f]};
+                              r->velocity + (size_t)f * r->nc * 2, r->time[f], grad};
     used += ptr[r->nc];
   }
   return LR_OK;
@@ -327,12 +347,12 @@ const char *lr_analysis_mode_text(const lr_analysis *a)
   return a->has_mode ? lr_kin_mode_name(a->mode) : a->no_rings ? "-" : a->geometry;
 }
 
-const char *const lr_analysis_option_names[LR_ANALYSIS_NOPTIONS] = {"sigma_cells", "cutoff_sigmas", "intercept",
-                                                                    "frame_links", "ring_velocity_by_band"};
+const char *const lr_analysis_option_names[LR_ANALYSIS_NOPTIONS] = {
+    "sigma_cells", "cutoff_sigmas", "intercept", "frame_links", "ring_velocity_by_band", "flow_gradient_by_cells"};
 
 void lr_analysis_option_values(const lr_analysis_options *o, double *v)
 {
-  v[0] = o->sigma_cells, v[1] = o->cutoff_sigmas, v[2] = o->intercept, v[3] = o->frame_links, v[4] = 1;
+  v[0] = o->sigma_cells, v[1] = o->cutoff_sigmas, v[2] = o->intercept, v[3] = o->frame_links, v[4] = 1, v[5] = 1;
 }
 
 void lr_analysis_option_args(const lr_analysis_options *o, char *buf, size_t len)

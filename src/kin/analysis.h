@@ -80,10 +80,12 @@ void lr_analysis_summary(const lr_analysis *a, double *values);
 const char *lr_analysis_mode_text(const lr_analysis *a);
 
 /* The options that shape the fields beside the window (which the summary holds), as /analysis
-   stores them: sigma_cells cutoff_sigmas intercept frame_links, and ring_velocity_by_band,
-   always 1 (the ring velocities count the cells in each band; an analysis without it counted
-   each cell for the ring it started in). */
-#define LR_ANALYSIS_NOPTIONS 5
+   stores them: sigma_cells cutoff_sigmas intercept frame_links, then two always 1, which an
+   older analysis lacks: ring_velocity_by_band (the ring velocities count the cells in each
+   band, not each cell for the ring it started in) and flow_gradient_by_cells (the flow's
+   gradient is the cells' own, from their vertices' velocities, where the run file has them,
+   not the plane through the cells' velocities). */
+#define LR_ANALYSIS_NOPTIONS 6
 extern const char *const lr_analysis_option_names[LR_ANALYSIS_NOPTIONS];
 void lr_analysis_option_values(const lr_analysis_options *o, double *values);
 

@@ -80,7 +80,7 @@ typedef struct {
   double nlink;               /* mean kernel-weighted number of links */
   double grad[4], vel[2];     /* velocity gradients, velocity at the point */
   double ts[9];               /* for the strain's slope in time: n, sum t, sum t^2, sum e_k, sum e_k t */
-  int seen, seen_i, seen_g, seen_c;
+  int seen, seen_i, seen_g, seen_v, seen_c;
 } point_sums;
 
 /* Adds frame fr's kernel averages about pt to ps (nf frames in all). */
@@ -89,7 +89,7 @@ static void frame_sums(const lr_kin_frame *fr, const double *pt, const lr_kin_fi
 {
   double nbxy[2 * 64];
   lr_sym2 se = {0, 0, 0}, sm = {0, 0, 0}, si = {0, 0, 0}, sdx = {0, 0, 0}, sdy = {0, 0, 0};
-  double sw = 0, swi = 0, sl = 0, swd[2] = {0, 0}, swv[2] = {0, 0};
+  double sw = 0, swi = 0, sl = 0, swd[2] = {0, 0}, swv[2] = {0, 0}, sg[4] = {0, 0, 0, 0}, swg = 0;
   for (int c = 0; c < fr->n; c++) {
     const double *rc = fr->xy + 2 * c;
     int nn = fr->nb_ptr[c + 1] - fr->nb_ptr[c];
@@ -100,6 +100,11 @@ static void frame_sums(const lr_kin_frame *fr, const double *pt, const lr_kin_fi
                             o->cutoff);
     }
     double wc = lr_kin_kernel(rc[0] - pt[0], rc[1] - pt[1], o->sigma, o->cutoff);
+    if (wc > 0 && fr->grad && isfinite(fr->grad[4 * c])) {
+      for (int k = 0; k < 4; k++)
+        sg[k] += wc * fr->grad[4 * c + k];
+      swg += wc;
+    }
     if (wc == 0 || nn == 0)
       continue;
     int m = nn < 64 ? nn : 64;
@@ -134,10 +139,15 @@ static void frame_sums(const lr_kin_frame *fr, const double *pt, const lr_kin_fi
       q[3 + k] += e3[k], q[6 + k] += e3[k] * fr->t;
   }
   double g[4], v0[2];
-  if (fr->v && velocity_fit(fr, pt[0], pt[1], o->sigma, o->cutoff, g, v0)) {
+  int plane = fr->v && velocity_fit(fr, pt[0], pt[1], o->sigma, o->cutoff, g, v0);
+  if (plane)
+    ps->vel[0] += v0[0], ps->vel[1] += v0[1], ps->seen_v++;
+  if (fr->grad)
+    for (int k = 0; k < 4; k++)
+      g[k] = swg > 0 ? sg[k] / swg : NAN;
+  if (fr->grad ? swg > 0 : plane) {
     for (int k = 0; k < 4; k++)
       ps->grad[k] += g[k];
-    ps->vel[0] += v0[0], ps->vel[1] += v0[1];
     ps->seen_g++;
     if (sw > 0) {
       ps->conv = lr_sym2_add(ps->conv, advection(ef, sdx, sdy, sw, swd, swv, o->sigma));
@@ -182,7 +192,7 @@ static void point_fields(const point_sums *ps, double duration, double m0, int p
   lr_sym2 td = lr_sym2_dev(tot), id = lr_sym2_dev(ind);
   double tv[3] = {td.xx, td.yy, td.xy}, iv[3] = {id.xx, id.yy, id.xy};
   for (int d = 0; d < 2; d++)
-    out->velocity[2 * p + d] = ps->seen_g ? ps->vel[d] / ps->seen_g : NAN;
+    out->velocity[2 * p + d] = ps->seen_v ? ps->vel[d] / ps->seen_v : NAN;
   for (int c = 0; c < 3; c++) {
     out->eps_dev[3 * p + c] = ev[c], out->rate_dev[3 * p + c] = rv[c];
     out->total_dev[3 * p + c] = tv[c], out->indirect_dev[3 * p + c] = iv[c];

@@ -16,6 +16,8 @@ typedef struct {
   const double *poly_xy;
   const double *v;        /* 2n cell velocities (um/h; NULL when unknown) */
   double t;               /* time (h) */
+  const double *grad;     /* 4n cells' mean velocity gradients (lr_kin_cell_gradient; 1/h) from
+                             their outlines' vertex velocities; NULL when unknown */
 } lr_kin_frame;
 
 typedef struct {
@@ -47,11 +49,14 @@ typedef struct {
 
 /* Computes the fields at np points pts over nf frames spanning duration (h) with nl link
    changes. T = (sum_appearing w l (x) l - sum_disappearing w l (x) l) / (duration N_links), N_links
-   the time-averaged kernel-weighted number of links. With velocities, the strain rate of the
-   flow is the symmetric part of the kernel-weighted least-squares velocity gradient, averaged
-   over the frames (its intercept, the velocity at the point, too), and D eps_cell / Dt the
-   least-squares slope of the point's strain in time plus the frames' mean advection
-   v . grad eps (v the kernel-weighted cell velocity). */
+   the time-averaged kernel-weighted number of links. With velocities, the velocity gradient of
+   the flow is the kernel average of the cells' own gradients where the frames have them (inside
+   the tissue, as optic flow sees it), else the kernel-weighted least-squares plane through the
+   cells' velocities (which straddles any exterior within the kernel: two trains that part or
+   meet across a notch); its symmetric part, averaged over the frames, is the flow's strain rate,
+   the plane's intercept the velocity at the point. D eps_cell / Dt is the least-squares slope
+   of the point's strain in time plus the frames' mean advection v . grad eps (v the
+   kernel-weighted cell velocity). */
 int lr_kin_fields_compute(const lr_kin_frame *frames, int nf, double duration, const lr_kin_link *links,
                           long nl, const double *pts, int np, const lr_kin_field_options *o,
                           lr_kin_fields *out, lr_error *err);

@@ -45,6 +45,22 @@ lr_sym2 lr_kin_boundary_moment(const double *xy, int n, double cx, double cy)
   return s;
 }
 
+int lr_kin_cell_gradient(const double *xy, const double *v, int n, double g[4])
+{
+  double a = 0, s[4] = {0, 0, 0, 0};
+  for (int k = 0; k < n; k++) {
+    const double *p = xy + 2 * ((k + n - 1) % n), *x = xy + 2 * k, *q = xy + 2 * ((k + 1) % n), *vk = v + 2 * k;
+    double cx = 0.5 * (q[1] - p[1]), cy = -0.5 * (q[0] - p[0]);
+    s[0] += vk[0] * cx, s[1] += vk[0] * cy, s[2] += vk[1] * cx, s[3] += vk[1] * cy;
+    a += x[0] * q[1] - q[0] * x[1];
+  }
+  a *= 0.5;
+  int ok = a > 0 && isfinite(s[0] + s[1] + s[2] + s[3]);
+  for (int k = 0; k < 4; k++)
+    g[k] = ok ? s[k] / a : NAN;
+  return ok;
+}
+
 double lr_kin_elongation(lr_sym2 i)
 {
   double l1, l2;

@@ -33,6 +33,12 @@ lr_sym2 lr_kin_rearrangement_rate(lr_sym2 m, lr_sym2 t);
    u = p - c, d = q - p. */
 lr_sym2 lr_kin_boundary_moment(const double *xy, int n, double cx, double cy);
 
+/* A cell's mean velocity gradient from its outline's n vertices xy (counter-clockwise) and their
+   velocities v: g = (1/A) sum_k v_k (x) c_k, c_k = 1/2 R(x_{k+1} - x_{k-1}), R(a, b) = (b, -a)
+   (the divergence theorem: exact for an affine field), as g[0..3] = dvx/dx, dvx/dy, dvy/dx,
+   dvy/dy. Returns 0 (g NaN) for a polygon of no positive area or a velocity not finite. */
+int lr_kin_cell_gradient(const double *xy, const double *v, int n, double g[4]);
+
 /* Elongation log sqrt(l1 / l2) of a second-moment tensor. */
 double lr_kin_elongation(lr_sym2 i);
 

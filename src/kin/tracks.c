@@ -203,7 +203,8 @@ static void neighbours(const tracks_build *b, int f, lr_tracks *out, int *nbf, i
     nbf[ptr[a] + fill[a]++] = c;
     nbf[ptr[c] + fill[c]++] = a;
   }
-  out->frame[f] = (lr_kin_frame){n, out->xy + 2 * b->start[f], ptr, nbf, NULL, NULL, out->v + 2 * b->start[f], out->time[f]};
+  out->frame[f] = (lr_kin_frame){n, out->xy + 2 * b->start[f], ptr, nbf, NULL, NULL, out->v + 2 * b->start[f],
+                                 out->time[f], NULL};
 }
 
 /* The link changes from frame f - 1 to f, among cells present in both. */

@@ -318,7 +318,9 @@ int lr_analysis_run(const lr_run *r, const lr_analysis_options *o, lr_analysis *
   out->elongation = kf.elongation;
   out->total_dev = kf.total_dev, out->indirect_dev = kf.indirect_dev, out->tau_indirect_min = kf.tau_indirect_min;
   out->velocity = kf.velocity;
-  snprintf(out->note, sizeof out->note, "%s", kf.note);
+  snprintf(out->note, sizeof out->note, "%s", kf.note[0] || r->vertex_velocity ? kf.note
+           : "no /frames/vertex_velocity (a file written before rheo-sim recorded it): the flow's "
+             "gradient is the plane through the cells' velocities");
   return LR_OK;
 }
 

@@ -47,7 +47,7 @@ typedef struct {
   double *total_dev, *indirect_dev; /* 3 nsample: flow strain rate, indirect epsdot_r (1/h) */
   double *velocity;                 /* 2 nsample: the flow's velocity at the point (um/h) */
   double tau_indirect_min;
-  char note[256];  /* why a quantity is NaN, "" otherwise */
+  char note[256];  /* why a quantity is NaN, or that the flow's gradient is the plane's; "" */
 } lr_analysis;
 
 /* Analyses run r. The cell length is sqrt(cell_area); M0 is the texture of the stress-free

@@ -51,6 +51,18 @@ static void place(double *xy, double *v, double t, double V, double c, double ra
     }
 }
 
+/* The fields at (px, py) over the NF frames fr of one hour, the kernel and M0 the lattice's. */
+static lr_kin_fields compute_at(const lr_kin_frame *fr, double px, double py)
+{
+  double pt[2] = {px, py};
+  lr_kin_field_options o = {A, 3 * A, A * A, 0};
+  lr_kin_fields out;
+  lr_error err;
+  if (lr_kin_fields_compute(fr, NF, 1, NULL, 0, pt, 1, &o, &out, &err))
+    printf("# lr_kin_fields_compute: %s\n", err.msg), exit(1);
+  return out;
+}
+
 /* The fields at the lattice's centre (shifted by dx along x) over NF frames in one hour. */
 static lr_kin_fields fields_at(double V, double c, double rate, double *xy, double *v, int *ptr, int *nb, double dx)
 {
@@ -60,13 +72,7 @@ static lr_kin_fields fields_at(double V, double c, double rate, double *xy, doub
     place(xy + 2 * N * N * f, v + 2 * N * N * f, t, V, c, rate);
     fr[f] = (lr_kin_frame){N * N, xy + 2 * N * N * f, ptr, nb, NULL, NULL, v + 2 * N * N * f, t, NULL};
   }
-  double pt[2] = {N * A / 2 + dx, N * A / 2 * (1 + c * N * A / 2)};
-  lr_kin_field_options o = {A, 3 * A, A * A, 0};
-  lr_kin_fields out;
-  lr_error err;
-  if (lr_kin_fields_compute(fr, NF, 1, NULL, 0, pt, 1, &o, &out, &err))
-    printf("# lr_kin_fields_compute: %s\n", err.msg), exit(1);
-  return out;
+  return compute_at(fr, N * A / 2 + dx, N * A / 2 * (1 + c * N * A / 2));
 }
 
 static lr_kin_fields fields(double V, double c, double rate, double *xy, double *v, int *ptr, int *nb)
@@ -91,13 +97,7 @@ static lr_kin_fields parting(double U, double *grad, double *xy, double *v, int 
       grad[4 * N * N * f + k] = 0;
     fr[f] = (lr_kin_frame){N * N, x, ptr, nb, NULL, NULL, u, t, grad ? grad + 4 * N * N * f : NULL};
   }
-  double pt[2] = {(N / 2 - 0.5) * A, N * A / 2};
-  lr_kin_field_options o = {A, 3 * A, A * A, 0};
-  lr_kin_fields out;
-  lr_error err;
-  if (lr_kin_fields_compute(fr, NF, 1, NULL, 0, pt, 1, &o, &out, &err))
-    printf("# lr_kin_fields_compute: %s\n", err.msg), exit(1);
-  return out;
+  return compute_at(fr, (N / 2 - 0.5) * A, N * A / 2);
 }
 
 /* The uniform stretch of fields() with each cell's exact gradient dv_x/dx = r / (1 + r t) given. */
@@ -113,13 +113,7 @@ static lr_kin_fields stretch_by_cells(double r, double *grad, double *xy, double
     }
     fr[f] = (lr_kin_frame){N * N, xy + 2 * N * N * f, ptr, nb, NULL, NULL, v + 2 * N * N * f, t, grad + 4 * N * N * f};
   }
-  double pt[2] = {N * A / 2, N * A / 2};
-  lr_kin_field_options o = {A, 3 * A, A * A, 0};
-  lr_kin_fields out;
-  lr_error err;
-  if (lr_kin_fields_compute(fr, NF, 1, NULL, 0, pt, 1, &o, &out, &err))
-    printf("# lr_kin_fields_compute: %s\n", err.msg), exit(1);
-  return out;
+  return compute_at(fr, N * A / 2, N * A / 2);
 }
 
 int main(void)

@@ -128,6 +128,14 @@ static int rewrite(const char *path, const char *name, hid_t type, const void *d
   return H5Fclose(f) < 0 || st;
 }
 
+/* Writes s's current state as a run file of one frame, closed as finished or not; 0 or an error. */
+static int write_one_frame(const char *path, lr_sim *s, int complete, lr_error *err)
+{
+  lr_runfile *f = s ? lr_runfile_create(path, s, "test", err) : NULL;
+  int st = !f || lr_runfile_frame(f, s, err);
+  return (f && lr_runfile_close(f, s, complete, err)) || st;
+}
+
 /* A file whose writer counted each cell for the ring it started in: every third cell labelled
    with the other ring, each band turning rigidly at its own rate, /frames/ring_omega zero. The
    reader counts the cells in each band: each ring's angular velocity is its band's rate. A
@@ -138,9 +146,7 @@ static void test_ring_omega_by_band(const char *dir)
   snprintf(path, sizeof path, "%s/crossed.h5", dir);
   lr_sim *s = make(LR_GEOM_DOUBLE, 90, 100, 1, 0.2);
   lr_error err = {""};
-  lr_runfile *f = s ? lr_runfile_create(path, s, "test", &err) : NULL;
-  int st = !f || lr_runfile_frame(f, s, &err);
-  st = (f && lr_runfile_close(f, s, 1, &err)) || st;
+  int st = write_one_frame(path, s, 1, &err);
   int nc = s ? s->mesh->nc : 0, *label = malloc((size_t)(nc + 1) * sizeof *label);
   double *vel = malloc(2 * (size_t)(nc + 1) * sizeof *vel), zero[2] = {0, 0};
   const double w[2] = {0.27, -0.41};
@@ -180,9 +186,7 @@ static void test_vertex_velocity_optional(const char *dir)
   snprintf(path, sizeof path, "%s/older.h5", dir);
   lr_sim *s = make(LR_GEOM_SINGLE, 90, 100, 1, 0.2);
   lr_error err = {""};
-  lr_runfile *f = lr_runfile_create(path, s, "test", &err);
-  int st = !f || lr_runfile_frame(f, s, &err);
-  st = (f && lr_runfile_close(f, s, 1, &err)) || st;
+  int st = write_one_frame(path, s, 1, &err);
   hid_t h = st ? -1 : H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT);
   st = st || h < 0 || H5Ldelete(h, "/frames/vertex_velocity", H5P_DEFAULT) < 0;
   if (h >= 0)
@@ -208,9 +212,7 @@ static void test_incomplete(const char *dir)
   snprintf(path, sizeof path, "%s/unfinished.h5", dir);
   lr_sim *s = make(LR_GEOM_SINGLE, 90, 100, 1, 0.2);
   lr_error err = {""};
-  lr_runfile *f = lr_runfile_create(path, s, "test", &err);
-  int st = !f || lr_runfile_frame(f, s, &err);
-  st = (f && lr_runfile_close(f, s, 0, &err)) || st;
+  int st = write_one_frame(path, s, 0, &err);
   lr_run run;
   int rst = st ? 1 : lr_run_read(path, &run, &err);
   tap_ok(rst == 0 && run.complete == 0 && run.nf == 1, "a run closed unfinished reads back with complete = 0");

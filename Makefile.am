@@ -108,7 +108,7 @@ unit_tests = tests/test-describe tests/test-ttest tests/test-anova tests/test-fr
 check_PROGRAMS = $(unit_tests) tests/bench-bootstrap tests/bench-sim
 program_tests = tests/rheo-stats.sh tests/rheo-stats-errors.sh tests/paper-stats.sh tests/rheo-fit.sh tests/rheo-sim.sh tests/rheo-kin.sh tests/rheo-sweep.sh tests/rheo-pipeline.sh tests/rheo-calibrate.sh tests/readme.sh
 TESTS = $(unit_tests) $(program_tests)
-noinst_HEADERS = tests/tap.h tests/meshes.h tests/simtest.h tests/gradient.h
+noinst_HEADERS = tests/tap.h tests/meshes.h tests/simtest.h tests/gradient.h tests/textfile.h
 dist_doc_DATA = README.md src/DESIGN.md src/runio/runfile-schema.md
 EXTRA_DIST = autogen.sh $(program_tests) tests/lib.sh tests/bench-sweep.sh tests/data .ci data reports/README.md reports/reproduce.sh
 

@@ -4,6 +4,7 @@
    key (the round trip the pipeline's mutant.ini relies on). */
 #include "runio/paramfile.h"
 #include "tap.h"
+#include "textfile.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -16,9 +17,7 @@ static const char *write_named(const char *name, const char *text)
   static int turn;
   char *out = path[turn++ % 4];
   snprintf(out, sizeof path[0], "/tmp/test-paramfile-%d%s.ini", (int)getpid(), name);
-  FILE *fp = fopen(out, "w");
-  fputs(text, fp);
-  fclose(fp);
+  write_text(out, text);
   return out;
 }
 

@@ -2,6 +2,7 @@
    files (each error names the file, the line and the key). */
 #include "sweep/sweepfile.h"
 #include "tap.h"
+#include "textfile.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -11,15 +12,7 @@
 static char dir[] = "/tmp/test-sweepfile-XXXXXX";
 
 /* Writes text to dir/name and returns the path (static). */
-static const char *file(const char *name, const char *text)
-{
-  static char path[512];
-  snprintf(path, sizeof path, "%s/%s", dir, name);
-  FILE *fp = fopen(path, "w");
-  fputs(text, fp);
-  fclose(fp);
-  return path;
-}
+static const char *file(const char *name, const char *text) { return text_file(dir, name, text); }
 
 static void bad(const char *name, const char *text, const char *want)
 {

@@ -4,6 +4,7 @@
    again with --reanalyse. */
 #include "sweep/sweeprun.h"
 #include "tap.h"
+#include "textfile.h"
 
 #include <hdf5.h>
 #include <stdio.h>
@@ -14,25 +15,14 @@
 
 static char dir[] = "/tmp/test-sweeprun-XXXXXX";
 
-/* Writes text to dir/name and returns the path (static). */
-static const char *write_file(const char *name, const char *text)
-{
-  static char path[512];
-  snprintf(path, sizeof path, "%s/%s", dir, name);
-  FILE *fp = fopen(path, "w");
-  fputs(text, fp);
-  fclose(fp);
-  return path;
-}
-
 int main(void)
 {
   if (!mkdtemp(dir)) {
     tap_ok(0, "a temporary directory");
     return tap_done();
   }
-  write_file("base.ini", "[time]\nt_end_h = 3\n");
-  const char *ini = write_file("sweep.ini", "[sweep]\nbase = base.ini\nreplicates = 1\nseed = 1\n"
+  text_file(dir, "base.ini", "[time]\nt_end_h = 3\n");
+  const char *ini = text_file(dir, "sweep.ini", "[sweep]\nbase = base.ini\nreplicates = 1\nseed = 1\n"
                                             "[kinematics]\nfrom_h = 1\n");
   char runs[600], path[4200];
   snprintf(runs, sizeof runs, "%s/runs", dir);

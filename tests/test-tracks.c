@@ -7,6 +7,7 @@
    with the file, the line and the column. */
 #include "kin/tracks.h"
 #include "tap.h"
+#include "textfile.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -14,13 +15,6 @@
 #include <unistd.h>
 
 static char cells[64], links[64];
-
-static void put(const char *path, const char *text)
-{
-  FILE *fp = fopen(path, "w");
-  fputs(text, fp);
-  fclose(fp);
-}
 
 int main(void)
 {
@@ -33,8 +27,8 @@ int main(void)
     snprintf(row, sizeof row, "%d,10,%d,0\n%d,11,%d,0\n%d,12,%d,1\n%d,13,%d,1\n", f, f, f, 1 + f, f, f, f, 1 + f);
     strcat(text, row);
   }
-  put(cells, text);
-  put(links, "frame,cell_a,cell_b\n0,10,11\n0,10,12\n0,11,13\n0,12,13\n0,10,13\n0,13,10\n"
+  write_text(cells, text);
+  write_text(links, "frame,cell_a,cell_b\n0,10,11\n0,10,12\n0,11,13\n0,12,13\n0,10,13\n0,13,10\n"
                "1,10,11\n1,10,12\n1,11,13\n1,12,13\n1,11,12\n"
                "2,10,11\n2,10,12\n2,11,13\n2,12,13\n2,11,12\n");
   double dt_min = 10, um = 0.5; /* 10 min a frame, 0.5 um a pixel */
@@ -66,18 +60,18 @@ int main(void)
   tap_close(t.frame[1].v[1], 0, 0, "no motion in y");
   lr_tracks_free(&t);
 
-  put(links, "frame,cell_a,cell_b\n0,10,99\n");
+  write_text(links, "frame,cell_a,cell_b\n0,10,99\n");
   tap_ok(lr_tracks_read(cells, links, dt_min, um, &t, &err) != LR_OK && strstr(err.msg, ":2: column 'cell_b'") &&
              strstr(err.msg, "unknown cell 99"),
          "a link to an unknown cell: FILE:2: column 'cell_b'");
-  put(links, "frame,cell_a,cell_b\n0,10,11\n");
-  put(cells, "frame,cell,x,y\n1,10,0,0\n0,11,1,0\n");
+  write_text(links, "frame,cell_a,cell_b\n0,10,11\n");
+  write_text(cells, "frame,cell,x,y\n1,10,0,0\n0,11,1,0\n");
   tap_ok(lr_tracks_read(cells, links, dt_min, um, &t, &err) != LR_OK && strstr(err.msg, ":3: column 'frame'"),
          "frames out of order: FILE:3: column 'frame'");
-  put(cells, "frame,cell,x,y\n0,10,0,0\n0,10,1,0\n");
+  write_text(cells, "frame,cell,x,y\n0,10,0,0\n0,10,1,0\n");
   tap_ok(lr_tracks_read(cells, links, dt_min, um, &t, &err) != LR_OK && strstr(err.msg, "cell 10 is listed twice"),
          "a cell listed twice in a frame");
-  put(cells, "frame,cell,x,y\n0,10,zero,0\n");
+  write_text(cells, "frame,cell,x,y\n0,10,zero,0\n");
   tap_ok(lr_tracks_read(cells, links, dt_min, um, &t, &err) != LR_OK && strstr(err.msg, ":2: column 'x'"),
          "a position that is not a number: FILE:2: column 'x'");
   remove(cells), remove(links);

@@ -30,6 +30,15 @@ check "... where rheo-sim warns and names a stable dt_h" grep -q "warning: dt_h 
 rc=0
 "$bin/rheo-sim" --set t_end_h=0.2 --set t_relax_h=0.1 -o "$tmp/s3.h5" 2> "$tmp/s3.err" || rc=$?
 check "... and not at the defaults (a run that succeeds)" sh -c "[ $rc -eq 0 ] && ! grep -q warning '$tmp/s3.err'"
+# an edge shorter than the outline's range has its ends pushed apart (test-outline's hexagon),
+# so a T1 length below the range is valid but warned about, even with --quiet
+tiny="--set t_end_h=0.01 --set t_out_h=0.01 --set t_relax_h=0 --quiet"
+"$bin/rheo-sim" $tiny --set t1_length_um=0.1 -o "$tmp/t1.h5" 2> "$tmp/t1.err"
+check "t1_length_um below contact_range_um: one warning naming both" sh -c "[ \$(wc -l < '$tmp/t1.err') -eq 1 ] && grep -q 'warning: t1_length_um = 0.1 is below contact_range_um = 0.5' '$tmp/t1.err'"
+"$bin/rheo-sim" $tiny --set t1_length_um=0.1 --set k_outline_per_h=0 -o "$tmp/t1.h5" 2> "$tmp/t1.err"
+check "... none without the outline's self-avoidance" test ! -s "$tmp/t1.err"
+"$bin/rheo-sim" $tiny --set t1_length_um=0.5 --set contact_range_um=0.5 -o "$tmp/t1.h5" 2> "$tmp/t1.err"
+check "... none at a T1 length equal to the range" test ! -s "$tmp/t1.err"
 check "the default ini parses" "$bin/rheo-sim" "$top_srcdir/data/params/default.ini" $short -o "$tmp/d.h5"
 check "and matches the built-in defaults" h5diff "$tmp/d.h5" "$tmp/a.h5" /parameters /parameters
 printf 'eta = 0.5\n' | "$bin/rheo-sim" /dev/stdin $short -o "$tmp/pipe.h5"

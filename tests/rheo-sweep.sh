@@ -117,6 +117,10 @@ check "runs past the stability limit: warned, with summary.tsv's count ($past of
 check "... and there are some" test "$past" -gt 0
 check "... which points.tsv counts" test "$(field "$tmp/stiff/points.tsv" 1 n_past_limit)" = "$past"
 check "a stable sweep gives no such warning" sh -c "! '$bin/rheo-sweep' '$smoke' -o '$tmp/j1' 2>&1 | grep -q 'stability limit'"
+printf '[sweep]\nreplicates = 1\nseed = 1\n[set]\nt_end_h = 0.02\nt_out_h = 0.005\nt_relax_h = 0\n[vary]\nt1_length_um = 0.5, 0.1, 0.2\n' > "$tmp/t1.ini"
+sweep "$tmp/t1.ini" -o "$tmp/t1" 2> "$tmp/t1.err"
+check "points with a T1 length below the contact range: one warning, counting them, naming the first" \
+  sh -c "[ \$(wc -l < '$tmp/t1.err') -eq 1 ] && grep -q 'warning: 2 of 3 points (the first: point 1): t1_length_um = 0.1 is below' '$tmp/t1.err'"
 
 # points.tsv against rheo-stats on summary.tsv's rows of the same point (an independent path:
 # the table reader and describe), and the ODR fraction against rheo-stats fraction

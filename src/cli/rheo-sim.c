@@ -148,6 +148,9 @@ int main(int argc, char **argv)
       return lr_cli_fail(prog, LR_EXIT_DATA, "--set %s", err.msg);
   if (lr_params_check(&p, &err))
     return lr_cli_fail(prog, LR_EXIT_DATA, "%s%s", nsets ? "after --set: " : "", err.msg);
+  char advice[LR_ERRLEN];
+  if (lr_params_advice(&p, advice, sizeof advice))
+    fprintf(stderr, "%s: warning: %s\n", prog, advice);
 
   double t0 = lr_clock_now();
   lr_sim *s = lr_sim_alloc(&p, seed, &err);

@@ -176,6 +176,23 @@ static int finish(int code)
   return code;
 }
 
+/* The points whose parameters are valid but almost surely not meant: the first one's reason. */
+static void warn_points(const lr_sweep *sw)
+{
+  int n = 0, first = -1;
+  char advice[LR_ERRLEN], reason[LR_ERRLEN];
+  for (int k = 0; k < sw->npoints; k++) {
+    lr_params p;
+    lr_error ignored;
+    if (!lr_sweep_point_params(sw, k, &p, &ignored) && lr_params_advice(&p, advice, sizeof advice) && n++ == 0)
+      first = k, memcpy(reason, advice, sizeof reason);
+  }
+  if (n == 1)
+    fprintf(stderr, "%s: warning: point %d: %s\n", prog, first, reason);
+  else if (n > 1)
+    fprintf(stderr, "%s: warning: %d of %d points (the first: point %d): %s\n", prog, n, sw->npoints, first, reason);
+}
+
 /* Everything after the options: the runs' states, the runs to do, the tables. Returns the exit
    code; res and todo have room for every run. */
 static int sweep(const lr_sweep *sw, const char *dir, int jobs, int shard_k, int shard_n, int merge, int quiet,
@@ -196,6 +213,8 @@ static int sweep(const lr_sweep *sw, const char *dir, int jobs, int shard_k, int
     return lr_cli_fail(prog, LR_EXIT_DATA, "%d of %d runs are not finished (the first: %s/runs/%s.h5); "
                        "run the missing shards first", ntodo, nruns, dir, id);
   }
+  if (rank == 0)
+    warn_points(sw);
   snprintf(commands, sizeof commands, "%s/commands.sh", dir);
   if (rank == 0 && lr_sweep_write_commands(sw, dir, commands, &err))
     return lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg);

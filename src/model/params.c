@@ -2,6 +2,7 @@
 #include "model/params.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stddef.h>
 #include <string.h>
 
@@ -54,7 +55,7 @@ const lr_param_key lr_param_keys[] = {
     {"eta_cell", R(eta_cell), 0, 0, 1e8, 0,
      "cell viscosity (xi): each cell dissipates eta_cell A |sym grad v|^2, its mean velocity gradient's shear and dilation (after Lin, Tlili & Rupprecht 2026; 0: off, the paper's model)"},
     {"cg_tol", R(cg_tol), 1e-4, 0, 1e-2, 1, "the velocity solve (wet or implicit) stops at a residual of cg_tol |F|"},
-    {"t1_length_um", R(t1_length_um), 0.5, 0, 1e3, 1, "edges shorter than this are flipped (T1)"},
+    {"t1_length_um", R(t1_length_um), 0.5, 0, 1e3, 1, "edges shorter than this are flipped (T1); below contact_range_um the outlines' self-avoidance holds edges longer (warned)"},
     {"t1_new_factor", R(t1_new_factor), 1.5, 1, 100, 1, "new edge length over t1_length_um (> 1: no flip-flop)"},
     {"t1_cooldown_h", R(t1_cooldown_h), 0.1, 0, 1e3, 0,
      "an edge born in a T1 cannot flip back before this age (no flip-flop)"},
@@ -116,6 +117,19 @@ int lr_params_check(const lr_params *p, lr_error *err)
     return lr_error_set(err, LR_EINVAL, "cell_area_um2 = %g leaves fewer than 3 cells in a pattern of %g um^2",
                         p->cell_area_um2, area);
   return LR_OK;
+}
+
+int lr_params_advice(const lr_params *p, char *buf, size_t len)
+{
+  /* an edge shorter than the range puts each end within it of the next edge of its cell */
+  if (p->k_outline_per_h > 0 && p->t1_length_um < p->contact_range_um) {
+    snprintf(buf, len, "t1_length_um = %g is below contact_range_um = %g: each cell's self-avoidance "
+                       "(k_outline_per_h = %g) pushes apart the ends of every edge shorter than the range, "
+                       "so edges seldom reach the T1 length and the tissue can jam",
+             p->t1_length_um, p->contact_range_um, p->k_outline_per_h);
+    return 1;
+  }
+  return 0;
 }
 
 void lr_params_pattern(const lr_params *p, lr_pattern *out)

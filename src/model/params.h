@@ -85,4 +85,8 @@ const char *lr_params_nearest(const char *name);
 /* Checks relations between keys (r_in < r_out, t_out >= dt, ...); message in err. */
 int lr_params_check(const lr_params *p, lr_error *err);
 
+/* A combination of keys that is valid but almost surely not meant: 1 and the reason in buf,
+   else 0. */
+int lr_params_advice(const lr_params *p, char *buf, size_t len);
+
 #endif

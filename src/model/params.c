@@ -55,7 +55,7 @@ const lr_param_key lr_param_keys[] = {
     {"eta_cell", R(eta_cell), 0, 0, 1e8, 0,
      "cell viscosity (xi): each cell dissipates eta_cell A |sym grad v|^2, its mean velocity gradient's shear and dilation (after Lin, Tlili & Rupprecht 2026; 0: off, the paper's model)"},
     {"cg_tol", R(cg_tol), 1e-4, 0, 1e-2, 1, "the velocity solve (wet or implicit) stops at a residual of cg_tol |F|"},
-    {"t1_length_um", R(t1_length_um), 0.5, 0, 1e3, 1, "edges shorter than this are flipped (T1); below contact_range_um the outlines' self-avoidance holds edges longer (warned)"},
+    {"t1_length_um", R(t1_length_um), 0.5, 0, 1e3, 1, "edges shorter than this are flipped (T1); below contact_range_um each cell's self-avoidance keeps edges from reaching it (warned)"},
     {"t1_new_factor", R(t1_new_factor), 1.5, 1, 100, 1, "new edge length over t1_length_um (> 1: no flip-flop)"},
     {"t1_cooldown_h", R(t1_cooldown_h), 0.1, 0, 1e3, 0,
      "an edge born in a T1 cannot flip back before this age (no flip-flop)"},

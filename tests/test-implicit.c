@@ -49,7 +49,7 @@ static void test_terms(void)
   shake(s, 1.0);
   lr_mesh *m = s->mesh;
   lr_rank1 h = {0};
-  TAP_OK(lr_implicit_terms(&h, m, NULL, NULL, 3, 10, 0.002) == LR_OK);
+  TAP_OK(lr_implicit_terms(&h, m, NULL, NULL, NULL, 3, 10, 0.002) == LR_OK);
   TAP_OK(h.n == m->nc);
   double wa = 0, wp = 0, kappa = 0;
   for (int c = 0; c < m->nc; c++) {
@@ -70,7 +70,7 @@ static void test_terms(void)
   lr_outline o = {.delta = 0.5, .k = 1000, .check_all = 1};
   double *f = calloc(2 * (size_t)m->nv, sizeof *f);
   lr_outline_forces(&o, m, f, NULL);
-  TAP_OK(lr_implicit_terms(&h, m, &o, NULL, 0, 0, 0.002) == LR_OK);
+  TAP_OK(lr_implicit_terms(&h, m, NULL, &o, NULL, 0, 0, 0.002) == LR_OK);
   int found = -1;
   for (int k = 0; k < h.n && found < 0; k++)
     if (h.start[k + 1] - h.start[k] == 3 && h.vertex[h.start[k]] == l[0] && h.vertex[h.start[k] + 1] == l[n / 2])
@@ -82,7 +82,7 @@ static void test_terms(void)
   tap_close(found >= 0 ? h.kappa[2 * found] + h.kappa[2 * found + 1] : 0, 2, 1e-15, "its coefficient is dt k_outline");
   /* the same pair as a tissue-edge contact pair (its list as lr_contact_forces leaves it) */
   lr_contact contact = {.delta = 0.5, .k = 200, .pairs = pair, .npairs = 1};
-  TAP_OK(lr_implicit_terms(&h, m, NULL, &contact, 0, 0, 0.002) == LR_OK && h.n == 1);
+  TAP_OK(lr_implicit_terms(&h, m, NULL, NULL, &contact, 0, 0, 0.002) == LR_OK && h.n == 1);
   tap_close(h.n == 1 ? worst_term_error(m, &h, 0, 0, pair_distance, pair) : 1, 0, 1e-6,
             "the contact term: g = grad d (vertex, edge ends) by central differences");
   tap_close(h.n == 1 ? h.kappa[0] + h.kappa[1] : 0, 0.4, 1e-15, "its coefficient is dt k_contact");
@@ -92,11 +92,13 @@ static void test_terms(void)
   lr_sim_free(s);
 }
 
-/* At A_J = A0_J the area energy's Hessian is its Gauss-Newton part, so dt H u from the terms must
-   match -(F(x + e u) - F(x - e u)) / (2 e) dt of the area forces alone; and the wet solve of
-   (A + dt H) v = f must match a dense Cholesky solve of the same matrix built from the
-   definitions (xi w, eta t t^T per edge, H by central differences). */
-static void test_solve(void)
+/* The wet solve of (A + dt H) v = f against a dense Cholesky solve of the same matrix built from
+   the definitions (xi w, eta t t^T per edge, dt H by central differences of the forces). Two
+   energies whose Hessian the terms hold whole: the area's at A_J = A0_J (its Gauss-Newton
+   part; then dt H u from the terms must match -(F(x + e u) - F(x - e u)) / (2 e) dt too), and the
+   perimeter's with every P_J > P0 (its Gauss-Newton part and the pulls' T/l n n^T across the
+   edges: without those the solve must miss). */
+static void test_solve(int perimeter)
 {
   lr_sim *s = make(LR_GEOM_DISK, 0, 25, 2, 0.7);
   shake(s, 1.0);
@@ -104,16 +106,24 @@ static void test_solve(void)
   for (int c = 0; c < m->nc; c++)
     s->a0[c] = lr_mesh_area(m, c);
   lr_mechanics mech = lr_sim_mechanics(s);
-  mech.k_perimeter = 0, mech.k_confine = 0, mech.k_spread = 0, mech.edge_tension = 0, mech.k_short = 0;
+  mech.k_confine = 0, mech.k_spread = 0, mech.edge_tension = 0, mech.k_short = 0;
+  if (perimeter) {
+    mech.k_area = 0, mech.p0 = INFINITY;
+    for (int c = 0; c < m->nc; c++)
+      mech.p0 = fmin(mech.p0, 0.5 * lr_mesh_perimeter(m, c));
+  } else
+    mech.k_perimeter = 0;
   double dt = 0.01, eps = 1e-6;
   int n2 = 2 * m->nv;
   lr_rank1 h = {0};
-  lr_implicit_terms(&h, m, NULL, NULL, mech.k_area, 0, dt);
+  lr_force_work fw = {0};
+  double *f = malloc((size_t)n2 * sizeof *f);
+  lr_forces_compute(m, &mech, &fw, f, NULL, 0); /* the edges' pulls at the positions */
+  lr_implicit_terms(&h, m, perimeter ? &fw : NULL, NULL, NULL, mech.k_area, mech.k_perimeter, dt);
   gsl_matrix *dense = gsl_matrix_calloc((size_t)n2, (size_t)n2);
   double *fp = malloc((size_t)n2 * sizeof *fp), *fm = malloc((size_t)n2 * sizeof *fm);
   double *hu = calloc((size_t)n2, sizeof *hu), *x0 = malloc((size_t)n2 * sizeof *x0), worst = 0;
   memcpy(x0, m->x, (size_t)n2 * sizeof *x0);
-  lr_force_work fw = {0};
   for (int j = 0; j < n2; j++) { /* column j of dt H by central differences of the forces */
     m->x[j] = x0[j] + eps;
     lr_forces_compute(m, &mech, &fw, fp, NULL, 0);
@@ -131,9 +141,10 @@ static void test_solve(void)
       worst = fmax(worst, fabs(hu[i] - fd));
     }
   }
-  tap_close(worst, 0, 1e-6, "at A = A0 the area terms are dt times the Hessian (central differences of the forces)");
+  if (!perimeter)
+    tap_close(worst, 0, 1e-6, "at A = A0 the area terms are dt times the Hessian (central differences of the forces)");
   double xi = s->p.xi, eta = s->p.eta, *t = malloc(2 * (size_t)m->ne * sizeof *t);
-  double *f = malloc((size_t)n2 * sizeof *f), *v = calloc((size_t)n2, sizeof *v);
+  double *v = calloc((size_t)n2, sizeof *v);
   lr_forces_compute(m, &mech, &fw, f, s->pol, 30); /* traction, so that f is not zero */
   memcpy(t, fw.edge_u, 2 * (size_t)m->ne * sizeof *t);
   for (int i = 0; i < m->nv; i++)
@@ -161,8 +172,22 @@ static void test_solve(void)
   double dv = 0, vn = 0;
   for (int i = 0; i < n2; i++)
     dv += pow(v[i] - gsl_vector_get(ref, (size_t)i), 2), vn += v[i] * v[i];
-  tap_ok(!chol && st == LR_OK && ws.relaxed == 0, "the wet solve with the terms converges (no local relaxation)");
-  tap_close(sqrt(dv / vn), 0, 1e-6, "(xi W + eta L + dt H) v = f: the wet solve against a dense Cholesky solve (GSL)");
+  const char *energy = perimeter ? "perimeter, P > P0" : "area, A = A0";
+  char name[160];
+  snprintf(name, sizeof name, "%s: the wet solve with the terms converges (no local relaxation)", energy);
+  tap_ok(!chol && st == LR_OK && ws.relaxed == 0, name);
+  snprintf(name, sizeof name, "%s: (xi W + eta L + dt H) v = f, the wet solve against a dense Cholesky solve (GSL)", energy);
+  tap_close(sqrt(dv / vn), 0, 1e-6, name);
+  if (perimeter) { /* the same without the terms across the edges */
+    h.n_edges = 0;
+    memset(v, 0, (size_t)n2 * sizeof *v);
+    lr_dissipation_velocity_wet(&ws, m, t, s->w, xi, eta, 0, &h, f, 1e-12, v);
+    dv = 0;
+    for (int i = 0; i < n2; i++)
+      dv += pow(v[i] - gsl_vector_get(ref, (size_t)i), 2);
+    snprintf(name, sizeof name, "%s: without the terms across the edges the solve is off (%.1e > 1e-3)", energy, sqrt(dv / vn));
+    tap_ok(sqrt(dv / vn) > 1e-3, name);
+  }
   lr_wet_solver_free(&ws);
   gsl_vector_free(ref);
   gsl_matrix_free(dense);
@@ -237,7 +262,8 @@ static void test_v1(void)
 int main(void)
 {
   test_terms();
-  test_solve();
+  test_solve(0);
+  test_solve(1);
   test_stiff_ring();
   test_v1();
   return tap_done();

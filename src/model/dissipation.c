@@ -18,11 +18,11 @@ void lr_wet_solver_free(lr_wet_solver *s)
 
 void lr_rank1_free(lr_rank1 *h)
 {
-  free(h->start), free(h->vertex), free(h->kappa), free(h->g);
+  free(h->start), free(h->vertex), free(h->kappa), free(h->g), free(h->edge_k);
   memset(h, 0, sizeof *h);
 }
 
-void lr_rank1_clear(lr_rank1 *h) { h->n = 0; /* start[0] stays 0 from the first lr_rank1_open */ }
+void lr_rank1_clear(lr_rank1 *h) { h->n = 0, h->n_edges = 0; /* start[0] stays 0 from the first lr_rank1_open */ }
 
 int lr_rank1_open(lr_rank1 *h, double kappa1, double kappa2, int n)
 {
@@ -69,19 +69,23 @@ double lr_rank1_apply(const lr_rank1 *h, const double *x, double *q)
   return sum;
 }
 
-/* q += eta sum_edges t (t . (x_a - x_b)) (e_a - e_b); returns eta sum_edges (t . (x_a - x_b))^2 */
-static double add_edges(const lr_mesh *m, const double *t, double eta, const double *x, double *q)
+/* q += sign sum_edges B_k (x_a - x_b) (e_a - e_b), B_k = eta t t^T + c_k n n^T = c_k I + (eta - c_k)
+   t t^T, c_k the term across edge k (kn[k], or 0 when kn is NULL); returns that sum dotted with
+   x, sign sum_edges (x_a - x_b) . B_k (x_a - x_b) */
+static double add_edges(const lr_mesh *m, const double *t, double eta, const double *kn, double sign,
+                        const double *x, double *q)
 {
   const lr_edge *e = m->e; /* local: q's stores could alias the mesh */
   double sum = 0;
   for (int k = 0, ne = m->ne; k < ne; k++) {
     int a = e[k].a, b = e[k].b;
-    lr_v2 tk = lr_v2_get(t, k);
-    double dx = lr_v2_dot(tk, lr_v2_get(x, a) - lr_v2_get(x, b)), d = eta * dx;
-    lr_v2 g = d * tk;
+    double c = kn ? sign * kn[k] : 0;
+    lr_v2 tk = lr_v2_get(t, k), d = lr_v2_get(x, a) - lr_v2_get(x, b);
+    double dx = lr_v2_dot(tk, d), along = (sign * eta - c) * dx;
+    lr_v2 g = c * d + along * tk;
     lr_v2_set(q, a, lr_v2_get(q, a) + g);
     lr_v2_set(q, b, lr_v2_get(q, b) - g);
-    sum += d * dx;
+    sum += c * lr_v2_dot(d, d) + along * dx;
   }
   return sum;
 }
@@ -288,8 +292,8 @@ static void first_pass(lr_wet_solver *s, const lr_mesh *m, const double *w, doub
 }
 
 /* The preconditioner: the inverted symmetric 2x2 diagonal blocks xi w_i I + eta sum t t^T
-   (+ eta_c / (2 A) (|c|^2 I + c c^T) for each cell's weight c at the vertex, + kappa g g^T for
-   each rank-1 entry) (stored as xx, xy, yy) in s->pinv. */
+   (+ c n n^T for each edge's term across it, + eta_c / (2 A) (|c|^2 I + c c^T) for each cell's
+   weight c at the vertex, + kappa g g^T for each rank-1 entry) (stored as xx, xy, yy) in s->pinv. */
 static void precondition(lr_wet_solver *s, const lr_mesh *m, const double *t, const double *w, double xi, double eta,
                          double eta_c, const lr_rank1 *h)
 {
@@ -300,8 +304,8 @@ static void precondition(lr_wet_solver *s, const lr_mesh *m, const double *t, co
   }
   for (int k = 0; k < m->ne; k++) {
     int a = m->e[k].a, b = m->e[k].b;
-    double tx = t[2 * k], ty = t[2 * k + 1];
-    double txx = eta * tx * tx, txy = eta * tx * ty, tyy = eta * ty * ty;
+    double tx = t[2 * k], ty = t[2 * k + 1], c = h && h->n_edges ? h->edge_k[k] : 0;
+    double txx = c + (eta - c) * tx * tx, txy = (eta - c) * tx * ty, tyy = c + (eta - c) * ty * ty;
     pb[3 * a] += txx, pb[3 * a + 1] += txy, pb[3 * a + 2] += tyy;
     pb[3 * b] += txx, pb[3 * b + 1] += txy, pb[3 * b + 2] += tyy;
   }
@@ -337,12 +341,13 @@ static int conjugate_gradients(lr_wet_solver *s, const lr_mesh *m, const double 
                                double *rr, double *v)
 {
   double *r = s->r, *z = s->z, *p = s->p, *q = s->q, *pb = s->pinv;
+  const double *kn = h && h->n_edges ? h->edge_k : NULL;
   int it = 0, maxit = 10 * m->nv + 20;
   double beta = 0;
   while (sqrt(*rr) > goal && it < maxit) {
     /* p = z + beta p, q = A p, with
-       p . A p = sum_i xi w_i |p_i|^2 + eta sum_edges (t . (p_a - p_b))^2 (the first pass did
-       the diagonal part for the first direction, p = z) */
+       p . A p = sum_i xi w_i |p_i|^2 + sum_edges (p_a - p_b) . B (p_a - p_b) + ... (the first
+       pass did the diagonal part for the first direction, p = z) */
     double pq = pq0;
     if (it > 0) {
       pq = 0;
@@ -353,8 +358,8 @@ static int conjugate_gradients(lr_wet_solver *s, const lr_mesh *m, const double 
         pq += d * lr_v2_dot(pi, pi);
       }
     }
-    if (eta > 0) /* 0 with the implicit step's dry model */
-      pq += add_edges(m, t, eta, p, q);
+    if (eta > 0 || kn) /* neither with the implicit step's dry model of no edge terms */
+      pq += add_edges(m, t, eta, kn, 1, p, q);
     if (eta_c > 0)
       pq += add_cells(m, s->cw, s->carea, eta_c, p, q);
     if (h)
@@ -377,8 +382,9 @@ static int conjugate_gradients(lr_wet_solver *s, const lr_mesh *m, const double 
 int lr_dissipation_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const double *w, double xi,
                                 double eta, double eta_c, const lr_rank1 *h, const double *f, double tol, double *v)
 {
-  if (h && h->n == 0)
+  if (h && h->n == 0 && h->n_edges == 0)
     h = NULL;
+  const double *kn = h && h->n_edges ? h->edge_k : NULL;
   if (reserve(s, m))
     return LR_ENOMEM;
   if (eta_c > 0)
@@ -396,8 +402,8 @@ int lr_dissipation_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double
     lr_v2_set(r, i, fi - xi * w[i] * lr_v2_get(v, i));
     fnorm += lr_v2_dot(fi, fi);
   }
-  if (eta > 0)
-    add_edges(m, t, -eta, v, r);
+  if (eta > 0 || kn)
+    add_edges(m, t, eta, kn, -1, v, r);
   if (eta_c > 0)
     add_cells(m, s->cw, s->carea, -eta_c, v, r);
   if (h) {

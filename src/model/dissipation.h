@@ -18,11 +18,15 @@
    takes in, model/implicit): term k is kappa_k1 (g_k1 . v) g_k1 + kappa_k2 (g_k2 . v) g_k2, two
    rank-1 parts over the same vertices (a cell's area and perimeter share its vertices; a term
    with one part has kappa_k2 = 0), with the entries start[k] .. start[k + 1] - 1, each a vertex
-   and its g_k1, g_k2 (4 doubles). */
+   and its g_k1, g_k2 (4 doubles). And, unless n_edges is 0, one across each edge of the mesh:
+   edge_k[e] (n_e . (v_a - v_b)) n_e at a (its negative at b), n_e the edge's unit normal (the
+   wet solve adds these with its edge dashpots, which act along the edges). */
 typedef struct {
   int n, cap_terms, cap_entries;
   int *start, *vertex; /* n + 1 term starts; start[n] entries' vertices */
   double *kappa, *g;   /* 2 coefficients a term; 4 doubles an entry */
+  int n_edges, cap_edges;
+  double *edge_k;      /* n_edges: 0, or the mesh's ne */
 } lr_rank1;
 
 void lr_rank1_free(lr_rank1 *h);
@@ -43,7 +47,7 @@ static inline void lr_rank1_add(lr_rank1 *h, int v, double g1x, double g1y, doub
 /* Closes the open term. */
 static inline void lr_rank1_close(lr_rank1 *h) { h->n++; }
 
-/* q += the terms times x; returns x . that. */
+/* q += the terms (without those across the edges) times x; returns x . that. */
 double lr_rank1_apply(const lr_rank1 *h, const double *x, double *q);
 
 #define LR_WET_REFRESH 8 /* solves between preconditioner updates */
@@ -70,8 +74,8 @@ void lr_wet_solver_free(lr_wet_solver *s);
 /* Dry: v_i = F_i / (xi w_i). */
 void lr_dissipation_velocity_dry(const lr_mesh *m, const double *w, double xi, const double *f, double *v);
 
-/* Wet: solves A v = f with A = diag(xi w_i) + eta L_t + eta_c L_cells (+ the rank-1 terms of h
-   unless h is NULL) to relative residual tol, t (2 ne) the unit vectors of the edges m->e (as
+/* Wet: solves A v = f with A = diag(xi w_i) + eta L_t + eta_c L_cells (+ the terms of h unless
+   h is NULL) to relative residual tol, t (2 ne) the unit vectors of the edges m->e (as
    lr_forces_compute leaves them), v holding the initial guess on entry. Where the guess's
    residual is large at a few vertices (after a topological change), block Gauss-Seidel relaxes
    them locally before CG (with the edges' couplings only: not with a cell viscosity or rank-1

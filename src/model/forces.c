@@ -40,7 +40,7 @@ double lr_forces_energy(const lr_mesh *m, const lr_mechanics *k)
 
 void lr_force_work_free(lr_force_work *w)
 {
-  free(w->shape), free(w->coef), free(w->edge_u), free(w->edge_len), free(w->confined);
+  free(w->shape), free(w->coef), free(w->edge_u), free(w->edge_len), free(w->edge_pull), free(w->confined);
   memset(w, 0, sizeof *w);
 }
 
@@ -52,7 +52,8 @@ static int reserve(lr_force_work *w, const lr_mesh *m)
     w->cap_c = m->nc;
   }
   if (m->ne > w->cap_e) {
-    if (lr_grow_double(&w->edge_u, 2 * (size_t)m->ne) || lr_grow_double(&w->edge_len, (size_t)m->ne))
+    if (lr_grow_double(&w->edge_u, 2 * (size_t)m->ne) || lr_grow_double(&w->edge_len, (size_t)m->ne) ||
+        lr_grow_double(&w->edge_pull, (size_t)m->ne))
       return LR_ENOMEM;
     w->cap_e = m->ne;
   }
@@ -86,7 +87,7 @@ int lr_forces_compute(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w,
   memset(f, 0, (size_t)m->nv * 2 * sizeof *f);
   const double *x = m->x;
   const lr_edge *edges = m->e; /* local: the stores below could alias the mesh */
-  double *shape = w->shape, *coef = w->coef, *u = w->edge_u, *len = w->edge_len;
+  double *shape = w->shape, *coef = w->coef, *u = w->edge_u, *len = w->edge_len, *pulls = w->edge_pull;
   int out = m->nc, ne = m->ne; /* the exterior's slot */
   memset(shape, 0, 2 * ((size_t)m->nc + 1) * sizeof *shape);
   for (int e = 0; e < ne; e++) {
@@ -123,6 +124,7 @@ int lr_forces_compute(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w,
        along it (line tension on the tissue edge) */
     double g = cl[0] - cr[0], t = cl[1] + cr[1], short_by = k->l_short - len[e];
     t -= short_by > 0 ? k->k_short * short_by : 0; /* the short-edge term pushes along the edge */
+    pulls[e] = t;
     lr_v2 pressure = g * (lr_v2){-d[1], d[0]}, pull = t * lr_v2_get(u, e);
     lr_v2_set(f, a, lr_v2_get(f, a) + (pressure + pull + lr_v2_get(cl, 1)));
     lr_v2_set(f, b, lr_v2_get(f, b) + (pressure - pull + lr_v2_get(cr, 1)));

@@ -32,6 +32,8 @@ typedef struct {
                        the exterior's: 0, the tissue edge's line tension, 0, 0 */
   double *edge_u;   /* 2 ne unit vectors of the edges, a -> b */
   double *edge_len; /* ne edge lengths */
+  double *edge_pull; /* ne tensions along the edges: the two cells' K_P (P - P0) (the tissue
+                        edge's line tension for the exterior), less the short-edge push */
   /* the confinement's vertices as (vertex, ring) pairs: the n_edge tissue-edge ones, then the
      bulk ones up to n_listed; rebuilt when stale (set by whoever changes which vertices are on
      the tissue edge or free) or when another mesh is passed. A bulk T1 may change a vertex's

@@ -2,6 +2,7 @@
 #include "model/implicit.h"
 
 #include "base/error.h"
+#include "base/grow.h"
 #include "model/contact.h"
 
 #include <math.h>
@@ -63,10 +64,28 @@ static int outline_terms(lr_rank1 *h, const lr_mesh *m, const lr_outline *o, int
   return LR_OK;
 }
 
-int lr_implicit_terms(lr_rank1 *h, const lr_mesh *m, const lr_outline *o, const lr_contact *contact,
-                      double k_area, double k_perimeter, double dt)
+/* The terms across the edges: dt T / l where the pull T is positive, else 0. */
+static int edge_terms(lr_rank1 *h, const lr_mesh *m, const lr_force_work *fw, double dt)
+{
+  if (m->ne > h->cap_edges) {
+    if (lr_grow_double(&h->edge_k, (size_t)m->ne))
+      return LR_ENOMEM;
+    h->cap_edges = m->ne;
+  }
+  for (int e = 0; e < m->ne; e++) {
+    double pull = fw->edge_pull[e], len = fw->edge_len[e];
+    h->edge_k[e] = pull > 0 && len > 0 ? dt * pull / len : 0;
+  }
+  h->n_edges = m->ne;
+  return LR_OK;
+}
+
+int lr_implicit_terms(lr_rank1 *h, const lr_mesh *m, const lr_force_work *fw, const lr_outline *o,
+                      const lr_contact *contact, double k_area, double k_perimeter, double dt)
 {
   lr_rank1_clear(h);
+  if (fw && edge_terms(h, m, fw, dt))
+    return LR_ENOMEM;
   int outline = o && o->k > 0 && o->delta > 0;
   for (int c = 0; c < m->nc; c++) {
     if (cell_terms(h, m, c, dt * k_area, dt * k_perimeter))

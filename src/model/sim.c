@@ -88,7 +88,8 @@ int lr_sim_velocities(lr_sim *s, lr_error *err)
     return lr_error_set(err, LR_ENOMEM, "out of memory");
   const lr_rank1 *stiff = NULL;
   if (s->p.semi_implicit) {
-    if (lr_implicit_terms(&s->stiff, m, &s->outline, &s->contact, s->p.k_area, s->p.k_perimeter, s->p.dt_h))
+    if (lr_implicit_terms(&s->stiff, m, &s->fw, &s->outline, &s->contact, s->p.k_area, s->p.k_perimeter,
+                          s->p.dt_h))
       return lr_error_set(err, LR_ENOMEM, "out of memory");
     stiff = &s->stiff;
   }

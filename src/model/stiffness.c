@@ -47,6 +47,11 @@ static int dissipation(const lr_sim *s, const lr_rank1 *stiff, const double *t, 
     }
   if (s->p.eta_cell > 0 && lr_dissipation_cell_force(m, s->p.eta_cell, u, scratch, &cells))
     return LR_ENOMEM;
+  for (int k = 0; k < stiff->n_edges; k++) { /* (n . (u_a - u_b))^2, n = (-t_y, t_x) */
+    int a = m->e[k].a, b = m->e[k].b;
+    double d = t[2 * k] * (u[2 * a + 1] - u[2 * b + 1]) - t[2 * k + 1] * (u[2 * a] - u[2 * b]);
+    sum += stiff->edge_k[k] * d * d;
+  }
   if (stiff->n > 0) {
     memset(scratch, 0, 2 * (size_t)m->nv * sizeof *scratch);
     sum += lr_rank1_apply(stiff, u, scratch);
@@ -89,7 +94,7 @@ static int power(probe *p, lr_wet_solver *ws, const double *t, double shift, int
       return LR_ENOMEM;
     lambda = uhu / uau;
     memcpy(fm, u, n2 * sizeof *u); /* u <- A^-1 H u + shift u */
-    if (s->p.eta > 0 || s->p.eta_cell > 0 || p->stiff.n > 0) {
+    if (s->p.eta > 0 || s->p.eta_cell > 0 || p->stiff.n > 0 || p->stiff.n_edges > 0) {
       memset(u, 0, n2 * sizeof *u);
       ws->stale = 1;
       if (lr_dissipation_velocity_wet(ws, m, t, s->w, s->p.xi, s->p.eta, s->p.eta_cell, &p->stiff, hu, 1e-10, u) ==
@@ -126,7 +131,8 @@ int lr_stiffness_rate(lr_sim *s, int iterations, double *rate, lr_error *err)
   if (forces_at(&p, 0, u, hu)) /* the edge units at the positions */
     goto done;
   memcpy(t, p.fw.edge_u, 2 * (size_t)m->ne * sizeof *t);
-  if (s->p.semi_implicit && lr_implicit_terms(&p.stiff, m, &p.outline, &p.contact, s->p.k_area, s->p.k_perimeter, s->p.dt_h))
+  if (s->p.semi_implicit && lr_implicit_terms(&p.stiff, m, &p.fw, &p.outline, &p.contact, s->p.k_area,
+                                                 s->p.k_perimeter, s->p.dt_h))
     goto done;
   st = power(&p, &ws, t, 0, iterations, u, hu, fm, &lambda);
   /* a fluid tissue (P < P0) has modes of negative rate, which may dominate: then A^-1 H +

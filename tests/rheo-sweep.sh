@@ -204,9 +204,12 @@ close "rings: v_a is rheo-fit v1's on the plotted rings" "$(field "$tmp/rings/ri
 close "rings: mu_a is rheo-fit v1's on the plotted rings" "$(field "$tmp/rings/rings-fit.tsv" 2 estimate)" "$(field "$tmp/rvfit.tsv" 2 estimate)" 1e-6
 check "rings: the input column holds the set's v_a (39.2, the default)" test "$(field "$tmp/rings/rings-fit.tsv" 1 input)" = 39.2
 "$bin/rheo-kin" "$tmp/conc/runs/p000-r000.h5" --rings "$tmp/kr.tsv" > /dev/null 2>&1
-want=$(awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next } $c["stable_share"] >= 0.8 { printf "%.6g ", $c["v_um_per_h"] }' "$tmp/kr.tsv")
-got=$(awk 'NR > 1 && /^$/ { exit } !/^#/ && NF { printf "%.6g ", $2 }' "$tmp/rings/v1-bands.dat" | cut -d' ' -f1-$(echo "$want" | wc -w))
-check "rings: the first run's plotted speeds are rheo-kin --rings' stable rings ($want)" test "$got " = "$want"
+want=$(awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next } $c["stable_share"] >= 0.8 { printf "%.10g ", $c["v_um_per_h"] }' "$tmp/kr.tsv")
+got=$(awk 'NR > 1 && /^$/ { exit } !/^#/ && NF { printf "%s ", $2 }' "$tmp/rings/v1-bands.dat" | cut -d' ' -f1-$(echo "$want" | wc -w))
+# the figure's data carry 8 digits: equal to 1e-6 (a digit-by-digit match could round twice)
+check "rings: the first run's plotted speeds are rheo-kin --rings' stable rings ($want)" \
+  awk -v got="$got" -v want="$want" 'BEGIN { n = split(got, g, " "); m = split(want, w, " ")
+    for (i = 1; i <= m; i++) if (!(i <= n && (g[i] - w[i])^2 <= (1e-6 * w[i])^2)) exit 1; exit !(m > 0 && n == m) }'
 fails "rings: double rings (one radius) cannot be fitted" "the V1 fit failed: every point is at one radius" "$bin/rheo-report" rings X="$tmp/j1" --out "$tmp/rings2"
 # [kinematics] frame_links: rheo-kin --frame-links in commands.sh and in the summary
 params=$(cd "$top_srcdir/data/params" && pwd)

@@ -2,7 +2,7 @@
    "wet vertex model"): xi_i v_i - eta sum_j t_ij (t_ij . (v_j - v_i)) = F_i over the edges
    (i, j), t_ij their unit vectors: a sparse symmetric positive definite 2N x 2N system, solved
    by conjugate gradients with a 2x2 block-Jacobi preconditioner from the caller's guess (the
-   simulation extrapolates its last three solutions: the matrix changes little between steps),
+   simulation extrapolates its last two solutions: the matrix changes little between steps),
    mended locally first where it is far off. An optional cell viscosity eta_c (after the bulk
    viscosity of Lin, Tlili & Rupprecht 2026) adds the dissipation eta_c A_J |sym grad v|^2 of
    each cell's mean velocity gradient, grad v = (1/A_J) sum_k v_k (x) c_k with

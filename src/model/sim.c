@@ -94,11 +94,12 @@ int lr_sim_velocities(lr_sim *s, lr_error *err)
     stiff = &s->stiff;
   }
   if (s->p.eta > 0 || s->p.eta_cell > 0 || stiff) {
-    /* initial guess: the velocities extrapolated quadratically from the last three solves
-       (fewer CG iterations than a linear extrapolation or the last velocities) */
+    /* initial guess: the velocities extrapolated linearly from the last two solves (at the
+       default step fewer CG iterations than a quadratic extrapolation, which overshoots the
+       transients after topological changes, or the last velocities) */
     double *guess = s->integ.v_prev2; /* the oldest buffer takes the guess; the others shift */
     for (int i = 0; i < m->nv; i++)
-      lr_v2_set(guess, i, 3 * (lr_v2_get(s->v, i) - lr_v2_get(s->integ.v_prev, i)) + lr_v2_get(guess, i));
+      lr_v2_set(guess, i, 2 * lr_v2_get(s->v, i) - lr_v2_get(s->integ.v_prev, i));
     s->integ.v_prev2 = s->integ.v_prev, s->integ.v_prev = s->v, s->v = guess;
     int st = lr_dissipation_velocity_wet(&s->wet, m, s->fw.edge_u, s->w, s->p.xi, s->p.eta, s->p.eta_cell, stiff,
                                          s->f, s->p.cg_tol, s->v);

@@ -358,7 +358,7 @@ static int conjugate_gradients(lr_wet_solver *s, const lr_mesh *m, const double 
         pq += d * lr_v2_dot(pi, pi);
       }
     }
-    if (eta > 0 || kn) /* neither with the implicit step's dry model of no edge terms */
+    if (eta > 0 || kn) /* neither in a dry solve without terms across the edges */
       pq += add_edges(m, t, eta, kn, 1, p, q);
     if (eta_c > 0)
       pq += add_cells(m, s->cw, s->carea, eta_c, p, q);

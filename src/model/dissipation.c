@@ -158,6 +158,21 @@ void lr_dissipation_velocity_dry(const lr_mesh *m, const double *w, double xi, c
   }
 }
 
+double lr_dissipation_quadratic(const lr_mesh *m, const double *t, const double *w, double xi, double eta,
+                                const lr_rank1 *h, const double *u, double *scratch)
+{
+  const double *kn = h && h->n_edges ? h->edge_k : NULL;
+  double sum = 0;
+  memset(scratch, 0, 2 * (size_t)m->nv * sizeof *scratch);
+  for (int i = 0; i < m->nv; i++)
+    sum += xi * w[i] * lr_v2_dot(lr_v2_get(u, i), lr_v2_get(u, i));
+  if (eta > 0 || kn)
+    sum += add_edges(m, t, eta, kn, 1, u, scratch);
+  if (h && h->n > 0)
+    sum += lr_rank1_apply(h, u, scratch);
+  return sum;
+}
+
 void lr_dissipation_viscous_force(const lr_mesh *m, double eta, const double *v, double *out)
 {
   memset(out, 0, (size_t)m->nv * 2 * sizeof *out);

@@ -85,6 +85,11 @@ void lr_dissipation_velocity_dry(const lr_mesh *m, const double *w, double xi, c
 int lr_dissipation_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const double *w, double xi,
                                 double eta, double eta_c, const lr_rank1 *h, const double *f, double tol, double *v);
 
+/* u . A u for the wet solve's A without a cell viscosity: diag(xi w_i) + eta L_t + the terms of h
+   (NULL: none); t the edges' unit vectors, scratch 2 nv doubles (overwritten). */
+double lr_dissipation_quadratic(const lr_mesh *m, const double *t, const double *w, double xi, double eta,
+                                const lr_rank1 *h, const double *u, double *scratch);
+
 /* The viscous force on each vertex, eta sum_j t_ij (t_ij . (v_j - v_i)) (for tests). */
 void lr_dissipation_viscous_force(const lr_mesh *m, double eta, const double *v, double *out);
 

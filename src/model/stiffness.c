@@ -36,27 +36,10 @@ static int dissipation(const lr_sim *s, const lr_rank1 *stiff, const double *t, 
                        double *out)
 {
   const lr_mesh *m = s->mesh;
-  double sum = 0, cells = 0;
-  for (int i = 0; i < m->nv; i++)
-    sum += s->p.xi * s->w[i] * (u[2 * i] * u[2 * i] + u[2 * i + 1] * u[2 * i + 1]);
-  if (s->p.eta > 0)
-    for (int k = 0; k < m->ne; k++) {
-      int a = m->e[k].a, b = m->e[k].b;
-      double d = t[2 * k] * (u[2 * a] - u[2 * b]) + t[2 * k + 1] * (u[2 * a + 1] - u[2 * b + 1]);
-      sum += s->p.eta * d * d;
-    }
+  double cells = 0;
   if (s->p.eta_cell > 0 && lr_dissipation_cell_force(m, s->p.eta_cell, u, scratch, &cells))
     return LR_ENOMEM;
-  for (int k = 0; k < stiff->n_edges; k++) { /* (n . (u_a - u_b))^2, n = (-t_y, t_x) */
-    int a = m->e[k].a, b = m->e[k].b;
-    double d = t[2 * k] * (u[2 * a + 1] - u[2 * b + 1]) - t[2 * k + 1] * (u[2 * a] - u[2 * b]);
-    sum += stiff->edge_k[k] * d * d;
-  }
-  if (stiff->n > 0) {
-    memset(scratch, 0, 2 * (size_t)m->nv * sizeof *scratch);
-    sum += lr_rank1_apply(stiff, u, scratch);
-  }
-  *out = sum + cells;
+  *out = lr_dissipation_quadratic(m, t, s->w, s->p.xi, s->p.eta, stiff, u, scratch) + cells;
   return LR_OK;
 }
 

@@ -1,7 +1,8 @@
 /* The linearly implicit step by its laws: its terms are the Gauss-Newton parts of the energy's
    Hessian (each g the gradient of a cell's area or perimeter or of a contact pair's distance,
    by central differences; at A = A0 the area term is the whole Hessian, against central
-   differences of the forces), the wet solve with them against a dense Cholesky solve (GSL), a
+   differences of the forces), the wet solve with them against a dense Cholesky solve (GSL), the
+   confinement's terms against the disk's distance in closed form, a
    double ring held past explicit Euler's limit, and the single-ring law V1 at ten times the
    explicit WT step (0.0002 h). */
 #include "model/implicit.h"
@@ -197,6 +198,68 @@ static void test_solve(int perimeter)
   lr_sim_free(s);
 }
 
+/* The confinement's terms on a disk of radius R about c, where d = |x - c| - R and grad d = (x -
+   c) / |x - c| in closed form: every tissue-edge vertex pushed 0.3 um out (k_confine) or pulled
+   0.3 um in (k_spread) gets dt k g g^T, and with those terms alone (eta 0) the wet solve is the
+   blocks' own, v_i = (f_i - dt k (g . f_i) / (xi w_i + dt k) g) / (xi w_i) (Sherman-Morrison). */
+static void test_confinement(void)
+{
+  lr_sim *s = make(LR_GEOM_DISK, 0, 40, 1, 0);
+  lr_mesh *m = s->mesh;
+  const lr_ring *disk = &s->pattern.ring[0];
+  int n2 = 2 * m->nv, n_out = 0, n_in = 0;
+  for (int v = 0; v < m->nv; v++)
+    if (!lr_mesh_vertex_free(m, v) && lr_mesh_vertex_on_edge(m, v)) {
+      double *x = m->x + 2 * v, dx = x[0] - disk->cx, dy = x[1] - disk->cy, rho = hypot(dx, dy);
+      double to = disk->r_out + (v % 2 ? 0.3 : -0.3); /* alternately out and in */
+      x[0] = disk->cx + dx * to / rho, x[1] = disk->cy + dy * to / rho;
+      n_out += v % 2, n_in += !(v % 2);
+    }
+  lr_mechanics mech = lr_sim_mechanics(s);
+  mech.k_confine = 100, mech.k_spread = 40;
+  double dt = 0.005, worst = 0, *f = malloc((size_t)n2 * sizeof *f), *v = calloc((size_t)n2, sizeof *v);
+  lr_rank1 h = {0};
+  lr_force_work fw = {0};
+  lr_forces_compute(m, &mech, &fw, f, s->pol, 30);
+  lr_implicit_terms(&h, m, &fw, NULL, NULL, 0, 0, dt);
+  h.n_edges = 0; /* the sites alone */
+  char *seen = calloc((size_t)m->nv, 1);
+  for (int k = 0; k < h.n_sites; k++) {
+    int i = h.site[k];
+    const double *x = m->x + 2 * i, *b = h.site_k + 3 * k;
+    double rho = hypot(x[0] - disk->cx, x[1] - disk->cy), gx = (x[0] - disk->cx) / rho, gy = (x[1] - disk->cy) / rho;
+    double kk = dt * (rho > disk->r_out ? mech.k_confine : mech.k_spread);
+    worst = fmax(worst, fmax(fabs(b[0] - kk * gx * gx), fmax(fabs(b[1] - kk * gx * gy), fabs(b[2] - kk * gy * gy))));
+    seen[i]++;
+  }
+  int missed = 0;
+  for (int i = 0; i < m->nv; i++)
+    missed += !lr_mesh_vertex_free(m, i) && lr_mesh_vertex_on_edge(m, i) && seen[i] != 1;
+  char name[160];
+  snprintf(name, sizeof name, "a term at each of the %d tissue-edge vertices (%d out, %d in), once", n_out + n_in, n_out, n_in);
+  tap_ok(h.n_sites == n_out + n_in && missed == 0, name);
+  tap_close(worst, 0, 1e-15, "each is dt k g g^T, g = (x - c) / |x - c|, k = k_confine out, k_spread in");
+  lr_wet_solver ws = {0};
+  int st = lr_dissipation_velocity_wet(&ws, m, fw.edge_u, s->w, s->p.xi, 0, 0, &h, f, 1e-12, v);
+  double dv = 0, vn = 0;
+  for (int i = 0; i < m->nv; i++) {
+    if (lr_mesh_vertex_free(m, i))
+      continue;
+    const double *x = m->x + 2 * i, *fi = f + 2 * i;
+    double rho = hypot(x[0] - disk->cx, x[1] - disk->cy), gx = (x[0] - disk->cx) / rho, gy = (x[1] - disk->cy) / rho;
+    double kk = !seen[i] ? 0 : dt * (rho > disk->r_out ? mech.k_confine : mech.k_spread), a = s->p.xi * s->w[i];
+    double c = kk * (gx * fi[0] + gy * fi[1]) / (a + kk), ref[2] = {(fi[0] - c * gx) / a, (fi[1] - c * gy) / a};
+    dv += pow(v[2 * i] - ref[0], 2) + pow(v[2 * i + 1] - ref[1], 2), vn += ref[0] * ref[0] + ref[1] * ref[1];
+  }
+  tap_ok(st == LR_OK, "the wet solve with the confinement's terms alone converges");
+  tap_close(sqrt(dv / vn), 0, 1e-9, "(xi W + dt k g g^T) v = f against the blocks' closed form (Sherman-Morrison)");
+  lr_wet_solver_free(&ws);
+  lr_force_work_free(&fw);
+  lr_rank1_free(&h);
+  free(f), free(v), free(seen);
+  lr_sim_free(s);
+}
+
 /* The WT double ring after 2 h at dt 0.003 h: its stiffest mode is past explicit Euler's limit
    (dt lambda > 2), while the implicit step's dissipation holds it (the rate of A^-1 H with
    A + dt H: below 2 / dt); run on, it stays bounded with few substeps. */
@@ -264,6 +327,7 @@ int main(void)
   test_terms();
   test_solve(0);
   test_solve(1);
+  test_confinement();
   test_stiff_ring();
   test_v1();
   return tap_done();

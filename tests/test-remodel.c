@@ -244,6 +244,7 @@ static void test_lists_after_bulk_t1(void)
     int v = j ? b : a;
     m->x[2 * v] = mx + 0.05 * (m->x[2 * v] - mx), m->x[2 * v + 1] = my + 0.05 * (m->x[2 * v + 1] - my);
   }
+  s->contact.stale = 1; /* the contact list built here, at these positions, as a fresh search's */
   lr_sim_velocities(s, &err); /* builds both lists */
   long before[5], builds = s->contact.builds;
   memcpy(before, s->count.n_t1, sizeof before);

@@ -18,11 +18,11 @@ void lr_wet_solver_free(lr_wet_solver *s)
 
 void lr_rank1_free(lr_rank1 *h)
 {
-  free(h->start), free(h->vertex), free(h->kappa), free(h->g), free(h->edge_k);
+  free(h->start), free(h->vertex), free(h->kappa), free(h->g), free(h->edge_k), free(h->site), free(h->site_k);
   memset(h, 0, sizeof *h);
 }
 
-void lr_rank1_clear(lr_rank1 *h) { h->n = 0, h->n_edges = 0; /* start[0] stays 0 from the first lr_rank1_open */ }
+void lr_rank1_clear(lr_rank1 *h) { h->n = 0, h->n_edges = 0, h->n_sites = 0; /* start[0] stays 0 from the first lr_rank1_open */ }
 
 int lr_rank1_open(lr_rank1 *h, double kappa1, double kappa2, int n)
 {
@@ -46,6 +46,29 @@ int lr_rank1_open(lr_rank1 *h, double kappa1, double kappa2, int n)
   return LR_OK;
 }
 
+/* z_i = M_i r_i with the symmetric block b = (xx, xy, yy): (xx rx + xy ry, xy rx + yy ry) */
+static lr_v2 block_times(const double *b, lr_v2 r)
+{
+  lr_v2 c0, c1; /* the block's columns (xx, xy) and (xy, yy) */
+  memcpy(&c0, b, sizeof c0);
+  memcpy(&c1, b + 1, sizeof c1);
+  return c0 * r[0] + c1 * r[1];
+}
+
+int lr_rank1_site(lr_rank1 *h, int v, double kappa, double gx, double gy)
+{
+  if (h->n_sites == h->cap_sites) {
+    int cap = 2 * h->n_sites + 16;
+    if (lr_grow_int(&h->site, (size_t)cap) || lr_grow_double(&h->site_k, 3 * (size_t)cap))
+      return LR_ENOMEM;
+    h->cap_sites = cap;
+  }
+  double *b = h->site_k + 3 * h->n_sites;
+  b[0] = kappa * gx * gx, b[1] = kappa * gx * gy, b[2] = kappa * gy * gy;
+  h->site[h->n_sites++] = v;
+  return LR_OK;
+}
+
 double lr_rank1_apply(const lr_rank1 *h, const double *x, double *q)
 {
   const int *start = h->start, *vertex = h->vertex; /* locals: q's stores could alias h */
@@ -65,6 +88,14 @@ double lr_rank1_apply(const lr_rank1 *h, const double *x, double *q)
       lr_v2_set(q, v, lr_v2_get(q, v) + kd[0] * lr_v2_get(g, 2 * e) + kd[1] * lr_v2_get(g, 2 * e + 1));
     }
     sum += kd[0] * d[0] + kd[1] * d[1];
+  }
+  const int *site = h->site;
+  const double *sk = h->site_k;
+  for (int k = 0, n = h->n_sites; k < n; k++) {
+    int v = site[k];
+    lr_v2 xv = lr_v2_get(x, v), bx = block_times(sk + 3 * k, xv);
+    lr_v2_set(q, v, lr_v2_get(q, v) + bx);
+    sum += lr_v2_dot(xv, bx);
   }
   return sum;
 }
@@ -168,7 +199,7 @@ double lr_dissipation_quadratic(const lr_mesh *m, const double *t, const double 
     sum += xi * w[i] * lr_v2_dot(lr_v2_get(u, i), lr_v2_get(u, i));
   if (eta > 0 || kn)
     sum += add_edges(m, t, eta, kn, 1, u, scratch);
-  if (h && h->n > 0)
+  if (h && (h->n > 0 || h->n_sites > 0))
     sum += lr_rank1_apply(h, u, scratch);
   return sum;
 }
@@ -233,14 +264,6 @@ static double r2(const double *r, int i)
   return lr_v2_dot(ri, ri);
 }
 
-/* z_i = M_i r_i with the symmetric block b = (xx, xy, yy): (xx rx + xy ry, xy rx + yy ry) */
-static lr_v2 block_times(const double *b, lr_v2 r)
-{
-  lr_v2 c0, c1; /* the block's columns (xx, xy) and (xy, yy) */
-  memcpy(&c0, b, sizeof c0);
-  memcpy(&c1, b + 1, sizeof c1);
-  return c0 * r[0] + c1 * r[1];
-}
 
 /* Block Gauss-Seidel at the vertices whose residual exceeds sqrt(lim2), and at the neighbours it
    pushes above it (Southwell's relaxation): after a topological change the guess is wrong near
@@ -339,6 +362,11 @@ static void precondition(lr_wet_solver *s, const lr_mesh *m, const double *t, co
         double kappa = h->kappa[2 * k + part];
         b[0] += kappa * gx * gx, b[1] += kappa * gx * gy, b[2] += kappa * gy * gy;
       }
+  for (int k = 0; h && k < h->n_sites; k++) {
+    double *b = pb + 3 * h->site[k];
+    const double *sk = h->site_k + 3 * k;
+    b[0] += sk[0], b[1] += sk[1], b[2] += sk[2];
+  }
   for (int i = 0; i < m->nv; i++) {
     double *b = pb + 3 * i, inv = 1 / (b[0] * b[2] - b[1] * b[1]), b0 = b[0];
     b[0] = b[2] * inv, b[2] = b0 * inv, b[1] = -b[1] * inv;
@@ -397,7 +425,7 @@ static int conjugate_gradients(lr_wet_solver *s, const lr_mesh *m, const double 
 int lr_dissipation_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const double *w, double xi,
                                 double eta, double eta_c, const lr_rank1 *h, const double *f, double tol, double *v)
 {
-  if (h && h->n == 0 && h->n_edges == 0)
+  if (h && h->n == 0 && h->n_edges == 0 && h->n_sites == 0)
     h = NULL;
   const double *kn = h && h->n_edges ? h->edge_k : NULL;
   if (reserve(s, m))

@@ -20,13 +20,17 @@
    with one part has kappa_k2 = 0), with the entries start[k] .. start[k + 1] - 1, each a vertex
    and its g_k1, g_k2 (4 doubles). And, unless n_edges is 0, one across each edge of the mesh:
    edge_k[e] (n_e . (v_a - v_b)) n_e at a (its negative at b), n_e the edge's unit normal (the
-   wet solve adds these with its edge dashpots, which act along the edges). */
+   wet solve adds these with its edge dashpots, which act along the edges). And n_sites terms of
+   one vertex each, kappa (g . v_i) g at vertex site[i], kept as the block kappa g g^T. */
 typedef struct {
   int n, cap_terms, cap_entries;
   int *start, *vertex; /* n + 1 term starts; start[n] entries' vertices */
   double *kappa, *g;   /* 2 coefficients a term; 4 doubles an entry */
   int n_edges, cap_edges;
   double *edge_k;      /* n_edges: 0, or the mesh's ne */
+  int n_sites, cap_sites;
+  int *site;           /* n_sites vertices */
+  double *site_k;      /* 3 a site: the block's xx, xy, yy */
 } lr_rank1;
 
 void lr_rank1_free(lr_rank1 *h);
@@ -46,6 +50,9 @@ static inline void lr_rank1_add(lr_rank1 *h, int v, double g1x, double g1y, doub
 
 /* Closes the open term. */
 static inline void lr_rank1_close(lr_rank1 *h) { h->n++; }
+
+/* Adds the one-vertex term kappa g g^T at vertex v; LR_ENOMEM when it cannot. */
+int lr_rank1_site(lr_rank1 *h, int v, double kappa, double gx, double gy);
 
 /* q += the terms (without those across the edges) times x; returns x . that. */
 double lr_rank1_apply(const lr_rank1 *h, const double *x, double *q);

@@ -40,7 +40,8 @@ double lr_forces_energy(const lr_mesh *m, const lr_mechanics *k)
 
 void lr_force_work_free(lr_force_work *w)
 {
-  free(w->shape), free(w->coef), free(w->edge_u), free(w->edge_len), free(w->edge_pull), free(w->confined);
+  free(w->shape), free(w->coef), free(w->edge_u), free(w->edge_len), free(w->edge_pull), free(w->confined),
+      free(w->confine_term);
   memset(w, 0, sizeof *w);
 }
 
@@ -58,7 +59,7 @@ static int reserve(lr_force_work *w, const lr_mesh *m)
     w->cap_e = m->ne;
   }
   if (m->nv > w->cap_v) {
-    if (lr_grow_int(&w->confined, 2 * (size_t)m->nv))
+    if (lr_grow_int(&w->confined, 2 * (size_t)m->nv) || lr_grow_double(&w->confine_term, 3 * (size_t)m->nv))
       return LR_ENOMEM;
     w->cap_v = m->nv, w->stale = 1;
   }
@@ -133,12 +134,15 @@ int lr_forces_compute(const lr_mesh *m, const lr_mechanics *k, lr_force_work *w,
     list_confined(w, m);
   for (int i = 0; i < w->n_listed; i++) {
     int v = w->confined[2 * i], ring = w->confined[2 * i + 1], edge = k->k_spread > 0 && i < w->n_edge;
+    double *term = w->confine_term + 3 * i;
+    term[0] = 0;
     if (!edge && lr_pattern_inside(k->pattern, ring, x[2 * v], x[2 * v + 1]))
       continue;
     double gx, gy, d = lr_pattern_distance(k->pattern, ring, x[2 * v], x[2 * v + 1], &gx, &gy);
     /* no spreading into the overlap of the double ring's two tissues: the other one fills it */
     int spread = edge && !lr_pattern_shared(k->pattern, ring, x[2 * v], x[2 * v + 1]);
-    double kd = d > 0 ? k->k_confine * d : spread ? k->k_spread * d : 0;
+    double kc = d > 0 ? k->k_confine : spread ? k->k_spread : 0, kd = kc * d;
+    term[0] = kc, term[1] = gx, term[2] = gy;
     f[2 * v] -= kd * gx;
     f[2 * v + 1] -= kd * gy;
   }

@@ -40,6 +40,8 @@ typedef struct {
      first cell and so its ring, but only on the double ring, whose distance does not depend
      on the ring it tries first. */
   int *confined, n_edge, n_listed, cap_v, stale;
+  double *confine_term; /* 3 per listed vertex: the confinement's stiffness k (0: no force) and
+                           the distance's gradient g at the vertex (its Hessian k g g^T) */
   const lr_mesh *listed;
   double shares[LR_MESH_MAXV + 1], shares_of; /* F_a / n for the vertex counts n, of the
                                                   F_a in shares_of */

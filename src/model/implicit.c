@@ -86,6 +86,11 @@ int lr_implicit_terms(lr_rank1 *h, const lr_mesh *m, const lr_force_work *fw, co
   lr_rank1_clear(h);
   if (fw && edge_terms(h, m, fw, dt))
     return LR_ENOMEM;
+  for (int i = 0; fw && i < fw->n_listed; i++) { /* the confinement's k g g^T (forces.h) */
+    const double *term = fw->confine_term + 3 * i;
+    if (term[0] > 0 && lr_rank1_site(h, fw->confined[2 * i], dt * term[0], term[1], term[2]))
+      return LR_ENOMEM;
+  }
   int outline = o && o->k > 0 && o->delta > 0;
   for (int c = 0; c < m->nc; c++) {
     if (cell_terms(h, m, c, dt * k_area, dt * k_perimeter))

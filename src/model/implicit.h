@@ -5,10 +5,11 @@
    and of the tissue edge's contact (model/contact); and the tension's curvature across each
    edge, T/l n n^T on x_a - x_b (the Hessian of the length l is (I - t t^T) / l; T the edge's
    pull, lr_force_work's edge_pull, where positive): a short edge under tension is the stiffest
-   mode the other terms leave.
+   mode the other terms leave; and the confinement's and spreading's k grad d grad d^T at each
+   vertex they act on (the stiffest left then, k / (xi w) = 300/h on the tissue edge).
    A mode of H alone is multiplied by 1 / (1 + dt lambda) a step, stable at any dt, where
    explicit Euler's 1 - dt lambda needs dt lambda < 2; the rest of the Hessian (the curvatures
-   K_A (A - A0) grad grad A and the pairs', a compressed edge's, and the confinement) stays
+   K_A (A - A0) grad grad A, the pairs', the pattern edge's and a compressed edge's) stays
    explicit. */
 #ifndef LR_IMPLICIT_H
 #define LR_IMPLICIT_H
@@ -20,7 +21,7 @@
 #include "model/outline.h"
 
 /* Fills h with dt H at the mesh's positions; fw holds the forces at them (the edges' lengths and
-   pulls; NULL: no terms across the edges), o is the outline and contact the tissue edge's
+   pulls, the confinement's terms; NULL: neither), o is the outline and contact the tissue edge's
    contact after their forces at them (the clearances say which cells have pairs, the list which
    pairs to look at), or NULL. Returns 0 or LR_ENOMEM. */
 int lr_implicit_terms(lr_rank1 *h, const lr_mesh *m, const lr_force_work *fw, const lr_outline *o,

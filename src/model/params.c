@@ -63,7 +63,7 @@ const lr_param_key lr_param_keys[] = {
     {"t_end_h", R(t_end_h), 48, 0, 1e6, 1, "simulated time"},
     {"dt_h", R(dt_h), 0.0025, 0, 1, 1, "time step"},
     {"semi_implicit", I(semi_implicit), 1, 0, 1, 0,
-     "1: the area, perimeter, edge tension and contact (outline, tissue edge) stiffness enter the solve, (A + dt H) v = F (linearly implicit Euler): dt may pass explicit Euler's limit (0: explicit)"},
+     "1: the area, perimeter, edge tension, contact and confinement stiffness enter the solve, (A + dt H) v = F (linearly implicit Euler): dt may pass explicit Euler's limit (0: explicit)"},
     {"t_out_h", R(t_out_h), 0.1, 0, 1e6, 1, "time between recorded frames"},
     {"max_move_um", R(max_move_um), 0.25, 0, 1e3, 1, "cap of one vertex move per step (half the T1 length)"},
 };

@@ -15,7 +15,7 @@ check "another seed, other data" sh -c "! h5diff -q '$tmp/a.h5' '$tmp/c.h5'"
 check "6 frames: t = 0 and every 0.1 h" sh -c "h5dump -H -d /frames/time '$tmp/a.h5' | grep -q 'DATASPACE  SIMPLE { ( 6 )'"
 check "parameters are attributes" sh -c "h5dump -a /parameters/v_a_um_per_h '$tmp/a.h5' | grep -q 39.2"
 check "the seed is an attribute" sh -c "h5dump -a /seed '$tmp/a.h5' | grep -q '(0): 3'"
-check "/numerics counts the 0.5 h / 0.0025 h = 200 steps" sh -c "h5dump -a /numerics/steps '$tmp/a.h5' | grep -q '(0): 200\$'"
+check "/numerics counts the 0.5 h / 0.005 h = 100 steps" sh -c "h5dump -a /numerics/steps '$tmp/a.h5' | grep -q '(0): 100\$'"
 # long T1 edges and a fast tissue: some T1s are refused
 "$bin/rheo-sim" $short --set t1_length_um=2.5 --set v_a_um_per_h=80 --seed 1 -o "$tmp/w.h5"
 check "/numerics: refused_t1 (> 0 here) is the sum of its six reasons" sh -c "for a in refused_t1 refused_wound refused_splits_tissue refused_triangle refused_full refused_adjacent refused_invalid; do h5dump -a /numerics/\$a '$tmp/w.h5' | sed -n 's/.*(0): //p'; done | awk 'NR == 1 { t = \$1; next } { s += \$1 } END { exit !(NR == 7 && t > 0 && s == t) }'"

@@ -13,7 +13,7 @@
    (R_in 90, R_out 100, Results) with cells of 50 um^2 gives trains 1-2 cells across; WT activity
    from the Fig. 4 single-ring fit (v_a 39.2 um/h, mu_a 0.5 1/h); tangent rings, a neck rounded by
    5 um, eta = 6 xi and K_P = 10 xi/h from double-ring ensembles (wt.ini says how); the step
-   0.0025 h, linearly implicit in the stiff elastic terms (semi_implicit). */
+   0.005 h, linearly implicit in the stiff elastic terms (semi_implicit). */
 const lr_param_key lr_param_keys[] = {
     {"geometry", LR_KEY_GEOMETRY, offsetof(lr_params, geometry), LR_GEOM_DOUBLE, 0, 3, 0,
      "single | concentric | double | disk"},
@@ -61,7 +61,7 @@ const lr_param_key lr_param_keys[] = {
      "an edge born in a T1 cannot flip back before this age (no flip-flop)"},
     {"t_relax_h", R(t_relax_h), 1, 0, 1e4, 0, "passive relaxation before t = 0 (not recorded)"},
     {"t_end_h", R(t_end_h), 48, 0, 1e6, 1, "simulated time"},
-    {"dt_h", R(dt_h), 0.0025, 0, 1, 1, "time step"},
+    {"dt_h", R(dt_h), 0.005, 0, 1, 1, "time step"},
     {"semi_implicit", I(semi_implicit), 1, 0, 1, 0,
      "1: the area, perimeter, edge tension, contact and confinement stiffness enter the solve, (A + dt H) v = F (linearly implicit Euler): dt may pass explicit Euler's limit (0: explicit)"},
     {"t_out_h", R(t_out_h), 0.1, 0, 1e6, 1, "time between recorded frames"},

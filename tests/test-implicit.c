@@ -247,7 +247,8 @@ static void test_confinement(void)
       continue;
     const double *x = m->x + 2 * i, *fi = f + 2 * i;
     double rho = hypot(x[0] - disk->cx, x[1] - disk->cy), gx = (x[0] - disk->cx) / rho, gy = (x[1] - disk->cy) / rho;
-    double kk = !seen[i] ? 0 : dt * (rho > disk->r_out ? mech.k_confine : mech.k_spread), a = s->p.xi * s->w[i];
+    double kk = !lr_mesh_vertex_on_edge(m, i) ? 0 : dt * (rho > disk->r_out ? mech.k_confine : mech.k_spread);
+    double a = s->p.xi * s->w[i];
     double c = kk * (gx * fi[0] + gy * fi[1]) / (a + kk), ref[2] = {(fi[0] - c * gx) / a, (fi[1] - c * gy) / a};
     dv += pow(v[2 * i] - ref[0], 2) + pow(v[2 * i + 1] - ref[1], 2), vn += ref[0] * ref[0] + ref[1] * ref[1];
   }

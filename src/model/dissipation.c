@@ -264,7 +264,6 @@ static double r2(const double *r, int i)
   return lr_v2_dot(ri, ri);
 }
 
-
 /* Block Gauss-Seidel at the vertices whose residual exceeds sqrt(lim2), and at the neighbours it
    pushes above it (Southwell's relaxation): after a topological change the guess is wrong near
    the new junction only, and this mends it there, where CG would iterate over every vertex.

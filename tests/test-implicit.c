@@ -198,6 +198,15 @@ static void test_solve(int perimeter)
   lr_sim_free(s);
 }
 
+/* On a disk about c: dt k at x (k_confine outside, k_spread inside) and g = grad d = (x - c) /
+   |x - c| in closed form. */
+static double disk_term(const lr_ring *disk, const double *x, const lr_mechanics *mech, double dt, double g[2])
+{
+  double rho = hypot(x[0] - disk->cx, x[1] - disk->cy);
+  g[0] = (x[0] - disk->cx) / rho, g[1] = (x[1] - disk->cy) / rho;
+  return dt * (rho > disk->r_out ? mech->k_confine : mech->k_spread);
+}
+
 /* The confinement's terms on a disk of radius R about c, where d = |x - c| - R and grad d = (x -
    c) / |x - c| in closed form: every tissue-edge vertex pushed 0.3 um out (k_confine) or pulled
    0.3 um in (k_spread) gets dt k g g^T, and with those terms alone (eta 0) the wet solve is the
@@ -226,10 +235,9 @@ static void test_confinement(void)
   char *seen = calloc((size_t)m->nv, 1);
   for (int k = 0; k < h.n_sites; k++) {
     int i = h.site[k];
-    const double *x = m->x + 2 * i, *b = h.site_k + 3 * k;
-    double rho = hypot(x[0] - disk->cx, x[1] - disk->cy), gx = (x[0] - disk->cx) / rho, gy = (x[1] - disk->cy) / rho;
-    double kk = dt * (rho > disk->r_out ? mech.k_confine : mech.k_spread);
-    worst = fmax(worst, fmax(fabs(b[0] - kk * gx * gx), fmax(fabs(b[1] - kk * gx * gy), fabs(b[2] - kk * gy * gy))));
+    const double *b = h.site_k + 3 * k;
+    double g[2], kk = disk_term(disk, m->x + 2 * i, &mech, dt, g);
+    worst = fmax(worst, fmax(fabs(b[0] - kk * g[0] * g[0]), fmax(fabs(b[1] - kk * g[0] * g[1]), fabs(b[2] - kk * g[1] * g[1]))));
     seen[i]++;
   }
   int missed = 0;
@@ -245,11 +253,10 @@ static void test_confinement(void)
   for (int i = 0; i < m->nv; i++) {
     if (lr_mesh_vertex_free(m, i))
       continue;
-    const double *x = m->x + 2 * i, *fi = f + 2 * i;
-    double rho = hypot(x[0] - disk->cx, x[1] - disk->cy), gx = (x[0] - disk->cx) / rho, gy = (x[1] - disk->cy) / rho;
-    double kk = !lr_mesh_vertex_on_edge(m, i) ? 0 : dt * (rho > disk->r_out ? mech.k_confine : mech.k_spread);
+    const double *fi = f + 2 * i;
+    double g[2], kk = lr_mesh_vertex_on_edge(m, i) ? disk_term(disk, m->x + 2 * i, &mech, dt, g) : 0;
     double a = s->p.xi * s->w[i];
-    double c = kk * (gx * fi[0] + gy * fi[1]) / (a + kk), ref[2] = {(fi[0] - c * gx) / a, (fi[1] - c * gy) / a};
+    double c = kk * (g[0] * fi[0] + g[1] * fi[1]) / (a + kk), ref[2] = {(fi[0] - c * g[0]) / a, (fi[1] - c * g[1]) / a};
     dv += pow(v[2 * i] - ref[0], 2) + pow(v[2 * i + 1] - ref[1], 2), vn += ref[0] * ref[0] + ref[1] * ref[1];
   }
   tap_ok(st == LR_OK, "the wet solve with the confinement's terms alone converges");

@@ -199,7 +199,7 @@ double lr_dissipation_quadratic(const lr_mesh *m, const double *t, const double 
     sum += xi * w[i] * lr_v2_dot(lr_v2_get(u, i), lr_v2_get(u, i));
   if (eta > 0 || kn)
     sum += add_edges(m, t, eta, kn, 1, u, scratch);
-  if (h && (h->n > 0 || h->n_sites > 0))
+  if (h)
     sum += lr_rank1_apply(h, u, scratch);
   return sum;
 }
@@ -424,7 +424,7 @@ static int conjugate_gradients(lr_wet_solver *s, const lr_mesh *m, const double 
 int lr_dissipation_velocity_wet(lr_wet_solver *s, const lr_mesh *m, const double *t, const double *w, double xi,
                                 double eta, double eta_c, const lr_rank1 *h, const double *f, double tol, double *v)
 {
-  if (h && h->n == 0 && h->n_edges == 0 && h->n_sites == 0)
+  if (h && lr_rank1_empty(h))
     h = NULL;
   const double *kn = h && h->n_edges ? h->edge_k : NULL;
   if (reserve(s, m))

@@ -54,6 +54,9 @@ static inline void lr_rank1_close(lr_rank1 *h) { h->n++; }
 /* Adds the one-vertex term kappa g g^T at vertex v; LR_ENOMEM when it cannot. */
 int lr_rank1_site(lr_rank1 *h, int v, double kappa, double gx, double gy);
 
+/* Whether h holds no term of any kind (then a solve with it is one without it). */
+static inline int lr_rank1_empty(const lr_rank1 *h) { return h->n == 0 && h->n_edges == 0 && h->n_sites == 0; }
+
 /* q += the terms (without those across the edges) times x; returns x . that. */
 double lr_rank1_apply(const lr_rank1 *h, const double *x, double *q);
 

@@ -77,7 +77,7 @@ static int power(probe *p, lr_wet_solver *ws, const double *t, double shift, int
       return LR_ENOMEM;
     lambda = uhu / uau;
     memcpy(fm, u, n2 * sizeof *u); /* u <- A^-1 H u + shift u */
-    if (s->p.eta > 0 || s->p.eta_cell > 0 || p->stiff.n > 0 || p->stiff.n_edges > 0 || p->stiff.n_sites > 0) {
+    if (s->p.eta > 0 || s->p.eta_cell > 0 || !lr_rank1_empty(&p->stiff)) {
       memset(u, 0, n2 * sizeof *u);
       ws->stale = 1;
       if (lr_dissipation_velocity_wet(ws, m, t, s->w, s->p.xi, s->p.eta, s->p.eta_cell, &p->stiff, hu, 1e-10, u) ==

@@ -6,7 +6,7 @@
    edge, T/l n n^T on x_a - x_b (the Hessian of the length l is (I - t t^T) / l; T the edge's
    pull, lr_force_work's edge_pull, where positive): a short edge under tension is the stiffest
    mode the other terms leave; and the confinement's and spreading's k grad d grad d^T at each
-   vertex they act on (the stiffest left then, k / (xi w) = 300/h on the tissue edge).
+   vertex they act on (rate k / (xi w) on the tissue edge, the stiffest mode the others leave).
    A mode of H alone is multiplied by 1 / (1 + dt lambda) a step, stable at any dt, where
    explicit Euler's 1 - dt lambda needs dt lambda < 2; the rest of the Hessian (the curvatures
    K_A (A - A0) grad grad A, the pairs', the pattern edge's and a compressed edge's) stays

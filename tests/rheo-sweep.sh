@@ -191,6 +191,10 @@ got=$(awk '!/^#/ && NF && $1 == 0.5 { print $8 }' "$tmp/trend/trend-eta.dat")
 close "trend: tau's mean at eta 0.5 is points.tsv's" "$got" "$(field "$tmp/j1/points.tsv" 2 tau_min_mean)" 1e-12
 if command -v gnuplot > /dev/null; then check "trend: gnuplot renders it" test -s "$tmp/trend/trend-eta.png"
 else ok "# SKIP gnuplot is not installed"; fi
+check "trend: a linear x axis by default" sh -c "! grep -q 'set logscale x' '$tmp/trend/trend-eta.gp'"
+"$bin/rheo-report" trend "$tmp/j1" --x eta --log-x --out "$tmp/trend-log" 2>/dev/null
+check "trend --log-x: a logarithmic x axis" grep -q '^set logscale x$' "$tmp/trend-log/trend-eta.gp"
+fails "--log-x outside trend" "belong to trend" "$bin/rheo-report" sweep "$tmp/j1" --log-x --out "$tmp/x"
 fails "trend: an unknown key" "column 'etaa'" "$bin/rheo-report" trend "$tmp/j1" --x etaa --out "$tmp/trend"
 fails "trend without --x" "trend needs --x KEY" "$bin/rheo-report" trend "$tmp/j1" --out "$tmp/trend"
 # rings: a small single-ring assay (3 concentric runs of 4 rings, 6 h); the fit is rheo-fit v1's

@@ -29,7 +29,7 @@ static void usage(FILE *fp)
   fprintf(fp,
     "Usage: rheo-report paper-stats [--data DIR] [--out DIR]\n"
     "       rheo-report sweep SWEEP_DIR [--out DIR] [--against CONDITION]... [--data DIR]\n"
-    "       rheo-report trend SWEEP_DIR --x KEY [--by KEY] [--inverse] [--out DIR]\n"
+    "       rheo-report trend SWEEP_DIR --x KEY [--by KEY] [--inverse] [--log-x] [--out DIR]\n"
     "       rheo-report groups NAME=SWEEP_DIR NAME=SWEEP_DIR... [--out DIR] [--data DIR]\n"
     "       rheo-report rings NAME=SWEEP_DIR... [--out DIR]\n"
     "       rheo-report document --out FILE.tex [--title TEXT] PART...\n"
@@ -54,7 +54,8 @@ static void usage(FILE *fp)
     "trend reads a sweep's DIR/points.tsv and draws OUT/trend-KEY.png (.gp, .dat): velocity and tau\n"
     "(all stable runs, ODR, SDR), R^2, elongation and T1s in the window (mean +- sd over each\n"
     "point's runs) and the shares of runs SDR and oscillating, against the varied --x KEY\n"
-    "(1/KEY with --inverse), one line per value of --by KEY (the paper's Fig. 3H-J, 3L-N, 5D-E).\n"
+    "(1/KEY with --inverse; on a logarithmic axis with --log-x), one line per value of --by KEY\n"
+    "(the paper's Fig. 3H-J, 3L-N, 5D-E).\n"
     "\n"
     "groups compares ensembles with the first (e.g. WT=wt ShIIA=shiia ShIIB=shiib): velocity, tau,\n"
     "R^2, elongation over the stable runs (Welch) and the ODR share (Fisher), Holm-adjusted over\n"
@@ -264,6 +265,7 @@ int main(int argc, char **argv)
                                            {"x", required_argument, 0, 'x'},
                                            {"by", required_argument, 0, 'b'},
                                            {"inverse", no_argument, 0, 'i'},
+                                           {"log-x", no_argument, 0, 'l'},
                                            {"title", required_argument, 0, 't'},
                                            LR_CLI_STANDARD_OPTIONS,
                                            {0, 0, 0, 0}};
@@ -279,7 +281,7 @@ int main(int argc, char **argv)
   int groups = strcmp(argv[1], "groups") == 0, rings = strcmp(argv[1], "rings") == 0;
   int document = strcmp(argv[1], "document") == 0, snapshot = strcmp(argv[1], "snapshot") == 0;
   const char *title = "liverheo report";
-  lr_trend_options to = {NULL, NULL, 0};
+  lr_trend_options to = {NULL, NULL, 0, 0};
   if (strcmp(argv[1], "paper-stats") != 0 && !sweep && !trend && !groups && !rings && !document &&
       !snapshot)
     return lr_cli_fail(prog, LR_EXIT_USAGE, "unknown command '%s' (try --help)", argv[1]);
@@ -303,12 +305,13 @@ int main(int argc, char **argv)
     case 'x': to.x = optarg; break;
     case 'b': to.by = optarg; break;
     case 'i': to.inverse = 1; break;
+    case 'l': to.log_x = 1; break;
     case 't': title = optarg; break;
     default: return lr_cli_standard_option(prog, c, argv, usage);
     }
   }
-  if ((to.x || to.by || to.inverse) && !trend)
-    return lr_cli_fail(prog, LR_EXIT_USAGE, "--x, --by and --inverse belong to trend");
+  if ((to.x || to.by || to.inverse || to.log_x) && !trend)
+    return lr_cli_fail(prog, LR_EXIT_USAGE, "--x, --by, --inverse and --log-x belong to trend");
   if (groups)
     return report_groups(argc - optind, argv + optind, out, data);
   if (rings)

@@ -117,7 +117,7 @@ int lr_trend_write(const char *sweepdir, const lr_trend_options *o, const char *
            "# mean +- sd over each point's runs against %s, one line per block (%s)\n"
            "set terminal pngcairo size 1000,1100 font ',10'\nset output '%s.png'\nset datafile missing 'NaN'\n"
            "titles = '%s'\nn = %d\nset multiplot layout 3,2\nset xlabel '%s' noenhanced\nset key top left noenhanced\n"
-           "set grid\nset offsets graph 0.05, graph 0.05, 0, 0\n"
+           "set grid\n%sset offsets graph 0.05, graph 0.05, 0, 0\n"
            "set ylabel 'ring velocity (um/h)'\n"
            "plot for [i=0:n-1] '%s.dat' index i using 1:2:3 with yerrorlines lw 2 title word(titles, i+1)%s\n"
            "set ylabel 'tau (min)'\n"
@@ -132,7 +132,7 @@ int lr_trend_write(const char *sweepdir, const lr_trend_options *o, const char *
            "plot for [i=0:n-1] '%s.dat' index i using 1:20:21 with yerrorlines lw 2 lc i+1 title word(titles, i+1), "
            "for [i=0:n-1] '%s.dat' index i using 1:22 with linespoints lw 2 dt 2 lc i+1 notitle\n"
            "unset multiplot\n",
-           xlabel, o->by ? o->by : "a single line", name, titles, nblocks, xlabel, name,
+           xlabel, o->by ? o->by : "a single line", name, titles, nblocks, xlabel, o->log_x ? "set logscale x\n" : "", name,
            o->by ? "" : ", '' using 1:4:5 with yerrorlines title 'ODR', '' using 1:6:7 with yerrorlines title 'SDR'", name,
            o->by ? "" : ", '' using 1:10:11 with yerrorlines title 'ODR', '' using 1:12:13 with yerrorlines title 'SDR'",
            name, name, name, name, name);

@@ -13,6 +13,7 @@ typedef struct {
   const char *x;  /* the varied key on the x axis */
   const char *by; /* NULL, or a second varied key: one line per value */
   int inverse;    /* plot 1/x (e.g. 1/mu_a, the alignment time) */
+  int log_x;      /* a logarithmic x axis (x spanning decades) */
 } lr_trend_options;
 
 /* Writes OUT/NAME.dat and OUT/NAME.gp, NAME = trend-X[-by-BY] (its name in name). */

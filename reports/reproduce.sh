@@ -31,7 +31,7 @@ step "reports"
 "$bin/rheo-report" trend "$out/trend-eta" --x eta --out "$out/trends"
 "$bin/rheo-report" trend "$out/trend-p0-dry" --x shape_index --out "$out/trends"
 "$bin/rheo-report" trend "$out/trend-activity" --x mu_a_per_h --inverse --by v_a_um_per_h --out "$out/trends"
-"$bin/rheo-report" trend "$out/trend-onset" --x v_a_um_per_h --by shape_index --out "$out/trends"
+"$bin/rheo-report" trend "$out/trend-onset" --x v_a_um_per_h --log-x --by shape_index --out "$out/trends"
 "$bin/rheo-report" trend "$out/trend-neck" --x neck_fillet_um --out "$out/trends"
 step "the mutant example (rheo-pipeline)"
 if [ -n "$quick" ]; then

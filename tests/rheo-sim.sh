@@ -74,6 +74,9 @@ fails "dt <= 0" "bad3.ini:1: key 'dt_h'" "$bin/rheo-sim" "$tmp/bad3.ini" -o "$tm
 printf 'k_perimeter_per_h = -2\n' > "$tmp/bad4.ini"
 fails "negative stiffness" "key 'k_perimeter_per_h'" "$bin/rheo-sim" "$tmp/bad4.ini" -o "$tmp/x.h5"
 fails "R_in >= R_out" "r_in_um = 120 must be smaller" "$bin/rheo-sim" --set r_in_um=120 -o "$tmp/x.h5"
+fails "rings apart" "center_distance_um = 201 leaves the rings apart" "$bin/rheo-sim" --set center_distance_um=201 -o "$tmp/x.h5"
+fails "two tissues on overlapping bands" "double_tissues = 2 needs bands that touch without overlapping" \
+  "$bin/rheo-sim" --set double_tissues=2 --set center_distance_um=196 -o "$tmp/x.h5"
 fails "a misspelt key suggests the nearest" "--set key 'r_inner_um': unknown key (did you mean 'r_in_um'?)" \
   "$bin/rheo-sim" --set r_inner_um=80 -o "$tmp/x.h5"
 fails "unknown --set key" "--set key 'nope': unknown key" "$bin/rheo-sim" --set nope=1 -o "$tmp/x.h5"

@@ -24,7 +24,7 @@ const lr_param_key lr_param_keys[] = {
     {"neck_fillet_um", R(neck_fillet_um), 5, 0, 1e4, 0,
      "double ring: smooth-min radius rounding the notches where the rings' outer edges cross"},
     {"double_tissues", I(double_tissues), 1, 1, 2, 0,
-     "double ring: 1, one tissue over both rings (the neck shared); 2, one per ring, touching at the contact without adhering (experimental; reports/README.md)"},
+     "double ring: 1, one tissue over both rings (the neck shared); 2, one per ring, touching at the contact without adhering, on bands that do not overlap (experimental; reports/README.md)"},
     {"n_rings", I(n_rings), 2, 1, LR_MAXRINGS, 0, "concentric: number of non-interacting rings"},
     {"ring_gap_um", R(ring_gap_um), 40, 0, 1e5, 1, "concentric: gap between successive rings"},
     {"cell_area_um2", R(cell_area_um2), 50, 0, 1e6, 1, "mean preferred cell area A0"},
@@ -103,6 +103,13 @@ int lr_params_check(const lr_params *p, lr_error *err)
   if (p->geometry == LR_GEOM_DOUBLE && !(p->center_distance_um <= 2 * p->r_out_um + 1e-9))
     return lr_error_set(err, LR_EINVAL,
                         "center_distance_um = %g leaves the rings apart (> 2 r_out_um = %g): the tissues must touch",
+                        p->center_distance_um, 2 * p->r_out_um);
+  /* Two tissues that do not adhere cannot share an overlap: both are confined to it, and the
+     contact alone does not keep their cells apart. */
+  if (p->geometry == LR_GEOM_DOUBLE && p->double_tissues == 2 && p->center_distance_um < 2 * p->r_out_um - 1e-9)
+    return lr_error_set(err, LR_EINVAL,
+                        "double_tissues = 2 needs bands that touch without overlapping: center_distance_um = %g is "
+                        "below 2 r_out_um = %g",
                         p->center_distance_um, 2 * p->r_out_um);
   if (!(p->t_out_h >= p->dt_h))
     return lr_error_set(err, LR_EINVAL, "t_out_h = %g is shorter than dt_h = %g", p->t_out_h, p->dt_h);

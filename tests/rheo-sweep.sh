@@ -189,6 +189,10 @@ check "sweep-vs-paper.tex compiles" sh -c "! command -v pdflatex >/dev/null || (
 check "trend: writes trend-eta.gp and .dat" test -s "$tmp/trend/trend-eta.gp" -a -s "$tmp/trend/trend-eta.dat"
 got=$(awk '!/^#/ && NF && $1 == 0.5 { print $8 }' "$tmp/trend/trend-eta.dat")
 close "trend: tau's mean at eta 0.5 is points.tsv's" "$got" "$(field "$tmp/j1/points.tsv" 2 tau_min_mean)" 1e-12
+got=$(awk '!/^#/ && NF && $1 == 0.5 { print $24 }' "$tmp/trend/trend-eta.dat")
+close "trend: the unstable share at eta 0.5 is points.tsv's" "$got" "$(field "$tmp/j1/points.tsv" 2 frac_unstable)" 1e-12
+col=$(awk 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "frac_unstable") print 2 * (i - 7) }' "$tmp/trend/trend-eta.dat")
+check "trend: the figure plots the unstable share's column ($col)" grep -q "using 1:$col with" "$tmp/trend/trend-eta.gp"
 if command -v gnuplot > /dev/null; then check "trend: gnuplot renders it" test -s "$tmp/trend/trend-eta.png"
 else ok "# SKIP gnuplot is not installed"; fi
 check "trend: a linear x axis by default" sh -c "! grep -q 'set logscale x' '$tmp/trend/trend-eta.gp'"

@@ -14,8 +14,9 @@ static const char *const series[][2] = {
     {"v_mean_mean", "v_mean_sd"},         {"v_mean_ODR_mean", "v_mean_ODR_sd"}, {"v_mean_SDR_mean", "v_mean_SDR_sd"},
     {"tau_min_mean", "tau_min_sd"},       {"tau_min_ODR_mean", "tau_min_ODR_sd"},
     {"tau_min_SDR_mean", "tau_min_SDR_sd"}, {"tau_r2_mean", "tau_r2_sd"}, {"elongation_mean", "elongation_sd"},
-    {"n_t1_mean", "n_t1_sd"},             {"frac_SDR", "frac_SDR_sd"}, {"frac_oscillating", "frac_oscillating_sd"}};
-enum { NS = 11 };
+    {"n_t1_mean", "n_t1_sd"},             {"frac_SDR", "frac_SDR_sd"}, {"frac_oscillating", "frac_oscillating_sd"},
+    {"frac_unstable", "frac_unstable_sd"}};
+enum { NS = 12 };
 
 typedef struct {
   double x;
@@ -128,14 +129,15 @@ int lr_trend_write(const char *sweepdir, const lr_trend_options *o, const char *
            "plot for [i=0:n-1] '%s.dat' index i using 1:16:17 with yerrorlines lw 2 title word(titles, i+1)\n"
            "set ylabel 'T1s in the window'\n"
            "plot for [i=0:n-1] '%s.dat' index i using 1:18:19 with yerrorlines lw 2 title word(titles, i+1)\n"
-           "set ylabel 'share of runs: SDR (solid), oscillating (dashed)'\nset yrange [0:1]\n"
+           "set ylabel 'share of runs: SDR (solid), oscillating (dashed), unstable (dotted)'\nset yrange [0:1]\n"
            "plot for [i=0:n-1] '%s.dat' index i using 1:20:21 with yerrorlines lw 2 lc i+1 title word(titles, i+1), "
-           "for [i=0:n-1] '%s.dat' index i using 1:22 with linespoints lw 2 dt 2 lc i+1 notitle\n"
+           "for [i=0:n-1] '%s.dat' index i using 1:22 with linespoints lw 2 dt 2 lc i+1 notitle, "
+           "for [i=0:n-1] '%s.dat' index i using 1:24 with linespoints lw 2 dt 3 lc i+1 notitle\n"
            "unset multiplot\n",
            xlabel, o->by ? o->by : "a single line", name, titles, nblocks, xlabel, o->log_x ? "set logscale x\n" : "", name,
            o->by ? "" : ", '' using 1:4:5 with yerrorlines title 'ODR', '' using 1:6:7 with yerrorlines title 'SDR'", name,
            o->by ? "" : ", '' using 1:10:11 with yerrorlines title 'ODR', '' using 1:12:13 with yerrorlines title 'SDR'",
-           name, name, name, name, name);
+           name, name, name, name, name, name);
   if (!st)
     st = lr_plot_write(out, name, data, script, err);
   free(data);

@@ -1,7 +1,7 @@
 /* Trend figures of a parameter sweep (the paper's Fig. 3H-J, 3L-N, 5D-E): velocity, tau, R^2 of
    the Maxwell fit, elongation, T1 count (mean +- sd over each point's stable runs) and the
-   shares of runs SDR and oscillating against a varied parameter, one line per value of a
-   second one, from rheo-sweep's DIR/points.tsv. */
+   shares of runs SDR, oscillating and unstable against a varied parameter, one line per value
+   of a second one, from rheo-sweep's DIR/points.tsv. */
 #ifndef LR_TREND_H
 #define LR_TREND_H
 

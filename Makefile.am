@@ -11,6 +11,7 @@ src_libliverheo_a_SOURCES = \
 	src/base/error.c src/base/error.h src/base/clock.h src/base/grow.h src/base/heap.h src/base/vec2.h \
 	src/stats/describe.c src/stats/describe.h \
 	src/stats/ttest.c src/stats/ttest.h \
+	src/stats/regress.c src/stats/regress.h \
 	src/stats/anova.c src/stats/anova.h \
 	src/stats/fraction.c src/stats/fraction.h \
 	src/stats/pool.c src/stats/pool.h \
@@ -104,7 +105,7 @@ unit_tests = tests/test-describe tests/test-ttest tests/test-anova tests/test-fr
 	tests/test-ringlaw tests/test-ringfit tests/test-mesh tests/test-model \
 	tests/test-kinematics tests/test-vec2 tests/test-runrecord tests/test-sweepfile tests/test-sweeprun tests/test-error tests/test-fields tests/test-forces tests/test-stiffness tests/test-contact tests/test-outline \
 	tests/test-pattern tests/test-nls tests/test-paramfile tests/test-guard tests/test-tracks tests/test-remodel tests/test-runfile \
-	tests/test-analysis tests/test-implicit
+	tests/test-analysis tests/test-implicit tests/test-regress
 check_PROGRAMS = $(unit_tests) tests/bench-bootstrap tests/bench-sim
 program_tests = tests/rheo-stats.sh tests/rheo-stats-errors.sh tests/paper-stats.sh tests/rheo-fit.sh tests/rheo-sim.sh tests/rheo-kin.sh tests/rheo-sweep.sh tests/rheo-pipeline.sh tests/rheo-calibrate.sh tests/readme.sh
 TESTS = $(unit_tests) $(program_tests)
@@ -114,6 +115,7 @@ EXTRA_DIST = autogen.sh $(program_tests) tests/lib.sh tests/bench-sweep.sh tests
 
 tests_test_describe_SOURCES = tests/test-describe.c
 tests_test_ttest_SOURCES = tests/test-ttest.c
+tests_test_regress_SOURCES = tests/test-regress.c
 tests_test_anova_SOURCES = tests/test-anova.c
 tests_test_fraction_SOURCES = tests/test-fraction.c
 tests_test_pool_SOURCES = tests/test-pool.c

@@ -60,6 +60,7 @@ src_libliverheo_a_SOURCES = \
 	src/report/external.c src/report/external.h \
 	src/report/comparison.c src/report/comparison.h \
 	src/report/trend.c src/report/trend.h \
+	src/report/trendslopes.c src/report/trendslopes.h \
 	src/report/groups.c src/report/groups.h \
 	src/report/snapshot.c src/report/snapshot.h \
 	src/report/latex.c src/report/latex.h \

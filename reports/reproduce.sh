@@ -31,6 +31,7 @@ step "reports"
 "$bin/rheo-report" trend "$out/trend-eta" --x eta --out "$out/trends"
 "$bin/rheo-report" trend "$out/trend-p0-dry" --x shape_index --out "$out/trends"
 "$bin/rheo-report" trend "$out/trend-activity" --x mu_a_per_h --inverse --by v_a_um_per_h --out "$out/trends"
+"$bin/rheo-report" trend "$out/trend-activity" --x v_a_um_per_h --by mu_a_per_h --out "$out/trends"
 "$bin/rheo-report" trend "$out/trend-onset" --x v_a_um_per_h --log-x --by shape_index --out "$out/trends"
 "$bin/rheo-report" trend "$out/trend-neck" --x neck_fillet_um --out "$out/trends"
 step "the mutant example (rheo-pipeline)"
@@ -45,9 +46,11 @@ fi
 step "the document"
 parts="$out/paper-statistics.tex $out/wt-report/sweep-vs-paper.tex $out/wt-report/sweep-table.tex"
 parts="$parts $out/dry-report/sweep-vs-paper.tex $out/shiia-report/sweep-vs-paper.tex $out/groups/groups.tex"
+trends="trend-eta trend-shape_index trend-mu_a_per_h-by-v_a_um_per_h trend-v_a_um_per_h-by-mu_a_per_h"
+trends="$trends trend-v_a_um_per_h-by-shape_index trend-neck_fillet_um"
+for f in $trends; do parts="$parts $out/trends/$f.tex"; done
 for f in wt-report/omega-over-time wt-report/tau-by-mode wt-report/maxwell wt-report/snapshot rings/v1-bands \
-         trends/trend-eta trends/trend-shape_index trends/trend-mu_a_per_h-by-v_a_um_per_h \
-         trends/trend-v_a_um_per_h-by-shape_index trends/trend-neck_fillet_um ShX/v1-fit; do
+         $(for t in $trends; do echo trends/$t; done) ShX/v1-fit; do
   [ ! -s "$out/$f.png" ] || parts="$parts $out/$f.png"
 done
 "$bin/rheo-report" document --out "$out/report.tex" --title "liverheo: the paper's double rings, reproduced${quick:+ (quick: few, short runs)}" $parts

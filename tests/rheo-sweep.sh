@@ -195,6 +195,21 @@ col=$(awk 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "frac_unstable") print 
 check "trend: the figure plots the unstable share's column ($col)" grep -q "using 1:$col with" "$tmp/trend/trend-eta.gp"
 if command -v gnuplot > /dev/null; then check "trend: gnuplot renders it" test -s "$tmp/trend/trend-eta.png"
 else ok "# SKIP gnuplot is not installed"; fi
+# the slopes table: tau's slope and its standard error on eta, the closed forms Sxy / Sxx and
+# sqrt(SSR / (n - 2) / Sxx) over summary.tsv's stable runs
+ols=$(awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+  ($c["mode"] == "ODR" || $c["mode"] == "SDR") && $c["tau_min"] != "nan" { n++; x[n] = $c["eta"]; y[n] = $c["tau_min"] }
+  END { for (i = 1; i <= n; i++) { mx += x[i] / n; my += y[i] / n }
+        for (i = 1; i <= n; i++) { sxx += (x[i] - mx) ^ 2; sxy += (x[i] - mx) * (y[i] - my) }
+        b = sxy / sxx; for (i = 1; i <= n; i++) ssr += (y[i] - my - b * (x[i] - mx)) ^ 2
+        printf "%.15g %.15g %d\n", b, sqrt(ssr / (n - 2) / sxx), n }' "$tmp/j1/summary.tsv")
+row=$(awk -F'\t' '$3 == "tau_min" { print $6, $7, $5, $9 }' "$tmp/trend/trend-eta.tsv")
+close "trend slopes: tau's slope on eta is the closed form's (${ols%% *})" "${row%% *}" "${ols%% *}" 1e-9
+close "trend slopes: its standard error" "$(echo "$row" | cut -d' ' -f2)" "$(echo "$ols" | cut -d' ' -f2)" 1e-9
+check "trend slopes: over the stable runs ($(echo "$ols" | cut -d' ' -f3))" test "$(echo "$row" | cut -d' ' -f3)" = "$(echo "$ols" | cut -d' ' -f3)"
+check "trend slopes: a verdict" sh -c "echo '$row' | grep -Eq ' (rises|falls|no trend)\$'"
+check "trend slopes: the LaTeX table" grep -q 'verdict' "$tmp/trend/trend-eta.tex"
+check "trend slopes: the table compiles" sh -c "! command -v pdflatex >/dev/null || (cd '$tmp/trend' && pdflatex -interaction=nonstopmode -halt-on-error trend-eta.tex)"
 check "trend: a linear x axis by default" sh -c "! grep -q 'set logscale x' '$tmp/trend/trend-eta.gp'"
 "$bin/rheo-report" trend "$tmp/j1" --x eta --log-x --out "$tmp/trend-log" 2>/dev/null
 check "trend --log-x: a logarithmic x axis" grep -q '^set logscale x$' "$tmp/trend-log/trend-eta.gp"

@@ -14,6 +14,7 @@
 #include "report/rings.h"
 #include "report/snapshot.h"
 #include "report/trend.h"
+#include "report/trendslopes.h"
 
 #include <errno.h>
 #include <getopt.h>
@@ -51,11 +52,14 @@ static void usage(FILE *fp)
     "and the stable share against DIR/fractions.tsv's counts (Fisher's exact test), and a verdict\n"
     "(consistent, or differs at p < 0.05).\n"
     "\n"
-    "trend reads a sweep's DIR/points.tsv and draws OUT/trend-KEY.png (.gp, .dat): velocity and tau\n"
-    "(all stable runs, ODR, SDR), R^2, elongation and T1s in the window (mean +- sd over each\n"
-    "point's runs) and the shares of runs SDR, oscillating and unstable, against the varied\n"
-    "--x KEY (1/KEY with --inverse; on a logarithmic axis with --log-x), one line per value of\n"
-    "--by KEY (the paper's Fig. 3H-J, 3L-N, 5D-E).\n"
+    "trend reads a sweep's DIR/points.tsv and summary.tsv and draws OUT/trend-KEY.png (.gp, .dat):\n"
+    "velocity and tau (all stable runs, ODR, SDR), R^2, elongation and T1s in the window (mean +-\n"
+    "sd over each point's runs) and the shares of runs SDR, oscillating and unstable, against the\n"
+    "varied --x KEY (1/KEY with --inverse; on a logarithmic axis with --log-x), one line per value\n"
+    "of --by KEY (the paper's Fig. 3H-J, 3L-N, 5D-E); and the trends as tests, OUT/trend-KEY.tsv\n"
+    "and .tex: a line fitted to each quantity over the stable runs (and to the SDR share over the\n"
+    "runs with a mode) against the axis's x, per --by value: slope, se, two-sided p, and rises,\n"
+    "falls or no trend at p < 0.05.\n"
     "\n"
     "groups compares ensembles with the first (e.g. WT=wt ShIIA=shiia ShIIB=shiib): velocity, tau,\n"
     "R^2, elongation over the stable runs (Welch) and the ODR share (Fisher), Holm-adjusted over\n"
@@ -247,12 +251,15 @@ static int report_trend(const char *dir, const char *out, const lr_trend_options
   if (lr_mkdir_p(out, &err))
     return lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg);
   int st = lr_trend_write(dir, o, out, name, sizeof name, &err);
+  if (!st)
+    st = lr_trend_slopes_write(dir, o, out, name, &err);
   if (st)
     return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
   int r = render(out, name);
   if (r == LR_EIO)
     return LR_EXIT_IO;
-  fprintf(stderr, "%s: wrote %s/%s.gp and .dat%s\n", prog, out, name, r ? "" : " and .png");
+  fprintf(stderr, "%s: wrote %s/%s.gp and .dat%s, and the slopes %s.tsv and .tex\n", prog, out, name,
+          r ? "" : " and .png", name);
   return LR_EXIT_OK;
 }
 

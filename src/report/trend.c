@@ -134,7 +134,8 @@ int lr_trend_write(const char *sweepdir, const lr_trend_options *o, const char *
            "for [i=0:n-1] '%s.dat' index i using 1:22 with linespoints lw 2 dt 2 lc i+1 notitle, "
            "for [i=0:n-1] '%s.dat' index i using 1:24 with linespoints lw 2 dt 3 lc i+1 notitle\n"
            "unset multiplot\n",
-           xlabel, o->by ? o->by : "a single line", name, titles, nblocks, xlabel, o->log_x ? "set logscale x\n" : "", name,
+           xlabel, o->by ? o->by : "a single line", name, titles, nblocks, xlabel,
+           o->log_x ? "set logscale x\n" : "", name,
            o->by ? "" : ", '' using 1:4:5 with yerrorlines title 'ODR', '' using 1:6:7 with yerrorlines title 'SDR'", name,
            o->by ? "" : ", '' using 1:10:11 with yerrorlines title 'ODR', '' using 1:12:13 with yerrorlines title 'SDR'",
            name, name, name, name, name, name);

@@ -93,8 +93,11 @@ int lr_trend_slopes_write(const char *sweepdir, const lr_trend_options *o, const
   if (st)
     return st;
   size_t cx, cby = 0, cmode, cq[NQ];
-  st = lr_table_column(t, o->x, &cx, err) || (o->by && lr_table_column(t, o->by, &cby, err)) ||
-       lr_table_column(t, "mode", &cmode, err);
+  st = lr_table_column(t, o->x, &cx, err);
+  if (!st && o->by)
+    st = lr_table_column(t, o->by, &cby, err);
+  if (!st)
+    st = lr_table_column(t, "mode", &cmode, err);
   for (int q = 0; q < SDR && !st; q++)
     st = lr_table_column(t, quantities[q], &cq[q], err);
   size_t nr = lr_table_nrows(t), ng = 0, nrows = 0;
@@ -132,10 +135,10 @@ int lr_trend_slopes_write(const char *sweepdir, const lr_trend_options *o, const
       lr_error ignored;
       s->group = groups[k], s->q = q, s->r.n = n;
       s->ok = lr_regress_line(x, y, n, &s->r, &ignored) == LR_OK;
-      s->r.n = n;
     }
   char xform[256];
-  snprintf(xform, sizeof xform, "%s%s%s%s", o->log_x ? "log10(" : "", o->inverse ? "1/" : "", o->x, o->log_x ? ")" : "");
+  snprintf(xform, sizeof xform, "%s%s%s%s", o->log_x ? "log10(" : "", o->inverse ? "1/" : "", o->x,
+           o->log_x ? ")" : "");
   lr_atomic a, b;
   char tsv[4200], tex[4200];
   snprintf(tsv, sizeof tsv, "%s/%s.tsv", out, name);

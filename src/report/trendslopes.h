@@ -1,7 +1,8 @@
 /* The trends as tests: over a sweep's stable runs (DIR/summary.tsv, ODR and SDR), a line fitted
-   to each quantity (velocity, tau, R^2 of the Maxwell fit, elongation, T1s; and over every run
-   with a mode, whether it is SDR) against the varied key, per value of a second key, with the slope's t-test and a verdict (rises, falls, no trend
-   at p < 0.05): the paper's Discussion states its trends as directions. */
+   to each quantity (velocity, tau, R^2 of the Maxwell fit, elongation, T1s; and, over every run
+   with a mode, whether it is SDR) against the varied key, per value of a second key, with the
+   slope's t-test and a verdict (rises, falls, no trend at p < 0.05): the paper's Discussion
+   states its trends as directions. */
 #ifndef LR_TRENDSLOPES_H
 #define LR_TRENDSLOPES_H
 

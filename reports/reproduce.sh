@@ -20,7 +20,9 @@ mkdir -p "$out"
 step "the paper's statistics"
 "$bin/rheo-report" paper-stats --data "$src/data/paper" --out "$out"
 for s in wt dry shiia shiib rings-wt rings-shiia rings-shiib; do step "sweep $s"; sweep $s; done
-for s in trend-eta trend-p0-dry trend-activity trend-onset trend-neck; do step "sweep $s"; sweep $s 2; done
+for s in trend-eta trend-eta-paper trend-p0-dry trend-activity trend-activity-paper trend-onset trend-neck; do
+  step "sweep $s"; sweep $s 2
+done
 step "reports"
 "$bin/rheo-report" sweep "$out/wt" --out "$out/wt-report" --data "$src/data/paper" --against "exp WT" --against "sim WT"
 "$bin/rheo-report" sweep "$out/dry" --out "$out/dry-report" --data "$src/data/paper" --against "sim eta=0"
@@ -29,9 +31,13 @@ step "reports"
 "$bin/rheo-report" groups WT="$out/wt" ShIIA="$out/shiia" ShIIB="$out/shiib" --out "$out/groups" --data "$src/data/paper"
 "$bin/rheo-report" rings WT="$out/rings-wt" ShIIA="$out/rings-shiia" ShIIB="$out/rings-shiib" --out "$out/rings"
 "$bin/rheo-report" trend "$out/trend-eta" --x eta --out "$out/trends"
+"$bin/rheo-report" trend "$out/trend-eta-paper" --x eta --out "$out/trends-paper"
 "$bin/rheo-report" trend "$out/trend-p0-dry" --x shape_index --out "$out/trends"
 "$bin/rheo-report" trend "$out/trend-activity" --x mu_a_per_h --inverse --by v_a_um_per_h --out "$out/trends"
 "$bin/rheo-report" trend "$out/trend-activity" --x v_a_um_per_h --by mu_a_per_h --out "$out/trends"
+"$bin/rheo-report" trend "$out/trend-activity-paper" --x mu_a_per_h --inverse --by v_a_um_per_h \
+  --out "$out/trends-paper"
+"$bin/rheo-report" trend "$out/trend-activity-paper" --x v_a_um_per_h --by mu_a_per_h --out "$out/trends-paper"
 "$bin/rheo-report" trend "$out/trend-onset" --x v_a_um_per_h --log-x --by shape_index --out "$out/trends"
 "$bin/rheo-report" trend "$out/trend-neck" --x neck_fillet_um --out "$out/trends"
 step "the mutant example (rheo-pipeline)"
@@ -48,9 +54,11 @@ parts="$out/paper-statistics.tex $out/wt-report/sweep-vs-paper.tex $out/wt-repor
 parts="$parts $out/dry-report/sweep-vs-paper.tex $out/shiia-report/sweep-vs-paper.tex $out/groups/groups.tex"
 trends="trend-eta trend-shape_index trend-mu_a_per_h-by-v_a_um_per_h trend-v_a_um_per_h-by-mu_a_per_h"
 trends="$trends trend-v_a_um_per_h-by-shape_index trend-neck_fillet_um"
+paper="trend-eta trend-mu_a_per_h-by-v_a_um_per_h trend-v_a_um_per_h-by-mu_a_per_h"
 for f in $trends; do parts="$parts $out/trends/$f.tex"; done
+for f in $paper; do parts="$parts $out/trends-paper/$f.tex"; done
 for f in wt-report/omega-over-time wt-report/tau-by-mode wt-report/maxwell wt-report/snapshot rings/v1-bands \
-         $(for t in $trends; do echo trends/$t; done) ShX/v1-fit; do
+         $(for t in $trends; do echo trends/$t; done) $(for t in $paper; do echo trends-paper/$t; done) ShX/v1-fit; do
   [ ! -s "$out/$f.png" ] || parts="$parts $out/$f.png"
 done
 "$bin/rheo-report" document --out "$out/report.tex" --title "liverheo: the paper's double rings, reproduced${quick:+ (quick: few, short runs)}" $parts

@@ -112,10 +112,11 @@ int lr_trend_write(const char *sweepdir, const lr_trend_options *o, const char *
   fclose(fp);
   lr_table_free(t);
   char xlabel[128], script[8192];
+  const char *base = strrchr(sweepdir, '/'), *sweep = base && base[1] ? base + 1 : sweepdir;
   snprintf(xlabel, sizeof xlabel, "%s%s", o->inverse ? "1 / " : "", o->x);
   /* column of series s's mean in the data: x is 1, then mean and sd of each series */
   snprintf(script, sizeof script,
-           "# mean +- sd over each point's runs against %s, one line per block (%s)\n"
+           "# %s: mean +- sd over each point's runs against %s, one line per block (%s)\n"
            "set terminal pngcairo size 1000,1100 font ',10'\nset output '%s.png'\nset datafile missing 'NaN'\n"
            "titles = '%s'\nn = %d\nset multiplot layout 3,2\nset xlabel '%s' noenhanced\nset key top left noenhanced\n"
            "set grid\n%sset offsets graph 0.05, graph 0.05, 0, 0\n"
@@ -134,7 +135,7 @@ int lr_trend_write(const char *sweepdir, const lr_trend_options *o, const char *
            "for [i=0:n-1] '%s.dat' index i using 1:22 with linespoints lw 2 dt 2 lc i+1 notitle, "
            "for [i=0:n-1] '%s.dat' index i using 1:24 with linespoints lw 2 dt 3 lc i+1 notitle\n"
            "unset multiplot\n",
-           xlabel, o->by ? o->by : "a single line", name, titles, nblocks, xlabel,
+           sweep, xlabel, o->by ? o->by : "a single line", name, titles, nblocks, xlabel,
            o->log_x ? "set logscale x\n" : "", name,
            o->by ? "" : ", '' using 1:4:5 with yerrorlines title 'ODR', '' using 1:6:7 with yerrorlines title 'SDR'", name,
            o->by ? "" : ", '' using 1:10:11 with yerrorlines title 'ODR', '' using 1:12:13 with yerrorlines title 'SDR'",

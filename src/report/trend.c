@@ -29,6 +29,26 @@ static int by_x(const void *a, const void *b)
   return (d > 0) - (d < 0);
 }
 
+size_t lr_trend_groups(const lr_table *t, const size_t *cby, const char **groups)
+{
+  size_t ng = 0;
+  for (size_t r = 0, n = lr_table_nrows(t); r < n; r++) {
+    const char *g = cby ? lr_table_cell(t, r, *cby) : "";
+    size_t k = 0;
+    while (k < ng && strcmp(groups[k], g))
+      k++;
+    if (k == ng)
+      groups[ng++] = g;
+  }
+  return ng;
+}
+
+const char *lr_trend_sweep_name(const char *sweepdir)
+{
+  const char *slash = strrchr(sweepdir, '/');
+  return slash && slash[1] ? slash + 1 : sweepdir;
+}
+
 /* The data: one block per value of o->by (in order of appearance), rows sorted by x. */
 static int write_data(const lr_table *t, const lr_trend_options *o, size_t cx, const size_t *cby, const size_t *cs,
                       FILE *fp, char *titles, size_t tlen, int *nblocks, lr_error *err)
@@ -37,14 +57,8 @@ static int write_data(const lr_table *t, const lr_trend_options *o, size_t cx, c
   point *p = malloc((n + 1) * sizeof *p);
   const char **groups = calloc(n + 1, sizeof *groups);
   int st = !p || !groups ? lr_error_set(err, LR_ENOMEM, "out of memory") : LR_OK;
-  for (size_t r = 0; r < n && !st; r++) {
-    const char *g = cby ? lr_table_cell(t, r, *cby) : "";
-    size_t k = 0;
-    while (k < ng && strcmp(groups[k], g))
-      k++;
-    if (k == ng)
-      groups[ng++] = g;
-  }
+  if (!st)
+    ng = lr_trend_groups(t, cby, groups);
   fprintf(fp, "# %s%s, then mean and sd of:", o->inverse ? "1/" : "", o->x);
   for (int s = 0; s < NS; s++)
     fprintf(fp, " %s", series[s][0]);
@@ -112,7 +126,7 @@ int lr_trend_write(const char *sweepdir, const lr_trend_options *o, const char *
   fclose(fp);
   lr_table_free(t);
   char xlabel[128], script[8192];
-  const char *base = strrchr(sweepdir, '/'), *sweep = base && base[1] ? base + 1 : sweepdir;
+  const char *sweep = lr_trend_sweep_name(sweepdir);
   snprintf(xlabel, sizeof xlabel, "%s%s", o->inverse ? "1 / " : "", o->x);
   /* column of series s's mean in the data: x is 1, then mean and sd of each series */
   snprintf(script, sizeof script,

@@ -6,6 +6,7 @@
 #define LR_TREND_H
 
 #include "base/error.h"
+#include "io/table.h"
 
 #include <stddef.h>
 
@@ -15,6 +16,13 @@ typedef struct {
   int inverse;    /* plot 1/x (e.g. 1/mu_a, the alignment time) */
   int log_x;      /* a logarithmic x axis (x spanning decades) */
 } lr_trend_options;
+
+/* The distinct cells of column *cby (cby NULL: one group, "") in order of appearance, into
+   groups (room for a row each); returns their count. */
+size_t lr_trend_groups(const lr_table *t, const size_t *cby, const char **groups);
+
+/* The sweep's name in captions: the last component of its directory. */
+const char *lr_trend_sweep_name(const char *sweepdir);
 
 /* Writes OUT/NAME.dat and OUT/NAME.gp, NAME = trend-X[-by-BY] (its name in name). */
 int lr_trend_write(const char *sweepdir, const lr_trend_options *o, const char *out, char *name, size_t len,

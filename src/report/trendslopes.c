@@ -106,14 +106,8 @@ int lr_trend_slopes_write(const char *sweepdir, const lr_trend_options *o, const
   slope_row *rows = NULL;
   if (!st && (!groups || !x || !y))
     st = lr_error_set(err, LR_ENOMEM, "out of memory");
-  for (size_t r = 0; r < nr && !st; r++) {
-    const char *g = o->by ? lr_table_cell(t, r, cby) : "";
-    size_t k = 0;
-    while (k < ng && strcmp(groups[k], g))
-      k++;
-    if (k == ng)
-      groups[ng++] = g;
-  }
+  if (!st)
+    ng = lr_trend_groups(t, o->by ? &cby : NULL, groups);
   if (!st && !(rows = calloc(ng * NQ + 1, sizeof *rows)))
     st = lr_error_set(err, LR_ENOMEM, "out of memory");
   for (size_t k = 0; k < ng && !st; k++)
@@ -145,8 +139,7 @@ int lr_trend_slopes_write(const char *sweepdir, const lr_trend_options *o, const
   snprintf(tex, sizeof tex, "%s/%s.tex", out, name);
   if (!st && !(st = lr_atomic_open_pair(&a, tsv, &b, tex, err))) {
     write_tsv(a.fp, o, xform, rows, nrows);
-    const char *base = strrchr(sweepdir, '/');
-    write_tex(b.fp, base && base[1] ? base + 1 : sweepdir, o, xform, rows, nrows);
+    write_tex(b.fp, lr_trend_sweep_name(sweepdir), o, xform, rows, nrows);
     st = lr_atomic_commit_pair(&a, &b, err);
   }
   free(rows), free(groups), free(x), free(y);

@@ -131,8 +131,9 @@ static void test_solve(int perimeter)
     m->x[j] = x0[j] - eps;
     lr_forces_compute(m, &mech, &fw, fm, NULL, 0);
     m->x[j] = x0[j];
-    memset(hu, 0, (size_t)n2 * sizeof *hu);
-    if (!perimeter) { /* lr_rank1_apply leaves out the terms across the edges, half the perimeter's */
+    /* lr_rank1_apply leaves out the terms across the edges, which hold the perimeter's T/l n n^T */
+    if (!perimeter) {
+      memset(hu, 0, (size_t)n2 * sizeof *hu);
       double *unit = calloc((size_t)n2, sizeof *unit);
       unit[j] = 1;
       lr_rank1_apply(&h, unit, hu);
@@ -141,7 +142,8 @@ static void test_solve(int perimeter)
     for (int i = 0; i < n2; i++) {
       double fd = -dt * (fp[i] - fm[i]) / (2 * eps);
       gsl_matrix_set(dense, (size_t)i, (size_t)j, fd);
-      worst = fmax(worst, fabs(hu[i] - fd));
+      if (!perimeter)
+        worst = fmax(worst, fabs(hu[i] - fd));
     }
   }
   if (!perimeter)

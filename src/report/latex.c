@@ -20,9 +20,13 @@ void lr_tex_num(FILE *fp, double v, const char *fmt)
 void lr_tex_text(FILE *fp, const char *s)
 {
   for (; *s; s++) {
-    if (*s == '_' || *s == '%' || *s == '&' || *s == '#')
-      fputc('\\', fp);
-    fputc(*s, fp);
+    if (*s == '^' || *s == '~')
+      fputs(*s == '^' ? "\\textasciicircum{}" : "\\textasciitilde{}", fp);
+    else {
+      if (*s == '_' || *s == '%' || *s == '&' || *s == '#')
+        fputc('\\', fp);
+      fputc(*s, fp);
+    }
   }
 }
 

@@ -12,7 +12,7 @@ void lr_tex_begin(FILE *fp, int graphics);
 /* v with fmt, or "--" when it is not finite. */
 void lr_tex_num(FILE *fp, double v, const char *fmt);
 
-/* s with LaTeX's special characters _ % & # escaped. */
+/* s with LaTeX's special characters _ % & # escaped and ^ ~ spelt out. */
 void lr_tex_text(FILE *fp, const char *s);
 
 /* "$mean \pm sd$ (n)": mean to 3 significant digits, sd to 2. */

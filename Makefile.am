@@ -1,6 +1,6 @@
 # liverheo: one non-recursive build. The library holds everything; programs are thin mains.
 ACLOCAL_AMFLAGS = -I m4
-AM_CPPFLAGS = -I$(top_srcdir)/src -I$(top_builddir) -DDATADIR_DEFAULT='"$(pkgdatadir)/paper"' $(GSL_CFLAGS) $(NLOPT_CFLAGS) $(HDF5_CFLAGS) $(QHULL_CFLAGS) $(INIH_CFLAGS)
+AM_CPPFLAGS = -I$(top_srcdir)/src -I$(top_builddir) -DDATADIR_DEFAULT='"$(pkgdatadir)/paper"' -DTARGETS_DEFAULT='"$(pkgdatadir)/params/targets.tsv"' $(GSL_CFLAGS) $(NLOPT_CFLAGS) $(HDF5_CFLAGS) $(QHULL_CFLAGS) $(INIH_CFLAGS)
 AM_CFLAGS = -std=c11 -D_DEFAULT_SOURCE -fno-math-errno -Wall -Wextra -Wshadow -Wno-unused-parameter \
 	-Werror=implicit-function-declaration -Werror=int-conversion $(SANITIZER_FLAGS)
 AM_LDFLAGS = $(SANITIZER_FLAGS)
@@ -61,6 +61,7 @@ src_libliverheo_a_SOURCES = \
 	src/report/comparison.c src/report/comparison.h \
 	src/report/trend.c src/report/trend.h \
 	src/report/trendslopes.c src/report/trendslopes.h \
+	src/report/targets.c src/report/targets.h \
 	src/report/groups.c src/report/groups.h \
 	src/report/snapshot.c src/report/snapshot.h \
 	src/report/latex.c src/report/latex.h \
@@ -108,7 +109,7 @@ unit_tests = tests/test-describe tests/test-ttest tests/test-anova tests/test-fr
 	tests/test-pattern tests/test-nls tests/test-paramfile tests/test-guard tests/test-tracks tests/test-remodel tests/test-runfile \
 	tests/test-analysis tests/test-implicit tests/test-regress
 check_PROGRAMS = $(unit_tests) tests/bench-bootstrap tests/bench-sim
-program_tests = tests/rheo-stats.sh tests/rheo-stats-errors.sh tests/paper-stats.sh tests/rheo-fit.sh tests/rheo-sim.sh tests/rheo-kin.sh tests/rheo-sweep.sh tests/rheo-pipeline.sh tests/rheo-calibrate.sh tests/readme.sh
+program_tests = tests/rheo-stats.sh tests/rheo-stats-errors.sh tests/paper-stats.sh tests/rheo-fit.sh tests/rheo-sim.sh tests/rheo-kin.sh tests/rheo-sweep.sh tests/rheo-pipeline.sh tests/rheo-calibrate.sh tests/rheo-report-targets.sh tests/readme.sh
 TESTS = $(unit_tests) $(program_tests)
 noinst_HEADERS = tests/tap.h tests/meshes.h tests/simtest.h tests/gradient.h tests/textfile.h
 dist_doc_DATA = README.md src/DESIGN.md src/runio/runfile-schema.md
@@ -176,7 +177,7 @@ mutantexampledir = $(pkgdatadir)/examples/mutant
 dist_mutantexample_DATA = data/examples/mutant/ShX.ini data/examples/mutant/rings.csv data/examples/mutant/doubles.csv data/examples/mutant/make-example.sh
 paramsdir = $(pkgdatadir)/params
 dist_params_DATA = data/params/default.ini data/params/wt.ini data/params/dry.ini \
-	data/params/shiia.ini data/params/shiib.ini
+	data/params/shiia.ini data/params/shiib.ini data/params/targets.tsv
 calibrationdir = $(pkgdatadir)/calibration
 dist_calibration_DATA = data/calibration/wt.ini
 sweepsdir = $(pkgdatadir)/sweeps

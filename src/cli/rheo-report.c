@@ -11,6 +11,7 @@
 #include "report/document.h"
 #include "report/external.h"
 #include "report/groups.h"
+#include "report/targets.h"
 #include "report/rings.h"
 #include "report/snapshot.h"
 #include "report/trend.h"
@@ -33,6 +34,7 @@ static void usage(FILE *fp)
     "       rheo-report trend SWEEP_DIR --x KEY [--by KEY] [--inverse] [--log-x] [--out DIR]\n"
     "       rheo-report groups NAME=SWEEP_DIR NAME=SWEEP_DIR... [--out DIR] [--data DIR]\n"
     "       rheo-report rings NAME=SWEEP_DIR... [--out DIR]\n"
+    "       rheo-report targets NAME=SWEEP_DIR... [--targets FILE] [--out DIR]\n"
     "       rheo-report document --out FILE.tex [--title TEXT] PART...\n"
     "       rheo-report snapshot RUN.h5 [--out DIR]\n"
     "Recomputes every statistic the paper reports from the summaries it prints (DIR/groups.tsv,\n"
@@ -70,6 +72,12 @@ static void usage(FILE *fp)
     "speed against its rms radius, per sweep: OUT/rings-fit.tsv (group param estimate se ci_low\n"
     "ci_high level method input; input is the set's own v_a or mu_a) and the figure v1-bands\n"
     "(the rings, the fits and their 80%% bands; the paper's Fig. 3C, 4B).\n"
+    "\n"
+    "targets tests each parameter set's targets (default: " TARGETS_DEFAULT "; its header\n"
+    "says how) on the sweeps named as its set column names them (e.g. wt=DIR dry=DIR): the mean,\n"
+    "share or ratio in a range, balanced modes (exact binomial test), or Welch's test against\n"
+    "another mode or set; OUT/targets.tsv (set target quantity runs test value n ref_value ref_n p\n"
+    "verdict: met, missed or no data) and OUT/targets.tex. Rows of sets not given are left out.\n"
     "\n"
     "document puts generated parts into one LaTeX document, FILE.tex (and FILE.pdf with pdflatex):\n"
     "each PART a table (.tex: a standalone document's body, or a bare tabular) or a rendered\n"
@@ -165,6 +173,25 @@ static int report_groups(int n, char **args, const char *out, const char *data)
     return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
   fprintf(stderr, "%s: wrote %s/groups.tsv and %s/groups.tex (%d groups against %s)\n", prog, out, out, n - 1,
           g[0].name);
+  return LR_EXIT_OK;
+}
+
+/* rheo-report targets: each group's rows of the targets file. */
+static int report_targets(int n, char **args, const char *targets, const char *out)
+{
+  lr_group_source g[LR_GROUPS_MAX];
+  lr_error err = {""};
+  lr_targets_tally tally;
+  if (parse_groups(n, args, 1, "targets", g))
+    return LR_EXIT_USAGE;
+  if (lr_mkdir_p(out, &err))
+    return lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg);
+  int st = lr_targets_write(targets, g, n, out, &tally, &err);
+  if (st)
+    return lr_cli_fail(prog, lr_cli_exit_code(st), "%s", err.msg);
+  fprintf(stderr, "%s: %zu targets met, %zu missed, %zu without data (%zu rows of other sets left out)\n", prog,
+          tally.met, tally.missed, tally.no_data, tally.skipped);
+  fprintf(stderr, "%s: wrote %s/targets.tsv and %s/targets.tex\n", prog, out, out);
   return LR_EXIT_OK;
 }
 
@@ -274,9 +301,10 @@ int main(int argc, char **argv)
                                            {"inverse", no_argument, 0, 'i'},
                                            {"log-x", no_argument, 0, 'l'},
                                            {"title", required_argument, 0, 't'},
+                                           {"targets", required_argument, 0, 'T'},
                                            LR_CLI_STANDARD_OPTIONS,
                                            {0, 0, 0, 0}};
-  const char *data = DATADIR_DEFAULT, *out = "reports", *against[8];
+  const char *data = DATADIR_DEFAULT, *out = "reports", *against[8], *targets = NULL;
   int nagainst = 0;
   if (argc >= 2 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0))
     return usage(stdout), LR_EXIT_OK;
@@ -287,10 +315,11 @@ int main(int argc, char **argv)
   int sweep = strcmp(argv[1], "sweep") == 0, trend = strcmp(argv[1], "trend") == 0;
   int groups = strcmp(argv[1], "groups") == 0, rings = strcmp(argv[1], "rings") == 0;
   int document = strcmp(argv[1], "document") == 0, snapshot = strcmp(argv[1], "snapshot") == 0;
+  int targets_cmd = strcmp(argv[1], "targets") == 0;
   const char *title = "liverheo report";
   lr_trend_options to = {NULL, NULL, 0, 0};
   if (strcmp(argv[1], "paper-stats") != 0 && !sweep && !trend && !groups && !rings && !document &&
-      !snapshot)
+      !snapshot && !targets_cmd)
     return lr_cli_fail(prog, LR_EXIT_USAGE, "unknown command '%s' (try --help)", argv[1]);
   optind = 2;
   opterr = 0;
@@ -314,11 +343,16 @@ int main(int argc, char **argv)
     case 'i': to.inverse = 1; break;
     case 'l': to.log_x = 1; break;
     case 't': title = optarg; break;
+    case 'T': targets = optarg; break;
     default: return lr_cli_standard_option(prog, c, argv, usage);
     }
   }
   if ((to.x || to.by || to.inverse || to.log_x) && !trend)
     return lr_cli_fail(prog, LR_EXIT_USAGE, "--x, --by, --inverse and --log-x belong to trend");
+  if (targets && !targets_cmd)
+    return lr_cli_fail(prog, LR_EXIT_USAGE, "--targets belongs to targets");
+  if (targets_cmd)
+    return report_targets(argc - optind, argv + optind, targets ? targets : TARGETS_DEFAULT, out);
   if (groups)
     return report_groups(argc - optind, argv + optind, out, data);
   if (rings)

@@ -2,9 +2,10 @@
 # The paper's reproduction, as `make reproduce` and `make reproduce-quick` run it:
 #   reports/reproduce.sh BINDIR SRCDIR OUTDIR [quick]
 # the paper's statistics, the sweeps of data/sweeps (WT, dry, ShIIA, ShIIB, their single-ring assays,
-# the viscosity, shape-index, activity, onset and neck trends), their tables and figures, the mutant example
-# through rheo-pipeline, and one document OUTDIR/report.tex (report.pdf with pdflatex). quick: 3
-# replicates (2 for the trends) of 24 h. Progress on stderr; the finished runs are reused.
+# the viscosity, shape-index, activity, onset and neck trends), their tables and figures, each set's
+# targets (data/params/targets.tsv), the mutant example through rheo-pipeline, and one document
+# OUTDIR/report.tex (report.pdf with pdflatex). quick: 3 replicates (2 for the trends) of 24 h.
+# Progress on stderr; the finished runs are reused.
 set -eu
 bin=$1 src=$(cd "$2" && pwd) out=$3 quick=${4:-}
 t0=$(date +%s)
@@ -29,6 +30,8 @@ step "reports"
 "$bin/rheo-report" sweep "$out/shiia" --out "$out/shiia-report" --data "$src/data/paper" --against "exp ShIIA" \
   --against "sim ShIIA"
 "$bin/rheo-report" groups WT="$out/wt" ShIIA="$out/shiia" ShIIB="$out/shiib" --out "$out/groups" --data "$src/data/paper"
+"$bin/rheo-report" targets wt="$out/wt" dry="$out/dry" shiia="$out/shiia" shiib="$out/shiib" \
+  --targets "$src/data/params/targets.tsv" --out "$out/targets"
 "$bin/rheo-report" rings WT="$out/rings-wt" ShIIA="$out/rings-shiia" ShIIB="$out/rings-shiib" --out "$out/rings"
 "$bin/rheo-report" trend "$out/trend-eta" --x eta --out "$out/trends"
 "$bin/rheo-report" trend "$out/trend-eta-paper" --x eta --out "$out/trends-paper"
@@ -50,7 +53,7 @@ else
   "$bin/rheo-pipeline" "$src/data/examples/mutant/ShX.ini" -o "$out/ShX"
 fi
 step "the document"
-parts="$out/paper-statistics.tex $out/wt-report/sweep-vs-paper.tex $out/wt-report/sweep-table.tex"
+parts="$out/paper-statistics.tex $out/targets/targets.tex $out/wt-report/sweep-vs-paper.tex $out/wt-report/sweep-table.tex"
 parts="$parts $out/dry-report/sweep-vs-paper.tex $out/shiia-report/sweep-vs-paper.tex $out/groups/groups.tex"
 trends="trend-eta trend-shape_index trend-mu_a_per_h-by-v_a_um_per_h trend-v_a_um_per_h-by-mu_a_per_h"
 trends="$trends trend-v_a_um_per_h-by-shape_index trend-neck_fillet_um"

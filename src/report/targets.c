@@ -21,7 +21,6 @@ enum { NTEST = 5, NRUNS = 6, STABLE = 2, ALL = 5 };
 
 /* One target as read and as tested. */
 typedef struct {
-  size_t line;
   const char *set, *target, *quantity, *ref_quantity;
   int set_k, ref_k, runs, ref_runs, ratio; /* ratio: a range test of mean over the reference's mean */
   test_kind test;
@@ -110,7 +109,7 @@ static int parse_row(const lr_table *t, const size_t *col, size_t r, const lr_gr
   for (int c = 0; c < NCOL; c++)
     cell[c] = lr_table_cell(t, r, col[c]);
   memset(o, 0, sizeof *o);
-  o->line = lr_table_line(t, r), o->set = cell[C_SET], o->target = cell[C_TARGET];
+  o->set = cell[C_SET], o->target = cell[C_TARGET];
   o->set_k = o->ref_k = -1;
   for (int k = 0; k < ng; k++) {
     if (!strcmp(g[k].name, cell[C_SET]))

@@ -12,7 +12,8 @@ printf '%s\n' "0 ok ODR 20 80 60" "1 ok ODR 22 90 70" "2 ok ODR 24 100 80" "3 ok
   "4 ok SDR 18 80 nan" "5 ok SDR 19 90 nan" "6 ok oscillating 3 nan nan" "7 failed - nan nan nan" |
   tr ' ' '\t' >> "$tmp/a/summary.tsv"
 printf 'id\tstatus\tmode\tv_mean\ttau_min\ttau_indirect_min\n' > "$tmp/b/summary.tsv"
-printf '%s\n' "0 ok ODR 25 1 1" "1 ok SDR 26 1 1" "2 ok ODR 27 1 1" "3 ok SDR 28 1 1" | tr ' ' '\t' >> "$tmp/b/summary.tsv"
+printf '%s\n' "0 ok ODR 25 1 1" "1 ok SDR 26 1 1" "2 ok ODR 27 1 1" "3 ok SDR 28 1 1" |
+  tr ' ' '\t' >> "$tmp/b/summary.tsv"
 {
   printf '# a comment line\nset\ttarget\tquantity\truns\ttest\tlo\thi\tref_set\tref_runs\tref_quantity\n'
   printf '%s\n' "a|balanced|count|ODR|balanced|-|-|-|stable|-" "a|mostly stable|count|stable|range|0.9|-|-|all|-" \
@@ -58,7 +59,8 @@ bad() { # bad NAME PATTERN LINE: the targets file with its last row replaced by 
 }
 bad "an unknown test names the file, line and column" "bad.tsv:12: column 'test'" "a|x|v_mean|ODR|more|-|-|-|SDR|-"
 bad "an unknown mode" "bad.tsv:12: column 'runs'" "a|x|v_mean|fast|range|0|1|-|-|-"
-bad "a reference set not given" "bad.tsv:12: column 'ref_set': not among the sweeps given" "a|x|v_mean|ODR|same|-|-|c|ODR|-"
+bad "a reference set not given" "bad.tsv:12: column 'ref_set': not among the sweeps given" \
+  "a|x|v_mean|ODR|same|-|-|c|ODR|-"
 bad "a bound that is not a number" "bad.tsv:12: column 'lo'" "a|x|v_mean|ODR|range|low|-|-|-|-"
 bad "a comparison with the runs themselves" "column 'ref_runs'" "a|x|v_mean|ODR|same|-|-|-|-|-"
 bad "balanced on a mean" "column 'test': balanced takes the quantity count" "a|x|v_mean|ODR|balanced|-|-|-|SDR|-"
@@ -69,7 +71,8 @@ fails "no sweep is a usage error" "targets needs 1 to" "$bin/rheo-report" target
 fails "--targets belongs to targets" "belongs to targets" "$bin/rheo-report" groups a="$tmp/a" b="$tmp/b" \
   --targets "$tmp/targets.tsv" --out "$tmp/g"
 "$bin/rheo-report" targets a="$tmp/a" --out "$tmp/def" --targets "$top_srcdir/data/params/targets.tsv" 2> "$tmp/err" &&
-  check "the shipped targets file parses (no set named a: every row left out)" grep -q ' 0 missed.* left out' "$tmp/err" ||
+  check "the shipped targets file parses (no set named a: every row left out)" \
+    grep -q ' 0 missed.* left out' "$tmp/err" ||
   not_ok "the shipped targets file parses"
 
 done_testing

@@ -204,7 +204,7 @@ static void write_tsv(FILE *fp, const target_row *rows, size_t n)
   }
 }
 
-/* What was tested against what, in words: "[60, 110]", "ref: SDR", "wt stable". */
+/* The target in words: "in [60, 110]", "$\\ge$ 0.7", "1/2", "$>$ wt stable: mean +- sd (n)". */
 static void tex_reference(FILE *fp, const target_row *o, const lr_group_source *g)
 {
   if (o->test == T_RANGE) {
@@ -230,10 +230,11 @@ static void tex_reference(FILE *fp, const target_row *o, const lr_group_source *
 static void write_tex(FILE *fp, const target_row *rows, size_t n, const lr_group_source *g)
 {
   lr_tex_begin(fp, 0);
-  fputs("\\begin{table}[h]\n\\centering\n\\small\n\\setlength{\\tabcolsep}{3pt}\n\\caption{The targets of each parameter set (data/params/targets.tsv) on "
-        "its sweep: the mean $\\pm$ sd ($n$) over the runs named, the share of runs (count), or the ratio of two "
-        "means; the target; the two-sided $p$ of the exact binomial test (balanced) or of Welch's t-test; met at "
-        "$p \\ge 0.05$ for balanced and =, at $p < 0.05$ in the direction named for $>$ and $<$.}\n"
+  fputs("\\begin{table}[h]\n\\centering\n\\small\n\\setlength{\\tabcolsep}{3pt}\n"
+        "\\caption{The targets of each parameter set (data/params/targets.tsv) on its sweep: the mean $\\pm$ sd "
+        "($n$) over the runs named, the share of runs (count), or the ratio of two means; the target; the "
+        "two-sided $p$ of the exact binomial test (balanced) or of Welch's t-test; met at $p \\ge 0.05$ for "
+        "balanced and =, at $p < 0.05$ in the direction named for $>$ and $<$.}\n"
         "\\begin{tabular}{llllrl}\n\\toprule\nset & target & ours & target & $p$ & verdict \\\\\n\\midrule\n",
         fp);
   for (size_t i = 0; i < n; i++) {

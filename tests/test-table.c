@@ -3,6 +3,7 @@
 #include "io/table.h"
 #include "tap.h"
 
+#include <math.h>
 #include <string.h>
 
 static lr_table *parse(const char *s, lr_error *err) { return lr_table_parse(s, strlen(s), "t.csv", err); }
@@ -25,6 +26,13 @@ int main(void)
   TAP_OK(lr_table_number(t, 0, 2, &v, &err) == 0 && v == 3);
   TAP_OK(lr_table_number(t, 1, 0, &v, &err) != 0);
   TAP_OK(strstr(err.msg, "t.csv:5") && strstr(err.msg, "column 'a'"));
+  lr_table_free(t);
+
+  /* optional numbers: a finite value, else NaN */
+  t = parse("v\n3.5\nnan\n\n2x\ninf\n", &err);
+  TAP_OK(t && lr_table_nrows(t) == 4 && lr_table_number_or_nan(t, 0, 0) == 3.5);
+  TAP_OK(isnan(lr_table_number_or_nan(t, 1, 0)) && isnan(lr_table_number_or_nan(t, 2, 0)));
+  TAP_OK(isnan(lr_table_number_or_nan(t, 3, 0)));
   lr_table_free(t);
 
   t = parse("v\tg\n1.5\tA\n2.5\tB\n3.5\tA\n", &err);

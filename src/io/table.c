@@ -275,6 +275,14 @@ int lr_table_number(const lr_table *t, size_t row, size_t col, double *out, lr_e
   return LR_OK;
 }
 
+double lr_table_number_or_nan(const lr_table *t, size_t row, size_t col)
+{
+  const char *s = lr_table_cell(t, row, col);
+  char *end;
+  double v = strtod(s, &end);
+  return end != s && !*end && isfinite(v) ? v : NAN;
+}
+
 int lr_table_keep(lr_table *t, const char *col_name, const char *value, lr_error *err)
 {
   size_t col, kept = 0;

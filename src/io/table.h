@@ -39,4 +39,7 @@ int lr_table_keep(lr_table *t, const char *col_name, const char *value, lr_error
 /* Reads a cell as a finite number; "FILE:LINE: column 'X': ..." in err otherwise. */
 int lr_table_number(const lr_table *t, size_t row, size_t col, double *out, lr_error *err);
 
+/* A cell as a finite number, or NaN when it is none (empty, "nan", text): for optional values. */
+double lr_table_number_or_nan(const lr_table *t, size_t row, size_t col);
+
 #endif

@@ -4,6 +4,7 @@
 #include "io/atomic.h"
 #include "io/table.h"
 #include "report/latex.h"
+#include "stats/describe.h"
 #include "stats/fraction.h"
 #include "stats/ttest.h"
 
@@ -65,10 +66,8 @@ static int collect(const lr_table *t, int runs, const char *quantity, double *x,
     (*nruns)++;
     if (!quantity)
       continue;
-    char *end;
-    const char *c = lr_table_cell(t, r, cq);
-    double v = strtod(c, &end);
-    if (end != c && !*end && isfinite(v))
+    double v = lr_table_number_or_nan(t, r, cq);
+    if (isfinite(v))
       x[(*nvalues)++] = v;
   }
   return LR_OK;
@@ -76,13 +75,7 @@ static int collect(const lr_table *t, int runs, const char *quantity, double *x,
 
 static void mean_sd(const double *x, size_t n, double *mean, double *sd)
 {
-  double s = 0, ss = 0;
-  for (size_t i = 0; i < n; i++)
-    s += x[i];
-  *mean = n ? s / n : NAN;
-  for (size_t i = 0; i < n; i++)
-    ss += (x[i] - *mean) * (x[i] - *mean);
-  *sd = n > 1 ? sqrt(ss / (n - 1)) : NAN;
+  *mean = n ? lr_describe_mean(x, n) : NAN, *sd = lr_describe_sd(x, n);
 }
 
 static int bound(const lr_table *t, size_t row, size_t col, double unbounded, double *out, lr_error *err)
@@ -151,6 +144,8 @@ static int parse_row(const lr_table *t, const size_t *col, size_t r, const lr_gr
   return 0;
 }
 
+static double tested_value(const target_row *o) { return o->ratio ? o->value / o->ref_value : o->value; }
+
 /* Tests o on the summaries. */
 static int evaluate(target_row *o, lr_table *const *sum, double *x, double *y, lr_error *err)
 {
@@ -173,7 +168,7 @@ static int evaluate(target_row *o, lr_table *const *sum, double *x, double *y, l
   mean_sd(x, nx, &o->value, &o->sd);
   mean_sd(y, ny, &o->ref_value, &o->ref_sd);
   if (o->test == T_RANGE) {
-    double v = o->ratio ? o->value / o->ref_value : o->value;
+    double v = tested_value(o);
     if (!o->ratio)
       o->ref_value = o->ref_sd = NAN;
     if (nx && (!o->ratio || ny) && isfinite(v))
@@ -190,8 +185,6 @@ static int evaluate(target_row *o, lr_table *const *sum, double *x, double *y, l
   o->verdict = met ? "met" : "missed";
   return LR_OK;
 }
-
-static double tested_value(const target_row *o) { return o->ratio ? o->value / o->ref_value : o->value; }
 
 static void write_tsv(FILE *fp, const target_row *rows, size_t n)
 {

@@ -25,14 +25,6 @@ typedef struct {
   int ok;
 } slope_row;
 
-static double cell_number(const lr_table *t, size_t row, size_t col)
-{
-  char *end;
-  const char *c = lr_table_cell(t, row, col);
-  double v = strtod(c, &end);
-  return end != c && !*end && isfinite(v) ? v : NAN;
-}
-
 static const char *verdict(const slope_row *s)
 {
   return !s->ok ? "-" : s->r.p < 0.05 ? (s->r.slope > 0 ? "rises" : "falls") : "no trend";
@@ -119,7 +111,7 @@ int lr_trend_slopes_write(const char *sweepdir, const lr_trend_options *o, const
         int moded = stable || !strcmp(mode, "unstable") || !strcmp(mode, "oscillating");
         if ((o->by && strcmp(lr_table_cell(t, r, cby), groups[k])) || !(q == SDR ? moded : stable))
           continue;
-        double xv = cell_number(t, r, cx), yv = q == SDR ? !strcmp(mode, "SDR") : cell_number(t, r, cq[q]);
+        double xv = lr_table_number_or_nan(t, r, cx), yv = q == SDR ? !strcmp(mode, "SDR") : lr_table_number_or_nan(t, r, cq[q]);
         xv = o->inverse ? 1 / xv : xv;
         xv = o->log_x ? log10(xv) : xv;
         if (isfinite(xv) && isfinite(yv))

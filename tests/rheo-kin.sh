@@ -4,9 +4,10 @@
 # bad input gets a one-line error.
 . "${top_srcdir:-.}/tests/lib.sh"
 
-# the single-ring assays run at the Results' activity, with cells of 100 um^2: a 10 um ring
-# then holds a train one cell wide
-results="--set cell_area_um2=100 --set v_a_um_per_h=32.9 --set mu_a_per_h=0.265"
+# the single-ring assays run at the Results' activity on the paper's 10 um ring, with cells of
+# 100 um^2 (and the stiffness of cells that size): the ring then holds a train one cell wide
+results="--set r_in_um=90 --set cell_area_um2=100 --set k_area_per_um2_h=3 --set k_perimeter_per_h=10
+  --set shape_index=3.9 --set v_a_um_per_h=32.9 --set mu_a_per_h=0.265"
 "$bin/rheo-sim" --quiet $results --set geometry=single --set eta=0 --set polarity_tangential=1 \
   --set t_end_h=20 --set t_out_h=0.2 -o "$tmp/ring.h5"
 "$bin/rheo-kin" "$tmp/ring.h5" -o "$tmp/s.tsv" --fields "$tmp/f.tsv" 2> "$tmp/err"

@@ -279,6 +279,7 @@ static void test_stiff_ring(void)
 {
   lr_params p;
   lr_params_default(&p);
+  former_wt(&p);
   p.semi_implicit = 1, p.dt_h = 0.003;
   lr_error err;
   lr_sim *s = lr_sim_alloc(&p, 1, &err);
@@ -311,6 +312,7 @@ static void test_v1(void)
   const double va = 32.9, mua = 0.265, r = va / mua; /* paper: WT single-ring fit */
   lr_params p;
   lr_params_default(&p);
+  former_wt(&p);
   p.geometry = LR_GEOM_SINGLE, p.r_in_um = r - 5, p.r_out_um = r + 5, p.eta = 0;
   p.v_a_um_per_h = va, p.mu_a_per_h = mua, p.cell_area_um2 = 100, p.polarity_tangential = 1;
   p.semi_implicit = 1, p.dt_h = 0.002;

@@ -11,6 +11,7 @@
 #include "mesh/topo.h"
 #include "model/params.h"
 #include "meshes.h"
+#include "simtest.h"
 #include "tap.h"
 
 #include <gsl/gsl_randist.h>
@@ -24,6 +25,7 @@ static lr_mesh *build(lr_geometry g, double r_in, double r_out)
 {
   lr_params p;
   lr_params_default(&p);
+  former_wt(&p);
   p.geometry = g, p.r_in_um = r_in, p.r_out_um = r_out, p.cell_area_um2 = 100;
   lr_pattern pat;
   lr_params_pattern(&p, &pat);

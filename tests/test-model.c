@@ -12,6 +12,7 @@ static void test_relaxation(void)
 {
   lr_params p;
   lr_params_default(&p);
+  former_wt(&p);
   /* explicit Euler is a gradient flow for small steps: dt well below the elastic time */
   p.geometry = LR_GEOM_DISK, p.r_out_um = 50, p.v_a_um_per_h = 0, p.dt_h = 0.0002, p.k_area = 1;
   p.cell_area_um2 = 100; /* the first defaults: T1s stay rare, so nearly every step is compared */
@@ -60,6 +61,7 @@ static void test_initial_trains(void)
   for (int k = 0; k < 3; k++) {
     lr_params p;
     lr_params_default(&p);
+    former_wt(&p);
     p.geometry = c[k].g, p.r_in_um = c[k].r_in, p.r_out_um = c[k].r_out, p.cell_area_um2 = c[k].area;
     p.packing = c[k].packing, p.ring_gap_um = c[k].gap, p.n_rings = c[k].rings, p.t_relax_h = 0.05;
     lr_error err;
@@ -91,6 +93,7 @@ static void test_long_cells_double(void)
 {
   lr_params p;
   lr_params_default(&p);
+  former_wt(&p);
   p.cell_area_um2 = 800, p.t_relax_h = 0.05;
   lr_error err;
   lr_sim *s = lr_sim_alloc(&p, 3, &err);
@@ -105,6 +108,7 @@ static double ring_speed(double r, double va, double mua, double *rms)
 {
   lr_params p;
   lr_params_default(&p);
+  former_wt(&p);
   p.geometry = LR_GEOM_SINGLE, p.r_in_um = r - 5, p.r_out_um = r + 5, p.eta = 0;
   p.v_a_um_per_h = va, p.mu_a_per_h = mua, p.cell_area_um2 = 100;
   p.polarity_tangential = 1;
@@ -150,6 +154,7 @@ static void test_modes(void)
   for (unsigned long seed = 1; seed <= SEEDS; seed++) {
     lr_params p;
     lr_params_default(&p);
+    former_wt(&p);
     lr_error err;
     lr_sim *s = lr_sim_alloc(&p, seed, &err);
     double w[2][MAXF], mean[2] = {0, 0};
@@ -264,6 +269,7 @@ static void test_recorded_motion(void)
   lr_sim_free(s);
   lr_params p;
   lr_params_default(&p);
+  former_wt(&p);
   p.max_move_um = 1e-4; /* every move capped: 0.2 um/h at most */
   s = lr_sim_alloc(&p, 2, &err);
   double over = 0, solver = 0; /* the recorded speed over its bound, the fastest solver cell */

@@ -52,8 +52,9 @@ int main(void)
   snprintf(longer, sizeof longer, "eta = 0.5\n# %0197d\neta = 0.3\n", 0); /* 199 characters */
   path = write_file(longer);
   lr_params_default(&q);
+  double default_eta = q.eta;
   tap_ok(lr_paramfile_read(path, &q, &err) != LR_OK && strstr(err.msg, ":2: line longer than 198 characters") &&
-             q.eta == 6,
+             q.eta == default_eta,
          "a line of 199 characters: FILE:2: line longer than 198 characters, no key read");
   snprintf(longer, sizeof longer, "eta = 0.5\n# %0196d\neta = 0.3\n", 0); /* 198 characters */
   path = write_file(longer);

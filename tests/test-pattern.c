@@ -11,6 +11,7 @@ static lr_pattern default_pattern(lr_geometry g)
 {
   lr_params p;
   lr_params_default(&p);
+  former_wt(&p);
   p.geometry = g;
   lr_pattern pat;
   lr_params_pattern(&p, &pat);

@@ -51,6 +51,7 @@ static void test_collapsed_notch(void)
 {
   lr_params p;
   lr_params_default(&p);
+  former_wt(&p);
   p.v_a_um_per_h = 41.3, p.mu_a_per_h = 0.549, p.eta = 0.5, p.shape_index = 3.75;
   lr_error err;
   lr_sim *s = lr_sim_alloc(&p, 515755, &err);
@@ -71,6 +72,7 @@ static void test_notch_closes(void)
 {
   lr_params p;
   lr_params_default(&p);
+  former_wt(&p);
   p.geometry = LR_GEOM_CONCENTRIC, p.shape_index = 4.0, p.v_a_um_per_h = 56;
   lr_error err;
   lr_sim *s = lr_sim_alloc(&p, 1, &err);
@@ -90,6 +92,7 @@ static void test_long_run(int rough)
 {
   lr_params p;
   lr_params_default(&p);
+  former_wt(&p);
   p.eta = 0;
   p.cell_area_um2 = 100, p.v_a_um_per_h = 32.9, p.mu_a_per_h = 0.265; /* the first defaults */
   /* on the overlapping rings, filled neck and outline of the set seed 12 was chosen in */
@@ -159,6 +162,7 @@ static void test_two_tissues(void)
 {
   lr_params p;
   lr_params_default(&p);
+  former_wt(&p);
   p.double_tissues = 2;
   p.t_relax_h = 0; /* the seeding's sides, before the two press on each other */
   lr_error err;

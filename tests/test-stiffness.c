@@ -26,6 +26,7 @@ static void test_stiffest_rate(void)
   const double r = 6, k_a = 3, k_p = 20;
   lr_params p;
   lr_params_default(&p);
+  former_wt(&p);
   p.geometry = LR_GEOM_DISK, p.r_out_um = 50;
   lr_sim s = {.p = p};
   lr_params_pattern(&p, &s.pattern);
@@ -67,6 +68,7 @@ static void test_stiffest_rate_dense(void)
   lr_mesh *m = two_patches();
   lr_params p;
   lr_params_default(&p);
+  former_wt(&p);
   p.geometry = LR_GEOM_DISK, p.r_out_um = 200, p.semi_implicit = 0;
   lr_sim s = {.p = p};
   lr_params_pattern(&p, &s.pattern);

@@ -9,31 +9,33 @@
 #define R(field) LR_KEY_REAL, offsetof(lr_params, field)
 #define I(field) LR_KEY_INT, offsetof(lr_params, field)
 
-/* Defaults and why (see data/params/default.ini and wt.ini): the WT set. The paper's 10 um band
-   (R_in 90, R_out 100, Results) with cells of 50 um^2 gives trains 1-2 cells across; WT activity
-   from the Fig. 4 single-ring fit (v_a 39.2 um/h, mu_a 0.5 1/h); tangent rings, a neck rounded by
-   5 um, eta = 6 xi and K_P = 10 xi/h from double-ring ensembles (wt.ini says how); the step
-   0.005 h, linearly implicit in the stiff elastic terms (semi_implicit). */
+/* Defaults and why (see data/params/default.ini and wt.ini): the WT set. Bands 30 um wide
+   (R_in 70, R_out 100) holding cells of 300 um^2, 1-2 across, as large as the paper's M0 =
+   (32.5 um)^2 implies: the dry tau is the cells' length over the rings' speed, so only such cells
+   reach the paper's; WT activity from the Fig. 4 single-ring fit (v_a 39.2 um/h, mu_a 0.5 1/h);
+   tangent rings with a neck rounded by 10 um, p0 4.28, K_P = 20 xi/h and eta = 0.47 xi from a
+   calibration (wt.ini says how); the step 0.005 h, linearly implicit in the stiff elastic terms
+   (semi_implicit). */
 const lr_param_key lr_param_keys[] = {
     {"geometry", LR_KEY_GEOMETRY, offsetof(lr_params, geometry), LR_GEOM_DOUBLE, 0, 3, 0,
      "single | concentric | double | disk"},
-    {"r_in_um", R(r_in_um), 90, 0, 1e5, 0, "inner radius of the (innermost) ring"},
+    {"r_in_um", R(r_in_um), 70, 0, 1e5, 0, "inner radius of the (innermost) ring"},
     {"r_out_um", R(r_out_um), 100, 0, 1e5, 1, "outer radius of the (innermost) ring; disk radius"},
     {"center_distance_um", R(center_distance_um), 200, 0, 1e6, 1,
      "double ring: distance between the centres (experiments 203; at 200 the bands touch, below it they overlap)"},
-    {"neck_fillet_um", R(neck_fillet_um), 5, 0, 1e4, 0,
+    {"neck_fillet_um", R(neck_fillet_um), 10, 0, 1e4, 0,
      "double ring: smooth-min radius rounding the notches where the rings' outer edges cross"},
     {"double_tissues", I(double_tissues), 1, 1, 2, 0,
      "double ring: 1, one tissue over both rings (the neck shared); 2, one per ring, touching at the contact without adhering, on bands that do not overlap (experimental; reports/README.md)"},
     {"n_rings", I(n_rings), 2, 1, LR_MAXRINGS, 0, "concentric: number of non-interacting rings"},
     {"ring_gap_um", R(ring_gap_um), 40, 0, 1e5, 1, "concentric: gap between successive rings"},
-    {"cell_area_um2", R(cell_area_um2), 50, 0, 1e6, 1, "mean preferred cell area A0"},
+    {"cell_area_um2", R(cell_area_um2), 300, 0, 1e6, 1, "mean preferred cell area A0"},
     {"area_noise_rel", R(area_noise), 0.05, 0, 0.5, 0, "relative sd of A0 between cells (paper: 5%)"},
     {"packing", R(packing), 1.1, 0.5, 2, 0,
      "sum of preferred areas over the pattern area: > 1 presses the tissue against the edges, so no gap opens"},
-    {"shape_index", R(shape_index), 3.9, 0, 20, 1, "preferred shape index p0 = P0 / sqrt(A0)"},
-    {"k_area_per_um2_h", R(k_area), 3, 0, 1e6, 0, "area stiffness K_A, in xi/(um^2 h)"},
-    {"k_perimeter_per_h", R(k_perimeter), 10, 0, 1e6, 0, "perimeter stiffness K_P, in xi/h"},
+    {"shape_index", R(shape_index), 4.28, 0, 20, 1, "preferred shape index p0 = P0 / sqrt(A0)"},
+    {"k_area_per_um2_h", R(k_area), 0.5, 0, 1e6, 0, "area stiffness K_A, in xi/(um^2 h)"},
+    {"k_perimeter_per_h", R(k_perimeter), 20, 0, 1e6, 0, "perimeter stiffness K_P, in xi/h"},
     {"edge_tension_um_per_h", R(edge_tension), 0, 0, 1e6, 0, "line tension on tissue-edge edges, xi um/h"},
     {"k_confine_per_h", R(k_confine), 100, 0, 1e7, 0, "confinement stiffness outside the pattern, xi/h"},
     {"k_spread_per_h", R(k_spread), 100, 0, 1e7, 0,
@@ -51,7 +53,7 @@ const lr_param_key lr_param_keys[] = {
     {"polarity_tangential", I(polarity_tangential), 0, 0, 1, 0,
      "1: polarities start along each ring's counter-clockwise tangent (0: random, the paper's)"},
     {"xi", R(xi), 1, 0, 1e6, 1, "substrate friction per cell (unit of force per speed)"},
-    {"eta", R(eta), 6, 0, 1e6, 0, "junctional viscosity (wet model, Fu et al. 2024); 0 = dry"},
+    {"eta", R(eta), 0.47, 0, 1e6, 0, "junctional viscosity (wet model, Fu et al. 2024); 0 = dry"},
     {"eta_cell", R(eta_cell), 0, 0, 1e8, 0,
      "cell viscosity (xi): each cell dissipates eta_cell A |sym grad v|^2, its mean velocity gradient's shear and dilation (after Lin, Tlili & Rupprecht 2026; 0: off, the paper's model)"},
     {"cg_tol", R(cg_tol), 1e-4, 0, 1e-2, 1, "the velocity solve (wet or implicit) stops at a residual of cg_tol |F|"},

@@ -8,6 +8,7 @@
 #include "runio/runfile.h"
 #include "model/runloop.h"
 #include "model/stiffness.h"
+#include "simtest.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -26,6 +27,7 @@ static void rate(const char *name, lr_geometry g, double r_out, double eta, doub
 {
   lr_params p;
   lr_params_default(&p);
+  former_wt(&p); /* cells of 50 um^2: the disks' cell counts */
   p.geometry = g, p.eta = eta, p.t_relax_h = 0.2;
   if (p0 > 0)
     p.shape_index = p0;

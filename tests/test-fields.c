@@ -7,7 +7,8 @@
    flow is all rearrangement, at -1/2 (M^-1 dM/dt); the velocity fit's intercept is the flow's
    velocity at the point in each. Two halves of the lattice that part rigidly have no strain rate
    by the cells' own gradients, where the plane through the cells' velocities sees a stretch;
-   given the stretch's exact gradients, the cells' give its closed form. */
+   given the stretch's exact gradients, the cells' give its closed form. The share of the flow's
+   strain rate that rearrangements carry is 0 for the stretch and undefined at rest. */
 #include "kin/fields.h"
 #include "kin/kinematics.h"
 #include "tap.h"
@@ -133,6 +134,7 @@ int main(void)
     tap_close(rest.indirect_dev[k], 0, 1e-12, at_rest[k][1]);
   }
   tap_ok(fabs(rest.eps_dev[0]) > 1e-2, "the lattice is strained (|eps_dev xx| > 0.01)");
+  tap_ok(isnan(rest.rearrangement_share), "at rest: no strain rate, so the rearrangements' share is NaN");
   tap_close(rest.velocity[0], 0, 1e-12, "at rest: vx = 0");
   tap_close(rest.velocity[1], 0, 1e-12, "at rest: vy = 0");
   /* d eps_dev,xx / dx at the point, by central differences of the field at rest */
@@ -167,6 +169,7 @@ int main(void)
     vwant += r * (N * A / 2) / (1 + r * f / (NF - 1.0)) / NF;
   tap_close(stretch.velocity[0], vwant, 1e-9, "uniform stretch: vx = mean r x / (1 + r t)");
   tap_close(stretch.velocity[1], 0, 1e-9, "uniform stretch: vy = 0");
+  tap_close(stretch.rearrangement_share, 0, 1e-12, "uniform stretch, no link changes: rearrangements' share 0");
   lr_kin_fields_free(&stretch);
   /* a stretch to twice the length in the hour, without rearrangement: the texture's strain
      eps_xx = ((1 + r t)^2 / 2 - 1) / 2 changes at r (1 + r t) / 2, not at the flow's sym G =
@@ -209,5 +212,10 @@ int main(void)
   tap_close(stretch.indirect_dev[0], 0, 1e-9, "uniform stretch by the cells' gradients: indirect xx = 0");
   lr_kin_fields_free(&stretch);
   free(grad), free(xy), free(v), free(ptr), free(nb);
+
+  /* sqrt((3^2 + 4^2) / (6^2 + 8^2)) = 1/2, the entry without a rate left out */
+  double rate[4] = {3, NAN, 0, 4}, total[4] = {6, 1, 0, 8};
+  tap_close(lr_kin_rate_share(rate, total, 4), 0.5, 1e-15, "rate share of (3, -, 0, 4) in (6, 1, 0, 8): 1/2");
+  tap_ok(isnan(lr_kin_rate_share(rate, (double[4]){0, 0, 0, 0}, 4)), "rate share of a zero strain rate: NaN");
   return tap_done();
 }

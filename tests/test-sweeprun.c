@@ -1,7 +1,7 @@
 /* A finished run of a sweep on disk: taken as finished when its analysis is the sweep's, an
    error that names the file when its analysis lacks an option the sweep's has (an older
-   analysis, whose ring velocities counted each cell for the ring it started in), and taken
-   again with --reanalyse. */
+   analysis, whose ring velocities counted each cell for the ring it started in) or a summary
+   column (rearrangement_share), and taken again with --reanalyse. */
 #include "sweep/sweeprun.h"
 #include "tap.h"
 #include "textfile.h"
@@ -46,6 +46,22 @@ int main(void)
   tap_ok(gone && state == -1 && strstr(err.msg, path) &&
              strstr(err.msg, "no ring_velocity_by_band in the file (an older analysis), 1 in the sweep"),
          "an analysis without ring_velocity_by_band: an error that names the file and the option");
+  sw.reanalyse = 1;
+  tap_ok(gone && lr_sweep_run_state(&sw, dir, 0, &res, &err) == LR_SWEEP_TODO, "... and --reanalyse takes it again");
+
+  sw.reanalyse = 0;
+  unlink(path);
+  st = st || lr_sweep_run_one(&sw, dir, 0, "test", &res, &err);
+  f = st ? -1 : H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT);
+  gone = f >= 0 && H5Adelete_by_name(f, "/analysis", "rearrangement_share", H5P_DEFAULT) >= 0;
+  if (f >= 0)
+    H5Fclose(f);
+  err.msg[0] = 0;
+  state = gone ? lr_sweep_run_state(&sw, dir, 0, &res, &err) : 0;
+  printf("# %s\n", err.msg);
+  tap_ok(gone && state == -1 && strstr(err.msg, path) &&
+             strstr(err.msg, "no rearrangement_share in the file (an older analysis)"),
+         "an analysis without the summary's rearrangement_share: an error that names the file and the column");
   sw.reanalyse = 1;
   tap_ok(gone && lr_sweep_run_state(&sw, dir, 0, &res, &err) == LR_SWEEP_TODO, "... and --reanalyse takes it again");
 

@@ -60,15 +60,17 @@ static void usage(FILE *fp)
     "angular velocity; two stable rings are ODR (opposite signs) or SDR (same); otherwise\n"
     "oscillating when a ring reverses >= 3 times, else unstable.\n"
     "Summary columns: mode omega1 omega2 v1 v2 v_mean tau_min tau_r2 n_points elongation n_t1\n"
-    "from_h to_h tau_indirect_min (omega in rad/h, v in um/h; NaN with the reason on stderr when\n"
+    "from_h to_h tau_indirect_min rearrangement_share (omega in rad/h, v in um/h; NaN with the reason on stderr when\n"
     "undefined). FIELDS also gives epsdot_total_dev (the flow's strain rate: symmetric part of the\n"
     "kernel average of the cells' own velocity gradients, from their vertices' velocities; for\n"
     "files without them and for tracked cells, of the kernel-weighted least-squares plane through\n"
     "the cells' velocities) and epsdot_r_indirect_dev = total - D eps/Dt\n"
     "(the indirect estimate of Tlili et al. 2020; D eps/Dt, the rate along the cells' paths, is the\n"
     "strain's slope in time at the point plus its advection v . grad eps), so one estimator can\n"
-    "check the other (tau_indirect_min from it); every\n"
-    "rate column (epsdot_*) is in 1/h, the strain eps_cell_dev has no unit, tau = strain / rate.\n"
+    "check the other (tau_indirect_min from it), and rearrangement_share, the rms of epsdot_r_dev\n"
+    "over that of epsdot_total_dev at the sample points, is the share of the flow's strain rate\n"
+    "that rearrangements carry (NaN without velocities); every rate column (epsdot_*) is in\n"
+    "1/h, the strain eps_cell_dev has no unit, tau = strain / rate.\n"
     "Exit status: 0 success, 1 bad input data, 2 usage error, 3 file error.\n");
 }
 

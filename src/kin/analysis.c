@@ -317,6 +317,7 @@ int lr_analysis_run(const lr_run *r, const lr_analysis_options *o, lr_analysis *
   out->tau_min = kf.tau_min, out->tau_r2 = kf.tau_r2, out->n_points = kf.n_points;
   out->elongation = kf.elongation;
   out->total_dev = kf.total_dev, out->indirect_dev = kf.indirect_dev, out->tau_indirect_min = kf.tau_indirect_min;
+  out->rearrangement_share = kf.rearrangement_share;
   out->velocity = kf.velocity;
   snprintf(out->note, sizeof out->note, "%s", kf.note[0] || r->vertex_velocity ? kf.note
            : "no /frames/vertex_velocity (a file written before rheo-sim recorded it): the flow's "
@@ -326,7 +327,7 @@ int lr_analysis_run(const lr_run *r, const lr_analysis_options *o, lr_analysis *
 
 const char *const lr_analysis_summary_names[LR_ANALYSIS_NSUMMARY] = {
     "mode", "omega1", "omega2", "v1", "v2", "v_mean", "tau_min", "tau_r2", "n_points", "elongation",
-    "n_t1", "from_h", "to_h", "tau_indirect_min"};
+    "n_t1", "from_h", "to_h", "tau_indirect_min", "rearrangement_share"};
 
 int lr_analysis_summary_column(const char *name)
 {
@@ -340,7 +341,8 @@ void lr_analysis_summary(const lr_analysis *a, double *v)
 {
   double row[LR_ANALYSIS_NSUMMARY] = {a->has_mode ? (double)a->mode : NAN, a->omega[0], a->omega[1], a->v[0],
                                       a->v[1], a->v_mean, a->tau_min, a->tau_r2, (double)a->n_points,
-                                      a->elongation, (double)a->n_t1, a->from_h, a->to_h, a->tau_indirect_min};
+                                      a->elongation, (double)a->n_t1, a->from_h, a->to_h, a->tau_indirect_min,
+                                      a->rearrangement_share};
   memcpy(v, row, sizeof row);
 }
 

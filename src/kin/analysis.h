@@ -47,6 +47,7 @@ typedef struct {
   double *total_dev, *indirect_dev; /* 3 nsample: flow strain rate, indirect epsdot_r (1/h) */
   double *velocity;                 /* 2 nsample: the flow's velocity at the point (um/h) */
   double tau_indirect_min;
+  double rearrangement_share; /* the share of the flow's strain rate that rearrangements carry */
   char note[256];  /* why a quantity is NaN, or that the flow's gradient is the plane's; "" */
 } lr_analysis;
 
@@ -66,8 +67,9 @@ int lr_analysis_check_window(const double *time, int nf, const lr_analysis_optio
 void lr_analysis_free(lr_analysis *a);
 
 /* The summary columns, as rheo-kin prints them and /analysis stores them: mode omega1 omega2
-   v1 v2 v_mean tau_min tau_r2 n_points elongation n_t1 from_h to_h tau_indirect_min. */
-#define LR_ANALYSIS_NSUMMARY 14
+   v1 v2 v_mean tau_min tau_r2 n_points elongation n_t1 from_h to_h tau_indirect_min
+   rearrangement_share. */
+#define LR_ANALYSIS_NSUMMARY 15
 extern const char *const lr_analysis_summary_names[LR_ANALYSIS_NSUMMARY];
 
 /* The index of the summary column called name; -1 when there is none. */

@@ -213,6 +213,15 @@ static double tau_of(const lr_kin_fields *out, const double *rates, int np, int 
   return *n >= 2 ? 60 * lr_kin_slope(x, y, (size_t)*n, intercept, r2, &b) : NAN;
 }
 
+double lr_kin_rate_share(const double *rate, const double *total, int n)
+{
+  double rr = 0, tt = 0;
+  for (int k = 0; k < n; k++)
+    if (isfinite(rate[k]) && isfinite(total[k]))
+      rr += rate[k] * rate[k], tt += total[k] * total[k];
+  return tt > 0 ? sqrt(rr / tt) : NAN;
+}
+
 int lr_kin_fields_compute(const lr_kin_frame *frames, int nf, double duration, const lr_kin_link *links,
                           long nl, const double *pts, int np, const lr_kin_field_options *o,
                           lr_kin_fields *out, lr_error *err)
@@ -256,6 +265,7 @@ int lr_kin_fields_compute(const lr_kin_frame *frames, int nf, double duration, c
                                                   : "fewer than 2 sample components: tau is undefined");
   }
   out->tau_indirect_min = tau_of(out, out->indirect_dev, np, o->intercept, &r2i, &ni, x, y);
+  out->rearrangement_share = lr_kin_rate_share(out->rate_dev, out->total_dev, 3 * np);
   if (nel == 0 && !out->note[0])
     snprintf(out->note, sizeof out->note, "no cell outlines: the elongation is undefined");
   free(ps), free(x), free(y);

@@ -41,6 +41,8 @@ typedef struct {
   double *velocity; /* 2 nsample: the kernel-weighted least-squares velocity at the point (um/h),
                        averaged over the frames; NaN without velocities */
   double tau_indirect_min;
+  double rearrangement_share; /* rms rate_dev over rms total_dev: the share of the flow's strain rate
+                                 that rearrangements carry (NaN without velocities) */
   double tau_min, tau_r2, elongation;
   int n_points;
   long n_links; /* link changes used */
@@ -61,5 +63,9 @@ int lr_kin_fields_compute(const lr_kin_frame *frames, int nf, double duration, c
                           long nl, const double *pts, int np, const lr_kin_field_options *o,
                           lr_kin_fields *out, lr_error *err);
 void lr_kin_fields_free(lr_kin_fields *f);
+
+/* sqrt(sum rate^2 / sum total^2) over the n entries where both are finite; NaN when no total
+   is finite and non-zero. */
+double lr_kin_rate_share(const double *rate, const double *total, int n);
 
 #endif

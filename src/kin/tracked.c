@@ -62,6 +62,7 @@ int lr_analysis_tracked(const char *cells, const char *links, double dt_min, dou
   a->nsample = np, a->sample = pts, a->eps_dev = kf.eps_dev, a->rate_dev = kf.rate_dev;
   a->tau_min = kf.tau_min, a->tau_r2 = kf.tau_r2, a->n_points = kf.n_points, a->elongation = kf.elongation;
   a->total_dev = kf.total_dev, a->indirect_dev = kf.indirect_dev, a->tau_indirect_min = kf.tau_indirect_min;
+  a->rearrangement_share = kf.rearrangement_share;
   a->velocity = kf.velocity;
   a->n_t1 = nl;
   a->no_rings = 1;

@@ -26,8 +26,9 @@ static const struct {
 } quantities[] = {{"v_mean", "velocity", "um/h"},
                   {"tau_min", "tau", "min"},
                   {"tau_r2", "$R^2$ of the Maxwell fit", "-"},
-                  {"elongation", "elongation", "-"}};
-enum { NQ = 4 };
+                  {"elongation", "elongation", "-"},
+                  {"rearrangement_share", "rearrangements' share of the strain rate", "-"}};
+enum { NQ = 5 };
 
 /* The summary table's columns that the report reads. */
 typedef struct {

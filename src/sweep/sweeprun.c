@@ -313,12 +313,19 @@ static int read_run(const char *path, const lr_params *p, unsigned long seed, co
   if (lr_h5_attr(f, "/", "complete", H5T_NATIVE_INT, &complete) || complete != 1 ||
       lr_h5_attr_string(f, "/", "geometry", geometry, sizeof geometry))
     state = LR_SWEEP_TODO;
+  const char *lacks = NULL; /* a summary column an older analysis did not store */
   for (int k = 0; state == LR_SWEEP_DONE && k < LR_ANALYSIS_NSUMMARY; k++)
-    if (lr_h5_attr(f, "/analysis", lr_analysis_summary_names[k], H5T_NATIVE_DOUBLE, &res->summary[k]))
-      state = LR_SWEEP_TODO;
+    if (lr_h5_attr(f, "/analysis", lr_analysis_summary_names[k], H5T_NATIVE_DOUBLE, &res->summary[k])) {
+      if (k == 0)
+        state = LR_SWEEP_TODO;
+      else if (!lacks)
+        lacks = lr_analysis_summary_names[k];
+    }
   if (state == LR_SWEEP_DONE && differs(f, p, seed, why, sizeof why))
     state = -1, lr_error_set(err, LR_EINVAL, "%s: %s (remove it to run it again)", path, why);
-  else if (state == LR_SWEEP_DONE && other_kinematics(f, kin, p->t_end_h, res->summary, why, sizeof why)) {
+  else if (state == LR_SWEEP_DONE && (lacks || other_kinematics(f, kin, p->t_end_h, res->summary, why, sizeof why))) {
+    if (lacks)
+      snprintf(why, sizeof why, "no %s in the file (an older analysis)", lacks);
     if (reanalyse)
       state = LR_SWEEP_TODO, again = 1; /* lr_sweep_run_one analyses it again */
     else {

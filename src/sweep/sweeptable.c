@@ -40,9 +40,9 @@ int lr_sweep_write_summary(const lr_sweep *sw, const lr_sweep_result *res, const
 
 static const char *const modes[] = {"ODR", "SDR", "oscillating", "unstable"};
 enum { NMODES = 4 };
-static const char *const quantities[] = {"v_mean", "tau_min", "tau_r2", "elongation", "n_t1"};
-static const int quantity_column[] = {5, 6, 7, 9, 10}; /* in lr_analysis_summary_names */
-enum { NQ = 5 };
+static const char *const quantities[] = {"v_mean", "tau_min", "tau_r2", "elongation", "n_t1", "rearrangement_share"};
+static const int quantity_column[] = {5, 6, 7, 9, 10, 14}; /* in lr_analysis_summary_names */
+enum { NQ = 6 };
 
 /* mean, sd and n of the finite values of column q over the point's runs of mode (NULL: all). */
 static void describe(const lr_sweep_result *res, int n, int q, const char *mode, double *x, FILE *fp)

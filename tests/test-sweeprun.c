@@ -15,6 +15,24 @@
 
 static char dir[] = "/tmp/test-sweeprun-XXXXXX";
 
+/* Removes attribute attr of the analysis of run file path (NULL: the run failed), then expects
+   an error naming the file and why, and --reanalyse to take the run again. */
+static void lacking(lr_sweep *sw, const char *path, const char *attr, const char *why, const char *what)
+{
+  lr_sweep_result res;
+  lr_error err = {""};
+  hid_t f = path ? H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT) : -1;
+  int gone = f >= 0 && H5Adelete_by_name(f, "/analysis", attr, H5P_DEFAULT) >= 0;
+  if (f >= 0)
+    H5Fclose(f);
+  int state = gone ? lr_sweep_run_state(sw, dir, 0, &res, &err) : 0;
+  printf("# %s\n", err.msg);
+  tap_ok(gone && state == -1 && strstr(err.msg, path) && strstr(err.msg, why), what);
+  sw->reanalyse = 1;
+  tap_ok(gone && lr_sweep_run_state(sw, dir, 0, &res, &err) == LR_SWEEP_TODO, "... and --reanalyse takes it again");
+  sw->reanalyse = 0;
+}
+
 int main(void)
 {
   if (!mkdtemp(dir)) {
@@ -36,34 +54,13 @@ int main(void)
   lr_sweep_run_path(&sw, dir, 0, ".h5", path, sizeof path);
   tap_ok(!st && lr_sweep_run_state(&sw, dir, 0, &res, &err) == LR_SWEEP_DONE, "... is taken as finished");
 
-  hid_t f = st ? -1 : H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT);
-  int gone = f >= 0 && H5Adelete_by_name(f, "/analysis", "ring_velocity_by_band", H5P_DEFAULT) >= 0;
-  if (f >= 0)
-    H5Fclose(f);
-  err.msg[0] = 0;
-  int state = gone ? lr_sweep_run_state(&sw, dir, 0, &res, &err) : 0;
-  printf("# %s\n", err.msg);
-  tap_ok(gone && state == -1 && strstr(err.msg, path) &&
-             strstr(err.msg, "no ring_velocity_by_band in the file (an older analysis), 1 in the sweep"),
-         "an analysis without ring_velocity_by_band: an error that names the file and the option");
-  sw.reanalyse = 1;
-  tap_ok(gone && lr_sweep_run_state(&sw, dir, 0, &res, &err) == LR_SWEEP_TODO, "... and --reanalyse takes it again");
-
-  sw.reanalyse = 0;
+  lacking(&sw, st ? NULL : path, "ring_velocity_by_band",
+          "no ring_velocity_by_band in the file (an older analysis), 1 in the sweep",
+          "an analysis without ring_velocity_by_band: an error that names the file and the option");
   unlink(path);
   st = st || lr_sweep_run_one(&sw, dir, 0, "test", &res, &err);
-  f = st ? -1 : H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT);
-  gone = f >= 0 && H5Adelete_by_name(f, "/analysis", "rearrangement_share", H5P_DEFAULT) >= 0;
-  if (f >= 0)
-    H5Fclose(f);
-  err.msg[0] = 0;
-  state = gone ? lr_sweep_run_state(&sw, dir, 0, &res, &err) : 0;
-  printf("# %s\n", err.msg);
-  tap_ok(gone && state == -1 && strstr(err.msg, path) &&
-             strstr(err.msg, "no rearrangement_share in the file (an older analysis)"),
-         "an analysis without the summary's rearrangement_share: an error that names the file and the column");
-  sw.reanalyse = 1;
-  tap_ok(gone && lr_sweep_run_state(&sw, dir, 0, &res, &err) == LR_SWEEP_TODO, "... and --reanalyse takes it again");
+  lacking(&sw, st ? NULL : path, "rearrangement_share", "no rearrangement_share in the file (an older analysis)",
+          "an analysis without the summary's rearrangement_share: an error that names the file and the column");
 
   unlink(path);
   rmdir(runs);

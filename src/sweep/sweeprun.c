@@ -323,7 +323,8 @@ static int read_run(const char *path, const lr_params *p, unsigned long seed, co
     }
   if (state == LR_SWEEP_DONE && differs(f, p, seed, why, sizeof why))
     state = -1, lr_error_set(err, LR_EINVAL, "%s: %s (remove it to run it again)", path, why);
-  else if (state == LR_SWEEP_DONE && (lacks || other_kinematics(f, kin, p->t_end_h, res->summary, why, sizeof why))) {
+  else if (state == LR_SWEEP_DONE &&
+           (lacks || other_kinematics(f, kin, p->t_end_h, res->summary, why, sizeof why))) {
     if (lacks)
       snprintf(why, sizeof why, "no %s in the file (an older analysis)", lacks);
     if (reanalyse)

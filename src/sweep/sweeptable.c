@@ -40,7 +40,8 @@ int lr_sweep_write_summary(const lr_sweep *sw, const lr_sweep_result *res, const
 
 static const char *const modes[] = {"ODR", "SDR", "oscillating", "unstable"};
 enum { NMODES = 4 };
-static const char *const quantities[] = {"v_mean", "tau_min", "tau_r2", "elongation", "n_t1", "rearrangement_share"};
+static const char *const quantities[] = {"v_mean",     "tau_min", "tau_r2",
+                                         "elongation", "n_t1",    "rearrangement_share"};
 static const int quantity_column[] = {5, 6, 7, 9, 10, 14}; /* in lr_analysis_summary_names */
 enum { NQ = 6 };
 

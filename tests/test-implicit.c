@@ -258,7 +258,7 @@ static void test_confinement(void)
     if (lr_mesh_vertex_free(m, i))
       continue;
     const double *fi = f + 2 * i;
-    double g[2], kk = lr_mesh_vertex_on_edge(m, i) ? disk_term(disk, m->x + 2 * i, &mech, dt, g) : 0;
+    double g[2] = {0, 0}, kk = lr_mesh_vertex_on_edge(m, i) ? disk_term(disk, m->x + 2 * i, &mech, dt, g) : 0;
     double a = s->p.xi * s->w[i];
     double c = kk * (g[0] * fi[0] + g[1] * fi[1]) / (a + kk), ref[2] = {(fi[0] - c * g[0]) / a, (fi[1] - c * g[1]) / a};
     dv += pow(v[2 * i] - ref[0], 2) + pow(v[2 * i + 1] - ref[1], 2), vn += ref[0] * ref[0] + ref[1] * ref[1];

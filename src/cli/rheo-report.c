@@ -237,7 +237,8 @@ static int report_document(int n, char **parts, const char *out, const char *tit
     return lr_cli_fail(prog, LR_EXIT_USAGE, "document: --out names the .tex file to write (got '%s')", out);
   const char *slash = strrchr(out, '/');
   snprintf(dir, sizeof dir, "%.*s", slash ? (int)(slash - out) : 1, slash ? out : ".");
-  snprintf(name, sizeof name, "%.*s", (int)(len - 4 - (slash ? (size_t)(slash + 1 - out) : 0)), slash ? slash + 1 : out);
+  size_t skip = slash ? (size_t)(slash + 1 - out) : 0;
+  snprintf(name, sizeof name, "%.*s", (int)(len - 4 - skip), out + skip);
   if (lr_mkdir_p(dir, &err))
     return lr_cli_fail(prog, LR_EXIT_IO, "%s", err.msg);
   int st = lr_document_write(out, title, (const char *const *)parts, n, &err);

@@ -183,7 +183,7 @@ dist_calibration_DATA = data/calibration/wt.ini
 sweepsdir = $(pkgdatadir)/sweeps
 dist_sweeps_DATA = data/sweeps/smoke.ini data/sweeps/wt.ini data/sweeps/dry.ini data/sweeps/shiia.ini \
 	data/sweeps/shiib.ini data/sweeps/rings-wt.ini data/sweeps/rings-shiia.ini data/sweeps/rings-shiib.ini \
-	data/sweeps/trend-eta.ini data/sweeps/trend-eta-paper.ini data/sweeps/trend-p0-dry.ini \
+	data/sweeps/trend-eta.ini data/sweeps/trend-eta-paper.ini data/sweeps/trend-p0-dry.ini data/sweeps/trend-p0.ini \
 	data/sweeps/trend-activity.ini data/sweeps/trend-activity-paper.ini data/sweeps/trend-onset.ini \
 	data/sweeps/trend-neck.ini \
 	data/sweeps/slurm-array.sh

@@ -2,7 +2,7 @@
 # The paper's reproduction, as `make reproduce` and `make reproduce-quick` run it:
 #   reports/reproduce.sh BINDIR SRCDIR OUTDIR [quick]
 # the paper's statistics, the sweeps of data/sweeps (WT, dry, ShIIA, ShIIB, their single-ring assays,
-# the viscosity, shape-index, activity, onset and neck trends), their tables and figures, each set's
+# the viscosity, shape-index (dry and wet), activity, onset and neck trends), their tables and figures, each set's
 # targets (data/params/targets.tsv), the mutant example through rheo-pipeline, and one document
 # OUTDIR/report.tex (report.pdf with pdflatex). quick: 3 replicates (2 for the trends) of 24 h.
 # Progress on stderr; the finished runs are reused.
@@ -21,7 +21,7 @@ mkdir -p "$out"
 step "the paper's statistics"
 "$bin/rheo-report" paper-stats --data "$src/data/paper" --out "$out"
 for s in wt dry shiia shiib rings-wt rings-shiia rings-shiib; do step "sweep $s"; sweep $s; done
-for s in trend-eta trend-eta-paper trend-p0-dry trend-activity trend-activity-paper trend-onset trend-neck; do
+for s in trend-eta trend-eta-paper trend-p0-dry trend-p0 trend-activity trend-activity-paper trend-onset trend-neck; do
   step "sweep $s"; sweep $s 2
 done
 step "reports"
@@ -36,6 +36,7 @@ step "reports"
 "$bin/rheo-report" trend "$out/trend-eta" --x eta --out "$out/trends"
 "$bin/rheo-report" trend "$out/trend-eta-paper" --x eta --out "$out/trends-paper"
 "$bin/rheo-report" trend "$out/trend-p0-dry" --x shape_index --out "$out/trends"
+"$bin/rheo-report" trend "$out/trend-p0" --x shape_index --out "$out/trends-wt"
 "$bin/rheo-report" trend "$out/trend-activity" --x mu_a_per_h --inverse --by v_a_um_per_h --out "$out/trends"
 "$bin/rheo-report" trend "$out/trend-activity" --x v_a_um_per_h --by mu_a_per_h --out "$out/trends"
 "$bin/rheo-report" trend "$out/trend-activity-paper" --x mu_a_per_h --inverse --by v_a_um_per_h \
@@ -60,8 +61,10 @@ trends="$trends trend-v_a_um_per_h-by-shape_index trend-neck_fillet_um"
 paper="trend-eta trend-mu_a_per_h-by-v_a_um_per_h trend-v_a_um_per_h-by-mu_a_per_h"
 for f in $trends; do parts="$parts $out/trends/$f.tex"; done
 for f in $paper; do parts="$parts $out/trends-paper/$f.tex"; done
+parts="$parts $out/trends-wt/trend-shape_index.tex"
 for f in wt-report/omega-over-time wt-report/tau-by-mode wt-report/maxwell wt-report/snapshot rings/v1-bands \
-         $(for t in $trends; do echo trends/$t; done) $(for t in $paper; do echo trends-paper/$t; done) ShX/v1-fit; do
+         $(for t in $trends; do echo trends/$t; done) $(for t in $paper; do echo trends-paper/$t; done) \
+         trends-wt/trend-shape_index ShX/v1-fit; do
   [ ! -s "$out/$f.png" ] || parts="$parts $out/$f.png"
 done
 "$bin/rheo-report" document --out "$out/report.tex" --title "liverheo: the paper's double rings, reproduced${quick:+ (quick: few, short runs)}" $parts

@@ -169,6 +169,22 @@ for fig in tau-by-mode omega-over-time maxwell snapshot; do
     echo "ok $((n = n + 1)) - report: $fig.png rendered # SKIP no gnuplot"
   fi
 done
+# a sweep without ODR or SDR runs (as ShIIB's): an oscillating and an unstable run stand in for them
+mkdir -p "$tmp/osc" && ln -s "$tmp/j1/runs" "$tmp/osc/runs"
+awk -F'\t' 'BEGIN { OFS = "\t" } NR == 1 { print; next } { $7 = NR % 2 ? "oscillating" : "unstable"; print }' \
+  "$tmp/j1/summary.tsv" > "$tmp/osc/summary.tsv"
+"$bin/rheo-report" sweep "$tmp/osc" --out "$tmp/osc-rep" 2>/dev/null
+check "no ODR or SDR run: omega-over-time shows the first oscillating and the first unstable run" \
+  test "$(grep '^# ' "$tmp/osc-rep/omega-over-time.dat" | cut -d' ' -f2-4 | tr '\n' ';')" = \
+  "oscillating run p000-r001:;unstable run p000-r000:;"
+check "... and tau-by-mode says that no run has a tau" grep -q "no ODR or SDR run has a tau" "$tmp/osc-rep/tau-by-mode.gp"
+check "... and the snapshot is of the first oscillating run" grep -q "^# .*/p000-r001.h5 at t = " "$tmp/osc-rep/snapshot.dat"
+if command -v gnuplot >/dev/null; then
+  check "... and both render" sh -c "head -c 4 '$tmp/osc-rep/tau-by-mode.png' | grep -q PNG && \
+    head -c 4 '$tmp/osc-rep/omega-over-time.png' | grep -q PNG"
+else
+  echo "ok $((n = n + 1)) - ... and both render # SKIP no gnuplot"
+fi
 # the sweep against the paper's experiments: Welch's p as rheo-stats ttest --summary gives it
 "$bin/rheo-report" sweep "$tmp/j1" --out "$tmp/rep3" --against "exp WT" --data "$top_srcdir/data/paper" 2>/dev/null
 row=$(awk -F'\t' '$1 == "exp WT" && $2 == "tau_min" && $3 == "ODR"' "$tmp/rep3/sweep-vs-paper.tsv")

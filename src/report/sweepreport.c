@@ -220,10 +220,12 @@ static int figure_tau(const summary *s, const char *out, lr_error *err)
   size_t nr = lr_table_nrows(s->t);
   double *x = malloc((nr + 1) * sizeof *x);
   fputs("# mode_index mode tau_min (one ok run per row), then mode_index mean sd n\n", d.fp);
+  size_t total = 0;
   for (int m = 0; m < 2 && x; m++) {
     size_t n = values(s, 1, modes[m], x);
     for (size_t i = 0; i < n; i++)
       fprintf(d.fp, "%d %s %.10g\n", m, modes[m], x[i]);
+    total += n;
   }
   fputs("\n\n", d.fp);
   for (int m = 0; m < 2 && x; m++) {
@@ -239,22 +241,35 @@ static int figure_tau(const summary *s, const char *out, lr_error *err)
       "set key top right\nset yrange [0:*]\n"
       "plot 'tau-by-mode.dat' index 0 using ($1 + 0.15 * (rand(0) - 0.5)):3 with points pt 7 ps 0.8 "
       "title 'runs', \\\n     '' index 1 using 1:2:3 with yerrorbars lw 2 pt 5 ps 1.5 title 'mean +- sd'\n";
-  int st = x ? lr_plot_write(out, "tau-by-mode", d.text, script, err) : lr_error_set(err, LR_ENOMEM, "out of memory");
+  static const char empty[] = /* gnuplot cannot autoscale a plot without points */
+      "# tau by flow mode: no ODR or SDR run has a tau\n"
+      "set terminal pngcairo size 600,450 font ',11'\nset output 'tau-by-mode.png'\n"
+      "set xrange [-0.6:1.6]\nset xtics ('ODR' 0, 'SDR' 1)\nset ylabel 'tau (min)'\nset xlabel 'flow mode'\n"
+      "set yrange [0:1]\nset title 'no ODR or SDR run has a tau'\nplot NaN notitle\n";
+  int st = x ? lr_plot_write(out, "tau-by-mode", d.text, total ? script : empty, err)
+             : lr_error_set(err, LR_ENOMEM, "out of memory");
   free(d.text);
   return st;
 }
 
-/* Both rings' angular velocity over time in the first ODR and the first SDR run (Fig. 1C). */
+/* Both rings' angular velocity over time in the first ODR and the first SDR run (Fig. 1C); the
+   first oscillating, then unstable run stands in for a mode without a run (ShIIB, Fig. 4I). */
 static int figure_omega(const summary *s, const char *sweepdir, const char *out, lr_error *err)
 {
+  static const char *const others[2] = {"oscillating", "unstable"};
   buffer d;
   if (buffer_open(&d, err))
     return LR_ENOMEM;
-  int st = LR_OK;
-  char title[2][64] = {"", ""};
+  int st = LR_OK, next = 0; /* the next of others to try */
+  char title[2][64] = {"", ""}, what[2][64] = {"", ""};
+  const char *shown[2];
   for (int m = 0; m < 2 && !st; m++) {
-    const char *id = first_run(s, modes[m]);
-    fprintf(d.fp, "# %s run %s: t_h omega1 omega2 (rad/h)\n", modes[m], *id ? id : "(none)");
+    const char *id = first_run(s, shown[m] = modes[m]);
+    while (!*id && next < 2)
+      id = first_run(s, shown[m] = others[next++]);
+    if (!*id)
+      shown[m] = modes[m];
+    fprintf(d.fp, "# %s run %s: t_h omega1 omega2 (rad/h)\n", shown[m], *id ? id : "(none)");
     if (*id) {
       char path[4200];
       lr_run run;
@@ -265,7 +280,8 @@ static int figure_omega(const summary *s, const char *sweepdir, const char *out,
                   run.omega[(size_t)f * run.nr + 1]);
         lr_run_free(&run);
       }
-      snprintf(title[m], sizeof title[m], "%s (run %s)", modes[m], id);
+      snprintf(title[m], sizeof title[m], "%s (run %s)", shown[m], id);
+      snprintf(what[m], sizeof what[m], "%san %s run (%s)", m && *what[0] ? " and " : "", shown[m], id);
     } else
       fputs("NaN NaN NaN\n", d.fp);
     fputs("\n\n", d.fp);
@@ -281,10 +297,11 @@ static int figure_omega(const summary *s, const char *sweepdir, const char *out,
       snprintf(panel[m], sizeof panel[m], "set title '%s: no run of this mode'\nset xrange [0:1]\n"
                "plot NaN notitle\n", modes[m]);
   snprintf(script, sizeof script,
-           "# angular velocity of both rings over time, one ODR and one SDR run\n"
+           "# angular velocity of both rings over time: %s%s\n"
            "set terminal pngcairo size 900,420 font ',11'\nset output 'omega-over-time.png'\n"
            "set multiplot layout 1,2\nset xlabel 't (h)'\nset ylabel 'angular velocity (rad/h)'\n"
-           "set key bottom right\nset yrange [-0.4:0.4]\nset grid\n%s%sunset multiplot\n", panel[0], panel[1]);
+           "set key bottom right\nset yrange [-0.4:0.4]\nset grid\n%s%sunset multiplot\n",
+           *what[0] || *what[1] ? what[0] : "no run", what[1], panel[0], panel[1]);
   if (!st)
     st = lr_plot_write(out, "omega-over-time", d.text, script, err);
   free(d.text);
@@ -343,12 +360,14 @@ static int figure_maxwell(const summary *s, const char *sweepdir, const char *ou
   return st;
 }
 
-/* The tissue of the first SDR run (the contact in simple shear), else of the first ODR run. */
+/* The tissue of the first SDR run (the contact in simple shear), else of the first ODR, oscillating
+   or unstable run. */
 static int figure_snapshot(const summary *s, const char *sweepdir, const char *out, lr_error *err)
 {
-  const char *id = first_run(s, modes[1]);
-  if (!*id)
-    id = first_run(s, modes[0]);
+  static const char *const order[4] = {"SDR", "ODR", "oscillating", "unstable"};
+  const char *id = "";
+  for (int k = 0; k < 4 && !*id; k++)
+    id = first_run(s, order[k]);
   if (!*id)
     return LR_OK;
   char path[4200];

@@ -29,6 +29,7 @@ step "reports"
 "$bin/rheo-report" sweep "$out/dry" --out "$out/dry-report" --data "$src/data/paper" --against "sim eta=0"
 "$bin/rheo-report" sweep "$out/shiia" --out "$out/shiia-report" --data "$src/data/paper" --against "exp ShIIA" \
   --against "sim ShIIA"
+"$bin/rheo-report" sweep "$out/shiib" --out "$out/shiib-report"
 "$bin/rheo-report" groups WT="$out/wt" ShIIA="$out/shiia" ShIIB="$out/shiib" --out "$out/groups" --data "$src/data/paper"
 "$bin/rheo-report" targets wt="$out/wt" dry="$out/dry" shiia="$out/shiia" shiib="$out/shiib" \
   --targets "$src/data/params/targets.tsv" --out "$out/targets"
@@ -62,7 +63,8 @@ paper="trend-eta trend-mu_a_per_h-by-v_a_um_per_h trend-v_a_um_per_h-by-mu_a_per
 for f in $trends; do parts="$parts $out/trends/$f.tex"; done
 for f in $paper; do parts="$parts $out/trends-paper/$f.tex"; done
 parts="$parts $out/trends-wt/trend-shape_index.tex"
-for f in wt-report/omega-over-time wt-report/tau-by-mode wt-report/maxwell wt-report/snapshot rings/v1-bands \
+for f in wt-report/omega-over-time wt-report/tau-by-mode wt-report/maxwell wt-report/snapshot \
+         shiib-report/omega-over-time shiib-report/snapshot rings/v1-bands \
          $(for t in $trends; do echo trends/$t; done) $(for t in $paper; do echo trends-paper/$t; done) \
          trends-wt/trend-shape_index ShX/v1-fit; do
   [ ! -s "$out/$f.png" ] || parts="$parts $out/$f.png"

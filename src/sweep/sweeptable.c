@@ -40,9 +40,9 @@ int lr_sweep_write_summary(const lr_sweep *sw, const lr_sweep_result *res, const
 
 static const char *const modes[] = {"ODR", "SDR", "oscillating", "unstable"};
 enum { NMODES = 4 };
+/* summary columns (lr_analysis_summary_names) described per point */
 static const char *const quantities[] = {"v_mean",     "tau_min", "tau_r2",
                                          "elongation", "n_t1",    "rearrangement_share"};
-static const int quantity_column[] = {5, 6, 7, 9, 10, 14}; /* in lr_analysis_summary_names */
 enum { NQ = 6 };
 
 /* mean, sd and n of the finite values of column q over the point's runs of mode (NULL: all). */
@@ -101,9 +101,10 @@ int lr_sweep_write_points(const lr_sweep *sw, const lr_sweep_result *res, const 
       lr_fprint_fields(a.fp, v, 4);
     }
     for (int q = 0; q < NQ; q++) {
-      describe(pr, n, quantity_column[q], NULL, x, a.fp);
+      int c = lr_analysis_summary_column(quantities[q]);
+      describe(pr, n, c, NULL, x, a.fp);
       for (int m = 0; m < 2; m++)
-        describe(pr, n, quantity_column[q], modes[m], x, a.fp);
+        describe(pr, n, c, modes[m], x, a.fp);
     }
     fputc('\n', a.fp);
   }

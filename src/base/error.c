@@ -18,7 +18,8 @@ int lr_error_set(lr_error *err, int status, const char *fmt, ...)
 
 const char *lr_status_string(int status)
 {
-  static const char *const names[] = {"ok", "bad input", "out of memory", "file error", "numerical failure", "not installed"};
+  static const char *const names[] = {"ok", "bad input", "out of memory", "file error",
+                                      "numerical failure", "not installed"};
   return status >= 0 && status <= LR_EABSENT ? names[status] : "unknown status";
 }
 

@@ -79,7 +79,10 @@ static int write_sweep(const lr_calibrator *k, const double *x, unsigned long se
   return lr_atomic_commit(&a, err);
 }
 
-static int stable(const char *mode) { return strcmp(mode, "oscillating") && strcmp(mode, "unstable") && strcmp(mode, "-"); }
+static int stable(const char *mode)
+{
+  return strcmp(mode, "oscillating") && strcmp(mode, "unstable") && strcmp(mode, "-");
+}
 
 /* The ensemble's statistic of target t, against it. */
 static void score(const lr_target *t, const lr_sweep_result *res, int n, lr_target_result *out)

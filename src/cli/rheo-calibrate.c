@@ -51,7 +51,8 @@ int main(int argc, char **argv)
   lr_cli_init();
   lr_heap_keep();
   const char *input, *dir;
-  int jobs, quiet, code = lr_cli_input_dir_jobs(prog, argc, argv, usage, "CALIBRATION.ini", &input, &dir, &jobs, &quiet);
+  int jobs, quiet,
+      code = lr_cli_input_dir_jobs(prog, argc, argv, usage, "CALIBRATION.ini", &input, &dir, &jobs, &quiet);
   if (code >= 0)
     return code;
   lr_error err = {""};

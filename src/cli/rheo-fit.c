@@ -251,7 +251,8 @@ int main(int argc, char **argv)
       if (*end == ':')
         o.band_points = (int)strtol(end + 1, &end, 10);
       if (*end || !(o.band_to > o.band_from) || !(o.band_from >= 0) || o.band_points < 2 || o.band_points > 100000)
-        st = lr_error_set(&err, LR_EINVAL, "option --band-range: '%s' is not R1:R2[:N] with 0 <= R1 < R2, N >= 2", optarg);
+        st = lr_error_set(&err, LR_EINVAL,
+                          "option --band-range: '%s' is not R1:R2[:N] with 0 <= R1 < R2, N >= 2", optarg);
       break;
     }
     case O_R: o.rcol = optarg; break;

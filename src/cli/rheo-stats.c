@@ -411,7 +411,8 @@ static int cmd_fraction(const opts *o, lr_error *err)
   if (o->npos == 1)
     return fraction_table(o, err);
   if (o->npos != 2)
-    return lr_error_set(err, LR_EUSAGE, "fraction needs K N, K1 N1 K2 N2 (to compare two) or FILE --value COL --count LEVEL");
+    return lr_error_set(err, LR_EUSAGE,
+                        "fraction needs K N, K1 N1 K2 N2 (to compare two) or FILE --value COL --count LEVEL");
   int st = lr_cli_ulong("K", o->pos[0], &k, err);
   if (!st)
     st = lr_cli_ulong("N", o->pos[1], &n, err);

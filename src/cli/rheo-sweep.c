@@ -295,7 +295,8 @@ int main(int argc, char **argv)
   const char *dir = NULL;
   long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
   unsigned long jobs = ncpu > 0 ? (unsigned long)ncpu : 1;
-  int shard_k = 1, shard_n = 1, merge = 0, quiet = 0, reanalyse = 0, c, seen_jobs = 0, seen_shard = 0, seen_replicates = 0, nsets = 0;
+  int shard_k = 1, shard_n = 1, merge = 0, quiet = 0, reanalyse = 0, c, seen_jobs = 0, seen_shard = 0,
+      seen_replicates = 0, nsets = 0;
   unsigned long replicates = 0;
   const char *sets[16];
   lr_error err = {""};

@@ -41,7 +41,8 @@ static int velocity_fit(const lr_kin_frame *fr, double px, double py, double sig
       for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++)
           m[i][j] = j == k ? rhs[comp][i] : a[i][j];
-      double dk = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+      double dk = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+                  m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
                   m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
       if (k == 0)
         v0[comp] = dk / det;
@@ -246,8 +247,9 @@ int lr_kin_fields_compute(const lr_kin_frame *frames, int nf, double duration, c
   for (long e = 0; e < nl; e++) {
     lr_sym2 d = lr_sym2_scale(lr_sym2_outer(links[e].lx, links[e].ly), links[e].appeared ? 1 : -1);
     for (int p = 0; p < np; p++)
-      ps[p].T = lr_sym2_add(ps[p].T, lr_sym2_scale(d, lr_kin_kernel(links[e].x - pts[2 * p], links[e].y - pts[2 * p + 1],
-                                                                    o->sigma, o->cutoff)));
+      ps[p].T = lr_sym2_add(
+          ps[p].T, lr_sym2_scale(d, lr_kin_kernel(links[e].x - pts[2 * p], links[e].y - pts[2 * p + 1],
+                                                  o->sigma, o->cutoff)));
   }
   out->n_links = nl;
   int nel = 0, ni;

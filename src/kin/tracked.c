@@ -23,7 +23,8 @@ int lr_analysis_tracked(const char *cells, const char *links, double dt_min, dou
   int f0, f1;
   if (lr_kin_window(t.time, t.nf, a->from_h, a->to_h, &f0, &f1)) {
     lr_tracks_free(&t);
-    return lr_error_set(err, LR_EINVAL, "%s: the window %g to %g h holds fewer than 2 frames", cells, a->from_h, a->to_h);
+    return lr_error_set(err, LR_EINVAL, "%s: the window %g to %g h holds fewer than 2 frames", cells,
+                        a->from_h, a->to_h);
   }
   int np = o->npts;
   double *pts = malloc((size_t)(np > 0 ? np : 25) * 2 * sizeof *pts);
@@ -42,14 +43,17 @@ int lr_analysis_tracked(const char *cells, const char *links, double dt_min, dou
       y1 = fmax(y1, fr->xy[2 * c + 1]);
     np = 25;
     for (int i = 0; i < 5; i++)
-      for (int j = 0; j < 5; j++)
-        pts[2 * (5 * i + j)] = x0 + (x1 - x0) * (i + 0.5) / 5, pts[2 * (5 * i + j) + 1] = y0 + (y1 - y0) * (j + 0.5) / 5;
+      for (int j = 0; j < 5; j++) {
+        pts[2 * (5 * i + j)] = x0 + (x1 - x0) * (i + 0.5) / 5;
+        pts[2 * (5 * i + j) + 1] = y0 + (y1 - y0) * (j + 0.5) / 5;
+      }
   }
   long nl = 0;
   for (long k = 0; k < t.nlink; k++)
     if (t.link_time[k] > t.time[f0] && t.link_time[k] <= t.time[f1])
       sel[nl++] = t.link[k];
-  lr_kin_field_options fo = {o->sigma_cells * m0_um, o->cutoff_sigmas * o->sigma_cells * m0_um, m0_um * m0_um, o->intercept};
+  double sigma_um = o->sigma_cells * m0_um;
+  lr_kin_field_options fo = {sigma_um, o->cutoff_sigmas * sigma_um, m0_um * m0_um, o->intercept};
   lr_kin_fields kf;
   st = lr_kin_fields_compute(t.frame + f0, f1 - f0 + 1, t.time[f1] - t.time[f0], sel, nl, pts, np, &fo, &kf, err);
   free(sel);

@@ -9,7 +9,8 @@
 
 void lr_tracks_free(lr_tracks *t)
 {
-  free(t->time), free(t->frame), free(t->xy), free(t->v), free(t->nb_ptr), free(t->nb), free(t->link), free(t->link_time);
+  free(t->time), free(t->frame), free(t->xy), free(t->v);
+  free(t->nb_ptr), free(t->nb), free(t->link), free(t->link_time);
   memset(t, 0, sizeof *t);
 }
 
@@ -199,7 +200,8 @@ static void neighbours(const tracks_build *b, int f, lr_tracks *out, int *nbf, i
     ptr[c + 1] += ptr[c];
   memset(fill, 0, ((size_t)n + 1) * sizeof *fill);
   for (int i = 0; i < b->cnt[f]; i++) {
-    int a = find(b->ids, b->start, f, (long)(keys[i] >> 32)), c = find(b->ids, b->start, f, (long)(keys[i] & 0xffffffffLL));
+    int a = find(b->ids, b->start, f, (long)(keys[i] >> 32));
+    int c = find(b->ids, b->start, f, (long)(keys[i] & 0xffffffffLL));
     nbf[ptr[a] + fill[a]++] = c;
     nbf[ptr[c] + fill[c]++] = a;
   }
@@ -221,7 +223,8 @@ static void link_changes(const tracks_build *b, int f, lr_tracks *out)
       if (find(b->ids, b->start, h, a) < 0 || find(b->ids, b->start, h, c) < 0)
         continue; /* a cell entering or leaving the field, not a rearrangement */
       const double *pa = out->xy + 2 * (b->start[g] + ga), *pc = out->xy + 2 * (b->start[g] + gc);
-      out->link[out->nlink] = (lr_kin_link){0.5 * (pa[0] + pc[0]), 0.5 * (pa[1] + pc[1]), pc[0] - pa[0], pc[1] - pa[1], pass};
+      out->link[out->nlink] =
+          (lr_kin_link){0.5 * (pa[0] + pc[0]), 0.5 * (pa[1] + pc[1]), pc[0] - pa[0], pc[1] - pa[1], pass};
       out->link_time[out->nlink++] = out->time[f];
     }
   }

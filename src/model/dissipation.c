@@ -22,7 +22,8 @@ void lr_rank1_free(lr_rank1 *h)
   memset(h, 0, sizeof *h);
 }
 
-void lr_rank1_clear(lr_rank1 *h) { h->n = 0, h->n_edges = 0, h->n_sites = 0; /* start[0] stays 0 from the first lr_rank1_open */ }
+/* start[0] stays 0 from the first lr_rank1_open */
+void lr_rank1_clear(lr_rank1 *h) { h->n = 0, h->n_edges = 0, h->n_sites = 0; }
 
 int lr_rank1_open(lr_rank1 *h, double kappa1, double kappa2, int n)
 {

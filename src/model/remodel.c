@@ -15,7 +15,8 @@
 static int young(const lr_sim *s, int a, int b)
 {
   double cool = s->p.t1_cooldown_h;
-  return (s->remodel.partner[a] == b && s->t - s->remodel.born[a] < cool) || (s->remodel.partner[b] == a && s->t - s->remodel.born[b] < cool);
+  return (s->remodel.partner[a] == b && s->t - s->remodel.born[a] < cool) ||
+         (s->remodel.partner[b] == a && s->t - s->remodel.born[b] < cool);
 }
 
 /* A detachment opens the exterior between two cells; inside the pattern, away from its edge,

@@ -43,11 +43,14 @@ int lr_sim_run_warning(const lr_sim *s, char *buf, size_t len)
 {
   double dt_rate = s->stiffest_rate * s->p.dt_h;
   if (dt_rate > 20) { /* no cell shape relaxes that fast: a collapsed corner */
-    snprintf(buf, len, "the stiffest mode at the end relaxes %.0f times faster than the step "
-                       "(lambda = %.3g /h): a near-degenerate edge or corner, not the time step; "
-                       "with %ld held and %ld capped moves, trust the late frames less%s",
+    snprintf(buf, len,
+             "the stiffest mode at the end relaxes %.0f times faster than the step "
+             "(lambda = %.3g /h): a near-degenerate edge or corner, not the time step; "
+             "with %ld held and %ld capped moves, trust the late frames less%s",
              dt_rate, s->stiffest_rate, lr_sim_counts_of(s)->held_moves, lr_sim_counts_of(s)->capped_moves,
-             s->p.k_short_edge > 0 ? "" : " (k_short_edge_per_h = 300 keeps edges whose T1 is refused from collapsing)");
+             s->p.k_short_edge > 0
+                 ? ""
+                 : " (k_short_edge_per_h = 300 keeps edges whose T1 is refused from collapsing)");
     return 1;
   }
   if (dt_rate > LR_EULER_LIMIT) { /* the run leant on its halved steps */

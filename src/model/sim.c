@@ -18,8 +18,12 @@ void lr_sim_free(lr_sim *s)
   if (!s)
     return;
   lr_mesh_free(s->mesh);
-  free(s->a0), free(s->theta), free(s->pol), free(s->f), free(s->v), free(s->integ.v_prev), free(s->integ.v_prev2), free(s->w), free(s->cvel), free(s->cmove);
-  free(s->scratch), free(s->remodel.touched), free(s->guard.held), free(s->integ.flips), free(s->guard.queued), free(s->guard.guard_list), free(s->guard.margin), free(s->guard.move2), free(s->guard.cell_move), free(s->remodel.events), free(s->guard.x_old), free(s->remodel.born), free(s->remodel.partner);
+  free(s->a0), free(s->theta), free(s->pol), free(s->f), free(s->v), free(s->integ.v_prev),
+  free(s->integ.v_prev2), free(s->w), free(s->cvel), free(s->cmove);
+  free(s->scratch), free(s->remodel.touched), free(s->guard.held), free(s->integ.flips),
+  free(s->guard.queued), free(s->guard.guard_list), free(s->guard.margin), free(s->guard.move2),
+  free(s->guard.cell_move), free(s->remodel.events), free(s->guard.x_old), free(s->remodel.born),
+  free(s->remodel.partner);
   free(s->remodel.edge_next), free(s->remodel.edge_start);
   lr_wet_solver_free(&s->wet);
   lr_rank1_free(&s->stiff);
@@ -371,7 +375,12 @@ static int alloc_arrays(lr_sim *s, const lr_mesh *m)
   s->integ.v_prev = calloc((size_t)m->nv * 2, sizeof *s->integ.v_prev);
   s->integ.v_prev2 = calloc((size_t)m->nv * 2, sizeof *s->integ.v_prev2);
   s->w = malloc((size_t)m->nv * sizeof *s->w);
-  return !s->a0 || !s->theta || !s->pol || !s->cvel || !s->scratch || !s->remodel.touched || !s->guard.held || !s->integ.flips || !s->guard.queued || !s->guard.guard_list || !s->guard.margin || !s->guard.move2 || !s->guard.cell_move || !s->guard.x_old || !s->remodel.born || !s->remodel.partner || !s->remodel.edge_next || !s->remodel.edge_start || !s->f || !s->v || !s->integ.v_prev || !s->integ.v_prev2 || !s->w || !s->cmove ? LR_ENOMEM : LR_OK;
+  return !s->a0 || !s->theta || !s->pol || !s->cvel || !s->scratch || !s->remodel.touched ||
+         !s->guard.held || !s->integ.flips || !s->guard.queued || !s->guard.guard_list ||
+         !s->guard.margin || !s->guard.move2 || !s->guard.cell_move || !s->guard.x_old ||
+         !s->remodel.born || !s->remodel.partner || !s->remodel.edge_next ||
+         !s->remodel.edge_start || !s->f || !s->v || !s->integ.v_prev || !s->integ.v_prev2 ||
+         !s->w || !s->cmove ? LR_ENOMEM : LR_OK;
 }
 
 /* The passive relaxation before t = 0 (its rearrangements are not logged), then the polarities

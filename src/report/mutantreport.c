@@ -39,7 +39,8 @@ int lr_mutant_report_figure(const char *dir, const char *name, const lr_ring_poi
            "set xlabel 'rms ring radius r (um)'\nset ylabel 'ring velocity V (um/h)'\nset key bottom right\n"
            "set yrange [0:*]\n"
            "plot 'v1-fit.dat' index 1 using 1:3:4 with filledcurves fc rgb '#c6dbef' title '%.0f%% band', \\\n"
-           "     '' index 1 using 1:2 with lines lw 2 lc rgb '#08519c' title 'V_1 fit: v_a = %.3g um/h, {/Symbol m}_a = %.3g 1/h', \\\n"
+           "     '' index 1 using 1:2 with lines lw 2 lc rgb '#08519c' "
+           "title 'V_1 fit: v_a = %.3g um/h, {/Symbol m}_a = %.3g 1/h', \\\n"
            "     '' index 0 using 1:2 with points pt 7 lc rgb 'black' title '%s'\n",
            name, 100 * level, 100 * level, fit->p[0].estimate, fit->p[1].estimate, name);
   int st = lr_plot_write(dir, "v1-fit", text, script, err);

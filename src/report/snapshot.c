@@ -68,7 +68,8 @@ int lr_snapshot_write(const char *path, const char *out, const char *name, doubl
            "set title 'elongation log sqrt(l1/l2)'\nset cbrange [0:*]\n"
            "plot '%s.dat' using 1:2:3 with filledcurves closed fillcolor palette notitle, "
            "'' using 1:2 with lines lc rgb '#404040' lw 0.5 notitle\n"
-           "set title 'topological changes per cell, last %g h'\nset palette defined (0 'white', 1 'orange', 4 'red', 8 'black')\n"
+           "set title 'topological changes per cell, last %g h'\n"
+           "set palette defined (0 'white', 1 'orange', 4 'red', 8 'black')\n"
            "plot '%s.dat' using 1:2:4 with filledcurves closed fillcolor palette notitle, "
            "'' using 1:2 with lines lc rgb '#404040' lw 0.5 notitle\nunset multiplot\n",
            path, t1, name, name, window_h, name);

@@ -353,7 +353,8 @@ static int figure_maxwell(const summary *s, const char *sweepdir, const char *ou
            "set ylabel 'cell strain eps_cell_dev'\n"
            "set key top left\nset grid\ntau_h = %.10g / 60.0\n"
            "plot 'maxwell.dat' index 0 with points pt 7 title 'xx', '' index 1 with points pt 5 title 'yy', "
-           "'' index 2 with points pt 9 title 'xy', tau_h * x with lines lw 2 title sprintf('tau = %%.0f min', tau_h * 60)\n",
+           "'' index 2 with points pt 9 title 'xy', "
+           "tau_h * x with lines lw 2 title sprintf('tau = %%.0f min', tau_h * 60)\n",
            id, isnan(tau) ? 0 : tau);
   st = lr_plot_write(out, "maxwell", d.text, script, err);
   free(d.text);
@@ -516,9 +517,11 @@ static int read_paper(const char *datadir, char *path, size_t len, paper_groups 
   snprintf(path, len, "%s/groups.tsv", datadir);
   g->path = path;
   int st = lr_table_read(path, &g->t, err);
-  if (!st && (lr_table_column(g->t, "quantity", &g->quantity, err) || lr_table_column(g->t, "condition", &g->condition, err) ||
-              lr_table_column(g->t, "group", &g->group, err) || lr_table_column(g->t, "mean", &g->mean, err) ||
-              lr_table_column(g->t, "sd", &g->sd, err) || lr_table_column(g->t, "n", &g->n, err)))
+  if (!st &&
+      (lr_table_column(g->t, "quantity", &g->quantity, err) ||
+       lr_table_column(g->t, "condition", &g->condition, err) ||
+       lr_table_column(g->t, "group", &g->group, err) || lr_table_column(g->t, "mean", &g->mean, err) ||
+       lr_table_column(g->t, "sd", &g->sd, err) || lr_table_column(g->t, "n", &g->n, err)))
     st = LR_EINVAL;
   return st;
 }
@@ -545,7 +548,8 @@ int lr_sweep_report_compare(const char *sweepdir, const char *datadir, const cha
     free(x), lr_table_free(g.t), lr_table_free(fr), lr_table_free(s.t);
     return st;
   }
-  fputs("condition\tquantity\tgroup\tours_mean\tours_sd\tours_n\tpaper_mean\tpaper_sd\tpaper_n\tdiff\ttest\tp\tverdict\n",
+  fputs("condition\tquantity\tgroup\tours_mean\tours_sd\tours_n\t"
+        "paper_mean\tpaper_sd\tpaper_n\tdiff\ttest\tp\tverdict\n",
         a.fp);
   lr_tex_begin(b.fp, 0);
   fputs("\\begin{table}[h]\n\\centering\n"

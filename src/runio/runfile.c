@@ -454,7 +454,8 @@ int lr_runfile_close(lr_runfile *f, const lr_sim *s, int complete, lr_error *err
     const lr_sim_counts *n = lr_sim_counts_of(s);
     long long counts[7] = {s->step, n->substeps, n->capped_moves, n->held_moves, n->refused_t1, n->cg_iterations,
                            n->relaxations};
-    const char *names[7] = {"steps", "substeps", "capped_moves", "held_moves", "refused_t1", "cg_iterations", "relaxations"};
+    const char *names[7] = {"steps", "substeps", "capped_moves", "held_moves", "refused_t1",
+                            "cg_iterations", "relaxations"};
     for (int k = 0; k < 7 && g >= 0; k++)
       attr_num(g, names[k], H5T_NATIVE_LLONG, &counts[k], &bad);
     /* refused_t1 by reason (lr_t1_refusal; its OK slot counts the detachments that would wound) */

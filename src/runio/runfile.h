@@ -21,8 +21,8 @@ lr_runfile *lr_runfile_create(const char *path, const lr_sim *s, const char *ver
 int lr_runfile_frame(lr_runfile *f, lr_sim *s, lr_error *err);
 
 /* Waits for the writer's last frame, writes the integration counts of s (when s is not NULL)
-   to /numerics, with s->stiffest_rate when it was measured, marks the file complete (when complete != 0 and every frame was written) and
-   closes it; f is freed either way. */
+   to /numerics, with s->stiffest_rate when it was measured, marks the file complete (when complete != 0 and
+   every frame was written) and closes it; f is freed either way. */
 int lr_runfile_close(lr_runfile *f, const lr_sim *s, int complete, lr_error *err);
 
 #endif

@@ -259,7 +259,9 @@ static int differs(hid_t f, const lr_params *p, unsigned long seed, char *why, s
     lr_paramfile_format(p, key, want, sizeof want);
     lr_paramfile_format(&got, key, have, sizeof have);
     if (st || memcmp((char *)&got + key->offset, (const char *)p + key->offset,
-                     key->type == LR_KEY_REAL ? sizeof(double) : key->type == LR_KEY_INT ? sizeof(int) : sizeof(lr_geometry))) {
+                     key->type == LR_KEY_REAL  ? sizeof(double)
+                     : key->type == LR_KEY_INT ? sizeof(int)
+                                               : sizeof(lr_geometry))) {
       snprintf(why, len, "parameter '%s' is %s in the file, %s in the sweep", key->name, st ? "missing" : have, want);
       return 1;
     }

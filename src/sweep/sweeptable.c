@@ -70,7 +70,8 @@ int lr_sweep_write_points(const lr_sweep *sw, const lr_sweep_result *res, const 
     fprintf(a.fp, "\t%s", sw->axis[k].key);
   fputs("\tn_runs\tn_failed\tn_ok\tn_past_limit", a.fp);
   for (int m = 0; m < NMODES; m++)
-    fprintf(a.fp, "\tn_%s\tfrac_%s\tfrac_%s_sd\tfrac_%s_low\tfrac_%s_high", modes[m], modes[m], modes[m], modes[m], modes[m]);
+    fprintf(a.fp, "\tn_%s\tfrac_%s\tfrac_%s_sd\tfrac_%s_low\tfrac_%s_high", modes[m], modes[m], modes[m],
+            modes[m], modes[m]);
   for (int q = 0; q < NQ; q++) {
     fprintf(a.fp, "\t%s_mean\t%s_sd\t%s_n", quantities[q], quantities[q], quantities[q]);
     for (int m = 0; m < 2; m++)

@@ -213,17 +213,32 @@ if command -v gnuplot > /dev/null; then check "trend: gnuplot renders it" test -
 else ok "# SKIP gnuplot is not installed"; fi
 # the slopes table: tau's slope and its standard error on eta, the closed forms Sxy / Sxx and
 # sqrt(SSR / (n - 2) / Sxx) over summary.tsv's stable runs
-ols=$(awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
-  ($c["mode"] == "ODR" || $c["mode"] == "SDR") && $c["tau_min"] != "nan" { n++; x[n] = $c["eta"]; y[n] = $c["tau_min"] }
+# (ols MODE: over MODE's runs alone; "nan nan n" where no line fits)
+ols() {
+  awk -F'\t' -v want="$1" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+  (want == "" ? $c["mode"] == "ODR" || $c["mode"] == "SDR" : $c["mode"] == want) &&
+    $c["tau_min"] != "nan" && $c["tau_min"] != "NaN" { n++; x[n] = $c["eta"]; y[n] = $c["tau_min"] }
   END { for (i = 1; i <= n; i++) { mx += x[i] / n; my += y[i] / n }
         for (i = 1; i <= n; i++) { sxx += (x[i] - mx) ^ 2; sxy += (x[i] - mx) * (y[i] - my) }
+        if (n < 3 || sxx == 0) { printf "nan nan %d\n", n; exit }
         b = sxy / sxx; for (i = 1; i <= n; i++) ssr += (y[i] - my - b * (x[i] - mx)) ^ 2
-        printf "%.15g %.15g %d\n", b, sqrt(ssr / (n - 2) / sxx), n }' "$tmp/j1/summary.tsv")
+        printf "%.15g %.15g %d\n", b, sqrt(ssr / (n - 2) / sxx), n }' "$tmp/j1/summary.tsv"
+}
+ols=$(ols "")
 row=$(awk -F'\t' '$3 == "tau_min" { print $6, $7, $5, $9 }' "$tmp/trend/trend-eta.tsv")
 close "trend slopes: tau's slope on eta is the closed form's (${ols%% *})" "${row%% *}" "${ols%% *}" 1e-9
 close "trend slopes: its standard error" "$(echo "$row" | cut -d' ' -f2)" "$(echo "$ols" | cut -d' ' -f2)" 1e-9
 check "trend slopes: over the stable runs ($(echo "$ols" | cut -d' ' -f3))" test "$(echo "$row" | cut -d' ' -f3)" = "$(echo "$ols" | cut -d' ' -f3)"
 check "trend slopes: a verdict" sh -c "echo '$row' | grep -Eq ' (rises|falls|no trend)\$'"
+for m in ODR SDR; do
+  want=$(ols $m) row=$(awk -F'\t' -v q="tau_min_$m" '$3 == q { print $6, $7, $5 }' "$tmp/trend/trend-eta.tsv")
+  if [ "${want%% *}" = nan ]; then
+    check "trend slopes: no line for the $m tau over ${want##* } runs" test "$row" = "$want"
+  else
+    close "trend slopes: the $m tau's slope, the closed form over its runs alone" "${row%% *}" "${want%% *}" 1e-9
+  fi
+  check "trend slopes: ... over the ${want##* } $m runs" test "${row##* }" = "${want##* }"
+done
 check "trend slopes: the LaTeX table" grep -q 'verdict' "$tmp/trend/trend-eta.tex"
 check "trend slopes: the table compiles" sh -c "! command -v pdflatex >/dev/null || (cd '$tmp/trend' && pdflatex -interaction=nonstopmode -halt-on-error trend-eta.tex)"
 check "trend: a linear x axis by default" sh -c "! grep -q 'set logscale x' '$tmp/trend/trend-eta.gp'"
@@ -232,6 +247,22 @@ check "trend --log-x: a logarithmic x axis" grep -q '^set logscale x$' "$tmp/tre
 fails "--log-x outside trend" "belong to trend" "$bin/rheo-report" sweep "$tmp/j1" --log-x --out "$tmp/x"
 fails "trend: an unknown key" "column 'etaa'" "$bin/rheo-report" trend "$tmp/j1" --x etaa --out "$tmp/trend"
 fails "trend without --x" "trend needs --x KEY" "$bin/rheo-report" trend "$tmp/j1" --out "$tmp/trend"
+# --range keeps the points in it (the smoke sweep's eta are 0.2 and 0.5)
+"$bin/rheo-report" trend "$tmp/j1" --x eta --range 0.4:1 --out "$tmp/trend" 2>/dev/null
+check "trend --range 0.4:1: trend-eta-0.4-1.dat holds eta 0.5 alone" \
+  test "$(awk '!/^#/ && NF { print $1 }' "$tmp/trend/trend-eta-0.4-1.dat")" = 0.5
+k=$(awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+  ($c["mode"] == "ODR" || $c["mode"] == "SDR") && $c["eta"] == 0.5 && $c["tau_min"] + 0 == $c["tau_min"]' \
+  "$tmp/j1/summary.tsv" | wc -l)
+check "... its tau line over the $k stable runs at eta 0.5, and no slope from one x" \
+  test "$(awk -F'\t' '$3 == "tau_min" { print $5, $6 }' "$tmp/trend/trend-eta-0.4-1.tsv")" = "$k nan"
+"$bin/rheo-report" trend "$tmp/j1" --x eta --range 0:1 --out "$tmp/trend" 2>/dev/null
+check "trend --range 0:1, both points: the whole sweep's slopes" \
+  test "$(cut -f3,5- "$tmp/trend/trend-eta-0-1.tsv")" = "$(cut -f3,5- "$tmp/trend/trend-eta.tsv")"
+fails "trend --range: LO above HI" "is not LO:HI" "$bin/rheo-report" trend "$tmp/j1" --x eta --range 1:0 --out "$tmp/trend"
+fails "trend --range: no point in it" "no point has eta in 2 to 3" \
+  "$bin/rheo-report" trend "$tmp/j1" --x eta --range 2:3 --out "$tmp/trend"
+fails "--range outside trend" "belong to trend" "$bin/rheo-report" sweep "$tmp/j1" --range 0:1 --out "$tmp/x"
 # rings: a small single-ring assay (3 concentric runs of 4 rings, 6 h); the fit is rheo-fit v1's
 # on the plotted rings, which are rheo-kin --rings' rows of the steadily rotating rings
 printf '[sweep]\nreplicates = 3\nseed = 1\n[set]\ngeometry = concentric\nn_rings = 4\nr_in_um = 30\nr_out_um = 40\ncell_area_um2 = 100\nt_end_h = 6\n' > "$tmp/conc.ini"

@@ -20,6 +20,7 @@
 #include <errno.h>
 #include <getopt.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -31,7 +32,8 @@ static void usage(FILE *fp)
   fprintf(fp,
     "Usage: rheo-report paper-stats [--data DIR] [--out DIR]\n"
     "       rheo-report sweep SWEEP_DIR [--out DIR] [--against CONDITION]... [--data DIR]\n"
-    "       rheo-report trend SWEEP_DIR --x KEY [--by KEY] [--inverse] [--log-x] [--out DIR]\n"
+    "       rheo-report trend SWEEP_DIR --x KEY [--by KEY] [--inverse] [--log-x] [--range LO:HI]\n"
+    "                         [--out DIR]\n"
     "       rheo-report groups NAME=SWEEP_DIR NAME=SWEEP_DIR... [--out DIR] [--data DIR]\n"
     "       rheo-report rings NAME=SWEEP_DIR... [--out DIR]\n"
     "       rheo-report targets NAME=SWEEP_DIR... [--targets FILE] [--out DIR]\n"
@@ -61,9 +63,10 @@ static void usage(FILE *fp)
     "sd over each point's runs) and the shares of runs SDR, oscillating and unstable, against the\n"
     "varied --x KEY (1/KEY with --inverse; on a logarithmic axis with --log-x), one line per value\n"
     "of --by KEY (the paper's Fig. 3H-J, 3L-N, 5D-E); and the trends as tests, OUT/trend-KEY.tsv\n"
-    "and .tex: a line fitted to each quantity over the stable runs (and to the SDR share over the\n"
-    "runs with a mode) against the axis's x, per --by value: slope, se, two-sided p, and rises,\n"
-    "falls or no trend at p < 0.05.\n"
+    "and .tex: a line fitted to each quantity over the stable runs (tau also over each mode's, and\n"
+    "the SDR share over the runs with a mode) against the axis's x, per --by value: slope, se,\n"
+    "two-sided p, and rises, falls or no trend at p < 0.05. --range LO:HI keeps the points with\n"
+    "KEY from LO to HI, for a trend that turns (OUT/trend-KEY-LO-HI.*).\n"
     "\n"
     "groups compares ensembles with the first (e.g. WT=wt ShIIA=shiia ShIIB=shiib): velocity, tau,\n"
     "R^2, elongation over the stable runs (Welch) and the ODR share (Fisher), Holm-adjusted over\n"
@@ -304,6 +307,7 @@ int main(int argc, char **argv)
                                            {"by", required_argument, 0, 'b'},
                                            {"inverse", no_argument, 0, 'i'},
                                            {"log-x", no_argument, 0, 'l'},
+                                           {"range", required_argument, 0, 'r'},
                                            {"title", required_argument, 0, 't'},
                                            {"targets", required_argument, 0, 'T'},
                                            LR_CLI_STANDARD_OPTIONS,
@@ -321,7 +325,7 @@ int main(int argc, char **argv)
   int document = strcmp(argv[1], "document") == 0, snapshot = strcmp(argv[1], "snapshot") == 0;
   int targets_cmd = strcmp(argv[1], "targets") == 0;
   const char *title = "liverheo report";
-  lr_trend_options to = {NULL, NULL, 0, 0};
+  lr_trend_options to = {NULL, NULL, 0, 0, 0, 0, 0};
   if (strcmp(argv[1], "paper-stats") != 0 && !sweep && !trend && !groups && !rings && !document &&
       !snapshot && !targets_cmd)
     return lr_cli_fail(prog, LR_EXIT_USAGE, "unknown command '%s' (try --help)", argv[1]);
@@ -346,13 +350,22 @@ int main(int argc, char **argv)
     case 'b': to.by = optarg; break;
     case 'i': to.inverse = 1; break;
     case 'l': to.log_x = 1; break;
+    case 'r': {
+      char *end;
+      to.ranged = 1, to.lo = strtod(optarg, &end);
+      if (*end == ':')
+        to.hi = strtod(end + 1, &end);
+      if (*end || end == optarg || !(to.lo <= to.hi))
+        return lr_cli_fail(prog, LR_EXIT_USAGE, "option --range: '%s' is not LO:HI with LO <= HI", optarg);
+      break;
+    }
     case 't': title = optarg; break;
     case 'T': targets = optarg; break;
     default: return lr_cli_standard_option(prog, c, argv, usage);
     }
   }
-  if ((to.x || to.by || to.inverse || to.log_x) && !trend)
-    return lr_cli_fail(prog, LR_EXIT_USAGE, "--x, --by, --inverse and --log-x belong to trend");
+  if ((to.x || to.by || to.inverse || to.log_x || to.ranged) && !trend)
+    return lr_cli_fail(prog, LR_EXIT_USAGE, "--x, --by, --inverse, --log-x and --range belong to trend");
   if (targets && !targets_cmd)
     return lr_cli_fail(prog, LR_EXIT_USAGE, "--targets belongs to targets");
   if (targets_cmd)

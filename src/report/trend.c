@@ -43,6 +43,8 @@ size_t lr_trend_groups(const lr_table *t, const size_t *cby, const char **groups
   return ng;
 }
 
+int lr_trend_in_range(const lr_trend_options *o, double x) { return !o->ranged || (x >= o->lo && x <= o->hi); }
+
 const char *lr_trend_sweep_name(const char *sweepdir)
 {
   const char *slash = strrchr(sweepdir, '/');
@@ -51,9 +53,10 @@ const char *lr_trend_sweep_name(const char *sweepdir)
 
 /* The data: one block per value of o->by (in order of appearance), rows sorted by x. */
 static int write_data(const lr_table *t, const lr_trend_options *o, size_t cx, const size_t *cby, const size_t *cs,
-                      FILE *fp, char *titles, size_t tlen, int *nblocks, lr_error *err)
+                      FILE *fp, char *titles, size_t tlen, int *nblocks, size_t *npoints, lr_error *err)
 {
   size_t n = lr_table_nrows(t), ng = 0;
+  *npoints = 0;
   point *p = malloc((n + 1) * sizeof *p);
   const char **groups = calloc(n + 1, sizeof *groups);
   int st = !p || !groups ? lr_error_set(err, LR_ENOMEM, "out of memory") : LR_OK;
@@ -72,8 +75,10 @@ static int write_data(const lr_table *t, const lr_trend_options *o, size_t cx, c
       double x;
       if ((st = lr_table_number(t, r, cx, &x, err)))
         break;
-      p[m++] = (point){o->inverse ? 1 / x : x, r};
+      if (lr_trend_in_range(o, x))
+        p[m++] = (point){o->inverse ? 1 / x : x, r};
     }
+    *npoints += m;
     qsort(p, m, sizeof *p, by_x);
     fprintf(fp, "%s# %s = %s\n", k ? "\n\n" : "", o->by ? o->by : "", groups[k]);
     for (size_t i = 0; i < m; i++) {
@@ -102,6 +107,7 @@ int lr_trend_write(const char *sweepdir, const lr_trend_options *o, const char *
   snprintf(path, sizeof path, "%s/points.tsv", sweepdir);
   lr_table *t;
   int st = lr_table_read(path, &t, err), nblocks = 0;
+  size_t npoints = 0;
   if (st)
     return st;
   size_t cx, cby, cs[2 * NS];
@@ -114,7 +120,9 @@ int lr_trend_write(const char *sweepdir, const lr_trend_options *o, const char *
       lr_table_free(t);
       return LR_EINVAL;
     }
-  snprintf(name, len, "trend-%s%s%s", o->x, o->by ? "-by-" : "", o->by ? o->by : "");
+  int used = snprintf(name, len, "trend-%s%s%s", o->x, o->by ? "-by-" : "", o->by ? o->by : "");
+  if (o->ranged && used >= 0 && (size_t)used < len)
+    snprintf(name + used, len - (size_t)used, "-%g-%g", o->lo, o->hi);
   char *data = NULL;
   size_t dlen = 0;
   FILE *fp = open_memstream(&data, &dlen);
@@ -122,8 +130,10 @@ int lr_trend_write(const char *sweepdir, const lr_trend_options *o, const char *
     lr_table_free(t);
     return lr_error_set(err, LR_ENOMEM, "out of memory");
   }
-  st = write_data(t, o, cx, o->by ? &cby : NULL, cs, fp, titles, sizeof titles, &nblocks, err);
+  st = write_data(t, o, cx, o->by ? &cby : NULL, cs, fp, titles, sizeof titles, &nblocks, &npoints, err);
   fclose(fp);
+  if (!st && o->ranged && npoints == 0)
+    st = lr_error_set(err, LR_EINVAL, "%s: no point has %s in %g to %g", path, o->x, o->lo, o->hi);
   lr_table_free(t);
   char xlabel[128], script[8192];
   const char *sweep = lr_trend_sweep_name(sweepdir);
@@ -151,8 +161,10 @@ int lr_trend_write(const char *sweepdir, const lr_trend_options *o, const char *
            "unset multiplot\n",
            sweep, xlabel, o->by ? o->by : "a single line", name, titles, nblocks, xlabel,
            o->log_x ? "set logscale x\n" : "", name,
-           o->by ? "" : ", '' using 1:4:5 with yerrorlines title 'ODR', '' using 1:6:7 with yerrorlines title 'SDR'", name,
-           o->by ? "" : ", '' using 1:10:11 with yerrorlines title 'ODR', '' using 1:12:13 with yerrorlines title 'SDR'",
+           o->by ? "" : ", '' using 1:4:5 with yerrorlines title 'ODR', '' using 1:6:7 with yerrorlines title 'SDR'",
+           name,
+           o->by ? "" : ", '' using 1:10:11 with yerrorlines title 'ODR', "
+                        "'' using 1:12:13 with yerrorlines title 'SDR'",
            name, name, name, name, name, name);
   if (!st)
     st = lr_plot_write(out, name, data, script, err);

@@ -15,7 +15,12 @@ typedef struct {
   const char *by; /* NULL, or a second varied key: one line per value */
   int inverse;    /* plot 1/x (e.g. 1/mu_a, the alignment time) */
   int log_x;      /* a logarithmic x axis (x spanning decades) */
+  int ranged;     /* only the points with lo <= x <= hi (x the key's value, before inverse or log) */
+  double lo, hi;
 } lr_trend_options;
+
+/* Whether the key's value x lies in o's range (always, without one). */
+int lr_trend_in_range(const lr_trend_options *o, double x);
 
 /* The distinct cells of column *cby (cby NULL: one group, "") in order of appearance, into
    groups (room for a row each); returns their count. */
@@ -24,7 +29,8 @@ size_t lr_trend_groups(const lr_table *t, const size_t *cby, const char **groups
 /* The sweep's name in captions: the last component of its directory. */
 const char *lr_trend_sweep_name(const char *sweepdir);
 
-/* Writes OUT/NAME.dat and OUT/NAME.gp, NAME = trend-X[-by-BY] (its name in name). */
+/* Writes OUT/NAME.dat and OUT/NAME.gp, NAME = trend-X[-by-BY][-LO-HI] (its name in name); a
+   range that holds no point is an error. */
 int lr_trend_write(const char *sweepdir, const lr_trend_options *o, const char *out, char *name, size_t len,
                    lr_error *err);
 

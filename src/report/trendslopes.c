@@ -11,12 +11,20 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* the last, SDR, is 1 for an SDR run and 0 for any other that has a mode (its slope the linear
-   probability model's) */
-static const char *const quantities[] = {"v_mean", "tau_min", "tau_r2", "elongation", "n_t1", "SDR"};
-static const char *const tex_quantities[] = {"velocity (um/h)", "$\\tau$ (min)", "$R^2$", "elongation", "T1s",
-                                             "SDR (0/1 a run)"};
-enum { NQ = 6, SDR = 5 };
+/* Each quantity's column of summary.tsv and the runs it is fitted over: the stable ones, or
+   those of one mode; the last, SDR, is 1 for an SDR run and 0 for any other that has a mode (its
+   slope the linear probability model's). */
+static const struct {
+  const char *name, *column, *mode, *tex;
+} quantities[] = {{"v_mean", "v_mean", NULL, "velocity (um/h)"},
+                  {"tau_min", "tau_min", NULL, "$\\tau$ (min)"},
+                  {"tau_min_ODR", "tau_min", "ODR", "$\\tau$ ODR (min)"},
+                  {"tau_min_SDR", "tau_min", "SDR", "$\\tau$ SDR (min)"},
+                  {"tau_r2", "tau_r2", NULL, "$R^2$"},
+                  {"elongation", "elongation", NULL, "elongation"},
+                  {"n_t1", "n_t1", NULL, "T1s"},
+                  {"SDR", NULL, NULL, "SDR (0/1 a run)"}};
+enum { NQ = 8, SDR = 7 };
 
 typedef struct {
   const char *group;
@@ -35,8 +43,8 @@ static void write_tsv(FILE *fp, const lr_trend_options *o, const char *xform, co
   fprintf(fp, "by\tgroup\tquantity\tx\tn\tslope\tse\tp\tverdict\n");
   for (size_t i = 0; i < n; i++) {
     const slope_row *s = &rows[i];
-    fprintf(fp, "%s\t%s\t%s\t%s\t%zu\t", o->by ? o->by : "-", s->group[0] ? s->group : "-", quantities[s->q], xform,
-            s->r.n);
+    fprintf(fp, "%s\t%s\t%s\t%s\t%zu\t", o->by ? o->by : "-", s->group[0] ? s->group : "-",
+            quantities[s->q].name, xform, s->r.n);
     if (s->ok)
       fprintf(fp, "%.12g\t%.12g\t%.6g\t%s\n", s->r.slope, s->r.se, s->r.p, verdict(s));
     else
@@ -52,8 +60,8 @@ static void write_tex(FILE *fp, const char *sweep, const lr_trend_options *o, co
   lr_tex_text(fp, sweep);
   fputs(" against ", fp);
   lr_tex_text(fp, xform);
-  fputs(": the slope of a line fitted to each quantity over the stable runs (ODR and SDR) and, for "
-        "SDR, to 1 for an SDR run and 0 for any other run with a mode; its standard error, two-sided $p$ "
+  fputs(": the slope of a line fitted to each quantity over the stable runs (ODR and SDR; tau also "
+        "over each mode's) and, for SDR, to 1 for an SDR run and 0 for any other run with a mode; its standard error, two-sided $p$ "
         "(t-test, $n - 2$ degrees of freedom) and verdict at $p < 0.05$.}\n"
         "\\begin{tabular}{llrrrrl}\n\\toprule\n",
         fp);
@@ -64,7 +72,7 @@ static void write_tex(FILE *fp, const char *sweep, const lr_trend_options *o, co
     if (i && s->q == 0)
       fputs("\\midrule\n", fp);
     lr_tex_text(fp, s->q == 0 ? s->group : "");
-    fprintf(fp, " & %s & %zu & ", tex_quantities[s->q], s->r.n);
+    fprintf(fp, " & %s & %zu & ", quantities[s->q].tex, s->r.n);
     lr_tex_num(fp, s->ok ? s->r.slope : NAN, "%.3g");
     fputs(" & ", fp);
     lr_tex_num(fp, s->ok ? s->r.se : NAN, "%.2g");
@@ -91,7 +99,7 @@ int lr_trend_slopes_write(const char *sweepdir, const lr_trend_options *o, const
   if (!st)
     st = lr_table_column(t, "mode", &cmode, err);
   for (int q = 0; q < SDR && !st; q++)
-    st = lr_table_column(t, quantities[q], &cq[q], err);
+    st = lr_table_column(t, quantities[q].column, &cq[q], err);
   size_t nr = lr_table_nrows(t), ng = 0, nrows = 0;
   const char **groups = calloc(nr + 1, sizeof *groups);
   double *x = malloc((nr + 1) * sizeof *x), *y = malloc((nr + 1) * sizeof *y);
@@ -109,9 +117,13 @@ int lr_trend_slopes_write(const char *sweepdir, const lr_trend_options *o, const
         const char *mode = lr_table_cell(t, r, cmode);
         int stable = !strcmp(mode, "ODR") || !strcmp(mode, "SDR");
         int moded = stable || !strcmp(mode, "unstable") || !strcmp(mode, "oscillating");
-        if ((o->by && strcmp(lr_table_cell(t, r, cby), groups[k])) || !(q == SDR ? moded : stable))
+        if ((o->by && strcmp(lr_table_cell(t, r, cby), groups[k])) || !(q == SDR ? moded : stable) ||
+            (quantities[q].mode && strcmp(mode, quantities[q].mode)))
           continue;
-        double xv = lr_table_number_or_nan(t, r, cx), yv = q == SDR ? !strcmp(mode, "SDR") : lr_table_number_or_nan(t, r, cq[q]);
+        double xv = lr_table_number_or_nan(t, r, cx),
+               yv = q == SDR ? !strcmp(mode, "SDR") : lr_table_number_or_nan(t, r, cq[q]);
+        if (!lr_trend_in_range(o, xv))
+          continue;
         xv = o->inverse ? 1 / xv : xv;
         xv = o->log_x ? log10(xv) : xv;
         if (isfinite(xv) && isfinite(yv))
@@ -122,9 +134,12 @@ int lr_trend_slopes_write(const char *sweepdir, const lr_trend_options *o, const
       s->group = groups[k], s->q = q, s->r.n = n;
       s->ok = lr_regress_line(x, y, n, &s->r, &ignored) == LR_OK;
     }
-  char xform[256];
-  snprintf(xform, sizeof xform, "%s%s%s%s", o->log_x ? "log10(" : "", o->inverse ? "1/" : "", o->x,
-           o->log_x ? ")" : "");
+  char xform[256], range[80] = "";
+  if (o->ranged)
+    snprintf(range, sizeof range, " (%s%s%g to %g)", o->inverse || o->log_x ? o->x : "",
+             o->inverse || o->log_x ? " " : "", o->lo, o->hi);
+  snprintf(xform, sizeof xform, "%s%s%s%s%s", o->log_x ? "log10(" : "", o->inverse ? "1/" : "", o->x,
+           o->log_x ? ")" : "", range);
   lr_atomic a, b;
   char tsv[4200], tex[4200];
   snprintf(tsv, sizeof tsv, "%s/%s.tsv", out, name);

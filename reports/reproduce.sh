@@ -37,6 +37,9 @@ step "reports"
 "$bin/rheo-report" trend "$out/trend-eta" --x eta --out "$out/trends"
 "$bin/rheo-report" trend "$out/trend-eta-paper" --x eta --out "$out/trends-paper"
 "$bin/rheo-report" trend "$out/trend-p0-dry" --x shape_index --out "$out/trends"
+for r in 3:3.9 3.9:4.5; do # the dry tau turns at the rigidity transition
+  "$bin/rheo-report" trend "$out/trend-p0-dry" --x shape_index --range $r --out "$out/trends"
+done
 "$bin/rheo-report" trend "$out/trend-p0" --x shape_index --out "$out/trends-wt"
 "$bin/rheo-report" trend "$out/trend-activity" --x mu_a_per_h --inverse --by v_a_um_per_h --out "$out/trends"
 "$bin/rheo-report" trend "$out/trend-activity" --x v_a_um_per_h --by mu_a_per_h --out "$out/trends"
@@ -60,7 +63,7 @@ parts="$parts $out/dry-report/sweep-vs-paper.tex $out/shiia-report/sweep-vs-pape
 trends="trend-eta trend-shape_index trend-mu_a_per_h-by-v_a_um_per_h trend-v_a_um_per_h-by-mu_a_per_h"
 trends="$trends trend-v_a_um_per_h-by-shape_index trend-neck_fillet_um"
 paper="trend-eta trend-mu_a_per_h-by-v_a_um_per_h trend-v_a_um_per_h-by-mu_a_per_h"
-for f in $trends; do parts="$parts $out/trends/$f.tex"; done
+for f in $trends trend-shape_index-3-3.9 trend-shape_index-3.9-4.5; do parts="$parts $out/trends/$f.tex"; done
 for f in $paper; do parts="$parts $out/trends-paper/$f.tex"; done
 parts="$parts $out/trends-wt/trend-shape_index.tex"
 for f in wt-report/omega-over-time wt-report/tau-by-mode wt-report/maxwell wt-report/snapshot \

@@ -260,6 +260,8 @@ check "... its tau line over the $k stable runs at eta 0.5, and no slope from on
 check "trend --range 0:1, both points: the whole sweep's slopes" \
   test "$(cut -f3,5- "$tmp/trend/trend-eta-0-1.tsv")" = "$(cut -f3,5- "$tmp/trend/trend-eta.tsv")"
 fails "trend --range: LO above HI" "is not LO:HI" "$bin/rheo-report" trend "$tmp/j1" --x eta --range 1:0 --out "$tmp/trend"
+fails "trend --range: one number is not a range" "is not LO:HI" "$bin/rheo-report" trend "$tmp/j1" --x eta --range 0 --out "$tmp/trend"
+fails "trend --range: no HI" "is not LO:HI" "$bin/rheo-report" trend "$tmp/j1" --x eta --range 0: --out "$tmp/trend"
 fails "trend --range: no point in it" "no point has eta in 2 to 3" \
   "$bin/rheo-report" trend "$tmp/j1" --x eta --range 2:3 --out "$tmp/trend"
 fails "--range outside trend" "belong to trend" "$bin/rheo-report" sweep "$tmp/j1" --range 0:1 --out "$tmp/x"

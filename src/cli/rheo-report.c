@@ -351,11 +351,11 @@ int main(int argc, char **argv)
     case 'i': to.inverse = 1; break;
     case 'l': to.log_x = 1; break;
     case 'r': {
-      char *end;
-      to.ranged = 1, to.lo = strtod(optarg, &end);
-      if (*end == ':')
-        to.hi = strtod(end + 1, &end);
-      if (*end || end == optarg || !(to.lo <= to.hi))
+      char *colon, *end = optarg;
+      to.ranged = 1, to.lo = strtod(optarg, &colon);
+      if (colon != optarg && *colon == ':')
+        to.hi = strtod(colon + 1, &end);
+      if (end == optarg || end == colon + 1 || *end || !(to.lo <= to.hi))
         return lr_cli_fail(prog, LR_EXIT_USAGE, "option --range: '%s' is not LO:HI with LO <= HI", optarg);
       break;
     }

@@ -20,7 +20,6 @@
 #include <errno.h>
 #include <getopt.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -351,11 +350,14 @@ int main(int argc, char **argv)
     case 'i': to.inverse = 1; break;
     case 'l': to.log_x = 1; break;
     case 'r': {
-      char *colon, *end = optarg;
-      to.ranged = 1, to.lo = strtod(optarg, &colon);
-      if (colon != optarg && *colon == ':')
-        to.hi = strtod(colon + 1, &end);
-      if (end == optarg || end == colon + 1 || *end || !(to.lo <= to.hi))
+      const char *colon = strchr(optarg, ':');
+      char lo[64] = "";
+      lr_error ignored;
+      if (colon && colon - optarg < (long)sizeof lo)
+        snprintf(lo, sizeof lo, "%.*s", (int)(colon - optarg), optarg);
+      to.ranged = 1;
+      if (!colon || lr_cli_double("--range", lo, &to.lo, &ignored) ||
+          lr_cli_double("--range", colon + 1, &to.hi, &ignored) || !(to.lo <= to.hi))
         return lr_cli_fail(prog, LR_EXIT_USAGE, "option --range: '%s' is not LO:HI with LO <= HI", optarg);
       break;
     }

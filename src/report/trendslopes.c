@@ -135,9 +135,10 @@ int lr_trend_slopes_write(const char *sweepdir, const lr_trend_options *o, const
       s->ok = lr_regress_line(x, y, n, &s->r, &ignored) == LR_OK;
     }
   char xform[256], range[80] = "";
-  if (o->ranged)
-    snprintf(range, sizeof range, " (%s%s%g to %g)", o->inverse || o->log_x ? o->x : "",
-             o->inverse || o->log_x ? " " : "", o->lo, o->hi);
+  if (o->ranged) { /* the range is on the key; name it where the axis is 1/x or log x */
+    int named = o->inverse || o->log_x;
+    snprintf(range, sizeof range, " (%s%s%g to %g)", named ? o->x : "", named ? " " : "", o->lo, o->hi);
+  }
   snprintf(xform, sizeof xform, "%s%s%s%s%s", o->log_x ? "log10(" : "", o->inverse ? "1/" : "", o->x,
            o->log_x ? ")" : "", range);
   lr_atomic a, b;
